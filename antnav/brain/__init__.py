@@ -1,0 +1,26 @@
+"""The brain: the modular neural network of Antonelo et al. (2006), numpy only (MODEL §2–8).
+
+It sees sensor arrays, never MuJoCo. ``make_brain(system, batch, seeds, **overrides)`` builds
+B runs stepped in lockstep; ``brain.step(observation)`` returns δ in degrees for each run.
+"""
+
+from antnav.brain.brain import (
+    OBSERVATION_KEYS,
+    Brain,
+    BrainSnapshot,
+    ObservationError,
+    make_brain,
+)
+from antnav.brain.config import PRESETS, BrainConfig, ConfigError, preset
+
+__all__ = [
+    "OBSERVATION_KEYS",
+    "PRESETS",
+    "Brain",
+    "BrainConfig",
+    "BrainSnapshot",
+    "ConfigError",
+    "ObservationError",
+    "make_brain",
+    "preset",
+]

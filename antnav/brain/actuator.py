@@ -1,0 +1,73 @@
+"""The actuator network: RR and AR votes become one direction adjustment δ (MODEL R18).
+
+31 first-layer neurons, one per adjustment δ_a ∈ {−15°, −14°, …, +15°}; column k's
+attraction votes for δ_att(k) = clip(θ_k, −15°, 15°) (towards what it sees) and its
+repulsion for δ_rep(k) = −sign(θ_k) · 15° · cos θ_k (away, most for frontal obstacles):
+
+    h_a = Σ_k y^AR_k G(δ_a − δ_att(k)) + Σ_k y^RR_k G(δ_a − δ_rep(k)),
+
+G a Gaussian of width 2°. The output neuron takes δ of the largest h_a when max h ≥ 0.05,
+else δ = 0 (straight on). Ties go to the smaller |δ|, then to the left (+).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from antnav.brain.columns import COLUMN_BEARINGS_DEG
+from antnav.brain.config import BrainConfig
+
+__all__ = ["TIE_TOLERANCE", "Actuator"]
+
+TIE_TOLERANCE = 1e-9
+"""Votes closer than this count as a tie (MODEL R18): a mirror-symmetric scene sums the same
+terms in mirrored order, which can differ in the last bit."""
+
+
+class Actuator:
+    """The actuator network for one configuration (MODEL R18).
+
+    ``deltas``: (A,) the first-layer adjustments in degrees, in tie-break order (smaller |δ|
+    first, left before right). ``kernel``: (2, q, A): row 0 the RR votes G(δ_a − δ_rep(k)),
+    row 1 the AR votes G(δ_a − δ_att(k)).
+    """
+
+    def __init__(self, config: BrainConfig):
+        d_max = config.delta_max
+        n_side = max(1, round(d_max))
+        grid = d_max * np.arange(-n_side, n_side + 1) / n_side
+        # Stable sort on |δ|, with + before − at equal |δ|: argmax then breaks ties for us.
+        order = np.lexsort((grid < 0, np.abs(grid)))
+        self.deltas = grid[order]
+        theta = COLUMN_BEARINGS_DEG
+        self.delta_attract = np.clip(theta, -d_max, d_max)
+        self.delta_repel = -np.sign(theta) * d_max * np.cos(np.radians(theta))
+        width2 = 2.0 * config.actuator_width**2
+        targets = np.stack([self.delta_repel, self.delta_attract])  # (2, q)
+        self.kernel = np.exp(-((self.deltas - targets[..., None]) ** 2) / width2)
+        self.threshold = config.actuator_threshold
+        for a in (self.deltas, self.delta_attract, self.delta_repel, self.kernel):
+            a.setflags(write=False)
+
+    def votes(self, y_second: np.ndarray) -> np.ndarray:
+        """h_a for every first-layer neuron (MODEL R18).
+
+        y_second: (B, 2, q), row 0 y^RR, row 1 y^AR. Returns (B, A) in ``deltas`` order. The
+        sum over the 2q voters runs over a middle axis, in a fixed order for any B.
+        """
+        b = y_second.shape[0]
+        terms = y_second.reshape(b, -1, 1) * self.kernel.reshape(1, -1, self.kernel.shape[-1])
+        return terms.sum(axis=1)
+
+    def choose(self, h: np.ndarray) -> np.ndarray:
+        """δ in degrees (B,): the adjustment with the largest vote, 0 when max h < threshold.
+
+        Ties (within :data:`TIE_TOLERANCE`) go to the smaller |δ|, then to the left (+).
+        """
+        h_max = h.max(axis=1)
+        best = (h >= (h_max - TIE_TOLERANCE)[:, None]).argmax(axis=1)
+        return np.where(h_max >= self.threshold, self.deltas[best], 0.0)
+
+    def __call__(self, y_rr: np.ndarray, y_ar: np.ndarray) -> np.ndarray:
+        """δ in degrees (B,) from RR and AR outputs (B, q) each (MODEL R18)."""
+        return self.choose(self.votes(np.stack([y_rr, y_ar], axis=1)))

@@ -1,0 +1,46 @@
+"""System 2's adaptive φ and Θ of the PI repertoire (MODEL §7, P eq. 11–12, R20).
+
+Every δ_T iterations: ψ = the number of columns whose PI winner value exceeds ȳ_a, ν = the
+number below ȳ_b (the paper's sum "to l" means the q columns). In this order of priority:
+
+    ψ > ψ̄:      φ ← φ + α1 (φ̃ − φ),  Θ ← Θ̃
+    ν > ν̄:      φ ← φ + α2 (φ̂ − φ),  Θ ← Θ + β_Θ (Θ̂ − Θ)
+    otherwise:  φ ← φ + α3 (φ̂ − φ),  Θ ← Θ̂
+
+The winner value is its output y (the literal reading, default) or its match y/u (R20).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from antnav.brain.config import BrainConfig
+
+__all__ = ["CASE_NARROW", "CASE_OTHER", "CASE_WIDEN", "adapt"]
+
+CASE_NARROW, CASE_WIDEN, CASE_OTHER = 1, 2, 3
+"""Which case of eq. (11)-(12) applied: ψ > ψ̄, ν > ν̄, otherwise."""
+
+
+def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainConfig):
+    """One adaptation of φ and Θ (MODEL P eq. 11, 12, R20).
+
+    phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20). Returns
+    (phi, theta, case) with case (B,) int in {CASE_NARROW, CASE_WIDEN, CASE_OTHER}.
+    """
+    psi = (values > config.y_a).sum(axis=1)
+    nu = (values < config.y_b).sum(axis=1)
+    narrow = psi > config.psi_bar
+    widen = ~narrow & (nu > config.nu_bar)
+    case = np.where(narrow, CASE_NARROW, np.where(widen, CASE_WIDEN, CASE_OTHER))
+    phi_new = np.where(
+        narrow,
+        phi + config.alpha1 * (config.phi_tilde - phi),
+        phi + np.where(widen, config.alpha2, config.alpha3) * (config.phi_hat - phi),
+    )
+    theta_new = np.where(
+        narrow,
+        config.theta_tilde,
+        np.where(widen, theta + config.beta_theta * (config.theta_hat - theta), config.theta_hat),
+    )
+    return phi_new, theta_new, case

@@ -1,0 +1,435 @@
+"""The brain: B independent runs of the modular neural network, stepped in lockstep (MODEL §2–9).
+
+State lives in arrays with a leading batch axis B. To keep the number of numpy calls per
+iteration small, the two first-layer repertoires share arrays: index 0 of the second axis is
+the PI (and, in the second layer, RR), index 1 the CI (and AR). The CI is a PI with no proud
+neuron and u ≡ 1 (MODEL R13), so one distance, winner and output computation serves both.
+Learning and the monotony module run only on the iterations where their events happen.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from antnav.brain import adaptation, innate, monotony
+from antnav.brain import attraction_repertoire as ar
+from antnav.brain import colour_identifier as ci
+from antnav.brain import proximity_identifier as pi
+from antnav.brain import repulsion_repertoire as rr
+from antnav.brain.actuator import Actuator
+from antnav.brain.columns import COLUMN_POSITIONS, COLUMN_SIZE, N_COLUMNS, N_SENSORS
+from antnav.brain.config import BrainConfig, ConfigError, preset
+
+__all__ = ["OBSERVATION_KEYS", "Brain", "BrainSnapshot", "ObservationError", "make_brain"]
+
+OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
+"""The world's observable names the brain reads, each (B, 67) (MODEL §1, R3–R5)."""
+
+_PI, _CI = 0, 1  # first layer; in the second layer the same indices are RR, AR
+_REP, _ATT = 0, 1  # contact classes
+
+
+class ObservationError(ValueError):
+    """An observation has a missing key, a wrong shape, NaN or a value outside [0, 1]."""
+
+
+@dataclasses.dataclass(frozen=True)
+class BrainSnapshot:
+    """A read-only copy of the network state after a step, every field (B, ...) (MODEL §2–8).
+
+    pi_winner, ci_winner: (B, 22) int, reasoning winners i^k; pi_output, ci_output: (B, 22)
+    their outputs y; rr_output, ar_output: (B, 22); activity: (B, 22) e_k; beta, phi, theta,
+    lam: (B,); monotony_count: (B,) quiet iterations; monotony_event, repulsive_learning,
+    attractive_learning: (B,) bool, the events of this step; rr_weights, ar_weights:
+    (B, 22, l).
+    """
+
+    pi_winner: np.ndarray
+    pi_output: np.ndarray
+    ci_winner: np.ndarray
+    ci_output: np.ndarray
+    rr_output: np.ndarray
+    ar_output: np.ndarray
+    activity: np.ndarray
+    beta: np.ndarray
+    phi: np.ndarray
+    theta: np.ndarray
+    lam: np.ndarray
+    monotony_count: np.ndarray
+    monotony_event: np.ndarray
+    repulsive_learning: np.ndarray
+    attractive_learning: np.ndarray
+    rr_weights: np.ndarray
+    ar_weights: np.ndarray
+
+
+class Brain:
+    """B runs of the neural navigation system in lockstep (MODEL §2–9).
+
+    config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
+    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,).
+    """
+
+    def __init__(self, config: BrainConfig, seeds: Sequence[int]):
+        if not isinstance(config, BrainConfig):
+            raise ConfigError(f"config must be a BrainConfig, got {type(config).__name__}")
+        seeds = list(seeds)
+        if not seeds:
+            raise ConfigError("seeds: need at least one seed (one per run)")
+        for i, s in enumerate(seeds):
+            if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
+                raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer")
+        self.config = config
+        self.seeds = tuple(int(s) for s in seeds)
+        self.batch = b = len(seeds)
+        self.iteration = 0
+        q, ll, m = N_COLUMNS, config.n_neurons, COLUMN_SIZE
+        c = config
+
+        self._w = np.empty((b, 2, q, ll, m))  # first-layer weights: PI, CI
+        self._w2 = np.empty((b, 2, q, ll))  # second-layer weights: RR, AR
+        for i, seed in enumerate(self.seeds):
+            rng = np.random.default_rng(seed)
+            self._w[i, _PI] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m))
+            self._w[i, _CI] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m))
+            self._w2[i, _PI] = rng.uniform(0.0, c.rr_weight_high, (q, ll))
+            self._w2[i, _CI] = rng.uniform(0.0, c.ar_weight_high, (q, ll))
+        self._u = np.ones((b, 2, q, ll))  # u_j (PI); the CI has no u (≡ 1)
+        self._u[:, _PI] = c.u0
+        self._eta = np.empty((b, 2, q, ll))
+        self._eta[:, _PI] = c.pi_eta0
+        self._eta[:, _CI] = c.ci_eta0
+        self._ci_m = np.full((b, q, ll), c.ci_m0)
+        self._proud = np.zeros((b, 2, q, ll), dtype=bool)  # W^k; the CI's stays empty
+
+        self._e = np.full((b, q), c.e0)
+        self._beta = np.empty((b, 2, 1))  # β (RR), β_A (AR)
+        self._beta[:, _PI] = c.beta_init
+        self._beta[:, _CI] = c.beta_a
+        phi0 = c.phi_hat if c.adaptive_phi_theta else c.phi
+        theta0 = c.theta_hat if c.adaptive_phi_theta else c.theta
+        self._phi = np.full(b, phi0)
+        self._theta = np.full(b, theta0)
+        self._neg_phi = np.empty((b, 2, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
+        self._theta2 = np.empty((b, 2, 1, 1))  # Θ²; the CI's is never used (no proud)
+        self._sync_phi_theta()
+
+        self._lam = np.full(b, c.lambda0)
+        self._count = np.zeros(b, dtype=np.int64)
+        self._present = np.zeros((b, 2), dtype=bool)  # contacts of each class at n − 1
+        self._innate = np.zeros(b)  # the current repulsive episode's innate δ
+
+        self._obs = np.zeros((b, 4, N_SENSORS))
+        self._shape = (b, N_SENSORS)
+        self._base = (np.arange(b * 2 * q) * ll).reshape(b, 2, q)
+        self._actuator = Actuator(c)
+        self._acceptance2 = c.acceptance**2
+        self.monotony_event = np.zeros(b, dtype=bool)
+        self._last = None
+
+    # --- one iteration ---------------------------------------------------------------------
+
+    def step(self, observation: Mapping[str, np.ndarray]) -> np.ndarray:
+        """One iteration of the brain for every run (MODEL §9 step 3). Returns δ (B,) degrees.
+
+        observation: mapping with ``proximity``, ``colour``, ``contact_repulsive``,
+        ``contact_attractive``, each (B, 67) (or (67,) when B = 1), values in [0, 1], the
+        contact flags 0 or 1.
+        """
+        c = self.config
+        obs = self._load(observation)
+        x = obs[:, :2, COLUMN_POSITIONS]  # (B, 2, q, 4): column inputs, PI and CI (R11)
+
+        # First layer: PI (eq. 1-3) and CI (R13) winners and outputs.
+        d2 = pi.squared_distances(x, self._w)
+        if c.proud_neurons:
+            win = pi.select_winner(d2, self._proud, self._theta2)
+        else:
+            win = d2.argmin(axis=-1)
+        flat = self._base + win
+        match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
+        y1 = self._u.reshape(-1)[flat] * match
+
+        # Second layer: RR (eq. 7) and AR (R17) outputs.
+        s = y1 * self._w2.reshape(-1)[flat]
+        y2 = rr.output(s, self._beta, c.alpha)
+        y2[:, _CI] *= x[:, _CI].any(axis=-1)  # attraction needs some colour seen (R17)
+
+        # Actuator (R18).
+        delta = self._actuator.choose(self._actuator.votes(y2))
+
+        # Contact onsets (R7, R19) and learning (§3-4), only where they happen.
+        present = obs[:, 2:].any(axis=-1)
+        onset = innate.contact_onsets(present, self._present)
+        self._present = present
+        learned = onset.any()
+        if learned:
+            self._learn(obs, x, d2, win, onset)
+
+        # Degree of activity (eq. 8) and β dynamics (R15).
+        if c.degree_of_activity:
+            self._e = rr.activity_update(self._e, y2[:, _PI], c)
+        if c.beta_dynamics:
+            self._beta[:, _PI] = rr.relax_beta(self._beta[:, _PI], c)
+
+        # Monotony module (§6, eq. 6, 9, 10).
+        if c.monotony:
+            self._count, event = monotony.count_quiet(self._count, onset.any(axis=1), self._lam)
+            if event.any():
+                self._monotony(event)
+        else:
+            event = np.zeros(self.batch, dtype=bool)
+        self.monotony_event = event
+
+        # System 2: adaptive φ and Θ (eq. 11-12, R20).
+        if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
+            values = match[:, _PI] if c.adaptation_compares_match else y1[:, _PI]
+            self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
+            self._sync_phi_theta()
+
+        # Literal eq. (3) (R12b off): every reasoning winner joins W^k.
+        if c.proud_neurons and not c.proud_from_learning_only:
+            self._proud.reshape(-1)[flat[:, _PI]] = True
+
+        # Innate override while a repulsive contact lasts (R19).
+        if learned and onset[:, _REP].any():
+            turn = innate.innate_turn(obs[:, 2], obs[:, 0], c.innate_delta)
+            self._innate = np.where(onset[:, _REP], turn, self._innate)
+        delta = np.where(present[:, _REP], self._innate, delta)
+
+        self.iteration += 1
+        self._last = (win, y1, y2, onset, event)
+        return delta
+
+    # --- events ----------------------------------------------------------------------------
+
+    def _learn(self, obs, x, d2, win, onset) -> None:
+        """The learning of §3–4 for every contact onset, in the columns holding the contacts.
+
+        Repulsive onset: PI learning (eq. 4-5) and RR Hebbian learning (R16); any onset: CI
+        learning (R14); attractive onset: AR Hebbian learning (R17).
+        """
+        c = self.config
+        touched = obs[:, 2:, COLUMN_POSITIONS].any(axis=-1) & onset[:, :, None]  # (B, 2, q)
+        rep_cols = touched[:, _REP]
+        if rep_cols.any():
+            if c.proud_neurons:
+                lw = pi.select_winner(d2[:, _PI], self._proud[:, _PI], self._acceptance2)
+            else:
+                lw = d2[:, _PI].argmin(axis=-1)
+            bi, ki = np.nonzero(rep_cols)
+            j = lw[bi, ki]
+            xs = x[bi, _PI, ki]
+            w_new, eta_new, u_new = pi.learn(
+                xs, self._w[bi, _PI, ki, j], self._eta[bi, _PI, ki, j], self._u[bi, _PI, ki, j], c
+            )
+            self._w[bi, _PI, ki, j] = w_new
+            self._eta[bi, _PI, ki, j] = eta_new
+            self._u[bi, _PI, ki, j] = u_new
+            if c.proud_neurons and c.proud_from_learning_only:
+                self._proud[bi, _PI, ki, j] = True
+            y_new = pi.winner_output(
+                u_new, pi.squared_distances(xs, w_new[:, None, :])[:, 0], self._phi[bi]
+            )
+            self._w2[bi, _PI, ki, j] = rr.hebbian(self._w2[bi, _PI, ki, j], y_new, c)
+
+        ci_cols = rep_cols | touched[:, _ATT]
+        if ci_cols.any():
+            bi, ki = np.nonzero(ci_cols)
+            j = win[bi, _CI, ki]
+            xs = x[bi, _CI, ki]
+            w_new, eta_new, m_new = ci.learn(
+                xs, self._w[bi, _CI, ki, j], self._eta[bi, _CI, ki, j], self._ci_m[bi, ki, j]
+            )
+            self._w[bi, _CI, ki, j] = w_new
+            self._eta[bi, _CI, ki, j] = eta_new
+            self._ci_m[bi, ki, j] = m_new
+            att = touched[bi, _ATT, ki]
+            if att.any():
+                bi, ki, j = bi[att], ki[att], j[att]
+                y_new = ci.output(pi.squared_distances(xs[att], w_new[att, None, :])[:, 0], c)
+                self._w2[bi, _CI, ki, j] = ar.hebbian(self._w2[bi, _CI, ki, j], y_new, c)
+
+    def _monotony(self, event: np.ndarray) -> None:
+        """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
+        c = self.config
+        e = self._e[event]
+        self._u[event, _PI] = pi.monotony_decay(self._u[event, _PI], e, c)
+        self._w2[event, _PI] = rr.monotony_decay(self._w2[event, _PI], e, c)
+        if c.beta_dynamics:
+            self._beta[event, _PI] = c.beta1
+        self._lam[event] = monotony.grow_lambda(self._lam[event], c)
+
+    def _sync_phi_theta(self) -> None:
+        self._neg_phi[:, _PI, 0] = -self._phi
+        self._neg_phi[:, _CI, 0] = -self.config.phi_c
+        self._theta2[:, _PI, 0, 0] = self._theta * self._theta
+
+    # --- input -----------------------------------------------------------------------------
+
+    def _load(self, observation: Mapping[str, np.ndarray]) -> np.ndarray:
+        """Copy the observation into the (B, 4, 67) buffer, or raise ObservationError."""
+        if not isinstance(observation, Mapping):
+            raise ObservationError(
+                f"observation must be a mapping with keys {OBSERVATION_KEYS}, "
+                f"got {type(observation).__name__}"
+            )
+        buf = self._obs
+        for i, key in enumerate(OBSERVATION_KEYS):
+            try:
+                a = observation[key]
+            except KeyError:
+                raise ObservationError(
+                    f"observation is missing {key!r} (needs {OBSERVATION_KEYS})"
+                ) from None
+            shape = np.shape(a)
+            if shape != self._shape and not (self.batch == 1 and shape == (N_SENSORS,)):
+                want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
+                raise ObservationError(f"observation[{key!r}] has shape {shape}, expected {want}")
+            try:
+                buf[:, i] = a
+            except (TypeError, ValueError) as err:
+                raise ObservationError(f"observation[{key!r}] is not numeric: {err}") from None
+        if not (buf.min() >= 0.0 and buf.max() <= 1.0):
+            self._bad_values(lambda v: ~((v >= 0.0) & (v <= 1.0)), "outside [0, 1] or NaN")
+        contacts = buf[:, 2:]
+        if np.count_nonzero(contacts) != contacts.sum():
+            self._bad_values(lambda v: (v != 0.0) & (v != 1.0), "not a 0/1 contact flag", 2)
+        return buf
+
+    def _bad_values(self, is_bad, what: str, first: int = 0) -> None:
+        for i in range(first, len(OBSERVATION_KEYS)):
+            where = np.argwhere(is_bad(self._obs[:, i]))
+            if len(where):
+                run, pos = where[0]
+                raise ObservationError(
+                    f"observation[{OBSERVATION_KEYS[i]!r}] run {run} position {pos} = "
+                    f"{self._obs[run, i, pos]!r}: {what}"
+                )
+        raise AssertionError("unreachable: a bad value was detected but not found")
+
+    # --- output for logging ----------------------------------------------------------------
+
+    def snapshot(self) -> BrainSnapshot:
+        """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
+        b, q = self.batch, N_COLUMNS
+        if self._last is None:
+            win = np.zeros((b, 2, q), dtype=np.int64)
+            y1 = np.zeros((b, 2, q))
+            y2 = np.zeros((b, 2, q))
+            onset = np.zeros((b, 2), dtype=bool)
+            event = np.zeros(b, dtype=bool)
+        else:
+            win, y1, y2, onset, event = self._last
+        fields = dict(
+            pi_winner=win[:, _PI],
+            pi_output=y1[:, _PI],
+            ci_winner=win[:, _CI],
+            ci_output=y1[:, _CI],
+            rr_output=y2[:, _PI],
+            ar_output=y2[:, _CI],
+            activity=self._e,
+            beta=self._beta[:, _PI, 0],
+            phi=self._phi,
+            theta=self._theta,
+            lam=self._lam,
+            monotony_count=self._count,
+            monotony_event=event,
+            repulsive_learning=onset[:, _REP],
+            attractive_learning=onset[:, _ATT],
+            rr_weights=self._w2[:, _PI],
+            ar_weights=self._w2[:, _CI],
+        )
+        for name, value in fields.items():
+            value = np.array(value, copy=True)
+            value.setflags(write=False)
+            fields[name] = value
+        return BrainSnapshot(**fields)
+
+    # --- read-only views for tests and analysis --------------------------------------------
+
+    @property
+    def pi_weights(self) -> np.ndarray:
+        """(B, 22, l, 4) PI weights w_j^k (a read-only view)."""
+        return _readonly(self._w[:, _PI])
+
+    @property
+    def ci_weights(self) -> np.ndarray:
+        """(B, 22, l, 4) CI weights (a read-only view)."""
+        return _readonly(self._w[:, _CI])
+
+    @property
+    def pi_potential(self) -> np.ndarray:
+        """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
+        return _readonly(self._u[:, _PI])
+
+    @property
+    def pi_rate(self) -> np.ndarray:
+        """(B, 22, l) PI learning rates η_j (a read-only view)."""
+        return _readonly(self._eta[:, _PI])
+
+    @property
+    def ci_rate(self) -> np.ndarray:
+        """(B, 22, l) CI learning rates η_j (a read-only view)."""
+        return _readonly(self._eta[:, _CI])
+
+    @property
+    def ci_uses(self) -> np.ndarray:
+        """(B, 22, l) CI use counts m_j (a read-only view)."""
+        return _readonly(self._ci_m)
+
+    @property
+    def proud(self) -> np.ndarray:
+        """(B, 22, l) bool, the PI proud sets W^k (a read-only view)."""
+        return _readonly(self._proud[:, _PI])
+
+    def state_arrays(self) -> dict[str, np.ndarray]:
+        """Every array of the state, by name (copies), for checks of health and determinism."""
+        return {
+            "pi_weights": self._w[:, _PI].copy(),
+            "ci_weights": self._w[:, _CI].copy(),
+            "rr_weights": self._w2[:, _PI].copy(),
+            "ar_weights": self._w2[:, _CI].copy(),
+            "pi_potential": self._u[:, _PI].copy(),
+            "pi_rate": self._eta[:, _PI].copy(),
+            "ci_rate": self._eta[:, _CI].copy(),
+            "ci_uses": self._ci_m.copy(),
+            "proud": self._proud[:, _PI].copy(),
+            "activity": self._e.copy(),
+            "beta": self._beta[:, _PI, 0].copy(),
+            "phi": self._phi.copy(),
+            "theta": self._theta.copy(),
+            "lam": self._lam.copy(),
+            "monotony_count": self._count.copy(),
+            "innate": self._innate.copy(),
+        }
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    view = a.view()
+    view.setflags(write=False)
+    return view
+
+
+def make_brain(
+    system: str = "system2",
+    batch: int | None = None,
+    seeds: Sequence[int] | None = None,
+    **overrides,
+) -> Brain:
+    """Build B runs of ``system`` ('system0' | 'system1' | 'system2') (MODEL §8).
+
+    batch: B (default: len(seeds), or 1); seeds: one int per run (default 0 … B−1);
+    overrides: :class:`BrainConfig` field names; an unknown name raises ConfigError.
+    """
+    if seeds is None:
+        b = 1 if batch is None else batch
+        if isinstance(b, bool) or not isinstance(b, int) or b < 1:
+            raise ConfigError(f"batch = {batch!r}: must be a positive integer")
+        seeds = list(range(b))
+    elif batch is not None and batch != len(seeds):
+        raise ConfigError(f"batch = {batch!r} but {len(seeds)} seeds given; need one per run")
+    return Brain(preset(system, **overrides), seeds)

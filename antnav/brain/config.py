@@ -1,0 +1,240 @@
+"""The brain's configuration: every paper (P) and reconstructed (R) value, validated once.
+
+One frozen dataclass holds every constant of MODEL §2–8 with the paper's default, and one
+boolean switch per addition of §8, so System 0, 1 and 2 (and their ablations) are data, not
+code. Suite files override fields by name (:meth:`BrainConfig.from_dict`); the runs layer
+stores :meth:`BrainConfig.to_dict` in each run's summary.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+__all__ = ["PRESETS", "BrainConfig", "ConfigError", "preset"]
+
+
+class ConfigError(ValueError):
+    """A brain configuration value or key is invalid; the message names the field."""
+
+
+def _f(default, tag: str, lo=None, hi=None, lo_open=False, meaning: str = ""):
+    """A float field with its MODEL tag and bounds (checked in ``__post_init__``)."""
+    return dataclasses.field(
+        default=default,
+        metadata={"tag": tag, "lo": lo, "hi": hi, "lo_open": lo_open, "meaning": meaning},
+    )
+
+
+_RATE = {"lo": 0.0, "hi": 1.0}
+
+
+@dataclasses.dataclass(frozen=True)
+class BrainConfig:
+    """Every constant and switch of the neural navigation system (MODEL §2–8, P and R11–R20).
+
+    Floats are in the paper's units: proximities and colour codes are in [0, 1], angles in
+    degrees, times in iterations. Each field's metadata carries its MODEL tag; bounds are
+    checked at construction and a violation raises :class:`ConfigError` naming the field.
+    """
+
+    # --- switches: one per addition of §8 (MODEL §8) -------------------------------------
+    proud_neurons: bool = dataclasses.field(
+        default=True, metadata={"tag": "P eq. 3", "meaning": "PI winners restricted by W^k, Θ"}
+    )
+    proud_from_learning_only: bool = dataclasses.field(
+        default=True,
+        metadata={"tag": "R12b", "meaning": "only PI learning winners join W^k (else literal)"},
+    )
+    degree_of_activity: bool = dataclasses.field(
+        default=True, metadata={"tag": "P eq. 8", "meaning": "e_k grows/decays (else e_k = e0)"}
+    )
+    beta_dynamics: bool = dataclasses.field(
+        default=True,
+        metadata={"tag": "R15, P eq. 7, 10", "meaning": "β relaxes to β0, reset to β1"},
+    )
+    monotony: bool = dataclasses.field(
+        default=True, metadata={"tag": "P §6, eq. 6, 9", "meaning": "monotony module"}
+    )
+    adaptive_phi_theta: bool = dataclasses.field(
+        default=True, metadata={"tag": "P eq. 11-12", "meaning": "System 2's adaptive φ, Θ"}
+    )
+    adaptation_compares_match: bool = dataclasses.field(
+        default=False,
+        metadata={"tag": "R20", "meaning": "ψ, ν count the match y/u (else the output y)"},
+    )
+
+    # --- PI repertoire (MODEL §3, P) -------------------------------------------------------
+    n_neurons: int = dataclasses.field(
+        default=12, metadata={"tag": "P", "lo": 1, "meaning": "l, neurons per column"}
+    )
+    pi_weight_high: float = _f(1.0, "P", 0.0, 1.0, meaning="PI weights drawn U[0, this]")
+    phi: float = _f(0.5, "P eq. 2", 0.0, lo_open=True, meaning="φ, PI width (System 0, 1)")
+    theta: float = _f(0.63, "P eq. 3", 0.0, meaning="Θ, proud acceptance radius (System 0, 1)")
+    acceptance: float = _f(0.26, "P eq. 4", 0.0, meaning="O, learning acceptance radius")
+    pi_eta0: float = _f(0.7, "P eq. 4", **_RATE, meaning="η_j(0), PI learning rate")
+    epsilon: float = _f(0.6, "P eq. 4", **_RATE, meaning="ε, PI learning-rate decay")
+    eta_hat: float = _f(0.7, "P eq. 5", **_RATE, meaning="η̂, rate of u_j towards γ")
+    gamma: float = _f(0.6, "P eq. 5", 0.0, meaning="γ, the value u_j learns towards")
+    u0: float = _f(0.06, "P eq. 1", 0.0, meaning="u_j(0), initial activation potential")
+    eta_m: float = _f(0.09, "P eq. 6", 0.0, meaning="η_m, monotony decay of u_j")
+    tau: float = _f(0.1, "P eq. 6, 9", 0.0, meaning="τ, activity threshold for monotony")
+
+    # --- CI repertoire (MODEL R13, R14) ------------------------------------------------------
+    ci_weight_high: float = _f(1.0, "P", 0.0, 1.0, meaning="CI weights drawn U[0, this]")
+    phi_c: float = _f(0.05, "R13", 0.0, lo_open=True, meaning="φ_C, CI width")
+    ci_eta0: float = _f(0.9, "P, R14", **_RATE, meaning="η_j(0), CI learning rate")
+    ci_m0: float = _f(5.0, "P, R14", 0.0, lo_open=True, meaning="m_j(0), CI use count")
+
+    # --- RR repertoire (MODEL §4, P, R15, R16) ---------------------------------------------
+    rr_weight_high: float = _f(0.07, "P", 0.0, meaning="RR weights drawn U[0, this]")
+    alpha: float = _f(1.3, "P eq. 7", 0.0, lo_open=True, meaning="α, RR (and AR) slope")
+    beta_init: float = _f(1.1, "P eq. 7", 0.0, meaning="β(0), RR threshold")
+    beta0: float = _f(1.01, "P, R15", 0.0, meaning="β0, value β relaxes to")
+    eta_beta: float = _f(0.002, "P, R15", **_RATE, meaning="η_β, β relaxation rate")
+    beta1: float = _f(2.5, "P eq. 10", 0.0, meaning="β1, β after a monotony event")
+    kappa: float = _f(0.001, "P eq. 8", 0.0, meaning="κ, activity threshold on y^RR")
+    phi_e: float = _f(0.02, "P eq. 8", 0.0, meaning="φ_e, growth rate of e_k (paper: φ)")
+    sigma: float = _f(0.0005, "P eq. 8", **_RATE, meaning="σ, decay rate of e_k")
+    e0: float = _f(1.0, "P eq. 8", 0.0, meaning="e_k(0), initial degree of activity")
+    e_min: float = _f(0.1, "P eq. 8", 0.0, meaning="lower bound of e_k")
+    e_max: float = _f(5.0, "P eq. 8", 0.0, meaning="upper bound of e_k")
+    eta: float = _f(0.65, "P eq. 9", 0.0, meaning="η, monotony decay of RR weights")
+    eta_r: float = _f(0.8, "R16", 0.0, meaning="η_R, RR Hebbian rate")
+    rr_weight_max: float = _f(5.0, "R16", 0.0, meaning="RR weights kept in [0, this]")
+
+    # --- AR repertoire (MODEL R17) ---------------------------------------------------------
+    ar_weight_high: float = _f(0.07, "R17", 0.0, meaning="AR weights drawn U[0, this]")
+    beta_a: float = _f(0.2, "R17", 0.0, meaning="β_A, AR threshold")
+    eta_prime: float = _f(0.8, "P, R17", 0.0, meaning="η', AR Hebbian rate")
+    ar_weight_max: float = _f(5.0, "R17", 0.0, meaning="AR weights kept in [0, this]")
+
+    # --- actuator and innate repertoires (MODEL R18, R19) -----------------------------------
+    delta_max: float = _f(15.0, "P, R18", 0.0, lo_open=True, meaning="largest |δ|, degrees")
+    actuator_width: float = _f(2.0, "R18", 0.0, lo_open=True, meaning="G's σ, degrees")
+    actuator_threshold: float = _f(0.05, "R18", 0.0, meaning="min max h_a to turn")
+    innate_delta: float = _f(15.0, "R19", 0.0, meaning="|δ| of the innate override, degrees")
+
+    # --- monotony module (MODEL §6, P) -----------------------------------------------------
+    lambda0: float = _f(2300.0, "P §6", 1.0, meaning="λ(0), quiet iterations to an event")
+    lambda_growth: float = _f(1.2, "P §6", 1.0, meaning="λ ← λ · this after an event")
+    lambda_max: float = _f(8000.0, "P §6", 1.0, meaning="upper bound of λ")
+
+    # --- System 2 (MODEL §7, P eq. 11-12, R20) ---------------------------------------------
+    phi_tilde: float = _f(0.007, "P eq. 11", 0.0, lo_open=True, meaning="φ̃, narrow φ")
+    phi_hat: float = _f(0.4, "P eq. 11", 0.0, lo_open=True, meaning="φ̂, rest φ; φ(0)")
+    alpha1: float = _f(0.9, "P eq. 11", **_RATE, meaning="α1, rate to φ̃ (ψ case)")
+    alpha2: float = _f(0.03, "P eq. 11", **_RATE, meaning="α2, rate to φ̂ (ν case)")
+    alpha3: float = _f(0.4, "P eq. 11", **_RATE, meaning="α3, rate to φ̂ (other case)")
+    theta_tilde: float = _f(0.2, "P eq. 12", 0.0, meaning="Θ̃, narrow Θ")
+    theta_hat: float = _f(0.63, "P eq. 12", 0.0, meaning="Θ̂, rest Θ; Θ(0)")
+    beta_theta: float = _f(0.08, "P eq. 12", **_RATE, meaning="β_Θ, rate to Θ̂ (ν case)")
+    y_a: float = _f(0.55, "P eq. 11", 0.0, meaning="ȳ_a, ψ counts outputs above")
+    y_b: float = _f(0.93, "P eq. 11", 0.0, meaning="ȳ_b, ν counts outputs below")
+    delta_t: int = dataclasses.field(
+        default=10, metadata={"tag": "R20", "lo": 1, "meaning": "δ_T, iterations per adaptation"}
+    )
+    psi_bar: int = dataclasses.field(
+        default=2, metadata={"tag": "R20", "lo": 0, "meaning": "ψ̄, ψ threshold (columns)"}
+    )
+    nu_bar: int = dataclasses.field(
+        default=20, metadata={"tag": "R20", "lo": 0, "meaning": "ν̄, ν threshold (columns)"}
+    )
+
+    def __post_init__(self) -> None:
+        for fld in dataclasses.fields(self):
+            object.__setattr__(self, fld.name, _checked(fld, getattr(self, fld.name)))
+        pairs = [
+            ("e_min", "e_max"),
+            ("lambda0", "lambda_max"),
+            ("e_min", "e0"),
+            ("e0", "e_max"),
+        ]
+        for low, high in pairs:
+            if getattr(self, low) > getattr(self, high):
+                raise ConfigError(
+                    f"BrainConfig.{low} = {getattr(self, low)!r} exceeds "
+                    f"BrainConfig.{high} = {getattr(self, high)!r}; bounds are reversed"
+                )
+        if self.gamma > 1.0:
+            # u_j <= γ keeps the PI output a product of two values in [0, 1].
+            raise ConfigError(f"BrainConfig.gamma = {self.gamma!r}: must be <= 1")
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every field by name, as plain Python values (for summary.json)."""
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any], base: BrainConfig | None = None) -> BrainConfig:
+        """Build a config from ``values`` (field name -> value) on top of ``base``.
+
+        Unknown names raise :class:`ConfigError` naming them.
+        """
+        base = cls() if base is None else base
+        return base.replace(**dict(values))
+
+    def replace(self, **overrides: Any) -> BrainConfig:
+        """A copy with ``overrides`` (field names) applied and validated."""
+        known = {f.name for f in dataclasses.fields(self)}
+        unknown = sorted(set(overrides) - known)
+        if unknown:
+            raise ConfigError(
+                f"unknown BrainConfig field(s) {unknown}; known fields: {sorted(known)}"
+            )
+        return dataclasses.replace(self, **overrides)
+
+
+def _checked(fld: dataclasses.Field, value: Any) -> Any:
+    """``value`` converted to the field's type and checked against its bounds."""
+    name = f"BrainConfig.{fld.name}"
+    meta = fld.metadata
+    if fld.type in ("bool", bool):
+        if not isinstance(value, bool):
+            raise ConfigError(f"{name} = {value!r}: must be true or false")
+        return value
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"{name} = {value!r}: must be a number")
+    if fld.type in ("int", int):
+        if isinstance(value, float):
+            if not value.is_integer():
+                raise ConfigError(f"{name} = {value!r}: must be an integer")
+            value = int(value)
+    else:
+        value = float(value)
+        if not math.isfinite(value):
+            raise ConfigError(f"{name} = {value!r}: must be finite")
+    lo, hi = meta.get("lo"), meta.get("hi")
+    if lo is not None:
+        if meta.get("lo_open") and not value > lo:
+            raise ConfigError(f"{name} = {value!r}: must be > {lo}")
+        if value < lo:
+            raise ConfigError(f"{name} = {value!r}: must be >= {lo}")
+    if hi is not None and value > hi:
+        raise ConfigError(f"{name} = {value!r}: must be <= {hi}")
+    return value
+
+
+_SYSTEM0_OFF = dict(
+    proud_neurons=False,
+    degree_of_activity=False,
+    beta_dynamics=False,
+    monotony=False,
+    adaptive_phi_theta=False,
+)
+
+PRESETS: dict[str, BrainConfig] = {
+    # The [7] baseline: plain winner-take-all PI, fixed β, no monotony (MODEL §8).
+    "system0": BrainConfig(**_SYSTEM0_OFF),
+    # Proud neurons, degree of activity, β dynamics, monotony module (MODEL §8).
+    "system1": BrainConfig(adaptive_phi_theta=False),
+    # System 1 plus adaptive φ and Θ (MODEL §8).
+    "system2": BrainConfig(),
+}
+
+
+def preset(system: str, **overrides: Any) -> BrainConfig:
+    """The preset ``system`` ('system0' | 'system1' | 'system2') with ``overrides`` (MODEL §8)."""
+    if system not in PRESETS:
+        raise ConfigError(f"unknown system {system!r}; known systems: {sorted(PRESETS)}")
+    return PRESETS[system].replace(**overrides)
