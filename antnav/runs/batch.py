@@ -1,0 +1,134 @@
+"""Lockstep batches: B runs of one world and system stepped together (MODEL §9).
+
+Each iteration, every Simulation senses into row b of preallocated (B, 67) arrays,
+one batched brain steps all rows, and each Simulation acts on its own δ. The brain
+steps every row exactly as it would step that run alone, so a run's result does not
+depend on the batch it was in.
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from antnav.runs.spec import RunResult, RunSpec, count_events
+
+SENSOR_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
+#: How many times per batch ``progress`` is called (at most, plus once at the end).
+PROGRESS_CALLS = 200
+
+
+def check_batch(specs: Sequence[RunSpec]) -> None:
+    """Raise ValueError unless ``specs`` can share a lockstep batch."""
+    if not specs:
+        raise ValueError("run_batch: no run specs given")
+    key = specs[0].batch_key()
+    for b, spec in enumerate(specs):
+        if spec.batch_key() != key:
+            raise ValueError(
+                f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations "
+                f"or overrides ({spec} vs {specs[0]}); a batch shares all of them"
+            )
+
+
+def run_batch(
+    specs: Sequence[RunSpec],
+    observer=None,
+    progress: Callable[[int], None] | None = None,
+) -> list[RunResult]:
+    """Step the runs ``specs`` in lockstep and return one RunResult per spec, in order.
+
+    observer: the recording hook (docs/ARCHITECTURE.md): begin(specs, world_spec, brain),
+        iteration(n, sims, obs, deltas, brain, events), end(results).
+    progress: called with the number of iterations done, about PROGRESS_CALLS times.
+    A run whose Simulation raises ends there with ``error`` set (its events and poses up to
+    the failure are kept); the other runs go on. A brain failure ends the whole batch.
+    """
+    from antnav.brain import make_brain
+    from antnav.world import N_SENSORS, Event, Simulation, load_world
+
+    check_batch(specs)
+    first = specs[0]
+    started = time.perf_counter()
+    world_spec = load_world(first.world)
+    for spec in specs:
+        if spec.start >= len(world_spec.starts):
+            raise ValueError(
+                f"RunSpec.start: world {world_spec.name!r} has {len(world_spec.starts)} start "
+                f"poses, got {spec.start}"
+            )
+    sims = [Simulation(world_spec, drive=spec.drive, start=spec.start) for spec in specs]
+    B, N = len(specs), first.iterations
+    brain = make_brain(
+        system=first.system, batch=B, seeds=[spec.seed for spec in specs], **first.overrides
+    )
+    obs = {key: np.zeros((B, N_SENSORS)) for key in SENSOR_KEYS}
+    poses = np.full((B, N + 1, 3), np.nan)
+    events: list[list] = [[] for _ in range(B)]
+    errors: list[str | None] = [None] * B
+    alive = list(range(B))
+    every = max(1, N // PROGRESS_CALLS)
+    if observer is not None:
+        observer.begin(list(specs), world_spec, brain)
+
+    def fail(b: int, stage: str) -> None:
+        errors[b] = f"iteration {n} ({stage}): " + traceback.format_exc(limit=4).strip()
+        for key in SENSOR_KEYS:
+            obs[key][b] = 0.0  # a dead run feeds the brain nothing; its δ is ignored
+
+    for n in range(N):
+        new: list[list] = [[] for _ in range(B)]
+        for b in alive:
+            sim = sims[b]
+            try:
+                reading = sim.sense()
+                for key in SENSOR_KEYS:
+                    obs[key][b] = reading[key]
+                poses[b, n] = sim.pose
+                new[b].extend(sim.events)
+            except Exception:
+                fail(b, "sense")
+        alive = [b for b in alive if errors[b] is None]
+        deltas = brain.step(obs)
+        fired = brain.monotony_event
+        for b in alive:
+            if fired[b]:
+                x, y = float(poses[b, n, 0]), float(poses[b, n, 1])
+                new[b].append(Event(iteration=n, kind="monotony", x=x, y=y, object=""))
+            events[b].extend(new[b])
+        if observer is not None:
+            observer.iteration(n, sims, obs, deltas, brain, new)
+        for b in alive:
+            try:
+                sims[b].act(float(deltas[b]))
+            except Exception:
+                fail(b, "act")
+        alive = [b for b in alive if errors[b] is None]
+        if progress is not None and (n + 1) % every == 0:
+            progress(n + 1)
+    for b in alive:
+        poses[b, N] = sims[b].pose
+    if progress is not None and N % every != 0:
+        progress(N)
+
+    wall = time.perf_counter() - started
+    config = brain.config.to_dict()
+    results = [
+        RunResult(
+            spec=spec,
+            events=events[b],
+            poses=poses[b],
+            counts=count_events(events[b]),
+            wall_seconds=wall,
+            config=config,
+            batch_size=B,
+            error=errors[b],
+        )
+        for b, spec in enumerate(specs)
+    ]
+    if observer is not None:
+        observer.end(results)
+    return results

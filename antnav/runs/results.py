@@ -1,0 +1,184 @@
+"""A run's files on disk: summary.json, events.csv, trajectory.npz.
+
+Every file is written atomically (a temporary file in the same directory, then
+``os.replace``), and ``summary.json`` is written last: a run directory with a
+readable summary is a finished run, whatever killed the process that wrote it.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from antnav import __version__
+from antnav.runs.spec import COUNTED_KINDS, RunResult
+
+SUMMARY = "summary.json"
+EVENTS = "events.csv"
+TRAJECTORY = "trajectory.npz"
+ERROR = "error.txt"
+EVENT_COLUMNS = ("iteration", "kind", "x", "y", "object")
+
+#: Keys every summary.json holds (the issue's list, and what the report reads).
+SUMMARY_KEYS = (
+    "world",
+    "system",
+    "drive",
+    "seed",
+    "start",
+    "iterations",
+    "collisions",
+    "captures",
+    "monotonies",
+    "wall_seconds",
+    "config",
+)
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` so that readers see the old file or the new one, never half."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Text version of :func:`atomic_write_bytes` (UTF-8)."""
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def events_csv(events) -> str:
+    """The events as CSV text: iteration, kind, x u, y u, object (empty for monotony events)."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(EVENT_COLUMNS)
+    for event in events:
+        # repr() of a Python float round-trips exactly: same seed, same bytes.
+        x, y = repr(float(event.x)), repr(float(event.y))
+        writer.writerow((int(event.iteration), event.kind, x, y, event.object))
+    return buffer.getvalue()
+
+
+def summary_dict(result: RunResult, extra: dict | None = None) -> dict:
+    """The summary.json content of a run: its spec, counts, wall time and full config."""
+    spec = result.spec
+    summary = {
+        **spec.to_dict(),
+        **{key: int(result.counts[key]) for key in COUNTED_KINDS.values()},
+        "wall_seconds": float(result.wall_seconds),
+        "batch_size": int(result.batch_size),
+        "robot_iterations_per_second": float(result.robot_iterations_per_second),
+        "config": result.config,
+        "antnav_version": __version__,
+    }
+    summary.update(extra or {})
+    return summary
+
+
+def write_run(run_dir: Path, result: RunResult, extra: dict | None = None) -> Path:
+    """Write a finished run's files into ``run_dir``; summary.json goes last.
+
+    A failed run (``result.error``) gets error.txt instead of a summary, so it is not done.
+    extra: more summary fields (a suite adds run_index, suite).
+    """
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    if result.error is not None:
+        (run_dir / SUMMARY).unlink(missing_ok=True)
+        atomic_write_text(run_dir / ERROR, result.error)
+        return run_dir
+    atomic_write_text(run_dir / EVENTS, events_csv(result.events))
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, poses=np.asarray(result.poses, dtype=np.float64))
+    atomic_write_bytes(run_dir / TRAJECTORY, buffer.getvalue())
+    (run_dir / ERROR).unlink(missing_ok=True)
+    text = json.dumps(summary_dict(result, extra), indent=2, sort_keys=True) + "\n"
+    atomic_write_text(run_dir / SUMMARY, text)
+    return run_dir
+
+
+def is_done(run_dir: Path) -> bool:
+    """True when ``run_dir`` holds a finished run (a readable summary and its data files)."""
+    run_dir = Path(run_dir)
+    try:
+        summary = json.loads((run_dir / SUMMARY).read_text())
+    except (OSError, ValueError):
+        return False
+    if not isinstance(summary, dict) or any(key not in summary for key in SUMMARY_KEYS):
+        return False
+    return (run_dir / EVENTS).is_file() and (run_dir / TRAJECTORY).is_file()
+
+
+@dataclass(frozen=True)
+class EventTable:
+    """A run's events read back from events.csv, column by column."""
+
+    iteration: np.ndarray  # int64
+    kind: np.ndarray  # str
+    x: np.ndarray  # float64, u
+    y: np.ndarray  # float64, u
+    object: np.ndarray  # str
+
+    def of_kind(self, kind: str) -> np.ndarray:
+        """Boolean mask of the events of one kind."""
+        return self.kind == kind
+
+    def __len__(self) -> int:
+        return len(self.iteration)
+
+
+def read_events(path: Path) -> EventTable:
+    """Read events.csv; a malformed file raises ValueError naming the file and the line."""
+    path = Path(path)
+    rows = []
+    with path.open(newline="") as handle:
+        reader = csv.reader(handle)
+        header = next(reader, None)
+        if tuple(header or ()) != EVENT_COLUMNS:
+            raise ValueError(f"{path}: header must be {','.join(EVENT_COLUMNS)}, got {header}")
+        for line, row in enumerate(reader, start=2):
+            if len(row) != len(EVENT_COLUMNS) or row[1] not in COUNTED_KINDS:
+                raise ValueError(f"{path}:{line}: bad event row {row}")
+            try:
+                rows.append((int(row[0]), row[1], float(row[2]), float(row[3]), row[4]))
+            except ValueError as error:
+                raise ValueError(f"{path}:{line}: bad event row {row}: {error}") from None
+    columns = list(zip(*rows, strict=True)) if rows else [(), (), (), (), ()]
+    return EventTable(
+        iteration=np.array(columns[0], dtype=np.int64),
+        kind=np.array(columns[1], dtype=str),
+        x=np.array(columns[2], dtype=np.float64),
+        y=np.array(columns[3], dtype=np.float64),
+        object=np.array(columns[4], dtype=str),
+    )
+
+
+def read_summary(run_dir: Path) -> dict:
+    """Read a run's summary.json (ValueError naming the file when unreadable)."""
+    path = Path(run_dir) / SUMMARY
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError) as error:
+        raise ValueError(f"{path}: cannot read the run summary: {error}") from None
+
+
+def read_poses(run_dir: Path) -> np.ndarray:
+    """Read a run's poses (iterations + 1, 3): x u, y u, heading rad."""
+    with np.load(Path(run_dir) / TRAJECTORY, allow_pickle=False) as data:
+        return data["poses"]

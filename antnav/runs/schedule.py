@@ -1,0 +1,208 @@
+"""Running a whole suite: plan batches, skip finished runs, write each run as it ends.
+
+Layout of a suite's output directory::
+
+    suite.json  suite.toml            the validated suite and the file it came from
+    <world>/world.json                the world's drawing, for figures
+    <world>/<system>/run_NNN/         summary.json, events.csv, trajectory.npz (run.rrd)
+    failures.txt                      when runs failed: which, and why
+
+A run is done when its summary.json is there (written last, atomically), so an
+interrupted suite (Ctrl-C, kill -9) loses only the batches that were running, and
+``resume`` runs exactly the runs that are not done.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tqdm import tqdm
+
+from antnav.runs import backends
+from antnav.runs.figures import world_drawing
+from antnav.runs.report import SUITE_JSON, WORLD_JSON
+from antnav.runs.results import atomic_write_text, is_done, write_run
+from antnav.runs.spec import RunResult
+from antnav.runs.suite import PlannedRun, Suite, plan_batches
+
+FAILURES = "failures.txt"
+
+
+class SuiteStateError(RuntimeError):
+    """The output directory holds another suite's results, or results without --resume."""
+
+
+@dataclass
+class SuiteOutcome:
+    """What a suite run did."""
+
+    out_dir: Path
+    planned: int
+    skipped: int  # already done (resume)
+    finished: int
+    failures: dict[str, str] = field(default_factory=dict)  # run relpath -> error
+    wall_seconds: float = 0.0
+    robot_iterations: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+
+def _comparable(meta: dict) -> dict:
+    # Where the suite file sits does not change its runs.
+    return {k: v for k, v in meta.items() if k not in ("source", "description")}
+
+
+def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
+    """Create the output directory, or check it holds this very suite when resuming.
+
+    Raises SuiteStateError when it holds results and ``resume`` is False, or when it
+    holds a different suite's results (the runs would not be comparable).
+    """
+    meta_path = out_dir / SUITE_JSON
+    meta = json.loads(json.dumps(suite.to_dict()))  # as it reads back from JSON
+    if meta_path.exists():
+        if not resume:
+            raise SuiteStateError(
+                f"{out_dir}: already holds a suite's results; pass --resume to finish it, "
+                "or choose another --out"
+            )
+        try:
+            stored = json.loads(meta_path.read_text())
+        except ValueError as error:
+            raise SuiteStateError(f"{meta_path}: unreadable: {error}") from None
+        if _comparable(stored) != _comparable(meta):
+            differ = sorted(
+                k
+                for k in set(_comparable(stored)) | set(_comparable(meta))
+                if stored.get(k) != meta.get(k)
+            )
+            raise SuiteStateError(
+                f"{out_dir}: holds results of a different suite (differs in "
+                f"{', '.join(differ)}); resume needs the same suite file"
+            )
+    out_dir.mkdir(parents=True, exist_ok=True)
+    from antnav.world import load_world
+
+    for world, label in zip(suite.worlds, suite.world_labels, strict=True):
+        drawing = json.dumps(world_drawing(load_world(world)), indent=1) + "\n"
+        atomic_write_text(out_dir / label / WORLD_JSON, drawing)
+    atomic_write_text(out_dir / "suite.toml", suite.path.read_text())
+    atomic_write_text(meta_path, json.dumps(meta, indent=2) + "\n")
+
+
+def run_suite(
+    suite: Suite,
+    out_dir: Path,
+    workers: int | None = None,
+    backend: str = "local",
+    address: str | None = None,
+    resume: bool = False,
+    show_progress: bool | None = None,
+) -> SuiteOutcome:
+    """Run every run of ``suite`` that is not done yet, writing each as its batch ends.
+
+    workers: processes (local) or CPUs of a local Ray instance; default the cores here.
+    show_progress: a tqdm bar on stderr (runs done, time left); None shows it on a TTY.
+    A failing run is recorded in failures.txt with its error; the others go on.
+    """
+    if backend not in backends.BACKENDS:
+        raise ValueError(f"backend: unknown backend {backend!r}; one of {backends.BACKENDS}")
+    out_dir = Path(out_dir)
+    workers = workers or backends.default_workers()
+    prepare_out_dir(suite, out_dir, resume)
+    planned = suite.planned_runs()
+    pending = [run for run in planned if not is_done(out_dir / run.relpath)]
+    outcome = SuiteOutcome(out_dir, len(planned), len(planned) - len(pending), 0)
+    batches = plan_batches(pending, suite.batch_size, workers)
+    session = time.strftime("%Y%m%dT%H%M%S")
+    tasks = []
+    for k, batch in enumerate(batches):
+        record = batch[0].record
+        tasks.append(
+            backends.BatchTask(
+                batch_id=k,
+                specs=tuple(run.spec for run in batch),
+                record_path=str(out_dir / batch[0].relpath / "run.rrd") if record else None,
+                recording_name=f"antnav {suite.name} {batch[0].relpath}",
+            )
+        )
+    by_id = dict(enumerate(batches))
+    done_iterations = dict.fromkeys(by_id, 0)
+    started = time.perf_counter()
+    bar = tqdm(
+        total=len(planned),
+        initial=outcome.skipped,
+        unit="run",
+        desc=suite.name,
+        disable=(not sys.stderr.isatty()) if show_progress is None else not show_progress,
+        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total} runs [{elapsed}<{remaining}]",
+        file=sys.stderr,
+    )
+
+    def on_progress(batch_id: int, iterations: int) -> None:
+        done_iterations[batch_id] = iterations
+        bar.n = outcome.skipped + sum(
+            len(by_id[b]) * n / suite.iterations for b, n in done_iterations.items()
+        )
+        bar.refresh()
+
+    if backend == "local":
+        stream = backends.run_local(tasks, workers, on_progress)
+    else:
+        stream = backends.run_ray(tasks, workers, on_progress, address=address)
+    try:
+        for batch_outcome in stream:
+            runs = by_id[batch_outcome.batch_id]
+            _write_batch(
+                suite, out_dir, runs, batch_outcome, f"{session}-{batch_outcome.batch_id}", outcome
+            )
+            on_progress(batch_outcome.batch_id, suite.iterations)
+    finally:
+        bar.close()
+        outcome.wall_seconds = time.perf_counter() - started
+        _write_failures(out_dir, outcome.failures)
+    return outcome
+
+
+def _write_batch(
+    suite: Suite,
+    out_dir: Path,
+    runs: list[PlannedRun],
+    batch: backends.BatchOutcome,
+    batch_id: str,
+    outcome: SuiteOutcome,
+) -> None:
+    if batch.results is None:
+        for run in runs:
+            outcome.failures[run.relpath] = batch.error or "unknown error"
+        return
+    for run, result in zip(runs, batch.results, strict=True):
+        _write_one(suite, out_dir, run, result, batch_id, outcome)
+
+
+def _write_one(suite, out_dir, run: PlannedRun, result: RunResult, batch_id, outcome) -> None:
+    extra = {"suite": suite.name, "run_index": run.index, "batch_id": batch_id}
+    write_run(out_dir / run.relpath, result, extra)
+    if result.error is not None:
+        outcome.failures[run.relpath] = result.error
+    else:
+        outcome.finished += 1
+        outcome.robot_iterations += result.spec.iterations
+
+
+def _write_failures(out_dir: Path, failures: dict[str, str]) -> None:
+    path = out_dir / FAILURES
+    if not failures:
+        path.unlink(missing_ok=True)
+        return
+    text = "".join(
+        f"{relpath}\n    " + error.replace("\n", "\n    ") + "\n"
+        for relpath, error in sorted(failures.items())
+    )
+    atomic_write_text(path, text)

@@ -1,0 +1,132 @@
+"""What one run is (its specification) and what it produced (its result)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+#: The drive modes of the world (MODEL R6).
+DRIVES = ("kinematic", "dynamic")
+
+#: The three systems of the paper (MODEL §8).
+SYSTEMS = ("system0", "system1", "system2")
+
+#: What a run counts, in the paper's words (MODEL §10): collisions (R7), captures (R7),
+#: monotony events (MODEL P §6).
+COUNTED_KINDS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of the paper's experiments (MODEL §10, R9, R10).
+
+    world: a world name ("empty", "risky", "rich") or a path to an MJCF world file.
+    system: "system0" | "system1" | "system2" (MODEL §8).
+    drive: "kinematic" | "dynamic" (MODEL R6).
+    seed: the run's only randomness, the initial weights (MODEL R10).
+    start: index into the world's start poses (MODEL R9: run i starts at pose i mod 3).
+    iterations: number of iterations (one iteration = 0.1 s simulated, MODEL R1).
+    overrides: brain config overrides (any R value is a default, MODEL intro).
+    """
+
+    world: str
+    system: str
+    drive: str
+    seed: int
+    start: int
+    iterations: int
+    overrides: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        if self.system not in SYSTEMS:
+            raise ValueError(f"RunSpec.system: unknown system {self.system!r}; one of {SYSTEMS}")
+        if self.drive not in DRIVES:
+            raise ValueError(f"RunSpec.drive: unknown drive {self.drive!r}; one of {DRIVES}")
+        for name in ("seed", "start", "iterations"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | np.integer):
+                raise ValueError(f"RunSpec.{name}: expected an integer, got {value!r}")
+        if self.iterations <= 0:
+            raise ValueError(f"RunSpec.iterations: must be > 0, got {self.iterations}")
+        if self.start < 0:
+            raise ValueError(f"RunSpec.start: must be >= 0, got {self.start}")
+        if self.seed < 0:
+            raise ValueError(f"RunSpec.seed: must be >= 0, got {self.seed}")
+        # A sorted private copy: the caller's dict can change without changing the spec.
+        object.__setattr__(self, "overrides", dict(sorted(dict(self.overrides).items())))
+
+    def __hash__(self):
+        return hash(
+            (
+                self.world,
+                self.system,
+                self.drive,
+                self.seed,
+                self.start,
+                self.iterations,
+                *((k, repr(v)) for k, v in self.overrides.items()),
+            )
+        )
+
+    def batch_key(self) -> tuple:
+        """What runs must share to be stepped in one lockstep batch."""
+        overrides = tuple((k, repr(v)) for k, v in self.overrides.items())
+        return (self.world, self.system, self.drive, self.iterations, overrides)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain dict (JSON-ready)."""
+        return {
+            "world": self.world,
+            "system": self.system,
+            "drive": self.drive,
+            "seed": int(self.seed),
+            "start": int(self.start),
+            "iterations": int(self.iterations),
+            "overrides": dict(self.overrides),
+        }
+
+
+@dataclass
+class RunResult:
+    """What a run produced.
+
+    events: list of antnav.world.Event in iteration order (collision, capture, monotony).
+    poses: (iterations + 1, 3) float64: x u, y u, heading rad; row n is the pose sensed at
+        iteration n, the last row the pose after the last act.
+    counts: {"collisions", "captures", "monotonies"}: the number of events of each kind.
+    wall_seconds: wall time of the batch that stepped this run (s).
+    config: the full brain config used (BrainConfig.to_dict()).
+    batch_size: how many runs that batch stepped in lockstep.
+    error: None, or the error that ended the run (events and poses up to it are kept).
+    """
+
+    spec: RunSpec
+    events: list
+    poses: np.ndarray
+    counts: dict
+    wall_seconds: float
+    config: dict
+    batch_size: int = 1
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+    @property
+    def robot_iterations_per_second(self) -> float:
+        """Iterations per second of wall time, over the whole batch (iterations · B / wall)."""
+        if self.wall_seconds <= 0:
+            return math.inf
+        return self.spec.iterations * self.batch_size / self.wall_seconds
+
+
+def count_events(events) -> dict[str, int]:
+    """Counts per kind (MODEL R7, P §6) of a list of events."""
+    counts = dict.fromkeys(COUNTED_KINDS.values(), 0)
+    for event in events:
+        counts[COUNTED_KINDS[event.kind]] += 1
+    return counts

@@ -1,0 +1,138 @@
+"""Statistics the paper did not have (MODEL §10): means with spread and confidence
+intervals, the ratio between systems, and rank tests between them."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import stats
+
+#: Confidence level of every interval in the report.
+CONFIDENCE = 0.95
+#: Bootstrap resamples; the random state is fixed so a report is reproducible.
+RESAMPLES = 9999
+BOOTSTRAP_SEED = 0
+
+
+@dataclass(frozen=True)
+class Described:
+    """Mean, sample standard deviation (ddof = 1) and 95% bootstrap CI of the mean."""
+
+    n: int
+    mean: float
+    sd: float
+    ci_low: float
+    ci_high: float
+
+
+@dataclass(frozen=True)
+class Compared:
+    """Two samples a, b: ratio of means a / b, Mann–Whitney U (two-sided) and, when the
+    samples are seed-paired, the Wilcoxon signed-rank test."""
+
+    ratio: float
+    u: float
+    p: float
+    wilcoxon_p: float | None
+
+
+def describe(values) -> Described:
+    """Describe a sample of per-run counts (MODEL §10).
+
+    The CI is scipy's bootstrap (BCa) of the mean at 95%; when every value is equal the
+    interval is that value (there is nothing to resample), and a single value has none.
+    """
+    x = np.asarray(values, dtype=np.float64)
+    n = len(x)
+    if n == 0:
+        nan = math.nan
+        return Described(0, nan, nan, nan, nan)
+    mean = float(np.mean(x))
+    sd = float(np.std(x, ddof=1)) if n > 1 else math.nan
+    if n == 1:
+        return Described(1, mean, sd, math.nan, math.nan)
+    if np.all(x == x[0]):
+        return Described(n, mean, 0.0, mean, mean)
+    low, high = _bootstrap(x, "BCa")
+    if not (math.isfinite(low) and math.isfinite(high)):
+        # BCa needs a non-degenerate jackknife; fall back to the percentile interval.
+        low, high = _bootstrap(x, "percentile")
+    return Described(n, mean, sd, low, high)
+
+
+def _bootstrap(x: np.ndarray, method: str) -> tuple[float, float]:
+    result = stats.bootstrap(
+        (x,),
+        np.mean,
+        confidence_level=CONFIDENCE,
+        n_resamples=RESAMPLES,
+        method=method,
+        rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+
+
+def mean_band(curves: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Mean over runs of curves (runs, points) and a 95% percentile-bootstrap band per point.
+
+    Points where every run agrees get a zero-width band.
+    """
+    curves = np.asarray(curves, dtype=np.float64)
+    mean = curves.mean(axis=0)
+    if curves.shape[0] < 2:
+        return mean, mean.copy(), mean.copy()
+    low, high = mean.copy(), mean.copy()
+    varying = np.any(curves != curves[:1], axis=0)
+    if np.any(varying):
+        result = stats.bootstrap(
+            (curves[:, varying],),
+            np.mean,
+            confidence_level=CONFIDENCE,
+            n_resamples=999,
+            method="percentile",
+            axis=0,
+            rng=np.random.default_rng(BOOTSTRAP_SEED),
+        )
+        low[varying] = result.confidence_interval.low
+        high[varying] = result.confidence_interval.high
+    return mean, low, high
+
+
+def compare(a, b, paired: bool = False) -> Compared:
+    """Compare per-run counts of two systems (MODEL §10).
+
+    ratio: mean(a) / mean(b) (inf when mean(b) is 0 and mean(a) is not, nan when both are).
+    u, p: Mann–Whitney U of a against b, two-sided (scipy); nan when a sample is empty.
+    wilcoxon_p: the signed-rank test on a − b when ``paired`` (runs with the same seed and
+    start), nan when every difference is zero, None when not paired.
+    """
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    mean_a = float(a.mean()) if len(a) else math.nan
+    mean_b = float(b.mean()) if len(b) else math.nan
+    ratio = ratio_of(mean_a, mean_b)
+    if len(a) == 0 or len(b) == 0:
+        u = p = math.nan
+    else:
+        test = stats.mannwhitneyu(a, b, alternative="two-sided")
+        u, p = float(test.statistic), float(test.pvalue)
+    wilcoxon_p = None
+    if paired:
+        if len(a) != len(b):
+            raise ValueError(f"paired samples must have equal lengths, got {len(a)} and {len(b)}")
+        if len(a) == 0 or np.all(a == b):
+            wilcoxon_p = math.nan
+        else:
+            wilcoxon_p = float(stats.wilcoxon(a, b).pvalue)
+    return Compared(ratio=ratio, u=u, p=p, wilcoxon_p=wilcoxon_p)
+
+
+def ratio_of(a: float, b: float) -> float:
+    """a / b with 0 / 0 = nan and x / 0 = inf (x > 0)."""
+    if math.isnan(a) or math.isnan(b):
+        return math.nan
+    if b == 0:
+        return math.nan if a == 0 else math.inf
+    return a / b

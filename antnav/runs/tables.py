@@ -1,0 +1,204 @@
+"""The paper's Table I / II layout: per system, mean ± sd [95% CI] of each count with
+the paper's value beside it, then the comparison between systems (MODEL §10)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from dataclasses import dataclass
+
+from antnav.runs.statistics import Compared, Described, ratio_of
+
+METRICS = ("collisions", "captures", "monotonies")
+
+
+@dataclass(frozen=True)
+class Row:
+    """One system's line of the table in one world."""
+
+    world: str
+    system: str
+    runs_planned: int
+    stats: dict  # metric -> Described
+    paper: dict  # the suite's reference entry (may be empty)
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """One metric compared between two systems in one world."""
+
+    world: str
+    metric: str
+    system_a: str
+    system_b: str
+    result: Compared
+    paper_ratio: float | None
+
+
+def _number(value: float, digits: int = 1) -> str:
+    if value is None:
+        return "–"
+    if math.isnan(value):
+        return "–"
+    if math.isinf(value):
+        return "∞"
+    return f"{value:.{digits}f}"
+
+
+def _p(value: float | None) -> str:
+    if value is None or math.isnan(value):
+        return "–"
+    return f"{value:.2g}" if value >= 1e-4 else f"{value:.1e}"
+
+
+def _cell(stat: Described) -> str:
+    if stat.n == 0:
+        return "–"
+    ci = f"[{_number(stat.ci_low)}, {_number(stat.ci_high)}]"
+    return f"{_number(stat.mean)} ± {_number(stat.sd)} {ci}"
+
+
+def paper_ratio(paper_a: dict, paper_b: dict, metric: str) -> float | None:
+    """The paper's ratio of means a / b, when it gives both values."""
+    if metric in paper_a and metric in paper_b:
+        return ratio_of(float(paper_a[metric]), float(paper_b[metric]))
+    return None
+
+
+def markdown_table(rows: list[Row], metrics=METRICS) -> str:
+    """Per system: runs, then for each metric ours (mean ± sd [95% CI]) and the paper's mean."""
+    header = ["system", "runs (paper)"]
+    for metric in metrics:
+        header += [f"{metric}: mean ± sd [95% CI]", "paper"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        n = max((row.stats[m].n for m in metrics), default=0)
+        runs = f"{n}/{row.runs_planned}" if n != row.runs_planned else f"{n}"
+        if "runs" in row.paper:
+            runs += f" ({row.paper['runs']})"
+        cells = [row.system, runs]
+        for metric in metrics:
+            paper = row.paper.get(metric)
+            cells += [_cell(row.stats[metric]), "–" if paper is None else f"{paper:g}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def markdown_comparisons(comparisons: list[Comparison]) -> str:
+    """Ratio of means (ours, the paper's), Mann–Whitney U, and the seed-paired Wilcoxon p."""
+    header = [
+        "metric",
+        "ratio",
+        "ours",
+        "paper",
+        "Mann–Whitney U",
+        "p (two-sided)",
+        "Wilcoxon p (seed-paired)",
+    ]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for c in comparisons:
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    c.metric,
+                    f"{c.system_a} / {c.system_b}",
+                    _number(c.result.ratio, 2),
+                    _number(c.paper_ratio, 2) if c.paper_ratio is not None else "–",
+                    _number(c.result.u, 1),
+                    _p(c.result.p),
+                    _p(c.result.wilcoxon_p),
+                ]
+            )
+            + " |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _csv_value(value) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    return str(value)
+
+
+def table_csv(rows: list[Row], metrics=METRICS) -> str:
+    """Long-format CSV: one line per world, system and metric."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(
+        [
+            "world",
+            "system",
+            "metric",
+            "runs",
+            "runs_planned",
+            "mean",
+            "sd",
+            "ci_low",
+            "ci_high",
+            "paper_mean",
+            "paper_runs",
+        ]
+    )
+    for row in rows:
+        for metric in metrics:
+            s = row.stats[metric]
+            writer.writerow(
+                [
+                    _csv_value(v)
+                    for v in (
+                        row.world,
+                        row.system,
+                        metric,
+                        s.n,
+                        row.runs_planned,
+                        s.mean,
+                        s.sd,
+                        s.ci_low,
+                        s.ci_high,
+                        row.paper.get(metric),
+                        row.paper.get("runs"),
+                    )
+                ]
+            )
+    return buffer.getvalue()
+
+
+def comparisons_csv(comparisons: list[Comparison]) -> str:
+    """One line per world, metric and pair of systems."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(
+        [
+            "world",
+            "metric",
+            "system_a",
+            "system_b",
+            "ratio",
+            "paper_ratio",
+            "mannwhitney_u",
+            "mannwhitney_p",
+            "wilcoxon_p",
+        ]
+    )
+    for c in comparisons:
+        writer.writerow(
+            [
+                _csv_value(v)
+                for v in (
+                    c.world,
+                    c.metric,
+                    c.system_a,
+                    c.system_b,
+                    c.result.ratio,
+                    c.paper_ratio,
+                    c.result.u,
+                    c.result.p,
+                    c.result.wilcoxon_p,
+                )
+            ]
+        )
+    return buffer.getvalue()
