@@ -1,0 +1,101 @@
+"""The default layout a recording opens with: top views, time series, network panels."""
+
+from __future__ import annotations
+
+import rerun as rr
+import rerun.blueprint as rrb
+
+from antnav.recording import entities as ent
+
+
+def world_bounds(bounds: tuple[float, float, float, float], margin: float = 1.0):
+    """The 2D views' visible area for world ``bounds`` (xmin, xmax, ymin, ymax in u).
+
+    The ``world`` entity mirrors y (see :mod:`antnav.recording.entities`), so
+    the view's y range is the world's, negated.
+    """
+    xmin, xmax, ymin, ymax = (float(v) for v in bounds)
+    return rrb.VisualBounds2D(
+        x_range=[xmin - margin, xmax + margin], y_range=[-ymax - margin, -ymin + margin]
+    )
+
+
+def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprint:
+    """Three columns on the ``iteration`` timeline.
+
+    Left, the world from above: the current state (objects, targets greyed while
+    consumed, robot, rays) over the whole path so far and every event's mark.
+    Middle, time series: cumulative collisions, captures and monotony events;
+    β, φ, Θ; λ and the monotony count; the learning flags; and the event log.
+    Right, the network per column k: PI and CI winners and outputs, RR and AR
+    outputs, degree of activity e_k, and the RR and AR weights.
+    """
+    visual_bounds = world_bounds(bounds)
+    history = rr.VisibleTimeRange(
+        ent.TIMELINE,
+        start=rr.TimeRangeBoundary.infinite(),
+        end=rr.TimeRangeBoundary.cursor_relative(seq=0),
+    )
+    now = rrb.Spatial2DView(
+        name="World now",
+        origin="/",
+        contents=[f"{ent.WORLD}/**", f"- {ent.TRAJECTORY}", f"- {ent.EVENT_MARKS}/**"],
+        visual_bounds=visual_bounds,
+    )
+    path = rrb.Spatial2DView(
+        name="Path and events so far",
+        origin="/",
+        contents=[
+            f"+ {ent.WORLD}",
+            f"+ {ent.OBSTACLES}/**",
+            f"+ {ent.TRAJECTORY}",
+            f"+ {ent.EVENT_MARKS}/**",
+        ],
+        visual_bounds=visual_bounds,
+        time_ranges=history,
+    )
+    series = rrb.Vertical(
+        rrb.TimeSeriesView(name="Events (cumulative)", origin=ent.EVENT_COUNTS),
+        rrb.TimeSeriesView(
+            name="β, φ, Θ",
+            origin="/",
+            contents=[ent.BRAIN_SCALARS[k] for k in ("beta", "phi", "theta")],
+        ),
+        rrb.TimeSeriesView(
+            name="λ and monotony count",
+            origin="/",
+            contents=[ent.BRAIN_SCALARS["lam"], ent.BRAIN_SCALARS["monotony_count"]],
+        ),
+        rrb.TimeSeriesView(
+            name="Learning, δ", origin="/", contents=["series/learning/**", ent.DELTA]
+        ),
+        rrb.TextLogView(name="Event log", origin=ent.EVENT_LOG),
+        row_shares=[2, 2, 2, 1, 2],
+    )
+    bars = [
+        rrb.BarChartView(name=title, origin=ent.COLUMN_BARS[field])
+        for field, title in (
+            ("pi_winner", "PI winner i^k"),
+            ("pi_output", "PI output y^k"),
+            ("ci_winner", "CI winner"),
+            ("ci_output", "CI output"),
+            ("rr_output", "RR output"),
+            ("ar_output", "AR output"),
+            ("activity", "degree of activity e_k"),
+        )
+    ]
+    weights = rrb.Tabs(
+        rrb.TensorView(name="RR weights", origin=ent.WEIGHTS["rr_weights"]),
+        rrb.TensorView(name="AR weights", origin=ent.WEIGHTS["ar_weights"]),
+    )
+    network = rrb.Vertical(rrb.Grid(*bars, grid_columns=2), weights, row_shares=[3, 1])
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(now, path),
+            series,
+            network,
+            column_shares=[3, 2, 2],
+        ),
+        rrb.TimePanel(timeline=ent.TIMELINE),
+        collapse_panels=False,
+    )

@@ -1,0 +1,103 @@
+"""Command-line wiring of recordings: ``antnav run ... --record`` and ``antnav view``.
+
+The runs layer's ``antnav/cli.py`` calls the three functions here; they own every
+recording option, so the run command stays unaware of rerun.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from antnav.recording.recorder import DEFAULT_CONNECT_URL, Recorder
+from antnav.recording.viewer import RUN_RECORDING_NAME, open_viewer
+
+#: Sentinel for ``--record`` given without a file: record to ``DIR/run.rrd``.
+_BESIDE_RESULTS = ""
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
+    return value
+
+
+def add_record_arguments(run_parser: argparse.ArgumentParser) -> None:
+    """Add ``--record [FILE.rrd]``, ``--record-every N``, ``--connect [ADDR]`` to ``antnav run``."""
+    group = run_parser.add_argument_group("recording (rerun)")
+    group.add_argument(
+        "--record",
+        nargs="?",
+        const=_BESIDE_RESULTS,
+        default=None,
+        metavar="FILE.rrd",
+        help=f"write a rerun recording of the run (default: DIR/{RUN_RECORDING_NAME})",
+    )
+    group.add_argument(
+        "--record-every",
+        type=_positive_int,
+        default=1,
+        metavar="N",
+        help="record the per-iteration data every N iterations (events are always kept; default 1)",
+    )
+    group.add_argument(
+        "--connect",
+        nargs="?",
+        const=DEFAULT_CONNECT_URL,
+        default=None,
+        metavar="ADDR",
+        help=f"stream the recording to a running rerun viewer (default {DEFAULT_CONNECT_URL})",
+    )
+
+
+def recorder_from_args(args: argparse.Namespace, run_dir: Path) -> Recorder | None:
+    """The Recorder that ``antnav run``'s options ask for, or None when they ask for none.
+
+    ``--record`` alone writes ``run_dir/run.rrd``; ``--record FILE`` writes FILE
+    (relative to the working directory); ``--connect`` streams to a viewer, and
+    may be combined with ``--record``. The Recorder is checked (writable path,
+    viewer listening) before it is returned, so a bad path fails before the run
+    starts, with a RecordingError naming it.
+    """
+    record = getattr(args, "record", None)
+    connect = getattr(args, "connect", None)
+    every = getattr(args, "record_every", 1)
+    if record is None and connect is None:
+        if every != 1:
+            from antnav.recording.errors import RecordingError
+
+            raise RecordingError(
+                f"--record-every {every} needs --record or --connect (nothing is being recorded)"
+            )
+        return None
+    path = None
+    if record is not None:
+        path = Path(run_dir) / RUN_RECORDING_NAME if record == _BESIDE_RESULTS else Path(record)
+    name = f"antnav {Path(run_dir).name}"
+    recorder = Recorder(path=path, connect=connect, every=every, recording_name=name)
+    recorder.check()
+    return recorder
+
+
+def _view_main(args: argparse.Namespace) -> int:
+    return open_viewer(Path(args.target), web=args.web)
+
+
+def add_view_command(subparsers) -> argparse.ArgumentParser:
+    """Add ``antnav view DIR|FILE.rrd [--web]``; its parser's ``func(args)`` gives the exit code."""
+    parser = subparsers.add_parser(
+        "view",
+        help="open the rerun viewer on a recording",
+        description=(
+            "Open the rerun viewer on a run's recording: FILE.rrd, or DIR/run.rrd for a run "
+            "directory. The native viewer needs a display; --web serves the web viewer."
+        ),
+    )
+    parser.add_argument("target", metavar="DIR|FILE.rrd", help="a recording or a run directory")
+    parser.add_argument("--web", action="store_true", help="serve the web viewer instead")
+    parser.set_defaults(func=_view_main)
+    return parser

@@ -1,0 +1,65 @@
+"""Entity paths of a recording: what lives where in the rerun tree.
+
+Everything in the world frame (u) lives under ``world``, which carries one static
+transform mirroring y so the top view shows +y up (rerun's 2D views draw +y down).
+"""
+
+from __future__ import annotations
+
+TIMELINE = "iteration"
+
+WORLD = "world"
+OBSTACLES = "world/repulsive"  # one static strip per repulsive object: world/repulsive/<name>
+TARGETS = "world/targets"  # all targets, recoloured when consumed or back (MODEL R8)
+ROBOT = "world/robot"  # the disc at the current pose
+HEADING = "world/robot/heading"
+RAYS = "world/rays"  # the 67 rays, every K iterations
+TRAJECTORY = "world/trajectory"  # one point per recorded iteration
+EVENT_MARKS = "world/events"  # world/events/<kind>: a mark where each event happened
+
+EVENT_LOG = "events"  # text entries, one per event
+
+SERIES = "series"
+EVENT_COUNTS = "series/events"  # cumulative counts
+COUNT_ENTITIES = {
+    "collision": "series/events/collisions",
+    "capture": "series/events/captures",
+    "monotony": "series/events/monotonies",
+}
+BRAIN_SERIES = "series/brain"
+BRAIN_SCALARS = {  # BrainSnapshot field -> entity (MODEL symbols)
+    "beta": "series/brain/beta",  # β, eq. (7), R15
+    "phi": "series/brain/phi",  # φ, eq. (1), eq. (11)-(12)
+    "theta": "series/brain/theta",  # Θ, eq. (3), eq. (11)-(12)
+    "lam": "series/brain/lambda",  # λ, the monotony period (§6)
+    "monotony_count": "series/monotony/count",  # iterations since the last contact onset
+    "repulsive_learning": "series/learning/repulsive",
+    "attractive_learning": "series/learning/attractive",
+}
+DELTA = "series/robot/delta"  # δ in degrees, the turn chosen this iteration
+
+NETWORK = "network"
+COLUMN_BARS = {  # BrainSnapshot field -> bar-chart entity, 22 bars (one per column k)
+    "pi_winner": "network/pi/winner",
+    "pi_output": "network/pi/output",
+    "ci_winner": "network/ci/winner",
+    "ci_output": "network/ci/output",
+    "rr_output": "network/rr/output",
+    "ar_output": "network/ar/output",
+    "activity": "network/rr/activity",  # e_k, eq. (8)
+}
+WEIGHTS = {  # BrainSnapshot field -> tensor entity (22 columns × 12 neurons)
+    "rr_weights": "network/rr/weights",
+    "ar_weights": "network/ar/weights",
+}
+
+
+def event_mark_entity(kind: str) -> str:
+    """Entity of the marks of events of ``kind`` ("collision", "capture", "monotony")."""
+    return f"{EVENT_MARKS}/{kind}"
+
+
+def obstacle_entity(name: str) -> str:
+    """Entity of one repulsive object's outline; ``name`` is made path-safe."""
+    safe = "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in name) or "unnamed"
+    return f"{OBSTACLES}/{safe}"

@@ -1,0 +1,517 @@
+"""The Recorder: one run of a batch, written to a rerun recording on the ``iteration`` timeline.
+
+It is the runs layer's observer (docs/ARCHITECTURE.md): ``begin`` opens the
+recording and logs the world as static geometry, ``iteration`` buffers what the
+recorded run sensed, did and thought, and ``end`` sends the rest, closes the
+file and fails loudly if anything did not reach it. Per-iteration values are
+held in preallocated buffers and sent as columns (``rr.send_columns``) every
+``flush_every`` recorded iterations, so memory stays bounded and a crash leaves
+a readable file holding everything up to the last flush.
+"""
+
+from __future__ import annotations
+
+import socket
+import uuid
+from pathlib import Path
+from urllib.parse import urlparse
+
+import numpy as np
+import rerun as rr
+
+from antnav.recording import entities as ent
+from antnav.recording import palette
+from antnav.recording.blueprint import default_blueprint
+from antnav.recording.buffers import ColumnBuffer
+from antnav.recording.columns import bar_chart_column, tensor_column
+from antnav.recording.errors import RecordingError
+from antnav.recording.scene import (
+    ROBOT_RADIUS,
+    SENSOR_RANGE,
+    closed_polygon,
+    ray_segments,
+    sensor_bearings,
+)
+
+#: Where ``--connect`` streams when no address is given (rerun's default viewer port).
+DEFAULT_CONNECT_URL = "rerun+http://127.0.0.1:9876/proxy"
+APPLICATION_ID = "antnav"
+_EVENT_KINDS = ("collision", "capture", "monotony")
+_COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+_SCALAR_FIELDS = ("beta", "phi", "theta", "lam", "monotony_count")
+_FLAG_FIELDS = ("repulsive_learning", "attractive_learning")
+_BAR_FIELDS = tuple(ent.COLUMN_BARS)
+_WEIGHT_FIELDS = tuple(ent.WEIGHTS)
+
+
+def _positive_int(name: str, value) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise RecordingError(f"Recorder {name} must be a whole number >= 1, got {value!r}")
+    return int(value)
+
+
+def _grpc_address(url: str) -> tuple[str, int]:
+    """(host, port) of a rerun gRPC URL; RecordingError naming the URL if it is not one."""
+    parsed = urlparse(url)
+    if parsed.scheme not in ("rerun", "rerun+http", "rerun+https") or not parsed.hostname:
+        raise RecordingError(
+            f"--connect {url!r}: expected a rerun gRPC address like {DEFAULT_CONNECT_URL}"
+        )
+    try:
+        port = parsed.port
+    except ValueError:
+        raise RecordingError(f"--connect {url!r}: the port is not a number") from None
+    default_port = 443 if parsed.scheme == "rerun+https" else 9876
+    return parsed.hostname, port if port is not None else default_port
+
+
+class Recorder:
+    """Records run ``run_index`` of the batch it observes (the observer protocol).
+
+    path: the ``.rrd`` file to write (its directory is created), or None.
+    connect: a running viewer's gRPC address to stream to, or None; at least one
+        of ``path`` and ``connect`` is needed, and both may be given.
+    every: record the per-iteration data (pose, trajectory, time series, network
+        panels) at iterations n with n % every == 0; events and the cumulative
+        counts are recorded at every iteration that has an event, whatever ``every``.
+    run_index: which run of the batch to record.
+    recording_name: the name the viewer shows.
+    ray_every: draw the 67 rays every this many iterations (default 10 · every).
+    weights_every: record the RR and AR weights every this many iterations
+        (default 500 · every).
+    flush_every: send the buffers as columns after this many recorded iterations.
+    robot_radius, sensor_range: r and R in u, to draw the disc and the rays
+        (MODEL R2, R3).
+
+    Raises RecordingError (naming the file, address or value) on bad arguments,
+    from ``check()`` when the file cannot be written or no viewer listens, and
+    from ``iteration``/``end`` when a write fails, so a run whose recording
+    failed never looks finished.
+    """
+
+    def __init__(
+        self,
+        path: Path | str | None = None,
+        connect: str | None = None,
+        every: int = 1,
+        run_index: int = 0,
+        recording_name: str = "antnav run",
+        *,
+        ray_every: int | None = None,
+        weights_every: int | None = None,
+        flush_every: int = 2000,
+        robot_radius: float = ROBOT_RADIUS,
+        sensor_range: float = SENSOR_RANGE,
+    ) -> None:
+        if path is None and connect is None:
+            raise RecordingError("Recorder needs a path to write or a viewer to connect to")
+        self.path = None if path is None else Path(path)
+        self.connect = connect
+        self.every = _positive_int("every", every)
+        if isinstance(run_index, bool) or not isinstance(run_index, (int, np.integer)):
+            raise RecordingError(f"Recorder run_index must be a whole number, got {run_index!r}")
+        if run_index < 0:
+            raise RecordingError(f"Recorder run_index must be >= 0, got {run_index}")
+        self.run_index = int(run_index)
+        self.recording_name = str(recording_name)
+        self.ray_every = _positive_int(
+            "ray_every", 10 * self.every if ray_every is None else ray_every
+        )
+        self.weights_every = _positive_int(
+            "weights_every", 500 * self.every if weights_every is None else weights_every
+        )
+        self.flush_every = _positive_int("flush_every", flush_every)
+        self.robot_radius = float(robot_radius)
+        self.sensor_range = float(sensor_range)
+        if connect is not None:
+            _grpc_address(connect)
+        self._stream: rr.RecordingStream | None = None
+        self._finished = False
+
+    # -- where the recording goes ---------------------------------------------------------
+
+    @property
+    def target(self) -> str:
+        """Where the recording goes, for messages: the file and/or the viewer address."""
+        parts = [str(self.path)] if self.path is not None else []
+        if self.connect is not None:
+            parts.append(f"viewer at {self.connect}")
+        return " and ".join(parts)
+
+    def check(self) -> None:
+        """Raise RecordingError unless the recording can go where it was asked to.
+
+        Creates the file's directory, proves the file can be opened for writing
+        (without leaving a file behind that was not there), and, with ``connect``,
+        that something listens at the address. Called before any run starts.
+        """
+        if self.path is not None:
+            self._check_path(self.path)
+        if self.connect is not None:
+            host, port = _grpc_address(self.connect)
+            try:
+                with socket.create_connection((host, port), timeout=2.0):
+                    pass
+            except OSError as err:
+                raise RecordingError(
+                    f"cannot stream the recording: no rerun viewer listens at {self.connect} "
+                    f"({err.strerror or err}); start one with `rerun` first"
+                ) from None
+
+    @staticmethod
+    def _check_path(path: Path) -> None:
+        if path.is_dir():
+            raise RecordingError(f"cannot write recording {path}: it is a directory")
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            existed = path.exists()
+            with open(path, "ab"):
+                pass
+            if not existed:
+                path.unlink()
+        except OSError as err:
+            raise RecordingError(f"cannot write recording {path}: {err.strerror or err}") from None
+
+    # -- the observer protocol ------------------------------------------------------------
+
+    def begin(self, specs, world_spec, brain) -> None:
+        """Open the recording, send the blueprint and the world's static geometry."""
+        if self._stream is not None:
+            raise RecordingError(f"recording {self.target}: begin() called twice")
+        if self.run_index >= len(specs):
+            raise RecordingError(
+                f"Recorder run_index {self.run_index} is outside the batch of {len(specs)} runs"
+            )
+        self.check()
+        self._spec = specs[self.run_index]
+        self._world = world_spec
+        self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
+        self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
+        self._bearings = None
+        self._counts = dict.fromkeys(_EVENT_KINDS, 0)
+        self._target_state = None
+        self._events: list = []
+        self._make_buffers()
+        stream = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
+        self._stream = stream
+        sinks = []
+        with self._failures("open"):
+            if self.path is not None:
+                sinks.append(rr.FileSink(str(self.path)))
+            if self.connect is not None:
+                sinks.append(rr.GrpcSink(self.connect))
+            stream.set_sinks(*sinks, default_blueprint=default_blueprint(world_spec.bounds))
+            stream.send_recording_name(self.recording_name)
+            stream.send_property("run", rr.AnyValues(**self._spec_values()))
+            self._log_static_world(world_spec)
+            stream.flush(timeout_sec=30.0)
+
+    def iteration(self, n, sims, obs, deltas, brain, events) -> None:
+        """Buffer iteration ``n`` of the recorded run; flush the buffers when full.
+
+        Called after the brain stepped and before the robot acts, so the pose,
+        the sensor readings and δ all belong to iteration n.
+        """
+        b = self.run_index
+        run_events = events[b]
+        for event in run_events:
+            self._counts[event.kind] += 1
+        self._events.extend(run_events)
+        sampled = n % self.every == 0
+        rays = n % self.ray_every == 0
+        weights = n % self.weights_every == 0
+        if run_events or sampled:
+            self._counts_rows.append(n, **{k: self._counts[k] for k in _EVENT_KINDS})
+            active = np.asarray(sims[b].target_active, dtype=bool)
+            if self._target_state is None or not np.array_equal(active, self._target_state):
+                self._target_rows.append(n, active=active)
+                self._target_state = active
+        if sampled or rays or weights:
+            sim = sims[b]
+            pose = np.asarray(sim.pose, dtype=np.float64)
+            if sampled or weights:
+                snap = brain.snapshot()
+            if sampled:
+                row = {field: getattr(snap, field)[b] for field in _SCALAR_FIELDS + _FLAG_FIELDS}
+                row.update({field: getattr(snap, field)[b] for field in _BAR_FIELDS})
+                self._samples.append(n, pose=pose, delta=deltas[b], **row)
+            if rays:
+                if self._bearings is None:
+                    self._bearings = sensor_bearings(len(obs["proximity"][b]))
+                self._ray_rows.append(
+                    n,
+                    segments=ray_segments(
+                        pose, sim.distances, self._bearings, self.robot_radius, self.sensor_range
+                    ),
+                    colours=palette.ray_colours(obs["colour"][b]),
+                    contact=(obs["contact_repulsive"][b] > 0) | (obs["contact_attractive"][b] > 0),
+                )
+            if weights:
+                self._weight_rows.append(
+                    n, **{field: getattr(snap, field)[b] for field in _WEIGHT_FIELDS}
+                )
+        if any(buf.full for buf in self._buffers()) or len(self._events) >= self.flush_every:
+            self.flush()
+
+    def end(self, results) -> None:
+        """Send what is buffered, close the recording, and raise if any of it failed.
+
+        Also records the run's summary counts as a property, and raises when they
+        disagree with the events the recording saw (it would be showing another run).
+        """
+        if self._stream is None:
+            raise RecordingError(f"recording {self.target}: end() without begin()")
+        result = results[self.run_index]
+        self.flush()
+        with self._failures("finish"):
+            counts = {k: int(v) for k, v in result.counts.items()}
+            self._stream.send_property("summary", rr.AnyValues(**counts))
+            self._stream.flush(timeout_sec=120.0)
+            self._stream.disconnect()
+        self._stream = None
+        self._finished = True
+        if self.path is not None and not (self.path.is_file() and self.path.stat().st_size > 0):
+            raise RecordingError(f"recording {self.path} was not written (no file after closing)")
+        seen = {_COUNT_KEYS[k]: v for k, v in self._counts.items()}
+        for key, value in seen.items():
+            if key in result.counts and int(result.counts[key]) != value:
+                raise RecordingError(
+                    f"recording {self.target}: it saw {value} {key} but the run reports "
+                    f"{result.counts[key]}"
+                )
+
+    # -- buffers and columns ----------------------------------------------------------------
+
+    def _make_buffers(self) -> None:
+        cap = self.flush_every
+        fields = {"pose": np.float64, "delta": np.float64}
+        fields.update(dict.fromkeys(_SCALAR_FIELDS + _FLAG_FIELDS, np.float64))
+        fields.update(dict.fromkeys(_BAR_FIELDS, np.float32))
+        self._samples = ColumnBuffer(cap, fields)
+        self._counts_rows = ColumnBuffer(cap, dict.fromkeys(_EVENT_KINDS, np.int64))
+        self._target_rows = ColumnBuffer(cap, {"active": bool})
+        # Rays and weights come at their own rates: size their buffers to fill about
+        # when the samples do, so one flush sends all of them.
+        n_rays = max(1, cap * self.every // self.ray_every)
+        self._ray_rows = ColumnBuffer(
+            n_rays, {"segments": np.float32, "colours": np.uint8, "contact": bool}
+        )
+        n_weights = max(1, cap * self.every // self.weights_every)
+        self._weight_rows = ColumnBuffer(n_weights, dict.fromkeys(_WEIGHT_FIELDS, np.float32))
+
+    def _buffers(self):
+        return (
+            self._samples,
+            self._counts_rows,
+            self._target_rows,
+            self._ray_rows,
+            self._weight_rows,
+        )
+
+    def flush(self) -> None:
+        """Send every buffered row as columns, now; RecordingError if the sink failed."""
+        if self._stream is None:
+            raise RecordingError(f"recording {self.target}: flush() outside begin()..end()")
+        with self._failures("write"):
+            self._send_samples()
+            self._send_counts()
+            self._send_targets()
+            self._send_rays()
+            self._send_weights()
+            self._send_events()
+            # Starts the write without waiting; an earlier write's failure surfaces here.
+            self._stream.flush(timeout_sec=0.0)
+
+    def _send(self, entity: str, times: np.ndarray, columns) -> None:
+        self._stream.send_columns(
+            entity,
+            indexes=[rr.TimeColumn(ent.TIMELINE, sequence=times)],
+            columns=columns,
+            strict=True,
+        )
+
+    def _send_samples(self) -> None:
+        if self._samples.size == 0:
+            return
+        times, rows = self._samples.drain()
+        pose = rows["pose"]
+        xy = pose[:, :2]
+        self._send(ent.ROBOT, times, rr.Points2D.columns(positions=xy))
+        vectors = self.robot_radius * np.stack([np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
+        self._send(ent.HEADING, times, rr.Arrows2D.columns(origins=xy, vectors=vectors))
+        self._send(ent.TRAJECTORY, times, rr.Points2D.columns(positions=xy))
+        self._send(ent.DELTA, times, rr.Scalars.columns(scalars=rows["delta"]))
+        for field in _SCALAR_FIELDS + _FLAG_FIELDS:
+            self._send(ent.BRAIN_SCALARS[field], times, rr.Scalars.columns(scalars=rows[field]))
+        for field in _BAR_FIELDS:
+            self._send(ent.COLUMN_BARS[field], times, [bar_chart_column(rows[field])])
+
+    def _send_counts(self) -> None:
+        if self._counts_rows.size == 0:
+            return
+        times, rows = self._counts_rows.drain()
+        for kind in _EVENT_KINDS:
+            self._send(
+                ent.COUNT_ENTITIES[kind],
+                times,
+                rr.Scalars.columns(scalars=rows[kind].astype(float)),
+            )
+
+    def _send_targets(self) -> None:
+        if self._target_rows.size == 0 or not self._targets:
+            self._target_rows.drain()
+            return
+        times, rows = self._target_rows.drain()
+        k = len(times)
+        colours = np.where(
+            rows["active"][..., None], np.array(palette.ATTRACTIVE), np.array(palette.CONSUMED)
+        ).astype(np.uint8)
+        strips = self._target_strips * k
+        self._send(
+            ent.TARGETS,
+            times,
+            rr.LineStrips2D.columns(strips=strips, colors=colours.reshape(-1, 3)).partition(
+                [len(self._targets)] * k
+            ),
+        )
+
+    def _send_rays(self) -> None:
+        if self._ray_rows.size == 0:
+            return
+        times, rows = self._ray_rows.drain()
+        k, n_rays = rows["contact"].shape
+        radii = np.where(rows["contact"], 0.12, 0.03).astype(np.float32).reshape(-1)
+        self._send(
+            ent.RAYS,
+            times,
+            rr.LineStrips2D.columns(
+                strips=rows["segments"].reshape(-1, 2, 2),
+                colors=rows["colours"].reshape(-1, 3),
+                radii=radii,
+            ).partition([n_rays] * k),
+        )
+
+    def _send_weights(self) -> None:
+        if self._weight_rows.size == 0:
+            return
+        times, rows = self._weight_rows.drain()
+        for field in _WEIGHT_FIELDS:
+            self._send(
+                ent.WEIGHTS[field], times, [tensor_column(rows[field], ["column k", "neuron j"])]
+            )
+
+    def _send_events(self) -> None:
+        if not self._events:
+            return
+        events, self._events = self._events, []
+        times = np.array([e.iteration for e in events], dtype=np.int64)
+        self._send(
+            ent.EVENT_LOG,
+            times,
+            rr.TextLog.columns(
+                text=[_event_text(e) for e in events],
+                level=["WARN" if e.kind == "collision" else "INFO" for e in events],
+                color=[palette.EVENT_COLOURS[e.kind] for e in events],
+            ),
+        )
+        for kind in _EVENT_KINDS:
+            chosen = [e for e in events if e.kind == kind]
+            if not chosen:
+                continue
+            self._send(
+                ent.event_mark_entity(kind),
+                np.array([e.iteration for e in chosen], dtype=np.int64),
+                rr.Points2D.columns(
+                    positions=[(e.x, e.y) for e in chosen],
+                    colors=[palette.EVENT_COLOURS[kind]] * len(chosen),
+                    radii=[0.5] * len(chosen),
+                ),
+            )
+
+    # -- static content ---------------------------------------------------------------------
+
+    def _log_static_world(self, world_spec) -> None:
+        stream = self._stream
+        stream.log(ent.WORLD, rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
+        for obj in world_spec.objects:
+            if obj.cls != "repulsive":
+                continue
+            stream.log(
+                ent.obstacle_entity(obj.name),
+                rr.LineStrips2D(
+                    [closed_polygon(obj.footprint)], colors=[palette.REPULSIVE], radii=[0.15]
+                ),
+                static=True,
+            )
+        stream.log(
+            ent.ROBOT,
+            rr.Points2D.from_fields(radii=[self.robot_radius], colors=[palette.ROBOT]),
+            static=True,
+        )
+        stream.log(
+            ent.TRAJECTORY,
+            rr.Points2D.from_fields(radii=[0.08], colors=[palette.TRAJECTORY]),
+            static=True,
+        )
+        for kind, entity in ent.COUNT_ENTITIES.items():
+            stream.log(
+                entity,
+                rr.SeriesLines(colors=[palette.EVENT_COLOURS[kind]], names=[_COUNT_KEYS[kind]]),
+                static=True,
+            )
+        for field, entity in ent.BRAIN_SCALARS.items():
+            stream.log(entity, rr.SeriesLines(names=[_SERIES_NAMES[field]]), static=True)
+        stream.log(ent.DELTA, rr.SeriesLines(names=["δ (deg)"]), static=True)
+
+    def _spec_values(self) -> dict:
+        spec = self._spec
+        values = {
+            key: getattr(spec, key)
+            for key in ("world", "system", "drive", "seed", "start", "iterations")
+            if hasattr(spec, key)
+        }
+        values["record_every"] = self.every
+        return {k: (v if isinstance(v, (int, float, str)) else str(v)) for k, v in values.items()}
+
+    # -- failures -------------------------------------------------------------------------
+
+    def _failures(self, stage: str):
+        return _Failures(self, stage)
+
+
+_SERIES_NAMES = {
+    "beta": "β",
+    "phi": "φ",
+    "theta": "Θ",
+    "lam": "λ",
+    "monotony_count": "monotony count",
+    "repulsive_learning": "repulsive learning",
+    "attractive_learning": "attractive learning",
+}
+
+
+def _event_text(event) -> str:
+    where = f"at ({event.x:.2f}, {event.y:.2f})"
+    if event.kind == "collision":
+        return f"collision with {event.object} {where}"
+    if event.kind == "capture":
+        return f"capture of {event.object} {where}"
+    return f"monotony event {where}"
+
+
+class _Failures:
+    """Turns any rerun or OS error inside it into a RecordingError naming the target."""
+
+    def __init__(self, recorder: Recorder, stage: str) -> None:
+        self.recorder = recorder
+        self.stage = stage
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, err, tb):
+        if err is None or isinstance(err, RecordingError) or not isinstance(err, Exception):
+            return False
+        raise RecordingError(
+            f"recording {self.recorder.target} failed ({self.stage}): {err}"
+        ) from err
