@@ -100,6 +100,15 @@ def trajectory_figure(
     fig, ax = plt.subplots(figsize=(6.0, 6.0), layout="constrained")
     draw_world(ax, world)
     first = 0 if last is None else max(0, len(poses) - 1 - last)
+    draw_trajectory(ax, poses, events, first)
+    span = f"iterations {first}–{len(poses) - 1}"
+    ax.set_title(f"{title}\n{span}" if title else span, fontsize="medium")
+    return save_figure(fig, path)
+
+
+def draw_trajectory(ax, poses: np.ndarray, events: EventTable, first: int = 0) -> None:
+    """The trajectory from iteration ``first`` (black), its collisions (small green
+    circles) and captures (red circles)."""
     shown = poses[first:]
     ax.plot(shown[:, 0], shown[:, 1], color=TRAJECTORY, linewidth=0.4, zorder=2)
     keep = events.iteration >= first
@@ -116,9 +125,6 @@ def trajectory_figure(
             label=f"{kind}s ({int(mask.sum())})",
         )
     ax.legend(loc="upper right", fontsize="small", framealpha=0.8)
-    span = f"iterations {first}–{len(poses) - 1}"
-    ax.set_title(f"{title}\n{span}" if title else span, fontsize="medium")
-    return save_figure(fig, path)
 
 
 def cumulative(events: EventTable, kind: str, grid: np.ndarray) -> np.ndarray:
@@ -130,8 +136,17 @@ def cumulative(events: EventTable, kind: str, grid: np.ndarray) -> np.ndarray:
 def learning_figure(path: Path, events: EventTable, iterations: int, title: str = "") -> Path:
     """Learning evolution: cumulative collisions (blue) and captures (yellow) against
     iterations, monotony events as vertical lines (paper Figs. 6, 8, 10, 12)."""
-    grid = np.arange(iterations + 1)
     fig, ax = plt.subplots(figsize=(7.0, 4.0), layout="constrained")
+    draw_learning(ax, events, iterations)
+    if title:
+        ax.set_title(title, fontsize="medium")
+    return save_figure(fig, path)
+
+
+def draw_learning(ax, events: EventTable, iterations: int) -> None:
+    """Cumulative collisions (blue) and captures (yellow) against iterations 0…N, and a
+    vertical line at each monotony event."""
+    grid = np.arange(iterations + 1)
     for n in events.iteration[events.of_kind("monotony")]:
         ax.axvline(n, color=MONOTONY, linewidth=0.8, zorder=1)
     n_monotony = int(events.of_kind("monotony").sum())
@@ -144,9 +159,6 @@ def learning_figure(path: Path, events: EventTable, iterations: int, title: str 
     ax.set_xlabel("iteration")
     ax.set_ylabel("cumulative number")
     ax.legend(loc="upper left", fontsize="small")
-    if title:
-        ax.set_title(title, fontsize="medium")
-    return save_figure(fig, path)
 
 
 def suite_curves_figure(

@@ -208,14 +208,14 @@ def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
     and problem as "key: problem"."""
     import dataclasses
 
-    from antnav.brain import BrainConfig, make_brain
+    from antnav.brain import BrainConfig, preset
 
     known = {f.name for f in dataclasses.fields(BrainConfig)}
     for key in overrides:
         if key not in known:
             return f"{key}: unknown brain config key (known: {', '.join(sorted(known))})"
     try:
-        make_brain(system=system, batch=1, seeds=[0], **overrides)
+        preset(system, **overrides)
     except Exception as error:  # the brain's own validation names the value
         bad = next((k for k in overrides if k in str(error)), None)
         return f"{bad or 'overrides'}: {error}"

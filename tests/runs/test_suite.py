@@ -1,0 +1,175 @@
+"""Suite files: every invalid case is one error naming the file and the key; the plan of
+runs follows the paper (start i mod 3, visible seeds) and batches keep workers busy."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from antnav.runs.suite import SuiteError, load_suite, plan_batches
+
+VALID = """
+name = "tiny"
+world = "empty"
+systems = ["system1", "system2"]
+runs = 5
+iterations = 20
+seed = 100
+
+[overrides.system2]
+phi_tilde = 0.01
+
+[reference]
+source = "Table I"
+[reference.system1]
+collisions = 72
+captures = 47
+monotonies = 5
+runs = 30
+"""
+
+
+def write(tmp_path, text, name="suite.toml"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def load(tmp_path, text):
+    return load_suite(write(tmp_path, text), check_worlds=False)
+
+
+def test_valid_suite_plans_runs_like_the_paper(tmp_path):
+    suite = load(tmp_path, VALID)
+    planned = suite.planned_runs()
+    assert len(planned) == 10
+    system1 = [p for p in planned if p.spec.system == "system1"]
+    assert [p.spec.start for p in system1] == [0, 1, 2, 0, 1]  # run i starts at pose i mod 3
+    assert [p.spec.seed for p in system1] == [100, 101, 102, 103, 104]
+    system2 = [p for p in planned if p.spec.system == "system2"]
+    # seed-paired: run i of each system has the same seed and start
+    assert [p.spec.seed for p in system2] == [p.spec.seed for p in system1]
+    assert system2[0].spec.overrides == {"phi_tilde": 0.01} and system1[0].spec.overrides == {}
+    assert system2[3].relpath == "empty/system2/run_003"
+    assert suite.reference["empty"]["system1"]["collisions"] == 72
+    assert suite.reference_source == "Table I"
+
+
+def test_listed_starts_and_seeds(tmp_path):
+    suite = load(
+        tmp_path,
+        """
+        world = "empty"
+        systems = ["system0"]
+        runs = 3
+        iterations = 5
+        starts = [2, 0]
+        seeds = [7, 3, 9]
+        """,
+    )
+    specs = [p.spec for p in suite.planned_runs()]
+    assert [(s.start, s.seed) for s in specs] == [(2, 7), (0, 3), (2, 9)]
+
+
+BAD = [
+    ("bogus = 1", "bogus", "unknown key"),
+    ('runs = "30"', "runs", "expected an integer"),
+    ("runs = 0", "runs", "must be > 0"),
+    ("runs = -3", "runs", "must be > 0"),
+    ("iterations = 0", "iterations", "must be > 0"),
+    ("iterations = 1.5", "iterations", "expected an integer"),
+    ("runs = true", "runs", "expected an integer"),
+    ('systems = ["system9"]', "systems[0]", "unknown system"),
+    ('systems = "system1"', "systems", "expected a list"),
+    ('drive = "hover"', "drive", "unknown drive"),
+    ("starts = [0, 3]", "starts[1]", "start poses"),
+    ("seeds = [1, 2]", "seeds", "lists 2 seeds"),
+    ("record = [9]", "record[0]", ">= runs"),
+    ("batch_size = 0", "batch_size", "must be > 0"),
+    ("[overrides.system0]\nphi = 1.0", "overrides.system0", "not one of this suite"),
+    ("[overrides.system1]\nno_such_field = 1.0", "overrides.system1.no_such_field", "unknown"),
+    ('[overrides.system1]\nphi = "wide"', "overrides.system1.phi", "must be a number"),
+    ("[reference.system1]\ncollisions = 'many'", "reference.system1.collisions", "expected"),
+    ("[reference.system1]\nspeed = 3", "reference.system1.speed", "unknown key"),
+]
+
+
+def _with(line: str) -> str:
+    key = line.split("=")[0].strip()
+    lines = [
+        'world = "empty"',
+        'systems = ["system1", "system2"]',
+        "runs = 4",
+        "iterations = 10",
+    ]
+    lines = [x for x in lines if x.split("=")[0].strip() != key]
+    return "\n".join([*lines, line]) + "\n"
+
+
+@pytest.mark.parametrize(("line", "key", "problem"), BAD)
+def test_bad_suite_names_file_and_key(tmp_path, line, key, problem):
+    path = write(tmp_path, _with(line))
+    with pytest.raises(SuiteError) as caught:
+        load_suite(path, check_worlds=False)
+    assert caught.value.key == key
+    assert str(caught.value).startswith(f"{path}: {key}: ")
+    assert problem in str(caught.value)
+
+
+def test_missing_required_key(tmp_path):
+    with pytest.raises(SuiteError, match=r": iterations: missing"):
+        load(tmp_path, 'world = "empty"\nsystems = ["system1"]\nruns = 2\n')
+
+
+def test_syntax_error_and_missing_file(tmp_path):
+    with pytest.raises(SuiteError, match=r"\(syntax\)"):
+        load(tmp_path, "runs = = 3")
+    with pytest.raises(SuiteError, match=r"\(file\)"):
+        load_suite(tmp_path / "nowhere.toml")
+
+
+def test_unknown_world_is_named(tmp_path):
+    path = write(tmp_path, _with('world = "atlantis"'))
+    with pytest.raises(SuiteError, match=r": world: unknown or invalid world 'atlantis'"):
+        load_suite(path)
+
+
+def test_world_path_is_relative_to_the_suite_file(tmp_path):
+    suite = load(tmp_path, _with('world = "worlds/arena.xml"'))
+    assert suite.worlds == (str(tmp_path / "worlds" / "arena.xml"),)
+    assert suite.world_labels == ("arena",)
+
+
+def _runs(tmp_path, runs, systems=("system1",), record=()):
+    text = (
+        f'world = "empty"\nsystems = {list(systems)!r}\nruns = {runs}\niterations = 10\n'
+        f"record = {list(record)!r}\n"
+    ).replace("'", '"')
+    return load(tmp_path, text).planned_runs()
+
+
+def test_batches_are_balanced_over_workers(tmp_path):
+    planned = _runs(tmp_path, 30, systems=("system1", "system2"))
+    batches = plan_batches(planned, batch_size=16, workers=2)
+    assert sorted(len(b) for b in batches) == [15, 15, 15, 15]
+    assert sorted(r.index for b in batches for r in b if r.spec.system == "system1") == list(
+        range(30)
+    )
+    # a batch never mixes systems
+    assert all(len({r.spec.system for r in b}) == 1 for b in batches)
+
+
+def test_batch_count_rounds_up_to_a_multiple_of_workers(tmp_path):
+    batches = plan_batches(_runs(tmp_path, 38, systems=("system0",)), batch_size=16, workers=2)
+    assert len(batches) == 4 and sorted(len(b) for b in batches) == [9, 9, 10, 10]
+    single = plan_batches(_runs(tmp_path, 1), batch_size=16, workers=2)
+    assert [len(b) for b in single] == [1]  # cannot split one run
+
+
+def test_recorded_runs_are_batches_of_one(tmp_path):
+    batches = plan_batches(_runs(tmp_path, 6, record=(0, 4)), batch_size=16, workers=1)
+    recorded = [b for b in batches if b[0].record]
+    assert [[r.index for r in b] for b in recorded] == [[0], [4]]
+    rest = [r.index for b in batches if not b[0].record for r in b]
+    assert sorted(rest) == [1, 2, 3, 5]
