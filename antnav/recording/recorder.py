@@ -250,8 +250,18 @@ class Recorder:
                 self._weight_rows.append(
                     n, **{field: getattr(snap, field)[b] for field in _WEIGHT_FIELDS}
                 )
-        if any(buf.full for buf in self._buffers()) or len(self._events) >= self.flush_every:
+        if self._samples.full or self._counts_rows.full or len(self._events) >= self.flush_every:
             self.flush()
+            return
+        # Rays, weights and target states fill at their own pace: send each alone when full.
+        for buffer, send in (
+            (self._ray_rows, self._send_rays),
+            (self._weight_rows, self._send_weights),
+            (self._target_rows, self._send_targets),
+        ):
+            if buffer.full:
+                with self._failures("write"):
+                    send()
 
     def end(self, results) -> None:
         """Send what is buffered, close the recording, and raise if any of it failed.
@@ -298,15 +308,6 @@ class Recorder:
         )
         n_weights = max(1, cap * self.every // self.weights_every)
         self._weight_rows = ColumnBuffer(n_weights, dict.fromkeys(_WEIGHT_FIELDS, np.float32))
-
-    def _buffers(self):
-        return (
-            self._samples,
-            self._counts_rows,
-            self._target_rows,
-            self._ray_rows,
-            self._weight_rows,
-        )
 
     def flush(self) -> None:
         """Send every buffered row as columns, now; RecordingError if the sink failed."""

@@ -1,0 +1,222 @@
+"""Stand-ins shaped exactly as the world, brain and runs contracts say (docs/ARCHITECTURE.md).
+
+They let the Recorder be tested without MuJoCo: a robot driving a known path
+in a square world, with known events and a brain snapshot of known values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+N_SENSORS = 67
+Q, L = 22, 12
+
+
+@dataclass(frozen=True)
+class FakeObject:
+    name: str
+    cls: str
+    footprint: np.ndarray
+    rgba: tuple
+
+
+@dataclass(frozen=True)
+class FakeEvent:
+    iteration: int
+    kind: str
+    x: float
+    y: float
+    object: str
+
+
+def square(cx, cy, half):
+    return np.array(
+        [
+            [cx - half, cy - half],
+            [cx + half, cy - half],
+            [cx + half, cy + half],
+            [cx - half, cy + half],
+        ]
+    )
+
+
+WALL = np.array([[-20, 19.5], [20, 19.5], [20, 20], [-20, 20]])
+
+
+@dataclass
+class FakeWorldSpec:
+    name: str = "fake"
+    path: Path = Path("fake.xml")
+    starts: list = field(default_factory=lambda: [(0.0, 0.0, 0.0)] * 3)
+    bounds: tuple = (-20.0, 20.0, -20.0, 20.0)
+    objects: list = field(
+        default_factory=lambda: [
+            FakeObject(
+                "wall_north",
+                "repulsive",
+                np.array([[-20, 19.5], [20, 19.5], [20, 20], [-20, 20]]),
+                (0, 0, 1, 1),
+            ),
+            FakeObject("block", "repulsive", square(5.0, 5.0, 1.0), (0, 0, 1, 1)),
+            FakeObject("target_a", "attractive", square(-10.0, 10.0, 1.0), (1, 1, 0, 1)),
+            FakeObject("target_b", "attractive", square(10.0, -10.0, 1.0), (1, 1, 0, 1)),
+        ]
+    )
+
+
+class FakeSim:
+    """Drives along +x at 0.28 u per iteration from (x0, 0), heading 0; sees nothing but a wall
+    straight ahead at a distance of 3 u on the middle ray."""
+
+    def __init__(self, x0=0.0):
+        self.x0 = x0
+        self.iteration = 0
+        self.target_active = np.array([True, True])
+        self.target_names = ["target_a", "target_b"]
+
+    @property
+    def pose(self):
+        return np.array([self.x0 + 0.28 * self.iteration, 0.0, 0.0])
+
+    @property
+    def distances(self):
+        d = np.full(N_SENSORS, np.inf)
+        d[33] = 3.0
+        return d
+
+
+@dataclass
+class FakeSnapshot:
+    pi_winner: np.ndarray
+    pi_output: np.ndarray
+    ci_winner: np.ndarray
+    ci_output: np.ndarray
+    rr_output: np.ndarray
+    ar_output: np.ndarray
+    activity: np.ndarray
+    beta: np.ndarray
+    phi: np.ndarray
+    theta: np.ndarray
+    lam: np.ndarray
+    monotony_count: np.ndarray
+    monotony_event: np.ndarray
+    repulsive_learning: np.ndarray
+    attractive_learning: np.ndarray
+    rr_weights: np.ndarray
+    ar_weights: np.ndarray
+
+
+class FakeBrain:
+    """β(n) = 1.1 + n/1000 + b for run b (runs told apart); PI winner of column k = k mod 12."""
+
+    def __init__(self, batch):
+        self.batch = batch
+        self.n = 0
+        self.snapshots = 0
+
+    def snapshot(self):
+        self.snapshots += 1
+        B, n = self.batch, self.n
+        rows = np.arange(B, dtype=float)[:, None]
+        cols = np.tile(np.arange(Q) % L, (B, 1))
+        per_col = rows + np.tile(np.linspace(0, 1, Q), (B, 1))
+        return FakeSnapshot(
+            pi_winner=cols,
+            pi_output=per_col * 0.5,
+            ci_winner=(cols + 1) % L,
+            ci_output=per_col * 0.25,
+            rr_output=per_col * 0.1,
+            ar_output=per_col * 0.2,
+            activity=np.ones((B, Q)) + rows,
+            beta=1.1 + n / 1000 + rows[:, 0],
+            phi=np.full(B, 0.4),
+            theta=np.full(B, 0.63),
+            lam=np.full(B, 2300.0),
+            monotony_count=np.full(B, n),
+            monotony_event=np.zeros(B, bool),
+            repulsive_learning=np.zeros(B, bool),
+            attractive_learning=np.zeros(B, bool),
+            rr_weights=np.full((B, Q, L), 0.05) + rows[:, :, None],
+            ar_weights=np.full((B, Q, L), 0.03) + rows[:, :, None],
+        )
+
+
+@dataclass
+class FakeResult:
+    spec: object
+    counts: dict
+    events: list
+
+
+@dataclass(frozen=True)
+class FakeSpec:
+    world: str = "fake"
+    system: str = "system2"
+    drive: str = "kinematic"
+    seed: int = 0
+    start: int = 0
+    iterations: int = 100
+    overrides: dict = field(default_factory=dict)
+
+
+def scripted_events(n, b):
+    """Run b's events at iteration n: a collision every 7th iteration, a capture every 30th
+    (run 1 has none), a monotony event at 50."""
+    out = []
+    if n % 7 == 3:
+        out.append(FakeEvent(n, "collision", 0.28 * n, 0.0, "wall_north"))
+    if b == 0 and n % 30 == 29:
+        out.append(FakeEvent(n, "capture", 0.28 * n, 0.0, "target_a"))
+    if n == 50:
+        out.append(FakeEvent(n, "monotony", 0.28 * n, 0.0, ""))
+    return out
+
+
+def obs_of(batch):
+    """Sensor arrays (B, 67): the middle ray sees a blue wall 3 u away, the rest nothing."""
+    obs = {
+        "proximity": np.zeros((batch, N_SENSORS)),
+        "colour": np.zeros((batch, N_SENSORS)),
+        "contact_repulsive": np.zeros((batch, N_SENSORS)),
+        "contact_attractive": np.zeros((batch, N_SENSORS)),
+    }
+    obs["proximity"][:, 33] = 1 - 3.0 / 8.0
+    obs["colour"][:, 33] = 0.2 + 0.8 * 2 / 3
+    return obs
+
+
+def drive(recorder, iterations=100, batch=2, on_brain=None):
+    """Step a fake batch through the observer protocol as run_batch does; the results."""
+    specs = [FakeSpec(seed=b, iterations=iterations) for b in range(batch)]
+    sims = [FakeSim(x0=float(b)) for b in range(batch)]
+    brain = FakeBrain(batch)
+    if on_brain is not None:
+        on_brain(brain)
+    world = FakeWorldSpec()
+    recorder.begin(specs, world, brain)
+    all_events = [[] for _ in range(batch)]
+    for n in range(iterations):
+        brain.n = n
+        obs = obs_of(batch)
+        new = [scripted_events(n, b) for b in range(batch)]
+        for b in range(batch):
+            all_events[b].extend(new[b])
+            if any(e.kind == "capture" for e in new[b]):
+                sims[b].target_active = np.array([False, True])
+            elif n % 30 == 10:
+                sims[b].target_active = np.array([True, True])
+        recorder.iteration(n, sims, obs, np.full(batch, 1.5), brain, new)
+        for sim in sims:
+            sim.iteration += 1
+    keys = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+    results = []
+    for b in range(batch):
+        counts = dict.fromkeys(keys.values(), 0)
+        for e in all_events[b]:
+            counts[keys[e.kind]] += 1
+        results.append(FakeResult(specs[b], counts, all_events[b]))
+    recorder.end(results)
+    return results

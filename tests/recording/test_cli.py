@@ -1,0 +1,72 @@
+"""The recording options of ``antnav run`` and the ``antnav view`` command."""
+
+from __future__ import annotations
+
+import argparse
+
+import pytest
+
+from antnav.recording import RecordingError
+from antnav.recording import cli as recording_cli
+from antnav.recording.cli import add_record_arguments, add_view_command, recorder_from_args
+from antnav.recording.recorder import DEFAULT_CONNECT_URL
+
+
+def _parse(*argv):
+    parser = argparse.ArgumentParser(prog="antnav run")
+    add_record_arguments(parser)
+    return parser.parse_args(list(argv))
+
+
+def test_no_recording_options_means_no_recorder(tmp_path):
+    assert recorder_from_args(_parse(), tmp_path) is None
+
+
+def test_record_alone_writes_beside_the_results(tmp_path):
+    recorder = recorder_from_args(_parse("--record"), tmp_path / "run-dir")
+    assert recorder.path == tmp_path / "run-dir" / "run.rrd"
+    assert recorder.every == 1 and recorder.connect is None
+    assert (tmp_path / "run-dir").is_dir()  # checked: the directory can hold it
+
+
+def test_record_to_a_file_with_thinning(tmp_path):
+    recorder = recorder_from_args(
+        _parse("--record", str(tmp_path / "x.rrd"), "--record-every", "10"), tmp_path
+    )
+    assert recorder.path == tmp_path / "x.rrd" and recorder.every == 10
+
+
+def test_connect_defaults_to_the_local_viewer():
+    args = _parse("--connect")
+    assert args.connect == DEFAULT_CONNECT_URL and args.record is None
+
+
+@pytest.mark.parametrize("value", ["0", "-3", "ten"])
+def test_record_every_must_be_a_positive_whole_number(value, capsys):
+    with pytest.raises(SystemExit):
+        _parse("--record", "--record-every", value)
+    err = capsys.readouterr().err
+    assert "--record-every" in err and "whole number >= 1" in err and value in err
+
+
+def test_record_every_without_a_recording_is_an_error(tmp_path):
+    with pytest.raises(RecordingError, match="--record-every 5 needs --record or --connect"):
+        recorder_from_args(_parse("--record-every", "5"), tmp_path)
+
+
+def test_an_unwritable_record_path_fails_before_the_run(tmp_path):
+    (tmp_path / "file").write_text("")
+    with pytest.raises(RecordingError, match=r"cannot write recording .*file/run\.rrd"):
+        recorder_from_args(_parse("--record", str(tmp_path / "file" / "run.rrd")), tmp_path)
+
+
+def test_view_command_calls_the_viewer(tmp_path, monkeypatch):
+    seen = []
+    monkeypatch.setattr(
+        recording_cli, "open_viewer", lambda target, web: seen.append((target, web)) or 7
+    )
+    parser = argparse.ArgumentParser(prog="antnav")
+    add_view_command(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["view", str(tmp_path), "--web"])
+    assert args.func(args) == 7
+    assert seen == [(tmp_path, True)]
