@@ -88,13 +88,26 @@ def _local_task(task: BatchTask) -> BatchOutcome:
     return execute_batch(task, progress)
 
 
+def run_serial(
+    tasks: Sequence[BatchTask], on_progress: Callable[[int, int], None]
+) -> Iterator[BatchOutcome]:
+    """Run batches one after the other in this process (the local backend with one worker:
+    a worker process would only add its start-up time)."""
+    for task in tasks:
+        yield execute_batch(task, lambda done, task=task: on_progress(task.batch_id, done))
+
+
 def run_local(
     tasks: Sequence[BatchTask], workers: int, on_progress: Callable[[int, int], None]
 ) -> Iterator[BatchOutcome]:
     """Run batches on ``workers`` local processes; yields outcomes as batches finish.
 
     on_progress(batch_id, iterations_done) is called from this (the driver's) thread.
+    With one worker the batches run in this process (:func:`run_serial`).
     """
+    if workers <= 1:
+        yield from run_serial(tasks, on_progress)
+        return
     context = multiprocessing.get_context(START_METHOD)
     progress_queue = context.Queue()
     executor = cf.ProcessPoolExecutor(

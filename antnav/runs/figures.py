@@ -167,31 +167,33 @@ def suite_curves_figure(
     grid: np.ndarray,
     title: str = "",
 ) -> Path:
-    """Per suite: each system's mean cumulative collisions (blue) and captures (yellow)
-    over its runs, with a 95% bootstrap band; line style tells the systems apart.
+    """Per suite: each system's mean cumulative collisions (left, blue) and captures
+    (right, yellow) over its runs, with a 95% bootstrap band; line style tells the
+    systems apart.
 
     curves: system -> {"collision": (runs, len(grid)), "capture": (runs, len(grid))}.
     """
-    fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
-    for system, by_kind in curves.items():
-        style = SYSTEM_STYLES.get(system, "-.")
-        for kind, colour in (("collision", REPULSIVE), ("capture", ATTRACTIVE)):
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2), layout="constrained")
+    for ax, (kind, colour) in zip(
+        axes, (("collision", REPULSIVE), ("capture", ATTRACTIVE)), strict=True
+    ):
+        for system, by_kind in curves.items():
             runs = by_kind[kind]
             mean, low, high = mean_band(runs)
-            ax.fill_between(grid, low, high, color=colour, alpha=0.25, linewidth=0)
+            ax.fill_between(grid, low, high, color=colour, alpha=0.2, linewidth=0)
             ax.plot(
                 grid,
                 mean,
                 color=colour,
-                linestyle=style,
-                linewidth=1.5,
-                label=f"{system} {kind}s (mean of {runs.shape[0]})",
+                linestyle=SYSTEM_STYLES.get(system, "-."),
+                linewidth=1.6,
+                label=f"{system} (mean of {runs.shape[0]} runs)",
             )
-    ax.set_xlim(grid[0], grid[-1])
-    ax.set_ylim(bottom=0)
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("cumulative number (mean, 95% band)")
-    ax.legend(loc="upper left", fontsize="small")
+        ax.set_xlim(grid[0], grid[-1])
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("iteration")
+        ax.set_ylabel(f"cumulative {kind}s (mean, 95% band)")
+        ax.legend(loc="upper left", fontsize="small")
     if title:
-        ax.set_title(title, fontsize="medium")
+        fig.suptitle(title, fontsize="medium")
     return save_figure(fig, path)

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs import figures
+from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of
 from antnav.runs.results import (
     SUMMARY,
     atomic_write_text,
@@ -35,8 +36,6 @@ from antnav.runs.tables import (
     table_csv,
 )
 
-SUITE_JSON = "suite.json"
-WORLD_JSON = "world.json"
 #: Points of the per-suite mean curves.
 CURVE_POINTS = 301
 
@@ -53,11 +52,6 @@ class ReportFiles:
     csv: list[Path] = field(default_factory=list)
     figures: list[Path] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)  # planned runs without results
-
-
-def run_dir_of(out_dir: Path, label: str, system: str, index: int) -> Path:
-    """Where run ``index`` of ``system`` in world ``label`` keeps its files."""
-    return Path(out_dir) / label / system / f"run_{index:03d}"
 
 
 def run_figures(run_dir: Path, world: dict, title: str = "") -> list[Path]:
@@ -89,6 +83,13 @@ def report(directory: Path, example_run: int = 0) -> ReportFiles:
     )
 
 
+def _sessions(out_dir: Path) -> list[dict]:
+    path = Path(out_dir) / SESSIONS
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
 def _read_json(path: Path) -> dict:
     try:
         return json.loads(Path(path).read_text())
@@ -108,9 +109,9 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
     rows: list[Row] = []
     comparisons: list[Comparison] = []
     figure_dir = out_dir / "figures"
-    sections = [f"# Suite {suite['name']}\n"]
+    sections = [f"# Suite {suite['name']}\n\n"]
     if suite.get("description"):
-        sections.append(suite["description"].strip() + "\n")
+        sections.append(" ".join(suite["description"].split()) + "\n\n")
     sections.append(
         f"{suite['runs']} runs per system × {suite['iterations']} iterations, drive "
         f"{suite['drive']}, seeds {suite['seeds'][0]}…{suite['seeds'][-1]} (run i: seed "
@@ -118,7 +119,17 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
         f"{suite['starts'] if suite['starts'] else 'i mod 3'}.\n"
     )
     if suite.get("reference_source"):
-        sections.append(f"Paper values: {suite['reference_source']}.\n")
+        sections.append(f"\nPaper values: {suite['reference_source']}.\n")
+    sessions = _sessions(out_dir)
+    if sessions:
+        total = sum(s["wall_seconds"] for s in sessions)
+        iterations = sum(s["robot_iterations"] for s in sessions)
+        where = ", ".join(f"{s['backend']} x{s['workers']}" for s in sessions)
+        sections.append(
+            f"\nWall time: {total:.1f} s over {len(sessions)} session(s) ({where}), "
+            f"{iterations} robot-iterations, {iterations / max(total, 1e-9):.0f} "
+            "robot-iterations per second.\n"
+        )
 
     for label in suite["world_labels"]:
         world = _read_json(out_dir / label / WORLD_JSON)
@@ -173,7 +184,7 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
                 )
         comparisons += world_comparisons
 
-        sections.append(f"\n## World `{label}`\n")
+        sections.append(f"\n## World `{label}`\n\n")
         sections.append(markdown_table(world_rows))
         if world_comparisons:
             sections.append("\n" + markdown_comparisons(world_comparisons))

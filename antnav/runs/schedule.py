@@ -6,6 +6,7 @@ Layout of a suite's output directory::
     <world>/world.json                the world's drawing, for figures
     <world>/<system>/run_NNN/         summary.json, events.csv, trajectory.npz (run.rrd)
     failures.txt                      when runs failed: which, and why
+    sessions.jsonl                    one line per `antnav suite` session: wall time, counts
 
 A run is done when its summary.json is there (written last, atomically), so an
 interrupted suite (Ctrl-C, kill -9) loses only the batches that were running, and
@@ -24,12 +25,10 @@ from tqdm import tqdm
 
 from antnav.runs import backends
 from antnav.runs.figures import world_drawing
-from antnav.runs.report import SUITE_JSON, WORLD_JSON
+from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.results import atomic_write_text, is_done, write_run
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
-
-FAILURES = "failures.txt"
 
 
 class SuiteStateError(RuntimeError):
@@ -92,7 +91,7 @@ def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
     for world, label in zip(suite.worlds, suite.world_labels, strict=True):
         drawing = json.dumps(world_drawing(load_world(world)), indent=1) + "\n"
         atomic_write_text(out_dir / label / WORLD_JSON, drawing)
-    atomic_write_text(out_dir / "suite.toml", suite.path.read_text())
+    atomic_write_text(out_dir / SUITE_TOML, suite.path.read_text())
     atomic_write_text(meta_path, json.dumps(meta, indent=2) + "\n")
 
 
@@ -167,7 +166,26 @@ def run_suite(
         bar.close()
         outcome.wall_seconds = time.perf_counter() - started
         _write_failures(out_dir, outcome.failures)
+        _log_session(out_dir, session, backend, workers, outcome)
     return outcome
+
+
+def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
+    """Append this session's wall time and counts to sessions.jsonl (speed is measured, and
+    a resumed suite's time is the sum of its sessions)."""
+    record = {
+        "session": session,
+        "backend": backend,
+        "workers": workers,
+        "wall_seconds": round(outcome.wall_seconds, 3),
+        "runs_finished": outcome.finished,
+        "runs_skipped": outcome.skipped,
+        "runs_failed": len(outcome.failures),
+        "robot_iterations": outcome.robot_iterations,
+    }
+    path = out_dir / SESSIONS
+    previous = path.read_text() if path.exists() else ""
+    atomic_write_text(path, previous + json.dumps(record) + "\n")
 
 
 def _write_batch(

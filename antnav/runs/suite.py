@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from antnav.runs.layout import run_relpath
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 
 DEFAULT_BATCH_SIZE = 16
@@ -153,7 +154,7 @@ class Suite:
                             spec=spec,
                             world_label=label,
                             index=i,
-                            relpath=f"{label}/{system}/run_{i:03d}",
+                            relpath=run_relpath(label, system, i),
                             record=i in self.record,
                         )
                     )
