@@ -1,0 +1,162 @@
+"""Lockstep batches against the real world and brain: a run's result does not depend on
+the batch it is in, and the events and poses a batch reports are the world's."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antnav.world
+from antnav.runs import RunSpec, run_batch
+from antnav.world import load_world
+
+N = 120
+
+
+def spec(seed, start, system="system1", iterations=N, **overrides):
+    return RunSpec("empty", system, "kinematic", seed, start, iterations, overrides)
+
+
+@pytest.fixture(scope="module")
+def batch():
+    specs = [spec(5, 0), spec(6, 1), spec(7, 2)]
+    return specs, run_batch(specs)
+
+
+def same_run(a, b):
+    assert a.events == b.events
+    np.testing.assert_array_equal(a.poses, b.poses)
+    assert a.counts == b.counts
+
+
+def test_lockstep_equals_one_at_a_time(batch):
+    specs, results = batch
+    for s, result in zip(specs, results, strict=True):
+        (alone,) = run_batch([s])
+        same_run(result, alone)
+
+
+def test_batch_order_does_not_matter(batch):
+    specs, results = batch
+    reversed_results = run_batch(specs[::-1])
+    for result, other in zip(results, reversed_results[::-1], strict=True):
+        same_run(result, other)
+
+
+def test_poses_start_at_the_worlds_start_pose_and_move_at_constant_speed(batch):
+    specs, results = batch
+    starts = load_world("empty").starts
+    for s, result in zip(specs, results, strict=True):
+        x, y, heading = starts[s.start]
+        assert result.poses.shape == (N + 1, 3)
+        np.testing.assert_allclose(result.poses[0], [x, y, math.radians(heading)], atol=1e-9)
+        steps = np.hypot(*np.diff(result.poses[:, :2], axis=0).T)
+        # v = 0.28 u per iteration (MODEL P), shorter only when stopped short of a wall (R6)
+        assert np.all(steps <= 0.28 + 1e-6) and np.median(steps) == pytest.approx(0.28, abs=1e-6)
+
+
+def test_counts_are_the_events_by_kind(batch):
+    _, results = batch
+    for result in results:
+        kinds = [e.kind for e in result.events]
+        assert result.counts == {
+            "collisions": kinds.count("collision"),
+            "captures": kinds.count("capture"),
+            "monotonies": kinds.count("monotony"),
+        }
+        iterations = [e.iteration for e in result.events]
+        assert iterations == sorted(iterations) and all(0 <= n < N for n in iterations)
+        assert result.error is None and result.batch_size == 3
+        assert result.config["proud_neurons"] is True  # system1's full config is kept
+
+
+def test_monotony_events_are_reported_at_the_robots_pose():
+    # λ(0) = 40 quiet iterations: a monotony event must fire within the first 40 + 1
+    # iterations unless a contact onset comes first (MODEL P §6).
+    (result,) = run_batch([spec(3, 0, iterations=300, lambda0=40.0)])
+    monotony = [e for e in result.events if e.kind == "monotony"]
+    assert monotony, "λ(0) = 40 over 300 iterations must give a monotony event"
+    for event in monotony:
+        np.testing.assert_array_equal([event.x, event.y], result.poses[event.iteration, :2])
+        assert event.object == ""
+    first_onset = min(
+        (e.iteration for e in result.events if e.kind != "monotony"), default=math.inf
+    )
+    assert monotony[0].iteration <= max(40, first_onset + 40)
+
+
+def test_system0_never_has_a_monotony_event():
+    (result,) = run_batch([spec(3, 0, system="system0", iterations=300, lambda0=40.0)])
+    assert result.counts["monotonies"] == 0
+
+
+class CountingObserver:
+    def __init__(self):
+        self.begun = self.ended = 0
+        self.iterations = []
+        self.events = None
+
+    def begin(self, specs, world_spec, brain):
+        self.begun += 1
+        self.events = [[] for _ in specs]
+        assert world_spec.name == "empty"
+
+    def iteration(self, n, sims, obs, deltas, brain, events):
+        self.iterations.append(n)
+        assert obs["proximity"].shape == (len(sims), 67) and deltas.shape == (len(sims),)
+        for b, new in enumerate(events):
+            self.events[b].extend(new)
+
+    def end(self, results):
+        self.ended += 1
+
+
+def test_observer_sees_every_iteration_and_every_event(batch):
+    specs, results = batch
+    observer = CountingObserver()
+    observed = run_batch(specs[:2], observer=observer)
+    assert observer.begun == observer.ended == 1
+    assert observer.iterations == list(range(N))
+    assert observer.events == [r.events for r in observed]
+    for a, b in zip(observed, results[:2], strict=True):
+        same_run(a, b)  # observing changes nothing
+
+
+def test_a_failing_run_ends_alone(batch, monkeypatch):
+    specs, results = batch
+    real = antnav.world.Simulation
+
+    class Failing(real):
+        def act(self, delta):
+            if self._failing and self.iteration == 50:
+                raise RuntimeError("motor on fire")
+            super().act(delta)
+
+    def build(world_spec, drive, start):
+        sim = Failing(world_spec, drive=drive, start=start)
+        sim._failing = start == 1
+        return sim
+
+    monkeypatch.setattr(antnav.world, "Simulation", build)
+    out = run_batch(specs)
+    assert "motor on fire" in out[1].error and "iteration 50" in out[1].error
+    same_run(out[0], results[0])
+    same_run(out[2], results[2])
+
+
+def test_specs_of_a_batch_must_match():
+    with pytest.raises(ValueError, match="differs from spec 0"):
+        run_batch([spec(1, 0), spec(2, 0, system="system2")])
+    with pytest.raises(ValueError, match="no run specs"):
+        run_batch([])
+
+
+def test_bad_spec_values_are_named():
+    with pytest.raises(ValueError, match=r"RunSpec\.system"):
+        RunSpec("empty", "system7", "kinematic", 1, 0, 10, {})
+    with pytest.raises(ValueError, match=r"RunSpec\.iterations"):
+        RunSpec("empty", "system1", "kinematic", 1, 0, 0, {})
+    with pytest.raises(ValueError, match=r"RunSpec\.start"):
+        run_batch([spec(1, 7)])

@@ -1,0 +1,201 @@
+"""Suites end to end on tiny runs: every run written once and atomically, the same numbers
+whatever the workers, batches or backend, resume after kill -9, failures reported."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import antnav.world
+from antnav.runs import load_suite, run_suite
+from antnav.runs.results import is_done, read_summary
+from antnav.runs.schedule import SuiteStateError
+
+ROOT = Path(__file__).resolve().parents[2]
+
+TINY = """
+name = "tiny"
+world = "empty"
+systems = ["system1", "system2"]
+runs = 3
+iterations = {iterations}
+seed = 11
+batch_size = {batch_size}
+
+[reference]
+source = "made up"
+[reference.system1]
+collisions = 2
+captures = 1
+"""
+
+
+def tiny(tmp_path, iterations=80, batch_size=3, name="tiny.toml"):
+    path = tmp_path / name
+    path.write_text(TINY.format(iterations=iterations, batch_size=batch_size))
+    return path
+
+
+def run_files(out: Path) -> dict[str, bytes]:
+    """The deterministic files of every run (summary minus its timing fields)."""
+    files = {}
+    for run in sorted(out.glob("*/*/run_*")):
+        rel = str(run.relative_to(out))
+        files[rel + "/events.csv"] = (run / "events.csv").read_bytes()
+        files[rel + "/trajectory.npz"] = (run / "trajectory.npz").read_bytes()
+        summary = read_summary(run)
+        for key in ("wall_seconds", "robot_iterations_per_second", "batch_id", "batch_size"):
+            summary.pop(key)
+        files[rel + "/summary"] = json.dumps(summary, sort_keys=True).encode()
+    return files
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    """The tiny suite run in this process, one batch per system."""
+    tmp = tmp_path_factory.mktemp("serial")
+    out = tmp / "out"
+    outcome = run_suite(load_suite(tiny(tmp)), out, workers=1)
+    return out, outcome
+
+
+def test_suite_writes_every_run(serial):
+    out, outcome = serial
+    assert outcome.ok and outcome.finished == 6 and outcome.skipped == 0
+    runs = sorted(out.glob("empty/*/run_*"))
+    assert [str(r.relative_to(out)) for r in runs] == [
+        f"empty/{s}/run_{i:03d}" for s in ("system1", "system2") for i in range(3)
+    ]
+    assert all(is_done(r) for r in runs)
+    summary = read_summary(out / "empty/system2/run_002")
+    assert (summary["seed"], summary["start"], summary["run_index"]) == (13, 2, 2)
+    assert json.loads((out / "suite.json").read_text())["seeds"] == [11, 12, 13]
+    assert (out / "empty" / "world.json").is_file()
+    session = json.loads((out / "sessions.jsonl").read_text().splitlines()[-1])
+    assert session["runs_finished"] == 6 and session["robot_iterations"] == 6 * 80
+
+
+def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
+    out, _ = serial
+    other = tmp_path / "out"
+    # two worker processes and batches of one or two runs instead of one batch of three
+    outcome = run_suite(load_suite(tiny(tmp_path, batch_size=2)), other, workers=2)
+    assert outcome.ok
+    assert run_files(other) == run_files(out)
+
+
+def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
+    out, _ = serial
+    with pytest.raises(SuiteStateError, match="--resume"):
+        run_suite(load_suite(tiny(tmp_path)), out, workers=1)
+    with pytest.raises(SuiteStateError, match=r"different suite.*iterations"):
+        run_suite(load_suite(tiny(tmp_path, iterations=81)), out, workers=1, resume=True)
+    again = run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
+    assert again.finished == 0 and again.skipped == 6
+
+
+def test_resume_after_kill_gives_the_uninterrupted_results(serial, tmp_path):
+    out, _ = serial
+    # Batches of one, one after the other, long enough to be killed between two of them.
+    suite_file = tiny(tmp_path, iterations=80, batch_size=1)
+    killed = tmp_path / "killed"
+    command = [
+        sys.executable,
+        "-m",
+        "antnav.cli",
+        "suite",
+        str(suite_file),
+        "--out",
+        str(killed),
+        "--workers",
+        "1",
+        "--no-report",
+    ]
+    process = subprocess.Popen(
+        command,
+        cwd=tmp_path,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.monotonic() + 120
+    while not list(killed.glob("empty/*/run_*/summary.json")):
+        assert process.poll() is None, "the suite ended before it could be killed"
+        assert time.monotonic() < deadline
+        time.sleep(0.005)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    done = [r for r in killed.glob("empty/*/run_*") if is_done(r)]
+    assert 1 <= len(done) < 6, f"killed too late to test resume: {len(done)} runs done"
+    resumed = run_suite(load_suite(suite_file), killed, workers=1, resume=True)
+    assert resumed.ok and resumed.skipped == len(done) and resumed.finished == 6 - len(done)
+    assert run_files(killed) == run_files(out)
+
+
+def test_failing_runs_are_reported_and_the_others_go_on(tmp_path, monkeypatch):
+    real = antnav.world.Simulation
+
+    class Broken(real):
+        def act(self, delta):
+            if self.iteration == 30:
+                raise RuntimeError("wheel fell off")
+            super().act(delta)
+
+    def build(world_spec, drive, start):
+        return (Broken if start == 1 else real)(world_spec, drive=drive, start=start)
+
+    monkeypatch.setattr(antnav.world, "Simulation", build)
+    out = tmp_path / "out"
+    outcome = run_suite(load_suite(tiny(tmp_path)), out, workers=1)
+    assert sorted(outcome.failures) == ["empty/system1/run_001", "empty/system2/run_001"]
+    assert outcome.finished == 4
+    assert not is_done(out / "empty/system1/run_001")
+    assert "wheel fell off" in (out / "empty/system1/run_001/error.txt").read_text()
+    assert "empty/system2/run_001" in (out / "failures.txt").read_text()
+    # resume re-runs exactly the failed runs, which now succeed
+    monkeypatch.setattr(antnav.world, "Simulation", real)
+    again = run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
+    assert again.ok and again.finished == 2 and again.skipped == 4
+    assert not (out / "failures.txt").exists()
+
+
+def test_ray_backend_gives_the_local_numbers_on_the_smoke_suite(tmp_path):
+    try:
+        import ray  # noqa: F401
+    except ImportError:
+        pytest.skip("Ray is not installed (pip install 'antnav[ray]'); CI installs it")
+    smoke = load_suite(ROOT / "tasks" / "smoke.toml")
+    local = run_suite(smoke, tmp_path / "local", workers=2)
+    remote = run_suite(smoke, tmp_path / "ray", workers=2, backend="ray")
+    assert local.ok and remote.ok and remote.finished == len(smoke.planned_runs())
+    assert run_files(tmp_path / "ray") == run_files(tmp_path / "local")
+
+
+def test_unknown_backend_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="unknown backend 'slurm'"):
+        run_suite(load_suite(tiny(tmp_path)), tmp_path / "out", backend="slurm")
+    assert not (tmp_path / "out").exists()
+
+
+def test_suite_file_lines_are_what_the_docs_say():
+    # tasks/*.toml are the paper's experiments (MODEL §10)
+    table1 = load_suite(ROOT / "tasks" / "table1.toml")
+    assert (table1.worlds, table1.systems, table1.runs, table1.iterations) == (
+        ("empty",),
+        ("system1", "system2"),
+        30,
+        150000,
+    )
+    assert [p.spec.start for p in table1.planned_runs()[:4]] == [0, 1, 2, 0]
+    assert table1.reference["empty"]["system2"]["collisions"] == 84
+    table2 = load_suite(ROOT / "tasks" / "table2.toml")
+    assert table2.worlds == ("risky",) and table2.reference["risky"]["system1"]["runs"] == 22
+    cycles = load_suite(ROOT / "tasks" / "cycles.toml")
+    assert (cycles.systems, cycles.runs, cycles.iterations) == (("system0",), 38, 3000)
