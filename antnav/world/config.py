@@ -1,0 +1,112 @@
+"""World parameters: every value the paper gives (P) or the spec reconstructs (R) is a default.
+
+A suite file may override any field; :meth:`WorldConfig.from_dict` validates the overrides once,
+at the edge, and names the offending key.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from antnav.world.scale import SECONDS_PER_ITERATION
+
+
+@dataclasses.dataclass(frozen=True)
+class WorldConfig:
+    """Parameters of the world layer.
+
+    ============================  =========  ===========================================  =====
+    field                         default    meaning                                      tag
+    ============================  =========  ===========================================  =====
+    ``speed``                     0.28       v, u per iteration                           P
+    ``max_turn_deg``              15         |δ| limit, degrees per iteration             P
+    ``sensor_range``              8.0        R, ray range from the rim, u                 R3
+    ``contact_margin``            0.02       contact when distance ≤ this, u              R5
+    ``stop_short``                0.01       a blocked kinematic move stops this short, u R6
+    ``physics_timestep``          0.005      dynamic drive: MuJoCo step, s                R6
+    ``single_target_return``      500        lone target returns after, iterations        R8
+    ``proximity_noise``           0.0        σ of Gaussian noise on proximities           R10
+    ``noise_seed``                0          seed of that noise (not the run's seed)      R10
+    ============================  =========  ===========================================  =====
+    """
+
+    speed: float = 0.28
+    """v: distance moved per iteration, in u (MODEL P §1)."""
+    max_turn_deg: float = 15.0
+    """δ is clipped to [−max_turn_deg, +max_turn_deg] degrees (MODEL P §1)."""
+    sensor_range: float = 8.0
+    """R: range of the distance and colour rays, measured from the rim, in u (MODEL R3, R4)."""
+    contact_margin: float = 0.02
+    """A contact is a robot-object distance ≤ this many u (MODEL R5)."""
+    stop_short: float = 0.01
+    """A kinematic move that would overlap a repulsive object stops this many u short of it;
+    must be inside ``contact_margin`` so the next iteration senses the contact (MODEL R6)."""
+    physics_timestep: float = 0.005
+    """MuJoCo time step of the dynamic drive in s; an iteration is SECONDS_PER_ITERATION / this
+    many physics steps (MODEL R6)."""
+    single_target_return: int = 500
+    """With a single target, a consumed target comes back after this many iterations (MODEL R8)."""
+    proximity_noise: float = 0.0
+    """σ of zero-mean Gaussian noise added to the proximities of rays that hit something, then
+    clipped to [0, 1]; 0 turns noise off (MODEL R10)."""
+    noise_seed: int = 0
+    """Seed of the sensor noise generator, separate from the run's seed (MODEL R10)."""
+
+    def __post_init__(self) -> None:
+        def positive(name: str) -> None:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"world config: {name} must be a positive number, got {value!r}")
+
+        for name in ("speed", "max_turn_deg", "sensor_range", "contact_margin", "stop_short"):
+            positive(name)
+        positive("physics_timestep")
+        if self.stop_short >= self.contact_margin:
+            raise ValueError(
+                f"world config: stop_short ({self.stop_short} u) must be smaller than "
+                f"contact_margin ({self.contact_margin} u), or a blocked move is never sensed"
+            )
+        ratio = SECONDS_PER_ITERATION / self.physics_timestep
+        if abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(
+                f"world config: physics_timestep ({self.physics_timestep} s) must divide the "
+                f"iteration ({SECONDS_PER_ITERATION} s) into a whole number of steps"
+            )
+        if not isinstance(self.single_target_return, int) or self.single_target_return < 1:
+            raise ValueError(
+                "world config: single_target_return must be a positive integer, "
+                f"got {self.single_target_return!r}"
+            )
+        if not (math.isfinite(self.proximity_noise) and self.proximity_noise >= 0):
+            raise ValueError(
+                f"world config: proximity_noise must be ≥ 0, got {self.proximity_noise!r}"
+            )
+        if not isinstance(self.noise_seed, int):
+            raise ValueError(
+                f"world config: noise_seed must be an integer, got {self.noise_seed!r}"
+            )
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per iteration in the dynamic drive (MODEL R6)."""
+        return round(SECONDS_PER_ITERATION / self.physics_timestep)
+
+    @classmethod
+    def from_dict(cls, values: Mapping[str, Any] | None) -> WorldConfig:
+        """Build from a plain mapping (a suite file's table); unknown keys are an error."""
+        values = dict(values or {})
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ValueError(
+                f"world config: unknown key(s) {', '.join(map(repr, unknown))}; "
+                f"known keys: {', '.join(sorted(known))}"
+            )
+        return cls(**values)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain dict of every field (for results and logs)."""
+        return dataclasses.asdict(self)

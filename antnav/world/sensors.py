@@ -1,0 +1,205 @@
+"""The 67-position sensor fan: distance, colour and contact per position (MODEL P §1, R3–R5).
+
+All 67 rays are radial, so one ``mujoco.mj_multiRay`` call from the disc centre casts them;
+the distance from the rim is then the hit distance minus r. The robot's own geoms (disc,
+wheels, caster) are in geom group 3, which the rays' geom-group mask leaves out, and the
+chassis body is excluded too; consumed targets are moved out of the world (antnav.world.events).
+"""
+
+from __future__ import annotations
+
+import colorsys
+import math
+
+import mujoco
+import numpy as np
+
+from antnav.world.scale import metres, units
+
+N_SENSORS = 67
+"""Sensor positions on the front half of the rim (MODEL P §1)."""
+BEARINGS_DEG = -90.0 + np.arange(N_SENSORS) * 180.0 / (N_SENSORS - 1)
+"""θ_i = −90° + i·180°/66, from the heading, positive to the left (MODEL P §1)."""
+BEARINGS_RAD = np.radians(BEARINGS_DEG)
+RAY_GEOM_GROUPS = np.array([1, 1, 0, 0, 0, 0], dtype=np.uint8)
+"""Groups the rays see: 0 repulsive, 1 attractive; not 2 (floor, visual) nor 3 (robot)."""
+
+_STEP = math.pi / (N_SENSORS - 1)
+
+
+def colour_code(rgba) -> float:
+    """c = 0.2 + 0.8·hue, hue the HSV hue in [0, 1) of an rgba colour (MODEL R4).
+
+    Blue (hue 2/3) gives 0.7333…, yellow (hue 1/6) 0.3333…; c = 0 means 'nothing seen' and is
+    never a colour's code.
+    """
+    hue, _, _ = colorsys.rgb_to_hsv(float(rgba[0]), float(rgba[1]), float(rgba[2]))
+    return 0.2 + 0.8 * hue
+
+
+def contact_position(bearing: float) -> int:
+    """Index of the sensor position nearest a contact bearing in radians (MODEL R5).
+
+    The bearing is measured from the heading, positive to the left, any range; bearings
+    behind ±90° go to the end positions 0 (right) and 66 (left).
+    """
+    wrapped = math.remainder(bearing, 2.0 * math.pi)
+    clipped = min(max(wrapped, -0.5 * math.pi), 0.5 * math.pi)
+    return round((clipped + 0.5 * math.pi) / _STEP)
+
+
+class Sensors:
+    """Preallocated sensor state of one robot: rays (MODEL R3, R4) and contacts (MODEL R5).
+
+    ``cast`` and ``touch`` write into the arrays ``proximity``, ``colour``,
+    ``contact_repulsive`` and ``contact_attractive`` (each (67,) float64); the caller copies
+    them out. They work on any (MjModel, MjData) pair built by antnav.world.assembly, so the
+    dm-control Task and the fast Simulation share them.
+    """
+
+    def __init__(self, index, sensor_range_u: float, contact_margin_u: float, noise=None):
+        self.index = index
+        self.range_m = metres(sensor_range_u)
+        self.radius_m = index.radius_m
+        self.margin_m = metres(contact_margin_u)
+        self.cutoff_m = self.radius_m + self.range_m
+        self.noise = noise  # (sigma, np.random.Generator) or None: MODEL R10
+        n = N_SENSORS
+        self._base = np.column_stack([np.cos(BEARINGS_RAD), np.sin(BEARINGS_RAD)])
+        self._rotation = np.empty((2, 2))
+        self._vec = np.zeros((n, 3))
+        self._vec_xy = self._vec[:, :2]
+        self._vec_flat = self._vec.reshape(-1)
+        self._point = np.zeros(3)
+        self.geom_id = np.full(n, -1, dtype=np.int32)
+        self.hit_m = np.full(n, -1.0)
+        """Distance from the disc centre to the hit, m; −1 when the ray hits nothing."""
+        self._valid = np.zeros(n)
+        self._unseen = np.zeros(n, dtype=bool)
+        self.proximity = np.zeros(n)
+        self.colour = np.zeros(n)
+        self.contact_repulsive = np.zeros(n)
+        self.contact_attractive = np.zeros(n)
+        # p = 1 − (hit − r)/R as one multiply-add
+        self._p_scale = -1.0 / self.range_m
+        self._p_offset = 1.0 + self.radius_m / self.range_m
+        self._touching = False
+        self._geom_class = index.geom_class.tolist()
+        self._geom_target = index.geom_target.tolist()
+        self.near_repulsive: list[int] = []
+        """Repulsive geoms listed by the last ``touch``: all the next move could reach (R6)."""
+        self.touched_targets: list[int] = []
+        self.repulsive_object: int = -1
+        """Nearest repulsive geom in contact at the last ``touch``, −1 for none (MODEL R7)."""
+
+    def cast(self, model, data, x: float, y: float, z: float, heading: float) -> None:
+        """Cast the 67 rays from the disc centre (x, y, z m, heading rad) (MODEL R3, R4).
+
+        p_i = max(0, 1 − d_i/R) with d_i = hit − r the distance from the rim; 0 when nothing
+        is hit within R. c_i = the hit geom's colour code, 0 when nothing is within R.
+        """
+        cos_h, sin_h = math.cos(heading), math.sin(heading)
+        rotation = self._rotation
+        rotation[0, 0] = cos_h
+        rotation[0, 1] = sin_h
+        rotation[1, 0] = -sin_h
+        rotation[1, 1] = cos_h
+        np.matmul(self._base, rotation, out=self._vec_xy)
+        point = self._point
+        point[0] = x
+        point[1] = y
+        point[2] = z
+        mujoco.mj_multiRay(
+            model,
+            data,
+            point,
+            self._vec_flat,
+            RAY_GEOM_GROUPS,
+            1,
+            self.index.chassis_body,
+            self.geom_id,
+            self.hit_m,
+            None,
+            N_SENSORS,
+            self.cutoff_m,
+        )
+        p = self.proximity
+        np.multiply(self.hit_m, self._p_scale, out=p)
+        p += self._p_offset
+        np.maximum(p, 0.0, out=p)
+        np.minimum(p, 1.0, out=p)
+        # A miss reports hit = −1, which the lines above turned into p = 1: zero it.
+        np.greater_equal(self.geom_id, 0, out=self._valid, casting="unsafe")
+        p *= self._valid
+        np.less_equal(p, 0.0, out=self._unseen)
+        # Geom id −1 reads the table's last entry, 0.
+        np.take(self.index.colour_table, self.geom_id, out=self.colour)
+        np.copyto(self.colour, 0.0, where=self._unseen)
+        if self.noise is not None:
+            sigma, rng = self.noise
+            seen = ~self._unseen
+            p[seen] += rng.normal(0.0, sigma, N_SENSORS)[seen]
+            np.clip(p, 0.0, 1.0, out=p)
+
+    def touch(self, data, x: float, y: float, heading: float) -> None:
+        """Contact flags per position from the contacts listed in ``data`` (MODEL R5).
+
+        A contact is a listed disc-object pair with distance ≤ the contact margin; its point's
+        bearing picks the position (:func:`contact_position`), its geom's class the array.
+        Also lists the repulsive geoms within the disc's gap (``near_repulsive``, MODEL R6),
+        the nearest repulsive geom touched and the targets touched (MODEL R7).
+        """
+        if self._touching:
+            self.contact_repulsive.fill(0.0)
+            self.contact_attractive.fill(0.0)
+            self._touching = False
+        self.touched_targets = []
+        self.repulsive_object = -1
+        self.near_repulsive = []
+        ncon = data.ncon
+        if ncon == 0:
+            return
+        # A handful of contacts at most: plain Python beats numpy on arrays this small.
+        contact = data.contact
+        chassis = self.index.chassis_geom
+        geom_class = self._geom_class
+        margin = self.margin_m
+        touching = []
+        pairs = zip(contact.geom.tolist(), contact.dist.tolist(), strict=True)
+        for k, ((g1, g2), dist) in enumerate(pairs):
+            if g1 == chassis:
+                other = g2
+            elif g2 == chassis:
+                other = g1
+            else:
+                continue
+            cls = geom_class[other]
+            if cls == 1 and other not in self.near_repulsive:
+                self.near_repulsive.append(other)
+            if cls and dist <= margin:
+                touching.append((k, other, cls, dist))
+        if not touching:
+            return
+        self._touching = True
+        pos = contact.pos
+        nearest = math.inf
+        for k, other, cls, dist in touching:
+            bearing = math.atan2(pos[k, 1] - y, pos[k, 0] - x) - heading
+            i = contact_position(bearing)
+            if cls == 1:
+                self.contact_repulsive[i] = 1.0
+                if dist < nearest:
+                    nearest = dist
+                    self.repulsive_object = other
+            else:
+                self.contact_attractive[i] = 1.0
+                target = self._geom_target[other]
+                if target not in self.touched_targets:
+                    self.touched_targets.append(target)
+        self.touched_targets.sort()
+
+    def distances_u(self) -> np.ndarray:
+        """(67,) distances from the rim to the hits, u; inf when nothing is within R (MODEL R3)."""
+        d = units(self.hit_m - self.radius_m)
+        d[(self.geom_id < 0) | (d >= units(self.range_m))] = np.inf
+        return np.maximum(d, 0.0)

@@ -1,0 +1,357 @@
+"""Worlds: an MJCF file chosen by name or path, validated once, described for drawing (MODEL R9).
+
+World-file conventions (``models/worlds/*.xml`` and a user's own file):
+
+- lengths in metres at the scale of MODEL R1 (1 u = 0.1 m);
+- each geom's object class (MODEL R5) comes from its default class: the geom's ``class``, else
+  the ``childclass`` of its nearest body that has one, counting every class it is nested in;
+  a class named ``repulsive`` or ``attractive`` decides. Without one, the geom's name (else its
+  body's name) decides by prefix: ``wall``, ``obstacle``, ``repulsive`` / ``target``,
+  ``attractive``. Never the colour;
+- targets are mocap bodies, one target per body (MODEL R8); repulsive objects are static;
+- every object crosses the robot's sensor plane; the floor is a plane geom; other geoms must be
+  visual only (``contype="0" conaffinity="0"``);
+- three start poses ``<custom><numeric name="start_K" data="x y heading"/>``, K = 0, 1, 2,
+  x and y in metres, heading in degrees counter-clockwise from +x (MODEL R9).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+from dm_control import mjcf
+from scipy.spatial import ConvexHull
+
+from antnav.world.robot import MODELS_DIR
+from antnav.world.scale import units
+
+WORLDS_DIR = MODELS_DIR / "worlds"
+REPULSIVE = "repulsive"
+ATTRACTIVE = "attractive"
+REPULSIVE_PREFIXES = ("repulsive", "wall", "obstacle")
+ATTRACTIVE_PREFIXES = ("attractive", "target")
+N_STARTS = 3
+"""Start poses per world; run i starts at pose i mod 3 (MODEL R9)."""
+
+
+class WorldError(ValueError):
+    """A world that cannot be used; the message names the file and the problem."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class WorldObject:
+    """One repulsive geom or one target (mocap body), for drawing.
+
+    ``footprint`` is the closed top-view outline, (N, 2) in u, world frame (first point
+    repeated last); for a target it is the outline at its initial place.
+    """
+
+    name: str
+    cls: str
+    footprint: np.ndarray
+    rgba: tuple[float, float, float, float]
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class WorldSpec:
+    """A validated world (MODEL R9): what runs, figures and recordings need to know of it."""
+
+    name: str
+    path: Path
+    starts: list[tuple[float, float, float]]
+    """(x u, y u, heading degrees) per start pose, three of them (MODEL R9)."""
+    objects: list[WorldObject]
+    bounds: tuple[float, float, float, float]
+    """xmin, xmax, ymin, ymax of all objects, in u."""
+
+    @property
+    def target_names(self) -> list[str]:
+        """Names of the targets (attractive objects) in spec order (MODEL R8)."""
+        return [o.name for o in self.objects if o.cls == ATTRACTIVE]
+
+
+def known_worlds() -> list[str]:
+    """Names of the worlds shipped in ``models/worlds``."""
+    return sorted(p.stem for p in WORLDS_DIR.glob("*.xml"))
+
+
+def resolve_world(world: str | Path) -> Path:
+    """The MJCF file of ``world``: a name in ``models/worlds`` or a path (MODEL R9)."""
+    text = str(world)
+    is_path = isinstance(world, Path) or "/" in text or text.endswith(".xml")
+    if is_path:
+        path = Path(world).expanduser()
+        if not path.is_file():
+            raise WorldError(f"world file {path} does not exist")
+        return path.resolve()
+    path = WORLDS_DIR / f"{text}.xml"
+    if not path.is_file():
+        raise WorldError(
+            f"unknown world {text!r}: known worlds are {', '.join(known_worlds())} "
+            f"(files in {WORLDS_DIR}); or give the path of an MJCF world file"
+        )
+    return path
+
+
+def read_mjcf(path: Path):
+    """Parse a world file into a dm_control ``mjcf`` tree; any failure names the file."""
+    try:
+        return mjcf.from_path(str(path))
+    except Exception as error:  # lxml, schema and attribute errors all mean: not usable MJCF
+        raise WorldError(f"{path}: cannot read the MJCF: {error}") from error
+
+
+def _class_names(element) -> list[str]:
+    """Default-class names that apply to a geom, nearest first (its class, then its parents)."""
+    dclass = element.dclass
+    node = element.parent
+    while dclass is None and node is not None and node.tag == "body":
+        dclass = node.childclass
+        node = node.parent
+    names = []
+    while dclass is not None and dclass.tag == "default":
+        if dclass.dclass is not None:
+            names.append(dclass.dclass)
+        dclass = dclass.parent
+    return names
+
+
+def _prefix_class(name: str | None) -> str | None:
+    if not name:
+        return None
+    lowered = name.lower()
+    if lowered.startswith(REPULSIVE_PREFIXES):
+        return REPULSIVE
+    if lowered.startswith(ATTRACTIVE_PREFIXES):
+        return ATTRACTIVE
+    return None
+
+
+def object_class(geom) -> str | None:
+    """Object class of a world geom from its default class or name, never its colour (MODEL R5).
+
+    Returns ``"repulsive"``, ``"attractive"`` or None (floor, visual geoms).
+    """
+    for name in _class_names(geom):
+        if name in (REPULSIVE, ATTRACTIVE):
+            return name
+    by_name = _prefix_class(geom.name)
+    if by_name is None and geom.parent.tag == "body":
+        by_name = _prefix_class(geom.parent.name)
+    return by_name
+
+
+def classify(root, path: Path) -> list[tuple[object, str | None]]:
+    """Every world geom with its class (MODEL R5); unclassifiable collidable geoms are an error."""
+    result = []
+    for geom in root.find_all("geom"):
+        cls = object_class(geom)
+        if cls is None and not _is_floor(geom) and not _is_visual(geom):
+            label = geom.name or f"an unnamed geom in body {geom.parent.name!r}"
+            raise WorldError(
+                f"{path}: geom {label} is neither repulsive nor attractive: give it (or its "
+                f"body) class 'repulsive' or 'attractive', or a name starting with one of "
+                f"{', '.join(REPULSIVE_PREFIXES + ATTRACTIVE_PREFIXES)}; "
+                f"or make it visual only with contype='0' conaffinity='0'"
+            )
+        result.append((geom, cls))
+    return result
+
+
+def _resolved(geom, attribute: str):
+    """A geom attribute as MuJoCo resolves it: the geom's own, else its default classes'."""
+    value = getattr(geom, attribute)
+    if value is not None:
+        return value
+    dclass = geom.dclass
+    node = geom.parent
+    while dclass is None and node is not None and node.tag == "body":
+        dclass = node.childclass
+        node = node.parent
+    while dclass is not None and dclass.tag == "default":
+        if dclass.geom is not None and getattr(dclass.geom, attribute) is not None:
+            return getattr(dclass.geom, attribute)
+        dclass = dclass.parent
+    root_default = geom.root.default
+    if root_default.geom is not None and getattr(root_default.geom, attribute) is not None:
+        return getattr(root_default.geom, attribute)
+    return None
+
+
+def _is_floor(geom) -> bool:
+    return _resolved(geom, "type") == "plane"
+
+
+def _is_visual(geom) -> bool:
+    contype = _resolved(geom, "contype")
+    conaffinity = _resolved(geom, "conaffinity")
+    return contype == 0 and conaffinity == 0
+
+
+def read_starts(model, path: Path) -> list[tuple[float, float, float]]:
+    """The world's start poses from ``<numeric name="start_K">`` as (x u, y u, heading deg)."""
+    found: dict[int, np.ndarray] = {}
+    for i in range(model.nnumeric):
+        name = model.numeric(i).name
+        if not name.startswith("start"):
+            continue
+        suffix = name[len("start_") :]
+        if not name.startswith("start_") or not suffix.isdigit() or int(suffix) >= N_STARTS:
+            raise WorldError(
+                f"{path}: start pose {name!r} is not one of "
+                f"{', '.join(f'start_{k}' for k in range(N_STARTS))}"
+            )
+        found[int(suffix)] = np.asarray(model.numeric(i).data, dtype=float)
+    missing = [f"start_{k}" for k in range(N_STARTS) if k not in found]
+    if missing:
+        raise WorldError(
+            f"{path}: missing start pose(s) {', '.join(missing)}: declare "
+            f'<custom><numeric name="start_K" data="x y heading"/></custom> for K = '
+            f"{', '.join(map(str, range(N_STARTS)))} (x, y in metres, heading in degrees)"
+        )
+    starts = []
+    for k in range(N_STARTS):
+        data = found[k]
+        if data.shape != (3,) or not np.all(np.isfinite(data)):
+            raise WorldError(
+                f"{path}: start pose 'start_{k}' must be three finite numbers "
+                f'"x y heading" (metres, metres, degrees), got {data.tolist()}'
+            )
+        starts.append((units(float(data[0])), units(float(data[1])), float(data[2])))
+    return starts
+
+
+_CIRCLE = np.linspace(0.0, 2.0 * math.pi, 48, endpoint=False)
+_SPHERE = np.array(
+    [
+        (math.cos(a) * math.cos(b), math.sin(a) * math.cos(b), math.sin(b))
+        for a in _CIRCLE[::2]
+        for b in np.linspace(-math.pi / 2, math.pi / 2, 13)
+    ]
+)
+
+
+def geom_points(model, data, geom_id: int) -> np.ndarray:
+    """Points of a geom's surface (M, 3) in metres, world frame, enough for its convex hull."""
+    import mujoco
+
+    size = model.geom_size[geom_id]
+    kind = model.geom_type[geom_id]
+    if kind == mujoco.mjtGeom.mjGEOM_BOX:
+        signs = np.array([(i, j, k) for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], float)
+        local = signs * size
+    elif kind == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        ring = np.column_stack([np.cos(_CIRCLE), np.sin(_CIRCLE)]) * size[0]
+        local = np.vstack(
+            [np.column_stack([ring, np.full(len(ring), z)]) for z in (-size[1], size[1])]
+        )
+    elif kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+        local = _SPHERE * size[0]
+    elif kind == mujoco.mjtGeom.mjGEOM_ELLIPSOID:
+        local = _SPHERE * size
+    elif kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        ball = _SPHERE * size[0]
+        offset = np.array([0.0, 0.0, size[1]])
+        local = np.vstack([ball - offset, ball + offset])
+    elif kind == mujoco.mjtGeom.mjGEOM_MESH:
+        mesh = model.geom_dataid[geom_id]
+        start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        local = model.mesh_vert[start : start + count].astype(float)
+    else:
+        raise ValueError(f"geom type {mujoco.mjtGeom(kind).name} cannot be an object")
+    rotation = data.geom_xmat[geom_id].reshape(3, 3)
+    return local @ rotation.T + data.geom_xpos[geom_id]
+
+
+def outline(points_m: np.ndarray) -> np.ndarray:
+    """Closed convex top-view outline (N+1, 2) in u of points given in metres."""
+    xy = units(points_m[:, :2])
+    hull = ConvexHull(xy)
+    ring = xy[hull.vertices]
+    return np.vstack([ring, ring[:1]])
+
+
+def load_world(world: str | Path) -> WorldSpec:
+    """Load and validate a world by name (``models/worlds/<name>.xml``) or path (MODEL R9).
+
+    Raises :class:`WorldError` (a ``ValueError``) naming the file and the problem: unknown
+    name, missing file, MJCF that does not parse or compile, no targets, no repulsive
+    objects, a geom of no class, a target that is not a mocap body, an object that misses the
+    sensor plane, a malformed or overlapping start pose.
+    """
+    from antnav.world.assembly import build_model
+
+    path = resolve_world(world)
+    model, index = build_model(path, drive="kinematic")
+    import mujoco
+
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    starts = read_starts(model, path)
+
+    z_sensor = float(data.site_xpos[index.sensor_site][2])
+    objects: list[WorldObject] = []
+    for geom_id in index.repulsive_geoms:
+        name = index.geom_names[geom_id]
+        points = _object_points(model, data, geom_id, name, path, z_sensor)
+        objects.append(
+            WorldObject(name, REPULSIVE, outline(points), tuple(index.geom_rgba[geom_id]))
+        )
+    for target, name in enumerate(index.target_names):
+        geoms = [g for g in index.attractive_geoms if index.geom_target[g] == target]
+        points = np.vstack([_object_points(model, data, g, name, path, z_sensor) for g in geoms])
+        objects.append(
+            WorldObject(name, ATTRACTIVE, outline(points), tuple(index.geom_rgba[geoms[0]]))
+        )
+    rings = np.vstack([o.footprint for o in objects])
+    bounds = (
+        float(rings[:, 0].min()),
+        float(rings[:, 0].max()),
+        float(rings[:, 1].min()),
+        float(rings[:, 1].max()),
+    )
+    _check_starts(model, data, index, starts, bounds, path)
+    return WorldSpec(path.stem, path, starts, objects, bounds)
+
+
+def _object_points(model, data, geom_id, name, path, z_sensor) -> np.ndarray:
+    try:
+        points = geom_points(model, data, geom_id)
+    except ValueError as error:
+        raise WorldError(f"{path}: object {name!r}: {error}") from error
+    if not points[:, 2].min() <= z_sensor <= points[:, 2].max():
+        raise WorldError(
+            f"{path}: object {name!r} spans z = {points[:, 2].min():.3f} .. "
+            f"{points[:, 2].max():.3f} m and misses the robot's sensor plane at "
+            f"z = {z_sensor:.3f} m: the rays would never see it"
+        )
+    return points
+
+
+def _check_starts(model, data, index, starts, bounds, path) -> None:
+    """Each start pose lies inside the world and leaves the robot clear of repulsive objects."""
+    import mujoco
+
+    from antnav.world.drive import place_robot
+
+    xmin, xmax, ymin, ymax = bounds
+    for k, (x, y, heading) in enumerate(starts):
+        if not (xmin < x < xmax and ymin < y < ymax):
+            raise WorldError(
+                f"{path}: start pose 'start_{k}' at ({x:g}, {y:g}) u lies outside the world "
+                f"bounds x {xmin:g}..{xmax:g}, y {ymin:g}..{ymax:g} u"
+            )
+        place_robot(model, data, index, x, y, math.radians(heading))
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_collision(model, data)
+        for c in range(data.ncon):
+            contact = data.contact[c]
+            other = contact.geom[1] if contact.geom[0] == index.chassis_geom else contact.geom[0]
+            if index.geom_class[other] == 1 and contact.dist < 0:
+                raise WorldError(
+                    f"{path}: start pose 'start_{k}' at ({x:g}, {y:g}) u puts the robot "
+                    f"inside repulsive object {index.geom_names[other]!r}"
+                )
