@@ -41,6 +41,10 @@ def run_batch(
 ) -> list[RunResult]:
     """Step the runs ``specs`` in lockstep and return one RunResult per spec, in order.
 
+    One iteration (MODEL §9): every Simulation senses (events of the world, MODEL R7), the
+    brain steps all rows, a monotony event (MODEL P §6) becomes an Event at the pose sensed
+    that iteration, every Simulation acts.
+
     observer: the recording hook (docs/ARCHITECTURE.md): begin(specs, world_spec, brain),
         iteration(n, sims, obs, deltas, brain, events), end(results).
     progress: called with the number of iterations done, about PROGRESS_CALLS times.

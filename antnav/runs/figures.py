@@ -1,4 +1,4 @@
-"""The paper's kinds of figures, drawn from saved results (never by re-running).
+"""The paper's kinds of figures, drawn from saved results (never by re-running) (MODEL §10).
 
 Visual key (the paper's): repulsive objects blue, attractive objects yellow, the
 trajectory black, collisions small green circles, captures red circles (Figs. 1, 5,

@@ -131,7 +131,11 @@ class Suite:
         }
 
     def planned_runs(self) -> list[PlannedRun]:
-        """Every run of the suite, world by world, system by system, in run order."""
+        """Every run of the suite, world by world, system by system, in run order.
+
+        Run i of every system starts at pose i mod 3 (or ``starts[i mod len]``) and has seed
+        ``seeds[i]``, so run i of two systems is a seed-paired comparison (MODEL R9, R10).
+        """
         planned = []
         for world, label, n_starts in zip(
             self.worlds, self.world_labels, self.world_start_counts, strict=True

@@ -67,7 +67,8 @@ def paper_ratio(paper_a: dict, paper_b: dict, metric: str) -> float | None:
 
 
 def markdown_table(rows: list[Row], metrics=METRICS) -> str:
-    """Per system: runs, then for each metric ours (mean ± sd [95% CI]) and the paper's mean."""
+    """Per system: runs, then for each metric ours (mean ± sd [95% CI]) and the paper's mean
+    (MODEL §10, the layout of the paper's Tables I and II)."""
     header = ["system", "runs (paper)"]
     for metric in metrics:
         header += [f"{metric}: mean ± sd [95% CI]", "paper"]
