@@ -199,3 +199,18 @@ def test_suite_file_lines_are_what_the_docs_say():
     assert table2.worlds == ("risky",) and table2.reference["risky"]["system1"]["runs"] == 22
     cycles = load_suite(ROOT / "tasks" / "cycles.toml")
     assert (cycles.systems, cycles.runs, cycles.iterations) == (("system0",), 38, 3000)
+
+
+def test_recorded_run_gets_its_recording_and_the_same_numbers(serial, tmp_path):
+    out, _ = serial
+    path = tiny(tmp_path)
+    path.write_text(path.read_text().replace("batch_size = 3", "batch_size = 3\nrecord = [1]"))
+    recorded = tmp_path / "recorded"
+    outcome = run_suite(load_suite(path), recorded, workers=1)
+    assert outcome.ok
+    for system in ("system1", "system2"):
+        rrd = recorded / "empty" / system / "run_001" / "run.rrd"
+        assert rrd.is_file() and rrd.stat().st_size > 0
+        assert not (recorded / "empty" / system / "run_000" / "run.rrd").exists()
+        assert read_summary(rrd.parent)["batch_size"] == 1  # recorded alone
+    assert run_files(recorded) == run_files(out)
