@@ -17,7 +17,7 @@ from antnav.world.assembly import ModelIndex, build_model, candidate_gap, index_
 from antnav.world.config import WorldConfig
 from antnav.world.drive import DynamicDrive, KinematicDrive, clip_turn, place_robot, robot_pose
 from antnav.world.events import Event, EventBook
-from antnav.world.scale import METRES_PER_UNIT, metres
+from antnav.world.scale import UNITS_PER_METRE, metres
 from antnav.world.sensors import Sensors
 from antnav.world.worlds import WorldSpec
 
@@ -135,8 +135,8 @@ class Simulation:
         if sensors.repulsive_object >= 0 or sensors.touched_targets:
             self.events = self._book.update(
                 self.iteration,
-                x / METRES_PER_UNIT,
-                y / METRES_PER_UNIT,
+                x * UNITS_PER_METRE,
+                y * UNITS_PER_METRE,
                 sensors.repulsive_object,
                 sensors.touched_targets,
             )
@@ -192,7 +192,7 @@ class Simulation:
             x, y, heading = self._x, self._y, self._heading
         else:
             x, y, heading = robot_pose(self.data, self.index)
-        return np.array([x / METRES_PER_UNIT, y / METRES_PER_UNIT, heading])
+        return np.array([x * UNITS_PER_METRE, y * UNITS_PER_METRE, heading])
 
     @property
     def distances(self) -> np.ndarray:

@@ -1,0 +1,202 @@
+"""The reward-free dm-control Task: the robot (an Entity) in a world (an Arena) (MODEL §1, §9).
+
+It drives the same :class:`~antnav.world.simulation.Simulation` code as the fast path, bound to
+the composer physics, so both give the same trajectory for the same commands.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import numpy as np
+from dm_control import composer
+from dm_control.composer.observation import observable
+from dm_env import specs
+
+from antnav.world.assembly import assemble
+from antnav.world.config import WorldConfig
+from antnav.world.events import Event
+from antnav.world.scale import SECONDS_PER_ITERATION
+from antnav.world.sensors import N_SENSORS
+from antnav.world.simulation import DRIVES, OBSERVATION_KEYS, Simulation
+from antnav.world.worlds import WorldSpec, load_world
+
+
+class NavigationTask(composer.Task):
+    """One episode of ``iterations`` iterations of the robot in a world, with no reward.
+
+    **Description.** The paper's world (MODEL §1): each step is one iteration (MODEL §9):
+    the action turns the robot by δ and moves it (drive ``kinematic`` or ``dynamic``,
+    MODEL R6), then it senses and the world's events are found (MODEL R7, R8).
+
+    **Action.** One float, δ in degrees (positive = left), bounded [−15, 15]; values outside
+    are clipped (MODEL P §1), NaN or ±inf raise ValueError.
+
+    **Observation.**
+
+    ======================  =======  ==========================================================
+    key                     shape    meaning
+    ======================  =======  ==========================================================
+    ``proximity``           (67,)    p_i = max(0, 1 − d_i/R) (MODEL R3)
+    ``colour``              (67,)    c_i = 0.2 + 0.8·hue, 0 when nothing is in range (R4)
+    ``contact_repulsive``   (67,)    1 where a repulsive object touches position i (R5)
+    ``contact_attractive``  (67,)    1 where a target touches position i (R5)
+    ``pose``                (3,)     x u, y u, heading rad; for logging, not for the brain
+    ``collisions``          ()       collision events this step (MODEL R7)
+    ``captures``            ()       capture events this step (MODEL R7)
+    ======================  =======  ==========================================================
+
+    **Reward and discount.** Reward 0 and discount 1 at every step: the world gives facts,
+    not rewards. The step's events are ``task.events`` (a list of
+    :class:`~antnav.world.events.Event`), the episode's ``task.episode_events``.
+
+    **Episode end.** After ``iterations`` steps (a time limit, so discount stays 1).
+
+    **Arguments.**
+
+    ==============  ===================  ==========  =========================================
+    name            type                 default     meaning
+    ==============  ===================  ==========  =========================================
+    ``world``       str | Path | spec    "empty"     world name, MJCF path or WorldSpec (R9)
+    ``drive``       str                  kinematic   "kinematic" or "dynamic" (MODEL R6)
+    ``iterations``  int                  1000        steps per episode
+    ``start``       int                  0           start pose index (MODEL R9)
+    ``config``      WorldConfig          defaults    world parameters
+    ==============  ===================  ==========  =========================================
+    """
+
+    def __init__(
+        self,
+        world: str | WorldSpec = "empty",
+        drive: str = "kinematic",
+        iterations: int = 1000,
+        start: int = 0,
+        config: WorldConfig | None = None,
+    ):
+        if drive not in DRIVES:
+            raise ValueError(f"drive must be one of {', '.join(DRIVES)}, got {drive!r}")
+        if not isinstance(iterations, (int, np.integer)) or iterations < 1:
+            raise ValueError(f"iterations must be a positive integer, got {iterations!r}")
+        self.spec = world if isinstance(world, WorldSpec) else load_world(world)
+        if not isinstance(start, (int, np.integer)) or not 0 <= start < len(self.spec.starts):
+            raise ValueError(
+                f"start must be an index into the {len(self.spec.starts)} start poses of "
+                f"world {self.spec.name!r} ({self.spec.path}), got {start!r}"
+            )
+        self.drive = drive
+        self.iterations = int(iterations)
+        self.start = int(start)
+        self.config = config or WorldConfig()
+        self._arena, self._robot = assemble(self.spec.path, drive, self.config)
+        physics_timestep = (
+            self.config.physics_timestep if drive == "dynamic" else SECONDS_PER_ITERATION
+        )
+        self.set_timesteps(
+            control_timestep=SECONDS_PER_ITERATION, physics_timestep=physics_timestep
+        )
+        self.sim: Simulation | None = None
+        self.events: list[Event] = []
+        self.episode_events: list[Event] = []
+        self._obs = {key: np.zeros(N_SENSORS) for key in OBSERVATION_KEYS}
+        self._pose = np.zeros(3)
+        self._counts = {"collisions": np.array(0.0), "captures": np.array(0.0)}
+        self._task_observables = collections.OrderedDict()
+        for key in OBSERVATION_KEYS:
+            self._task_observables[key] = observable.Generic(self._reader(self._obs, key))
+        self._task_observables["pose"] = observable.Generic(lambda physics: self._pose)
+        for key in self._counts:
+            self._task_observables[key] = observable.Generic(self._reader(self._counts, key))
+        for obs in self._task_observables.values():
+            obs.enabled = True
+
+    @staticmethod
+    def _reader(store: dict, key: str):
+        return lambda physics: store[key]
+
+    @property
+    def root_entity(self):
+        return self._arena
+
+    @property
+    def robot(self):
+        """The robot Entity (MODEL R2)."""
+        return self._robot
+
+    @property
+    def task_observables(self):
+        return self._task_observables
+
+    def action_spec(self, physics):
+        """δ in degrees, one bounded float (MODEL P §1)."""
+        limit = self.config.max_turn_deg
+        return specs.BoundedArray(
+            shape=(1,), dtype=np.float64, minimum=[-limit], maximum=[limit], name="delta"
+        )
+
+    def initialize_episode(self, physics, random_state):
+        # Each composer substep must be a whole mj_step: the world's sensing calls
+        # mj_collision between steps, which a split (legacy) step would not survive.
+        physics.legacy_step = False
+        self.sim = Simulation.bound_to(
+            self.spec, physics.model.ptr, physics.data.ptr, self.drive, self.start, self.config
+        )
+        self.episode_events = []
+        self._observe()
+
+    def before_step(self, physics, action, random_state):
+        values = np.asarray(action, dtype=np.float64).reshape(-1)
+        if values.shape != (1,):
+            raise ValueError(f"action must be one float δ (degrees), got shape {values.shape}")
+        self.sim.act(values[0])
+
+    def after_step(self, physics, random_state):
+        self._observe()
+
+    def _observe(self) -> None:
+        self.sim.sense(out=self._obs)
+        self._pose[...] = self.sim.pose
+        self.events = list(self.sim.events)
+        self.episode_events.extend(self.events)
+        kinds = [event.kind for event in self.events]
+        self._counts["collisions"][...] = kinds.count("collision")
+        self._counts["captures"][...] = kinds.count("capture")
+
+    def get_reward(self, physics) -> float:
+        """Always 0: the world reports events, it gives no reward (MODEL R7)."""
+        return 0.0
+
+    def get_discount(self, physics) -> float:
+        return 1.0
+
+    def should_terminate_episode(self, physics) -> bool:
+        return self.sim is not None and self.sim.iteration >= self.iterations
+
+
+def make_env(
+    world: str | WorldSpec = "empty",
+    drive: str = "kinematic",
+    iterations: int = 1000,
+    seed: int = 0,
+    start: int = 0,
+    config: WorldConfig | None = None,
+    **overrides,
+) -> composer.Environment:
+    """The reward-free dm-control environment (a ``composer.Environment``) of one world.
+
+    ``seed`` seeds composer's ``np.random.RandomState``; the world itself draws nothing
+    (MODEL R10). ``overrides`` are :class:`WorldConfig` fields (e.g. ``sensor_range=6``).
+    Composer environments cannot be pickled: build one inside each worker.
+    """
+    if overrides:
+        base = (config or WorldConfig()).to_dict()
+        base.update(overrides)
+        config = WorldConfig.from_dict(base)
+    task = NavigationTask(world, drive=drive, iterations=iterations, start=start, config=config)
+    return composer.Environment(
+        task,
+        time_limit=math.inf,
+        random_state=np.random.RandomState(seed),
+        strip_singleton_obs_buffer_dim=True,
+        recompile_mjcf_every_episode=False,
+    )
