@@ -46,18 +46,18 @@ class Actuator:
         targets = np.stack([self.delta_repel, self.delta_attract])  # (2, q)
         self.kernel = np.exp(-((self.deltas - targets[..., None]) ** 2) / width2)
         self.threshold = config.actuator_threshold
+        self._kernel2 = self.kernel.reshape(-1, self.kernel.shape[-1])
         for a in (self.deltas, self.delta_attract, self.delta_repel, self.kernel):
             a.setflags(write=False)
 
     def votes(self, y_second: np.ndarray) -> np.ndarray:
         """h_a for every first-layer neuron (MODEL R18).
 
-        y_second: (B, 2, q), row 0 y^RR, row 1 y^AR. Returns (B, A) in ``deltas`` order. The
-        sum over the 2q voters runs over a middle axis, in a fixed order for any B.
+        y_second: (B, 2, q), row 0 y^RR, row 1 y^AR. Returns (B, A) in ``deltas`` order.
+        einsum (no BLAS) sums the 2q voters in order for each run, so a batch gives bit for
+        bit what single runs give (tests/brain/test_actuator.py checks it).
         """
-        b = y_second.shape[0]
-        terms = y_second.reshape(b, -1, 1) * self.kernel.reshape(1, -1, self.kernel.shape[-1])
-        return terms.sum(axis=1)
+        return np.einsum("bv,va->ba", y_second.reshape(y_second.shape[0], -1), self._kernel2)
 
     def choose(self, h: np.ndarray) -> np.ndarray:
         """δ in degrees (B,): the adjustment with the largest vote, 0 when max h < threshold.

@@ -30,6 +30,10 @@ OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attract
 
 _PI, _CI = 0, 1  # first layer; in the second layer the same indices are RR, AR
 _REP, _ATT = 0, 1  # contact classes
+_CHUNK = 8  # runs per chunk of the distance computation
+_COLUMN_MEMBERS = np.zeros((N_SENSORS, N_COLUMNS))  # 1 where position i is in column k
+_COLUMN_MEMBERS[COLUMN_POSITIONS, np.arange(N_COLUMNS)[:, None]] = 1.0
+_COLUMN_MEMBERS.setflags(write=False)
 
 
 class ObservationError(ValueError):
@@ -71,6 +75,10 @@ class Brain:
 
     config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
     weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,).
+
+    Internally the per-neuron arrays are laid out (B, 2, l, q) and the first-layer weights
+    (B, 2, l, q, m), so each column's inputs broadcast over the l neurons with long inner
+    loops; the public views and the snapshot use (B, q, l) like the contract.
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
@@ -89,21 +97,23 @@ class Brain:
         q, ll, m = N_COLUMNS, config.n_neurons, COLUMN_SIZE
         c = config
 
-        self._w = np.empty((b, 2, q, ll, m))  # first-layer weights: PI, CI
-        self._w2 = np.empty((b, 2, q, ll))  # second-layer weights: RR, AR
+        # Initial weights, per run from its own seed (R10), drawn in the contract's (q, l)
+        # order so a run's weights do not depend on the internal layout.
+        self._w = np.empty((b, 2, ll, q, m))  # first-layer weights: PI, CI
+        self._w2 = np.empty((b, 2, ll, q))  # second-layer weights: RR, AR
         for i, seed in enumerate(self.seeds):
             rng = np.random.default_rng(seed)
-            self._w[i, _PI] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m))
-            self._w[i, _CI] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m))
-            self._w2[i, _PI] = rng.uniform(0.0, c.rr_weight_high, (q, ll))
-            self._w2[i, _CI] = rng.uniform(0.0, c.ar_weight_high, (q, ll))
-        self._u = np.ones((b, 2, q, ll))  # u_j (PI); the CI has no u (≡ 1)
+            self._w[i, _PI] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).transpose(1, 0, 2)
+            self._w[i, _CI] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).transpose(1, 0, 2)
+            self._w2[i, _PI] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+            self._w2[i, _CI] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+        self._u = np.ones((b, 2, ll, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _PI] = c.u0
-        self._eta = np.empty((b, 2, q, ll))
+        self._eta = np.empty((b, 2, ll, q))
         self._eta[:, _PI] = c.pi_eta0
         self._eta[:, _CI] = c.ci_eta0
-        self._ci_m = np.full((b, q, ll), c.ci_m0)
-        self._proud = np.zeros((b, 2, q, ll), dtype=bool)  # W^k; the CI's stays empty
+        self._ci_m = np.full((b, ll, q), c.ci_m0)
+        self._proud = np.zeros((b, 2, ll, q), dtype=bool)  # W^k; the CI's stays empty
 
         self._e = np.full((b, q), c.e0)
         self._beta = np.empty((b, 2, 1))  # β (RR), β_A (AR)
@@ -114,20 +124,28 @@ class Brain:
         self._phi = np.full(b, phi0)
         self._theta = np.full(b, theta0)
         self._neg_phi = np.empty((b, 2, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
-        self._theta2 = np.empty((b, 2, 1, 1))  # Θ²; the CI's is never used (no proud)
-        self._sync_phi_theta()
+        self._neg_phi[:, _CI] = -c.phi_c
+        self._radii = self._ranks = None
+        self._phi_theta_changed()
+        self._proud_changed()
 
-        self._lam = np.full(b, c.lambda0)
-        self._count = np.zeros(b, dtype=np.int64)
+        self._clock = monotony.MonotonyClock(b, c)
         self._present = np.zeros((b, 2), dtype=bool)  # contacts of each class at n − 1
         self._innate = np.zeros(b)  # the current repulsive episode's innate δ
 
         self._obs = np.zeros((b, 4, N_SENSORS))
+        # Distances in chunks of runs, so the differences stay in cache (elementwise work:
+        # the chunking changes no result).
+        self._diff = np.empty((min(b, _CHUNK), *self._w.shape[1:]))
+        self._d2 = np.empty(self._w.shape[:-1])
         self._shape = (b, N_SENSORS)
-        self._base = (np.arange(b * 2 * q) * ll).reshape(b, 2, q)
+        self._win = np.zeros((b, 2, q), dtype=np.int64)
+        self._base = ((np.arange(b * 2) * (ll * q))[:, None] + np.arange(q)).reshape(b, 2, q)
         self._actuator = Actuator(c)
         self._acceptance2 = c.acceptance**2
-        self.monotony_event = np.zeros(b, dtype=bool)
+        self._no_event = np.zeros(b, dtype=bool)
+        self._no_event.setflags(write=False)
+        self.monotony_event = self._no_event
         self._last = None
 
     # --- one iteration ---------------------------------------------------------------------
@@ -141,31 +159,41 @@ class Brain:
         """
         c = self.config
         obs = self._load(observation)
-        x = obs[:, :2, COLUMN_POSITIONS]  # (B, 2, q, 4): column inputs, PI and CI (R11)
+        x = obs[:, :2, COLUMN_POSITIONS]  # (B, 2, q, m): column inputs of PI and CI (R11)
 
         # First layer: PI (eq. 1-3) and CI (R13) winners and outputs.
-        d2 = pi.squared_distances(x, self._w)
+        d2 = self._d2  # (B, 2, l, q)
+        for lo in range(0, self.batch, _CHUNK):
+            hi = lo + _CHUNK
+            pi.squared_distances(
+                x[lo:hi, :, None], self._w[lo:hi], self._diff[: hi - lo], d2[lo:hi]
+            )
+        win = self._win
         if c.proud_neurons:
-            win = pi.select_winner(d2, self._proud, self._theta2)
+            win[:, _PI] = pi.select_winner_ranked(d2[:, _PI], self._radii, self._ranks, axis=1)
+            win[:, _CI] = d2[:, _CI].argmin(axis=1)
         else:
-            win = d2.argmin(axis=-1)
-        flat = self._base + win
+            win[...] = d2.argmin(axis=2)
+        flat = win * N_COLUMNS
+        flat += self._base
         match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
         y1 = self._u.reshape(-1)[flat] * match
 
         # Second layer: RR (eq. 7) and AR (R17) outputs.
         s = y1 * self._w2.reshape(-1)[flat]
         y2 = rr.output(s, self._beta, c.alpha)
-        y2[:, _CI] *= x[:, _CI].any(axis=-1)  # attraction needs some colour seen (R17)
+        # Attraction needs some colour seen (R17): codes are >= 0, so a column's sum of codes
+        # (here by matrix product, in any order) is > 0 exactly when one code is.
+        y2[:, _CI] *= (obs[:, 1] @ _COLUMN_MEMBERS) > 0.0
 
         # Actuator (R18).
         delta = self._actuator.choose(self._actuator.votes(y2))
 
         # Contact onsets (R7, R19) and learning (§3-4), only where they happen.
-        present = obs[:, 2:].any(axis=-1)
+        present = np.logical_or.reduce(obs[:, 2:], axis=-1)
         onset = innate.contact_onsets(present, self._present)
         self._present = present
-        learned = onset.any()
+        learned = bool(onset.any())
         if learned:
             self._learn(obs, x, d2, win, onset)
 
@@ -176,23 +204,25 @@ class Brain:
             self._beta[:, _PI] = rr.relax_beta(self._beta[:, _PI], c)
 
         # Monotony module (§6, eq. 6, 9, 10).
+        event = None
         if c.monotony:
-            self._count, event = monotony.count_quiet(self._count, onset.any(axis=1), self._lam)
-            if event.any():
+            event = self._clock.tick(self.iteration, onset.any(axis=1) if learned else None)
+            if event is not None and event.any():
                 self._monotony(event)
-        else:
-            event = np.zeros(self.batch, dtype=bool)
-        self.monotony_event = event
+            else:
+                event = None
+        self.monotony_event = self._no_event if event is None else event
 
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
         if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
             values = match[:, _PI] if c.adaptation_compares_match else y1[:, _PI]
             self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
-            self._sync_phi_theta()
+            self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k.
         if c.proud_neurons and not c.proud_from_learning_only:
             self._proud.reshape(-1)[flat[:, _PI]] = True
+            self._proud_changed()
 
         # Innate override while a repulsive contact lasts (R19).
         if learned and onset[:, _REP].any():
@@ -200,8 +230,8 @@ class Brain:
             self._innate = np.where(onset[:, _REP], turn, self._innate)
         delta = np.where(present[:, _REP], self._innate, delta)
 
+        self._last = (win.copy(), y1, y2, onset, self.monotony_event)
         self.iteration += 1
-        self._last = (win, y1, y2, onset, event)
         return delta
 
     # --- events ----------------------------------------------------------------------------
@@ -217,41 +247,38 @@ class Brain:
         rep_cols = touched[:, _REP]
         if rep_cols.any():
             if c.proud_neurons:
-                lw = pi.select_winner(d2[:, _PI], self._proud[:, _PI], self._acceptance2)
+                lw = pi.select_winner(d2[:, _PI], self._proud[:, _PI], self._acceptance2, axis=1)
             else:
-                lw = d2[:, _PI].argmin(axis=-1)
+                lw = d2[:, _PI].argmin(axis=1)
             bi, ki = np.nonzero(rep_cols)
             j = lw[bi, ki]
             xs = x[bi, _PI, ki]
-            w_new, eta_new, u_new = pi.learn(
-                xs, self._w[bi, _PI, ki, j], self._eta[bi, _PI, ki, j], self._u[bi, _PI, ki, j], c
-            )
-            self._w[bi, _PI, ki, j] = w_new
-            self._eta[bi, _PI, ki, j] = eta_new
-            self._u[bi, _PI, ki, j] = u_new
+            at = (bi, _PI, j, ki)
+            w_new, eta_new, u_new = pi.learn(xs, self._w[at], self._eta[at], self._u[at], c)
+            self._w[at] = w_new
+            self._eta[at] = eta_new
+            self._u[at] = u_new
             if c.proud_neurons and c.proud_from_learning_only:
-                self._proud[bi, _PI, ki, j] = True
-            y_new = pi.winner_output(
-                u_new, pi.squared_distances(xs, w_new[:, None, :])[:, 0], self._phi[bi]
-            )
-            self._w2[bi, _PI, ki, j] = rr.hebbian(self._w2[bi, _PI, ki, j], y_new, c)
+                self._proud[at] = True
+                self._proud_changed()
+            y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
+            self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
 
         ci_cols = rep_cols | touched[:, _ATT]
         if ci_cols.any():
             bi, ki = np.nonzero(ci_cols)
             j = win[bi, _CI, ki]
             xs = x[bi, _CI, ki]
-            w_new, eta_new, m_new = ci.learn(
-                xs, self._w[bi, _CI, ki, j], self._eta[bi, _CI, ki, j], self._ci_m[bi, ki, j]
-            )
-            self._w[bi, _CI, ki, j] = w_new
-            self._eta[bi, _CI, ki, j] = eta_new
-            self._ci_m[bi, ki, j] = m_new
+            at = (bi, _CI, j, ki)
+            w_new, eta_new, m_new = ci.learn(xs, self._w[at], self._eta[at], self._ci_m[bi, j, ki])
+            self._w[at] = w_new
+            self._eta[at] = eta_new
+            self._ci_m[bi, j, ki] = m_new
             att = touched[bi, _ATT, ki]
             if att.any():
-                bi, ki, j = bi[att], ki[att], j[att]
-                y_new = ci.output(pi.squared_distances(xs[att], w_new[att, None, :])[:, 0], c)
-                self._w2[bi, _CI, ki, j] = ar.hebbian(self._w2[bi, _CI, ki, j], y_new, c)
+                at = (bi[att], _CI, j[att], ki[att])
+                y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
+                self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
@@ -261,31 +288,31 @@ class Brain:
         self._w2[event, _PI] = rr.monotony_decay(self._w2[event, _PI], e, c)
         if c.beta_dynamics:
             self._beta[event, _PI] = c.beta1
-        self._lam[event] = monotony.grow_lambda(self._lam[event], c)
 
-    def _sync_phi_theta(self) -> None:
+    def _phi_theta_changed(self) -> None:
         self._neg_phi[:, _PI, 0] = -self._phi
-        self._neg_phi[:, _CI, 0] = -self.config.phi_c
-        self._theta2[:, _PI, 0, 0] = self._theta * self._theta
+        self._theta2 = (self._theta * self._theta)[:, None, None]
+        if self._radii is not None:
+            self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
+
+    def _proud_changed(self) -> None:
+        self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
+        self._ranks = pi.winner_ranks(self._proud[:, _PI])
 
     # --- input -----------------------------------------------------------------------------
 
     def _load(self, observation: Mapping[str, np.ndarray]) -> np.ndarray:
         """Copy the observation into the (B, 4, 67) buffer, or raise ObservationError."""
-        if not isinstance(observation, Mapping):
-            raise ObservationError(
-                f"observation must be a mapping with keys {OBSERVATION_KEYS}, "
-                f"got {type(observation).__name__}"
-            )
         buf = self._obs
         for i, key in enumerate(OBSERVATION_KEYS):
             try:
                 a = observation[key]
-            except KeyError:
+            except (KeyError, TypeError, IndexError):
                 raise ObservationError(
-                    f"observation is missing {key!r} (needs {OBSERVATION_KEYS})"
+                    f"observation needs the key {key!r} (a mapping with {OBSERVATION_KEYS}), "
+                    f"got {type(observation).__name__}"
                 ) from None
-            shape = np.shape(a)
+            shape = a.shape if isinstance(a, np.ndarray) else np.shape(a)
             if shape != self._shape and not (self.batch == 1 and shape == (N_SENSORS,)):
                 want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
                 raise ObservationError(f"observation[{key!r}] has shape {shape}, expected {want}")
@@ -293,10 +320,14 @@ class Brain:
                 buf[:, i] = a
             except (TypeError, ValueError) as err:
                 raise ObservationError(f"observation[{key!r}] is not numeric: {err}") from None
-        if not (buf.min() >= 0.0 and buf.max() <= 1.0):
+        # min/max are NaN when a NaN is present, and NaN fails both comparisons.
+        if not (
+            np.minimum.reduce(buf, axis=None) >= 0.0 and np.maximum.reduce(buf, axis=None) <= 1.0
+        ):
             self._bad_values(lambda v: ~((v >= 0.0) & (v <= 1.0)), "outside [0, 1] or NaN")
         contacts = buf[:, 2:]
-        if np.count_nonzero(contacts) != contacts.sum():
+        # Values in [0, 1] sum to the number of non-zeros only if every non-zero is a 1.
+        if np.count_nonzero(contacts) != np.add.reduce(contacts, axis=None):
             self._bad_values(lambda v: (v != 0.0) & (v != 1.0), "not a 0/1 contact flag", 2)
         return buf
 
@@ -321,7 +352,7 @@ class Brain:
             y1 = np.zeros((b, 2, q))
             y2 = np.zeros((b, 2, q))
             onset = np.zeros((b, 2), dtype=bool)
-            event = np.zeros(b, dtype=bool)
+            event = self._no_event
         else:
             win, y1, y2, onset, event = self._last
         fields = dict(
@@ -335,77 +366,83 @@ class Brain:
             beta=self._beta[:, _PI, 0],
             phi=self._phi,
             theta=self._theta,
-            lam=self._lam,
-            monotony_count=self._count,
+            lam=self._clock.lam,
+            monotony_count=self._clock.count(self.iteration - 1),
             monotony_event=event,
             repulsive_learning=onset[:, _REP],
             attractive_learning=onset[:, _ATT],
-            rr_weights=self._w2[:, _PI],
-            ar_weights=self._w2[:, _CI],
+            rr_weights=self._w2[:, _PI].transpose(0, 2, 1),
+            ar_weights=self._w2[:, _CI].transpose(0, 2, 1),
         )
         for name, value in fields.items():
-            value = np.array(value, copy=True)
+            value = np.array(value, copy=True, order="C")
             value.setflags(write=False)
             fields[name] = value
         return BrainSnapshot(**fields)
 
-    # --- read-only views for tests and analysis --------------------------------------------
+    # --- read-only views in the contract's (B, q, l) order, for tests and analysis ---------
 
     @property
     def pi_weights(self) -> np.ndarray:
         """(B, 22, l, 4) PI weights w_j^k (a read-only view)."""
-        return _readonly(self._w[:, _PI])
+        return _readonly(self._w[:, _PI].transpose(0, 2, 1, 3))
 
     @property
     def ci_weights(self) -> np.ndarray:
         """(B, 22, l, 4) CI weights (a read-only view)."""
-        return _readonly(self._w[:, _CI])
+        return _readonly(self._w[:, _CI].transpose(0, 2, 1, 3))
+
+    @property
+    def rr_weights(self) -> np.ndarray:
+        """(B, 22, l) RR weights w^RR_k (a read-only view)."""
+        return _readonly(self._w2[:, _PI].transpose(0, 2, 1))
+
+    @property
+    def ar_weights(self) -> np.ndarray:
+        """(B, 22, l) AR weights w^AR_k (a read-only view)."""
+        return _readonly(self._w2[:, _CI].transpose(0, 2, 1))
 
     @property
     def pi_potential(self) -> np.ndarray:
         """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
-        return _readonly(self._u[:, _PI])
+        return _readonly(self._u[:, _PI].transpose(0, 2, 1))
 
     @property
     def pi_rate(self) -> np.ndarray:
         """(B, 22, l) PI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _PI])
+        return _readonly(self._eta[:, _PI].transpose(0, 2, 1))
 
     @property
     def ci_rate(self) -> np.ndarray:
         """(B, 22, l) CI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _CI])
+        return _readonly(self._eta[:, _CI].transpose(0, 2, 1))
 
     @property
     def ci_uses(self) -> np.ndarray:
         """(B, 22, l) CI use counts m_j (a read-only view)."""
-        return _readonly(self._ci_m)
+        return _readonly(self._ci_m.transpose(0, 2, 1))
 
     @property
     def proud(self) -> np.ndarray:
         """(B, 22, l) bool, the PI proud sets W^k (a read-only view)."""
-        return _readonly(self._proud[:, _PI])
+        return _readonly(self._proud[:, _PI].transpose(0, 2, 1))
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """Every array of the state, by name (copies), for checks of health and determinism."""
-        return {
-            "pi_weights": self._w[:, _PI].copy(),
-            "ci_weights": self._w[:, _CI].copy(),
-            "rr_weights": self._w2[:, _PI].copy(),
-            "ar_weights": self._w2[:, _CI].copy(),
-            "pi_potential": self._u[:, _PI].copy(),
-            "pi_rate": self._eta[:, _PI].copy(),
-            "ci_rate": self._eta[:, _CI].copy(),
-            "ci_uses": self._ci_m.copy(),
-            "proud": self._proud[:, _PI].copy(),
-            "activity": self._e.copy(),
-            "beta": self._beta[:, _PI, 0].copy(),
-            "phi": self._phi.copy(),
-            "theta": self._theta.copy(),
-            "lam": self._lam.copy(),
-            "monotony_count": self._count.copy(),
-            "innate": self._innate.copy(),
-        }
+        """Every array of the state by name (copies, (B, q, l) order), for health checks."""
+        names = (
+            "pi_weights ci_weights rr_weights ar_weights pi_potential pi_rate ci_rate ci_uses proud"
+        ).split()
+        state = {name: np.array(getattr(self, name)) for name in names}
+        state.update(
+            activity=self._e.copy(),
+            beta=self._beta[:, _PI, 0].copy(),
+            phi=self._phi.copy(),
+            theta=self._theta.copy(),
+            lam=self._clock.lam.copy(),
+            monotony_count=self._clock.count(self.iteration - 1),
+            innate=self._innate.copy(),
+        )
+        return state
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

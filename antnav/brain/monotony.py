@@ -12,22 +12,49 @@ import numpy as np
 
 from antnav.brain.config import BrainConfig
 
-__all__ = ["count_quiet", "grow_lambda"]
-
-
-def count_quiet(count: np.ndarray, onset: np.ndarray, lam: np.ndarray):
-    """Advance the quiet-iteration count and detect monotony events (MODEL P §6).
-
-    count: (B,) int, quiet iterations so far; onset: (B,) bool, a contact onset of either
-    class this iteration; lam: (B,) λ. An onset resets the count to 0; otherwise it grows by
-    one and an event fires when it reaches λ (the λ-th quiet iteration in a row; for a
-    fractional λ, the first count >= λ). Returns (new count with events reset to 0, events).
-    """
-    count = (count + 1) * ~onset
-    event = count >= lam
-    return np.where(event, 0, count), event
+__all__ = ["MonotonyClock", "grow_lambda"]
 
 
 def grow_lambda(lam: np.ndarray, config: BrainConfig) -> np.ndarray:
     """λ ← min(1.2 λ, 8000) after an event (MODEL P §6: λ(n+1) = λ(n) + 0.2 λ(n), capped)."""
     return np.minimum(lam * config.lambda_growth, config.lambda_max)
+
+
+class MonotonyClock:
+    """The quiet-iteration count and λ of B runs (MODEL P §6).
+
+    The count is the number of iterations in a row with no contact onset, ending at the
+    last ticked iteration; an onset sets it to 0. An event fires on the iteration where the
+    count reaches λ (the λ-th quiet iteration; for a fractional λ the first count >= λ),
+    then the count restarts from 0 and λ grows. The clock keeps the iteration of each run's
+    last reset and the earliest possible event, so a quiet iteration costs no array work.
+    """
+
+    def __init__(self, batch: int, config: BrainConfig):
+        self.config = config
+        self.lam = np.full(batch, config.lambda0)
+        self._reset_at = np.full(batch, -1, dtype=np.int64)  # iteration of the last reset
+        self._next = self._earliest_event()
+
+    def _earliest_event(self) -> int:
+        return int((self._reset_at + np.ceil(self.lam)).min())
+
+    def tick(self, n: int, onset: np.ndarray | None) -> np.ndarray | None:
+        """Account for iteration ``n`` (0, 1, …); onset: (B,) bool or None for no onset.
+
+        Returns the (B,) bool events of this iteration, or None when none can fire.
+        """
+        if onset is not None:
+            self._reset_at[onset] = n
+            self._next = self._earliest_event()
+        if n < self._next:
+            return None
+        event = (n - self._reset_at) >= self.lam
+        self._reset_at[event] = n
+        self.lam = np.where(event, grow_lambda(self.lam, self.config), self.lam)
+        self._next = self._earliest_event()
+        return event
+
+    def count(self, n: int) -> np.ndarray:
+        """(B,) int: the quiet-iteration count after iteration ``n`` was ticked."""
+        return n - self._reset_at

@@ -1,8 +1,8 @@
 """The proximity identifier (PI) repertoire: reasoning with proud neurons and learning.
 
-22 columns × l neurons; column k's input x^k is its four proximities (MODEL §3). All
-functions work on arrays with any leading axes (batch, column): the neuron axis is the last
-axis of ``d2``/``u``/``proud`` and the second-to-last of the weights ``w``.
+22 columns × l neurons; column k's input x^k is its four proximities (MODEL §3). The
+functions work on arrays with any leading axes (batch, neuron, column); the axis of the
+neurons is an argument where it matters.
 """
 
 from __future__ import annotations
@@ -14,42 +14,75 @@ from antnav.brain.config import BrainConfig
 __all__ = [
     "learn",
     "monotony_decay",
+    "radius_map",
     "select_winner",
+    "select_winner_ranked",
     "squared_distances",
     "winner_output",
+    "winner_ranks",
 ]
 
 
-def squared_distances(x: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """‖x − w_j‖² for every neuron j (MODEL P eq. 2, 3).
+def squared_distances(x: np.ndarray, w: np.ndarray, scratch=None, out=None) -> np.ndarray:
+    """‖x − w‖² over the last axis (the column's m inputs) (MODEL P eq. 2, 3).
 
-    x: (..., m) inputs; w: (..., l, m) weights. Returns (..., l). The sum over the m inputs
-    is spelt out in a fixed order so the result does not depend on the array's shape (a
-    batch of B runs gives bit for bit what B single runs give).
+    x, w: broadcastable arrays (..., m), e.g. x (B, q, m)[:, None] against the weights
+    (B, l, q, m). Returns the broadcast shape without the last axis. The sum over the m
+    inputs is spelt out in a fixed order, so a batch of B runs gives bit for bit what B
+    single runs give, whatever the array's shape. scratch: an optional preallocated array
+    of the broadcast shape for the differences; out: an optional array for the result.
     """
-    diff = x[..., None, :] - w
+    diff = np.subtract(w, x, out=scratch)
     np.multiply(diff, diff, out=diff)
-    d2 = diff[..., 0] + diff[..., 1]
+    d2 = np.add(diff[..., 0], diff[..., 1], out=out)
     for i in range(2, diff.shape[-1]):
         d2 += diff[..., i]
     return d2
 
 
-def select_winner(d2: np.ndarray, proud: np.ndarray, radius2) -> np.ndarray:
+# Ranks for the winner search, added to the bit pattern of ‖x − w‖². For floats >= 0 the
+# bit pattern (as uint64) orders like the value, and ‖x − w‖² <= m = 4 (inputs and weights
+# in [0, 1]) has a pattern below _RANK, so rank + pattern sorts by rank first, then exactly
+# by distance: one argmin does eq. (3) without rounding.
+_RANK = np.uint64(0x4020000000000000)
+assert np.array(4.0).view(np.uint64) < _RANK
+_FRESH, _PROUD_OUTSIDE = _RANK, np.uint64(2) * _RANK
+
+
+def winner_ranks(proud: np.ndarray) -> np.ndarray:
+    """Rank offsets for :func:`select_winner_ranked`: fresh neurons before proud ones (eq. 3).
+
+    proud: bool array, the set W^k. Returns uint64 of the same shape.
+    """
+    return np.where(proud, _PROUD_OUTSIDE, _FRESH)
+
+
+def radius_map(proud: np.ndarray, radius2) -> np.ndarray:
+    """radius² where the neuron is proud, −1 elsewhere: ‖x − w‖² < this means "in P" (eq. 3)."""
+    return np.where(proud, radius2, -1.0)
+
+
+def select_winner_ranked(d2: np.ndarray, radii: np.ndarray, ranks: np.ndarray, axis=-1):
+    """The winner of eq. (3) from precomputed :func:`radius_map` and :func:`winner_ranks`.
+
+    Same result as :func:`select_winner`; the brain keeps ``radii`` and ``ranks`` between
+    iterations because W^k and Θ change rarely (MODEL P eq. 3, R12).
+    """
+    bits = d2.view(np.uint64)
+    return np.where(d2 < radii, bits, bits + ranks).argmin(axis=axis)
+
+
+def select_winner(d2: np.ndarray, proud: np.ndarray, radius2, axis=-1) -> np.ndarray:
     """The winner i^k of eq. (3) with acceptance radius² ``radius2`` (MODEL P eq. 3, R12).
 
-    d2: (..., l) squared distances; proud: (..., l) bool, the set W^k; radius2: Θ² (reasoning)
-    or O² (learning, eq. 4), broadcastable to d2. P = proud neurons with ‖x − w‖ < radius.
-    The winner is the argmin over P if P is not empty, else over the neurons not in W^k,
-    else (R12: every neuron proud, P empty) over all. With no proud neuron this is the
-    plain argmin of System 0. Returns (...,) int.
+    d2: squared distances ‖x − w_j‖² (>= 0), the neuron axis ``axis``; proud: bool, same
+    shape, the set W^k; radius2: Θ² (reasoning) or O² (learning, eq. 4), broadcastable.
+    P = the proud neurons with ‖x − w‖ < radius. The winner is the argmin over P if P is not
+    empty, else over the neurons not in W^k, else (R12: every neuron proud, P empty) over
+    all. With no proud neuron this is the plain argmin of System 0. Returns int, the shape
+    of d2 without ``axis``.
     """
-    inside = d2 < radius2
-    inside &= proud
-    # Category 0: in P; 1: fresh (not in W^k); 2: proud but outside the radius.
-    category = np.where(inside, 0, proud + 1)
-    allowed = category == category.min(axis=-1, keepdims=True)
-    return np.where(allowed, d2, np.inf).argmin(axis=-1)
+    return select_winner_ranked(d2, radius_map(proud, radius2), winner_ranks(proud), axis)
 
 
 def winner_output(u: np.ndarray, d2: np.ndarray, phi) -> np.ndarray:
@@ -78,8 +111,8 @@ def learn(x: np.ndarray, w: np.ndarray, eta: np.ndarray, u: np.ndarray, config: 
 def monotony_decay(u: np.ndarray, e: np.ndarray, config: BrainConfig) -> np.ndarray:
     """u_j^k ← u_j^k − η_m e_k u_j^k for every j, in columns with e_k > τ (MODEL P eq. 6).
 
-    u: (..., q, l) potentials; e: (..., q) degrees of activity. The factor 1 − η_m e_k is
+    u: (..., l, q) potentials; e: (..., q) degrees of activity. The factor 1 − η_m e_k is
     kept >= 0 so a potential never turns negative. Returns the new u.
     """
     factor = np.where(e > config.tau, np.maximum(0.0, 1.0 - config.eta_m * e), 1.0)
-    return u * factor[..., None]
+    return u * factor[..., None, :]

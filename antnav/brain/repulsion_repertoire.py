@@ -43,7 +43,8 @@ def activity_update(e: np.ndarray, y_rr: np.ndarray, config: BrainConfig) -> np.
     Kept in [e_min, e_max] = [0.1, 5].
     """
     e = e * np.where(y_rr > config.kappa, 1.0 + config.phi_e, 1.0 - config.sigma)
-    np.clip(e, config.e_min, config.e_max, out=e)
+    np.maximum(e, config.e_min, out=e)
+    np.minimum(e, config.e_max, out=e)
     return e
 
 
@@ -59,8 +60,8 @@ def hebbian(w: np.ndarray, y: np.ndarray, config: BrainConfig) -> np.ndarray:
 def monotony_decay(w: np.ndarray, e: np.ndarray, config: BrainConfig) -> np.ndarray:
     """w^RR_k ← w^RR_k − η e_k w^RR_k for neurons with e_k > τ (MODEL P eq. 9).
 
-    w: (..., q, l) RR weights; e: (..., q). The factor 1 − η e_k is kept >= 0. (β ← β1,
+    w: (..., l, q) RR weights; e: (..., q). The factor 1 − η e_k is kept >= 0. (β ← β1,
     eq. 10, is applied by the caller with the β dynamics switch.)
     """
     factor = np.where(e > config.tau, np.maximum(0.0, 1.0 - config.eta * e), 1.0)
-    return w * factor[..., None]
+    return w * factor[..., None, :]
