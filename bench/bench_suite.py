@@ -45,11 +45,12 @@ def main() -> None:
     parser.add_argument(
         "--iterations", type=int, default=None, help="shrink the suite: iterations per run"
     )
-    parser.add_argument("--scan-iterations", type=int, default=1500)
+    parser.add_argument("--scan-iterations", type=int, default=3000)
     parser.add_argument("--system", default="system2")
     parser.add_argument("--world", default="empty")
     args = parser.parse_args()
 
+    rate(1, 10, args.system, args.world)  # warm-up: imports, MJCF compilation, caches
     base = rate(1, args.scan_iterations, args.system, args.world)
     print(
         f"baseline: B = 1, {args.system} in {args.world}: {base:,.0f} robot-iterations/s "
