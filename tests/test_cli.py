@@ -254,3 +254,30 @@ def test_every_flag_is_documented_in_help():
     suite_help = commands["suite"].format_help()
     for flag in ("--workers", "--backend", "--address", "--resume"):
         assert flag in suite_help
+
+
+def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
+    import antnav.world
+
+    real = antnav.world.Simulation
+
+    class Broken(real):
+        def sense(self):
+            if self.iteration == 5:
+                raise RuntimeError("sensor unplugged")
+            return super().sense()
+
+    monkeypatch.setattr(
+        antnav.world,
+        "Simulation",
+        lambda spec, drive, start: (Broken if start == 0 else real)(spec, drive=drive, start=start),
+    )
+    path = tmp_path / "s.toml"
+    path.write_text(SUITE)
+    out = tmp_path / "out"
+    assert main(["suite", str(path), "--out", str(out), "--workers", "1"]) == 1
+    error = capsys.readouterr().err
+    assert "1 runs failed" in error
+    assert "empty/system1/run_000: RuntimeError: sensor unplugged" in error
+    assert (out / "empty/system1/run_001/summary.json").is_file()
+    assert (out / "report.md").is_file()  # the finished run is still reported

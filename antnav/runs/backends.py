@@ -105,6 +105,8 @@ def run_local(
     on_progress(batch_id, iterations_done) is called from this (the driver's) thread.
     With one worker the batches run in this process (:func:`run_serial`).
     """
+    if not tasks:
+        return
     if workers <= 1:
         yield from run_serial(tasks, on_progress)
         return
@@ -155,6 +157,19 @@ def _drain(progress_queue, on_progress) -> None:
 
 class RayUnavailable(RuntimeError):
     """Ray is not installed (``pip install antnav[ray]``)."""
+
+
+def check_backend(backend: str) -> None:
+    """Raise before anything runs or is written when ``backend`` cannot be used here."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: unknown backend {backend!r}; one of {BACKENDS}")
+    if backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError as error:
+            raise RayUnavailable(
+                f"--backend ray needs Ray: pip install 'antnav[ray]' ({error})"
+            ) from None
 
 
 def _ray_task(task: BatchTask, progress_queue) -> BatchOutcome:

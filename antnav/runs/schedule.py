@@ -110,8 +110,7 @@ def run_suite(
     show_progress: a tqdm bar on stderr (runs done, time left); None shows it on a TTY.
     A failing run is recorded in failures.txt with its error; the others go on.
     """
-    if backend not in backends.BACKENDS:
-        raise ValueError(f"backend: unknown backend {backend!r}; one of {backends.BACKENDS}")
+    backends.check_backend(backend)
     out_dir = Path(out_dir)
     workers = workers or backends.default_workers()
     prepare_out_dir(suite, out_dir, resume)
