@@ -101,10 +101,11 @@ def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     assert again.finished == 0 and again.skipped == 6
 
 
-def test_resume_after_kill_gives_the_uninterrupted_results(serial, tmp_path):
-    out, _ = serial
+def test_resume_after_kill_gives_the_uninterrupted_results(tmp_path):
     # Batches of one, one after the other, long enough to be killed between two of them.
-    suite_file = tiny(tmp_path, iterations=80, batch_size=1)
+    suite_file = tiny(tmp_path, iterations=300, batch_size=1)
+    out = tmp_path / "uninterrupted"
+    assert run_suite(load_suite(suite_file), out, workers=1).ok
     killed = tmp_path / "killed"
     command = [
         sys.executable,
