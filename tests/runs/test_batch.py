@@ -160,3 +160,13 @@ def test_bad_spec_values_are_named():
         RunSpec("empty", "system1", "kinematic", 1, 0, 0, {})
     with pytest.raises(ValueError, match=r"RunSpec\.start"):
         run_batch([spec(1, 7)])
+
+
+def test_a_batch_larger_than_any_internal_chunk_equals_its_runs_alone():
+    # Table I steps batches of 15: B must not matter, whatever B is (11: prime, > 8).
+    specs = [spec(seed, seed % 3, system="system2", iterations=40) for seed in range(11)]
+    results = run_batch(specs)
+    assert all(r.error is None for r in results), results[0].error
+    for b in (0, 7, 8, 10):
+        (alone,) = run_batch([specs[b]])
+        same_run(results[b], alone)
