@@ -14,7 +14,7 @@
     <default class="robot">
       <geom group="3" rgba="0.15 0.6 0.2 1" friction="1 0.005 0.0001"/>
       <default class="wheel">
-        <geom type="cylinder" size="0.025 0.008" zaxis="0 1 0" rgba="0.1 0.1 0.1 1" mass="0.02"/>
+        <geom type="cylinder" size="0.03 0.008" zaxis="0 1 0" rgba="0.1 0.1 0.1 1" mass="0.02"/>
         <joint type="hinge" axis="0 1 0" damping="0.0005" armature="0.0001"/>
       </default>
       <default class="caster">
@@ -31,11 +31,11 @@
       <geom name="caster" class="caster" pos="-0.07 0 0.01"/>
       <site name="sensor_plane" pos="0 0 0.05" size="0.005" group="3"/>
       <site name="heading" pos="0.09 0 0.071" size="0.008" rgba="1 1 1 1" group="3"/>
-      <body name="left_wheel" pos="0 0.075 0.025">
+      <body name="left_wheel" pos="0 0.075 0.03">
         <joint name="left_wheel" class="wheel"/>
         <geom name="left_wheel" class="wheel"/>
       </body>
-      <body name="right_wheel" pos="0 -0.075 0.025">
+      <body name="right_wheel" pos="0 -0.075 0.03">
         <joint name="right_wheel" class="wheel"/>
         <geom name="right_wheel" class="wheel"/>
       </body>

@@ -26,7 +26,7 @@ from dm_control import mjcf
 from scipy.spatial import ConvexHull
 
 from antnav.world.robot import MODELS_DIR
-from antnav.world.scale import units
+from antnav.world.scale import metres, units
 
 WORLDS_DIR = MODELS_DIR / "worlds"
 REPULSIVE = "repulsive"
@@ -344,7 +344,7 @@ def _check_starts(model, data, index, starts, bounds, path) -> None:
                 f"{path}: start pose 'start_{k}' at ({x:g}, {y:g}) u lies outside the world "
                 f"bounds x {xmin:g}..{xmax:g}, y {ymin:g}..{ymax:g} u"
             )
-        place_robot(model, data, index, x, y, math.radians(heading))
+        place_robot(model, data, index, metres(x), metres(y), math.radians(heading))
         mujoco.mj_kinematics(model, data)
         mujoco.mj_collision(model, data)
         for c in range(data.ncon):

@@ -1,0 +1,166 @@
+"""The two drive modes (MODEL P §1, R6): turn-then-move with a stop short of walls; wheels."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from antnav.world import Simulation
+
+# Wall face: the plane x = 2.5 u (centre 3 u, half thickness 0.5 u).
+WALL = '<geom name="wall" class="repulsive" pos="0.3 0 0.05" size="0.05 1.5 0.05"/>'
+TARGET = '<body name="target" mocap="true" pos="-1.5 1.5 0.05"><geom class="attractive"/></body>'
+STARTS = ("0 0 0", "0 0 30", "0 0 -90")
+
+
+@pytest.fixture
+def wall_world(make_world):
+    return make_world(WALL + TARGET, starts=STARTS)
+
+
+def test_kinematic_move_toward_a_wall_stops_0_01_u_short(wall_world):
+    """Five full moves of 0.28 u, then the rim would pass x = 2.5: it stops at 2.49."""
+    sim = Simulation(wall_world, start=0)
+    xs = []
+    for _ in range(6):
+        obs = sim.sense()
+        assert not obs["contact_repulsive"].any() and sim.events == []
+        sim.act(0.0)
+        xs.append(sim.pose[0])
+    np.testing.assert_allclose(xs, [0.28, 0.56, 0.84, 1.12, 1.40, 1.49], atol=1e-7)
+    assert sim.pose[0] <= 1.49 + 1e-9  # never closer than 0.01 u
+    obs = sim.sense()  # the next iteration senses the contact, dead ahead
+    assert np.flatnonzero(obs["contact_repulsive"]).tolist() == [33]
+    assert not obs["contact_attractive"].any()
+    assert obs["proximity"][33] == pytest.approx(1.0 - 0.01 / 8.0, abs=1e-7)
+    assert [(e.kind, e.object, e.iteration) for e in sim.events] == [("collision", "wall", 6)]
+    assert (sim.events[0].x, sim.events[0].y) == (sim.pose[0], sim.pose[1])  # the robot centre
+
+
+def test_one_collision_per_contact_episode_however_long(wall_world):
+    sim = Simulation(wall_world, start=0)
+    collisions = []
+    commands = [0.0] * 6 + [0.0] * 20  # reach the wall, then push against it for 20 iterations
+    commands += [15.0] * 12 + [0.0] * 10  # turn away (180°) and leave
+    commands += [15.0] * 12 + [0.0] * 20  # turn back and hit it again
+    contact_iterations = []
+    for delta in commands:
+        obs = sim.sense()
+        if obs["contact_repulsive"].any():
+            contact_iterations.append(sim.iteration)
+        collisions += [e.iteration for e in sim.events if e.kind == "collision"]
+        sim.act(delta)
+    episodes = 1 + sum(1 for a, b in itertools.pairwise(contact_iterations) if b != a + 1)
+    assert episodes == 2 and len(contact_iterations) > 30
+    assert len(collisions) == 2
+    assert collisions[0] == contact_iterations[0]
+
+
+def test_oblique_approach_stops_short_and_senses_the_contact_bearing(wall_world):
+    """Heading 30°: the disc still stops with its rim 0.01 u from the plane; the contact
+    point is straight east, bearing −30°, which is position 22 (θ_22 = −30°)."""
+    sim = Simulation(wall_world, start=1)
+    for _ in range(10):
+        sim.sense()
+        sim.act(0.0)
+    assert sim.pose[0] == pytest.approx(1.49, abs=1e-7)
+    obs = sim.sense()
+    assert np.flatnonzero(obs["contact_repulsive"]).tolist() == [22]
+
+
+def test_stop_short_of_a_round_obstacle_off_the_path(make_world):
+    """A cylinder of radius 2 u centred at (6, 1): moving along y = 0 the robot stops when
+    the centre distance is 1 + 2 + 0.01 u, at x = 6 − √(3.01² − 1)."""
+    body = (
+        '<geom name="obstacle_drum" type="cylinder" class="repulsive" pos="0.6 0.1 0.05" '
+        'size="0.2 0.05"/>' + TARGET
+    )
+    sim = Simulation(make_world(body, starts=STARTS), start=0)
+    for _ in range(20):
+        sim.sense()
+        sim.act(0.0)
+    x_stop = 6.0 - math.sqrt(3.01**2 - 1.0)
+    assert sim.pose[0] == pytest.approx(x_stop, abs=1e-5)
+    assert sim.pose[1] == 0.0
+    obs = sim.sense()
+    bearing = math.degrees(math.atan2(1.0, 6.0 - x_stop))
+    assert np.flatnonzero(obs["contact_repulsive"]).tolist() == [round((bearing + 90) / (180 / 66))]
+
+
+def test_kinematic_turn_is_left_positive_then_move(wall_world):
+    sim = Simulation(wall_world, start=2)  # heading −90°, nothing ahead
+    sim.sense()
+    sim.act(10.0)
+    heading = math.radians(-80.0)
+    np.testing.assert_allclose(
+        sim.pose, [0.28 * math.cos(heading), 0.28 * math.sin(heading), heading], atol=1e-12
+    )
+
+
+def test_turn_is_clipped_to_15_degrees_and_nan_is_an_error(wall_world):
+    sim = Simulation(wall_world, start=2)
+    sim.sense()
+    sim.act(40.0)
+    assert math.degrees(sim.pose[2]) == pytest.approx(-75.0)
+    sim.act(-100.0)
+    assert math.degrees(sim.pose[2]) == pytest.approx(-90.0)
+    for bad in (math.nan, math.inf, -math.inf):
+        with pytest.raises(ValueError, match="finite"):
+            sim.act(bad)
+    with pytest.raises(ValueError, match="number of degrees"):
+        sim.act("left")
+    assert sim.iteration == 2  # refused commands do not count
+
+
+def unwrapped_turn(poses) -> float:
+    return math.degrees(np.unwrap(np.asarray(poses)[:, 2])[-1] - poses[0][2])
+
+
+def drive(sim, commands):
+    poses = [sim.pose]
+    for delta in commands:
+        sim.sense()
+        sim.act(delta)
+        poses.append(sim.pose)
+    return poses
+
+
+def test_dynamic_drive_goes_straight_at_v(shipped_worlds):
+    """40 iterations straight: 40 × 0.28 = 11.2 u, less a little for starting from rest."""
+    sim = Simulation(shipped_worlds["empty"], drive="dynamic", start=0)  # at (0, 0) heading +y
+    poses = drive(sim, [0.0] * 40)
+    travelled = np.hypot(*(poses[-1][:2] - poses[0][:2]))
+    assert 0.95 * 11.2 < travelled <= 11.2 * 1.01
+    assert abs(unwrapped_turn(poses)) < 3.0
+    assert sim.warnings() == {}
+
+
+@pytest.mark.parametrize("delta", [15.0, -15.0])
+def test_dynamic_drive_turns_left_for_positive_delta(shipped_worlds, delta):
+    """Six iterations of δ: about 6δ = ±90° (wheels slip a little)."""
+    sim = Simulation(shipped_worlds["empty"], drive="dynamic", start=0)
+    turn = unwrapped_turn(drive(sim, [delta] * 6))
+    assert turn == pytest.approx(6 * delta, rel=0.2)
+
+
+def test_dynamic_drive_pushing_a_wall_is_stable_and_does_not_tunnel(shipped_worlds):
+    """Straight at the north wall (inner face y = 20 u) for 300 iterations: the robot stays
+    outside it, senses it dead ahead, and MuJoCo raises no warning."""
+    sim = Simulation(shipped_worlds["empty"], drive="dynamic", start=0)
+    collisions = []
+    ys = []
+    for _ in range(300):
+        obs = sim.sense()
+        collisions += [e for e in sim.events if e.kind == "collision"]
+        sim.act(0.0)
+        ys.append(sim.pose[1])
+    assert max(ys) < 20.0 - 1.0 + 0.05
+    assert ys[-1] > 20.0 - 1.0 - 0.02  # in contact, within the contact margin
+    assert obs["contact_repulsive"][30:37].any()
+    assert len(collisions) == 1 and collisions[0].object == "wall_north"
+    assert sim.warnings() == {}
+    tilt = 2.0 * math.degrees(math.asin(math.hypot(*sim.data.qpos[sim.index.qpos_adr + 4 :][:2])))
+    assert tilt < 5.0

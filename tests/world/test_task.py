@@ -1,0 +1,130 @@
+"""The reward-free dm-control Task behaves as a dm_env.Environment and as the fast path."""
+
+from __future__ import annotations
+
+import math
+
+import dm_env
+import numpy as np
+import pytest
+from absl.testing import absltest
+from dm_control import composer
+from dm_env import test_utils
+
+import antnav
+from antnav.world import Simulation
+
+
+class KinematicEnvironmentTest(test_utils.EnvironmentTestMixin, absltest.TestCase):
+    """dm_env's own conformance checks (reset, step, specs, episode end)."""
+
+    def make_object_under_test(self):
+        return antnav.make_env("empty", iterations=15, seed=0)
+
+    def make_action_sequence(self):
+        rng = np.random.default_rng(0)
+        for _ in range(40):  # crosses two episode ends
+            yield rng.uniform(-15, 15, size=(1,))
+
+
+class DynamicEnvironmentTest(KinematicEnvironmentTest):
+    def make_object_under_test(self):
+        return antnav.make_env("risky", drive="dynamic", iterations=15, seed=0)
+
+
+def test_make_env_returns_a_composer_environment_with_the_world_entities():
+    env = antnav.make_env("rich", iterations=5)
+    assert isinstance(env, composer.Environment)
+    task = env.task
+    assert isinstance(task.robot, composer.Entity)
+    assert isinstance(task.root_entity, composer.Arena)
+    spec = env.action_spec()
+    assert spec.shape == (1,) and spec.minimum[0] == -15.0 and spec.maximum[0] == 15.0
+    obs_spec = env.observation_spec()
+    shapes = {key: value.shape for key, value in obs_spec.items()}
+    assert shapes == {
+        "proximity": (67,),
+        "colour": (67,),
+        "contact_repulsive": (67,),
+        "contact_attractive": (67,),
+        "pose": (3,),
+        "collisions": (),
+        "captures": (),
+    }
+
+
+def test_reward_zero_discount_one_and_episode_of_n_iterations():
+    env = antnav.make_env("empty", iterations=12)
+    step = env.reset()
+    steps = 0
+    while not step.last():
+        step = env.step([5.0])
+        steps += 1
+        assert step.reward == 0.0 and step.discount == 1.0
+    assert steps == 12 and env.task.sim.iteration == 12
+    assert env.step([0.0]).step_type is dm_env.StepType.FIRST  # the next episode starts over
+    np.testing.assert_allclose(env.task.sim.pose, [0.0, 0.0, math.pi / 2])
+
+
+@pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
+def test_task_and_fast_path_give_the_same_trajectory(shipped_worlds, drive):
+    """Same commands, same trajectory and events, bit for bit (MODEL R10)."""
+    n = 150
+    commands = np.random.default_rng(7).uniform(-20, 20, n)  # some beyond ±15: clipped
+    env = antnav.make_env("risky", drive=drive, iterations=n, start=2)
+    step = env.reset()
+    poses, observations, events = [step.observation["pose"].copy()], [step.observation], []
+    events += env.task.events
+    for delta in commands:
+        step = env.step([delta])
+        poses.append(step.observation["pose"].copy())
+        observations.append(step.observation)
+        events += env.task.events
+    assert step.last()
+
+    sim = Simulation(shipped_worlds["risky"], drive=drive, start=2)
+    fast_poses, fast_events = [], []
+    for k in range(n + 1):
+        obs = sim.sense()
+        fast_poses.append(sim.pose)
+        fast_events += sim.events
+        for key in obs:
+            assert np.array_equal(obs[key], observations[k][key])
+        if k < n:
+            sim.act(commands[k])
+    assert np.array_equal(np.array(poses), np.array(fast_poses))
+    assert events == fast_events
+    assert env.task.episode_events == events
+
+
+def test_events_are_counted_in_the_observation_and_listed_on_the_task():
+    env = antnav.make_env("empty", iterations=200)  # start 0 heads straight at the north wall
+    env.reset()
+    counted = 0.0
+    listed = []
+    for _ in range(200):
+        step = env.step([0.0])
+        counted += step.observation["collisions"] + step.observation["captures"]
+        listed += env.task.events
+    assert counted == len(listed) == 1
+    assert listed[0].kind == "collision" and listed[0].object == "wall_north"
+
+
+def test_nan_action_is_an_error():
+    env = antnav.make_env("empty", iterations=5)
+    env.reset()
+    with pytest.raises(ValueError, match="finite"):
+        env.step([math.nan])
+
+
+def test_make_env_passes_world_overrides_and_rejects_unknown_ones():
+    env = antnav.make_env("empty", iterations=5, sensor_range=30.0)
+    assert env.task.config.sensor_range == 30.0
+    step = env.reset()
+    assert step.observation["proximity"][33] == pytest.approx(1 - 19 / 30)  # north wall, 19 u
+    with pytest.raises(ValueError, match="unknown key"):
+        antnav.make_env("empty", sensor_rnage=3.0)
+
+
+if __name__ == "__main__":
+    absltest.main()
