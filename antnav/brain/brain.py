@@ -338,7 +338,7 @@ class Brain:
                 run, pos = where[0]
                 raise ObservationError(
                     f"observation[{OBSERVATION_KEYS[i]!r}] run {run} position {pos} = "
-                    f"{self._obs[run, i, pos]!r}: {what}"
+                    f"{float(self._obs[run, i, pos])!r}: {what}"
                 )
         raise AssertionError("unreachable: a bad value was detected but not found")
 

@@ -1,0 +1,56 @@
+"""B runs in lockstep give bit for bit what B single runs give (issue 3)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import Stream, stack
+
+from antnav.brain import make_brain
+
+
+@pytest.mark.parametrize(
+    ("system", "overrides"),
+    [
+        ("system2", {}),
+        ("system2", {"adaptation_compares_match": True, "proud_from_learning_only": False}),
+        ("system1", {}),
+        ("system0", {}),
+    ],
+)
+def test_batch_equals_single_runs_with_events_at_different_iterations(system, overrides):
+    seeds = [3, 1, 4, 1, 5, 9, 2]  # a repeated seed too: runs are independent
+    steps = 500
+
+    # Different contact rates and quiet stretches: onsets and monotony events (λ0 = 60)
+    # fall on different iterations in every run.
+    def streams():
+        return [
+            Stream(100 + i, contact_rate=0.01 * (i + 1), quiet_after=150 + 40 * i)
+            for i in range(len(seeds))
+        ]
+
+    overrides = {"lambda0": 60, **overrides}
+    batch = make_brain(system, seeds=seeds, **overrides)
+    batch_streams = streams()
+    deltas, events, learning = [], [], []
+    for _ in range(steps):
+        deltas.append(batch.step(stack([s.next() for s in batch_streams])))
+        snap = batch.snapshot()
+        events.append(snap.monotony_event)
+        learning.append(snap.repulsive_learning | snap.attractive_learning)
+    deltas, events, learning = np.array(deltas), np.array(events), np.array(learning)
+    if system != "system0":
+        first = [int(np.argmax(events[:, b])) for b in range(len(seeds))]
+        assert all(events[:, b].any() for b in range(len(seeds)))
+        assert len(set(first)) > 3  # monotony events at different iterations
+    assert len({int(np.argmax(learning[:, b])) for b in range(len(seeds))}) > 3
+
+    final = batch.state_arrays()
+    for b, (seed, stream) in enumerate(zip(seeds, streams(), strict=True)):
+        single = make_brain(system, seeds=[seed], **overrides)
+        for n in range(steps):
+            delta = single.step(stream.next())
+            assert delta[0] == deltas[n, b], (b, n)
+        for name, value in single.state_arrays().items():
+            assert np.array_equal(value[0], final[name][b]), (b, name)
