@@ -54,17 +54,21 @@ class Actuator:
         """h_a for every first-layer neuron (MODEL R18).
 
         y_second: (B, 2, q), row 0 y^RR, row 1 y^AR. Returns (B, A) in ``deltas`` order.
-        einsum (no BLAS) sums the 2q voters in order for each run, so a batch gives bit for
-        bit what single runs give (tests/brain/test_actuator.py checks it).
+        The sum over the voters (a middle axis, no BLAS) runs in order for each run, so a
+        batch gives bit for bit what single runs give (test_actuator.py checks it). Voters active
+        in some run enter the sum: a silent voter adds an exact +0.0, so leaving it out
+        changes no bit, and most voters are silent most of the time.
         """
-        return np.einsum("bv,va->ba", y_second.reshape(y_second.shape[0], -1), self._kernel2)
+        y = y_second.reshape(y_second.shape[0], -1)
+        active = np.logical_or.reduce(y, axis=0).nonzero()[0]
+        return np.add.reduce(y[:, active, None] * self._kernel2[active], axis=1)
 
     def choose(self, h: np.ndarray) -> np.ndarray:
         """δ in degrees (B,): the adjustment with the largest vote, 0 when max h < threshold.
 
         Ties (within :data:`TIE_TOLERANCE`) go to the smaller |δ|, then to the left (+).
         """
-        h_max = h.max(axis=1)
+        h_max = np.maximum.reduce(h, axis=1)
         best = (h >= (h_max - TIE_TOLERANCE)[:, None]).argmax(axis=1)
         return np.where(h_max >= self.threshold, self.deltas[best], 0.0)
 

@@ -193,7 +193,7 @@ class Brain:
         present = np.logical_or.reduce(obs[:, 2:], axis=-1)
         onset = innate.contact_onsets(present, self._present)
         self._present = present
-        learned = bool(onset.any())
+        learned = bool(np.logical_or.reduce(onset, axis=None))
         if learned:
             self._learn(obs, x, d2, win, onset)
 
@@ -226,8 +226,8 @@ class Brain:
 
         # Innate override while a repulsive contact lasts (R19).
         if learned and onset[:, _REP].any():
-            turn = innate.innate_turn(obs[:, 2], obs[:, 0], c.innate_delta)
-            self._innate = np.where(onset[:, _REP], turn, self._innate)
+            runs = onset[:, _REP]
+            self._innate[runs] = innate.innate_turn(obs[runs, 2], obs[runs, 0], c.innate_delta)
         delta = np.where(present[:, _REP], self._innate, delta)
 
         self._last = (win.copy(), y1, y2, onset, self.monotony_event)
@@ -243,15 +243,16 @@ class Brain:
         learning (R14); attractive onset: AR Hebbian learning (R17).
         """
         c = self.config
-        touched = obs[:, 2:, COLUMN_POSITIONS].any(axis=-1) & onset[:, :, None]  # (B, 2, q)
+        # Flags are 0/1, so a column's sum (by matrix product) is > 0 when one flag is (R11).
+        touched = ((obs[:, 2:] @ _COLUMN_MEMBERS) > 0.0) & onset[:, :, None]  # (B, 2, q)
         rep_cols = touched[:, _REP]
         if rep_cols.any():
-            if c.proud_neurons:
-                lw = pi.select_winner(d2[:, _PI], self._proud[:, _PI], self._acceptance2, axis=1)
-            else:
-                lw = d2[:, _PI].argmin(axis=1)
             bi, ki = np.nonzero(rep_cols)
-            j = lw[bi, ki]
+            d2_k = d2[bi, _PI, :, ki]  # (n, l): the touched columns only
+            if c.proud_neurons:
+                j = pi.select_winner(d2_k, self._proud[bi, _PI, :, ki], self._acceptance2)
+            else:
+                j = d2_k.argmin(axis=1)
             xs = x[bi, _PI, ki]
             at = (bi, _PI, j, ki)
             w_new, eta_new, u_new = pi.learn(xs, self._w[at], self._eta[at], self._u[at], c)
@@ -260,7 +261,9 @@ class Brain:
             self._u[at] = u_new
             if c.proud_neurons and c.proud_from_learning_only:
                 self._proud[at] = True
-                self._proud_changed()
+                now_proud = np.ones(len(bi), dtype=bool)
+                self._radii[bi, j, ki] = pi.radius_map(now_proud, self._theta2[bi, 0, 0])
+                self._ranks[bi, j, ki] = pi.winner_ranks(now_proud)
             y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
             self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
 
