@@ -56,19 +56,9 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
     )
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="Events (cumulative)", origin=ent.EVENT_COUNTS),
-        rrb.TimeSeriesView(
-            name="β, φ, Θ",
-            origin="/",
-            contents=[ent.BRAIN_SCALARS[k] for k in ("beta", "phi", "theta")],
-        ),
-        rrb.TimeSeriesView(
-            name="λ and monotony count",
-            origin="/",
-            contents=[ent.BRAIN_SCALARS["lam"], ent.BRAIN_SCALARS["monotony_count"]],
-        ),
-        rrb.TimeSeriesView(
-            name="Learning, δ", origin="/", contents=["series/learning/**", ent.DELTA]
-        ),
+        rrb.TimeSeriesView(name="β, φ, Θ", origin=ent.BRAIN_PARAMETERS),
+        rrb.TimeSeriesView(name="λ and monotony count", origin=ent.MONOTONY),
+        rrb.TimeSeriesView(name="Learning, δ", origin="/", contents=[ent.LEARNING, ent.DELTA]),
         rrb.TextLogView(name="Event log", origin=ent.EVENT_LOG),
         row_shares=[2, 2, 2, 1, 2],
     )

@@ -9,6 +9,7 @@ array in the component's own Arrow type, sent as one column.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 
 import numpy as np
@@ -26,26 +27,18 @@ class _ArrowBatch:
         return self._array
 
 
-def tensor_data_array(rows: np.ndarray, dim_names: Sequence[str] | None = None) -> pa.Array:
-    """One Arrow ``rerun.components.TensorData`` element per leading row of ``rows`` (float32).
+@functools.lru_cache(maxsize=16)
+def _tensor_scaffold(n: int, shape: tuple[int, ...], dim_names: tuple[str, ...] | None):
+    """The parts of n TensorData elements that depend only on n, shape and names.
 
-    ``rows`` has shape (n, *shape); every element gets that ``shape`` and, when
-    given, the ``dim_names`` (one per axis of ``shape``).
+    Every flush sends the same number of rows of the same shape: build these once.
     """
-    rows = np.ascontiguousarray(rows, dtype=np.float32)
-    if rows.ndim < 2:
-        raise ValueError(f"tensor rows need shape (n, ...), got {rows.shape}")
-    n, shape = rows.shape[0], rows.shape[1:]
-    if dim_names is not None and len(dim_names) != len(shape):
-        raise ValueError(f"{len(dim_names)} dim_names for a tensor of shape {shape}")
     data_type = rr.components.TensorDataBatch._ARROW_DATATYPE
-    size = int(np.prod(shape))
     # Children are built in the exact (non-null) field types: Arrow cannot cast unions.
-    shape_type = data_type.field("shape").type
     shapes = pa.ListArray.from_arrays(
         pa.array(np.arange(n + 1, dtype=np.int32) * len(shape)),
         pa.array(np.tile(np.asarray(shape, dtype=np.uint64), n)),
-        type=shape_type,
+        type=data_type.field("shape").type,
     )
     names_type = data_type.field("names").type
     if dim_names is None:
@@ -58,15 +51,34 @@ def tensor_data_array(rows: np.ndarray, dim_names: Sequence[str] | None = None) 
         )
     union_type = data_type.field("buffer").type
     f32 = [f.name for f in union_type].index("F32")
-    values = pa.ListArray.from_arrays(
-        pa.array(np.arange(n + 1, dtype=np.int32) * size),
-        pa.array(rows.reshape(-1)),
-        type=union_type[f32].type,
-    )
-    children = [pa.nulls(0, type=f.type) for f in union_type]
-    children[f32] = values
     type_ids = pa.array(np.full(n, union_type.type_codes[f32], dtype=np.int8))
     offsets = pa.array(np.arange(n, dtype=np.int32))
+    value_offsets = pa.array(np.arange(n + 1, dtype=np.int32) * int(np.prod(shape)))
+    empty = [pa.nulls(0, type=f.type) for f in union_type]
+    return data_type, shapes, names, union_type, f32, type_ids, offsets, value_offsets, empty
+
+
+def tensor_data_array(rows: np.ndarray, dim_names: Sequence[str] | None = None) -> pa.Array:
+    """One Arrow ``rerun.components.TensorData`` element per leading row of ``rows`` (float32).
+
+    ``rows`` has shape (n, *shape); every element gets that ``shape`` and, when
+    given, the ``dim_names`` (one per axis of ``shape``).
+    """
+    rows = np.ascontiguousarray(rows, dtype=np.float32)
+    if rows.ndim < 2:
+        raise ValueError(f"tensor rows need shape (n, ...), got {rows.shape}")
+    n, shape = rows.shape[0], rows.shape[1:]
+    if dim_names is not None and len(dim_names) != len(shape):
+        raise ValueError(f"{len(dim_names)} dim_names for a tensor of shape {shape}")
+    names_key = None if dim_names is None else tuple(dim_names)
+    data_type, shapes, names, union_type, f32, type_ids, offsets, value_offsets, empty = (
+        _tensor_scaffold(n, tuple(shape), names_key)
+    )
+    values = pa.ListArray.from_arrays(
+        value_offsets, pa.array(rows.reshape(-1)), type=union_type[f32].type
+    )
+    children = list(empty)
+    children[f32] = values
     buffer = pa.Array.from_buffers(
         type=union_type,
         length=n,
@@ -90,4 +102,34 @@ def tensor_column(rows: np.ndarray, dim_names: Sequence[str] | None = None) -> r
     """A ``Tensor:data`` column: ``rows[i]`` (any shape) is the tensor at index i."""
     return rr.ComponentColumn(
         rr.Tensor.descriptor_data(), _ArrowBatch(tensor_data_array(rows, dim_names))
+    )
+
+
+def line_strips_array(strips: np.ndarray) -> pa.Array:
+    """One Arrow ``rerun.components.LineStrip2D`` per strip of ``strips`` (m, p, 2), float32.
+
+    rerun's own converter loops over strips in Python (about 1 µs each: 67 rays
+    every K iterations add up); every strip here has the same p points.
+    """
+    strips = np.ascontiguousarray(strips, dtype=np.float32)
+    if strips.ndim != 3 or strips.shape[2] != 2:
+        raise ValueError(f"line strips need shape (m, points, 2), got {strips.shape}")
+    m, p, _ = strips.shape
+    data_type = rr.components.LineStrip2DBatch._ARROW_DATATYPE
+    point_type = data_type.value_type
+    points = pa.FixedSizeListArray.from_arrays(
+        pa.array(strips.reshape(-1), type=point_type.value_type), type=point_type
+    )
+    offsets = pa.array(np.arange(m + 1, dtype=np.int32) * p)
+    return pa.ListArray.from_arrays(offsets, points, type=data_type)
+
+
+def line_strips_column(strips: np.ndarray, per_row: int) -> rr.ComponentColumn:
+    """A ``LineStrips2D:strips`` column: ``per_row`` strips in each row, in order."""
+    if len(strips) % per_row:
+        raise ValueError(f"{len(strips)} strips do not split into rows of {per_row}")
+    return rr.ComponentColumn(
+        rr.LineStrips2D.descriptor_strips(),
+        _ArrowBatch(line_strips_array(strips)),
+        lengths=np.full(len(strips) // per_row, per_row),
     )

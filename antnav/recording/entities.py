@@ -20,23 +20,31 @@ EVENT_MARKS = "world/events"  # world/events/<kind>: a mark where each event hap
 EVENT_LOG = "events"  # text entries, one per event
 
 SERIES = "series"
+#: Each time-series entity holds several series (one Scalars column of width k, sent
+#: at once), named in this order; a view per entity.
 EVENT_COUNTS = "series/events"  # cumulative counts
-COUNT_ENTITIES = {
-    "collision": "series/events/collisions",
-    "capture": "series/events/captures",
-    "monotony": "series/events/monotonies",
-}
-BRAIN_SERIES = "series/brain"
-BRAIN_SCALARS = {  # BrainSnapshot field -> entity (MODEL symbols)
-    "beta": "series/brain/beta",  # β, eq. (7), R15
-    "phi": "series/brain/phi",  # φ, eq. (1), eq. (11)-(12)
-    "theta": "series/brain/theta",  # Θ, eq. (3), eq. (11)-(12)
-    "lam": "series/brain/lambda",  # λ, the monotony period (§6)
-    "monotony_count": "series/monotony/count",  # iterations since the last contact onset
-    "repulsive_learning": "series/learning/repulsive",
-    "attractive_learning": "series/learning/attractive",
-}
+COUNT_SERIES = ("collision", "capture", "monotony")
+BRAIN_PARAMETERS = "series/brain"
+BRAIN_PARAMETER_SERIES = ("beta", "phi", "theta")  # β eq. (7) R15; φ, Θ eq. (1), (3), (11)-(12)
+MONOTONY = "series/monotony"
+MONOTONY_SERIES = ("lam", "monotony_count")  # λ and the iterations since a contact onset (§6)
+LEARNING = "series/learning"
+LEARNING_SERIES = ("repulsive_learning", "attractive_learning")  # a contact onset learned
 DELTA = "series/robot/delta"  # δ in degrees, the turn chosen this iteration
+
+#: Display names of the series above (BrainSnapshot field or event kind -> name).
+SERIES_NAMES = {
+    "collision": "collisions",
+    "capture": "captures",
+    "monotony": "monotony events",
+    "beta": "β",
+    "phi": "φ",
+    "theta": "Θ",
+    "lam": "λ",
+    "monotony_count": "monotony count",
+    "repulsive_learning": "repulsive learning",
+    "attractive_learning": "attractive learning",
+}
 
 NETWORK = "network"
 COLUMN_BARS = {  # BrainSnapshot field -> bar-chart entity, 22 bars (one per column k)

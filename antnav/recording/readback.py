@@ -30,9 +30,9 @@ class EntityData:
     columns: dict[str, list] = field(default_factory=dict)
     static: dict[str, list] = field(default_factory=dict)
 
-    def scalars(self) -> np.ndarray:
-        """The ``Scalars:scalars`` column as floats (one per row), aligned with ``times``."""
-        return np.array([row[0] for row in self.columns["Scalars:scalars"]], dtype=np.float64)
+    def scalars(self, series: int = 0) -> np.ndarray:
+        """Series ``series`` of the ``Scalars:scalars`` column as floats, aligned with ``times``."""
+        return np.array([row[series] for row in self.columns["Scalars:scalars"]], dtype=np.float64)
 
 
 def read_recording(path: Path | str, components: set[str] | None = None) -> dict[str, EntityData]:

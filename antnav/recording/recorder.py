@@ -11,6 +11,7 @@ a readable file holding everything up to the last flush.
 
 from __future__ import annotations
 
+import operator
 import socket
 import uuid
 from pathlib import Path
@@ -22,8 +23,8 @@ import rerun as rr
 from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
-from antnav.recording.buffers import ColumnBuffer
-from antnav.recording.columns import bar_chart_column, tensor_column
+from antnav.recording.buffers import RowBuffer
+from antnav.recording.columns import bar_chart_column, line_strips_column, tensor_column
 from antnav.recording.errors import RecordingError
 from antnav.recording.scene import (
     ROBOT_RADIUS,
@@ -38,10 +39,71 @@ DEFAULT_CONNECT_URL = "rerun+http://127.0.0.1:9876/proxy"
 APPLICATION_ID = "antnav"
 _EVENT_KINDS = ("collision", "capture", "monotony")
 _COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
-_SCALAR_FIELDS = ("beta", "phi", "theta", "lam", "monotony_count")
-_FLAG_FIELDS = ("repulsive_learning", "attractive_learning")
+#: Time-series entity -> the BrainSnapshot fields it holds, one series each.
+_BRAIN_SERIES = {
+    ent.BRAIN_PARAMETERS: ent.BRAIN_PARAMETER_SERIES,
+    ent.MONOTONY: ent.MONOTONY_SERIES,
+    ent.LEARNING: ent.LEARNING_SERIES,
+}
 _BAR_FIELDS = tuple(ent.COLUMN_BARS)
 _WEIGHT_FIELDS = tuple(ent.WEIGHTS)
+
+
+#: BrainSnapshot fields recorded at every sample, in the order of _Samples.scalars.
+_SCALAR_FIELDS = tuple(f for fields in _BRAIN_SERIES.values() for f in fields)
+_get_scalars = operator.attrgetter(*_SCALAR_FIELDS)
+_get_bars = operator.attrgetter(*_BAR_FIELDS)
+
+
+class _Samples:
+    """What is recorded at every sampled iteration, copied into preallocated arrays.
+
+    The hot path: a handful of row copies per iteration, no Python objects kept.
+    Arrays are sized at the first sample from the snapshot (q columns).
+    """
+
+    def __init__(self, capacity: int, batch: int) -> None:
+        self.capacity = capacity
+        self.batch = batch  # B: snapshot fields are (B,) or (B, q)
+        self.size = 0
+        self.times = np.empty(capacity, dtype=np.int64)
+        self.pose = np.empty((capacity, 3))
+        self.delta = np.empty(capacity)
+        self.scalars = np.empty((capacity, len(_SCALAR_FIELDS)))
+        self.bars: np.ndarray | None = None  # (capacity, len(_BAR_FIELDS), q) float32
+
+    def append(self, n: int, pose, delta: float, snap, b: int) -> None:
+        i = self.size
+        if self.bars is None:
+            q = np.shape(snap.pi_output)[1]
+            self.bars = np.empty((self.capacity, len(_BAR_FIELDS), q), dtype=np.float32)
+        self.times[i] = n
+        self.pose[i] = pose
+        self.delta[i] = delta
+        if self.batch == 1:
+            # One C call per group of fields, straight into the row.
+            np.concatenate(_get_scalars(snap), out=self.scalars[i], casting="same_kind")
+            np.concatenate(_get_bars(snap), out=self.bars[i], casting="same_kind")
+        else:
+            self.scalars[i] = np.concatenate(_get_scalars(snap))[b :: self.batch]
+            self.bars[i] = np.concatenate(_get_bars(snap))[b :: self.batch]
+        self.size = i + 1
+
+    @property
+    def full(self) -> bool:
+        return self.size >= self.capacity
+
+    def drain(self):
+        """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it."""
+        k, self.size = self.size, 0
+        bars = self.bars[:k].copy() if self.bars is not None else None
+        return (
+            self.times[:k].copy(),
+            self.pose[:k].copy(),
+            self.delta[:k].copy(),
+            self.scalars[:k].copy(),
+            bars,
+        )
 
 
 def _positive_int(name: str, value) -> int:
@@ -74,6 +136,7 @@ class Recorder:
     every: record the per-iteration data (pose, trajectory, time series, network
         panels) at iterations n with n % every == 0; events and the cumulative
         counts are recorded at every iteration that has an event, whatever ``every``.
+        ``ray_every`` and ``weights_every`` must be multiples of it.
     run_index: which run of the batch to record.
     recording_name: the name the viewer shows.
     ray_every: draw the 67 rays every this many iterations (default 10 · every).
@@ -120,6 +183,12 @@ class Recorder:
         self.weights_every = _positive_int(
             "weights_every", 500 * self.every if weights_every is None else weights_every
         )
+        for name in ("ray_every", "weights_every"):
+            if getattr(self, name) % self.every:
+                raise RecordingError(
+                    f"Recorder {name} ({getattr(self, name)}) must be a multiple of every "
+                    f"({self.every}): rays and weights are drawn at recorded iterations"
+                )
         self.flush_every = _positive_int("flush_every", flush_every)
         self.robot_radius = float(robot_radius)
         self.sensor_range = float(sensor_range)
@@ -184,11 +253,13 @@ class Recorder:
             )
         self.check()
         self._spec = specs[self.run_index]
+        self._batch = len(specs)
         self._world = world_spec
         self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
         self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
         self._bearings = None
-        self._counts = dict.fromkeys(_EVENT_KINDS, 0)
+        self._counts = dict.fromkeys(_EVENT_KINDS, 0)  # events sent so far, per kind
+        self._sample_times = np.zeros(0, dtype=np.int64)
         self._target_state = None
         self._events: list = []
         self._make_buffers()
@@ -207,61 +278,53 @@ class Recorder:
             stream.flush(timeout_sec=30.0)
 
     def iteration(self, n, sims, obs, deltas, brain, events) -> None:
-        """Buffer iteration ``n`` of the recorded run; flush the buffers when full.
+        """Buffer iteration ``n`` of the recorded run; send the buffers when full.
 
         Called after the brain stepped and before the robot acts, so the pose,
-        the sensor readings and δ all belong to iteration n.
+        the sensor readings and δ all belong to iteration n. This is the hot
+        path: a few row copies into preallocated arrays, the arrays are sent as
+        columns every ``flush_every`` samples.
         """
         b = self.run_index
         run_events = events[b]
-        for event in run_events:
-            self._counts[event.kind] += 1
-        self._events.extend(run_events)
-        sampled = n % self.every == 0
-        rays = n % self.ray_every == 0
-        weights = n % self.weights_every == 0
-        if run_events or sampled:
-            self._counts_rows.append(n, **{k: self._counts[k] for k in _EVENT_KINDS})
-            active = np.asarray(sims[b].target_active, dtype=bool)
-            if self._target_state is None or not np.array_equal(active, self._target_state):
-                self._target_rows.append(n, active=active)
-                self._target_state = active
-        if sampled or rays or weights:
-            sim = sims[b]
-            pose = np.asarray(sim.pose, dtype=np.float64)
-            if sampled or weights:
-                snap = brain.snapshot()
-            if sampled:
-                row = {field: getattr(snap, field)[b] for field in _SCALAR_FIELDS + _FLAG_FIELDS}
-                row.update({field: getattr(snap, field)[b] for field in _BAR_FIELDS})
-                self._samples.append(n, pose=pose, delta=deltas[b], **row)
-            if rays:
-                if self._bearings is None:
-                    self._bearings = sensor_bearings(len(obs["proximity"][b]))
-                self._ray_rows.append(
-                    n,
-                    segments=ray_segments(
-                        pose, sim.distances, self._bearings, self.robot_radius, self.sensor_range
-                    ),
-                    colours=palette.ray_colours(obs["colour"][b]),
-                    contact=(obs["contact_repulsive"][b] > 0) | (obs["contact_attractive"][b] > 0),
-                )
-            if weights:
-                self._weight_rows.append(
-                    n, **{field: getattr(snap, field)[b] for field in _WEIGHT_FIELDS}
-                )
-        if self._samples.full or self._counts_rows.full or len(self._events) >= self.flush_every:
-            self.flush()
+        if run_events:
+            self._events.extend(run_events)
+            # Captures change targets' states (consumed, or another one back).
+            if any(e.kind == "capture" for e in run_events):
+                self._look_at_targets(n, sims[b])
+            if len(self._events) >= self.flush_every:
+                self.flush()
+        if n % self.every:
             return
-        # Rays, weights and target states fill at their own pace: send each alone when full.
-        for buffer, send in (
-            (self._ray_rows, self._send_rays),
-            (self._weight_rows, self._send_weights),
-            (self._target_rows, self._send_targets),
-        ):
-            if buffer.full:
+        sim = sims[b]
+        snap = brain.snapshot()
+        pose = sim.pose
+        self._samples.append(n, pose, deltas[b], snap, b)
+        if n % self.ray_every == 0:
+            contact = obs["contact_repulsive"][b] + obs["contact_attractive"][b]
+            # obs rows are the batch's reused buffers: keep copies.
+            self._ray_rows.append(n, pose, sim.distances, obs["colour"][b].copy(), contact)
+            # A lone target comes back without an event (MODEL R8): look now and then.
+            self._look_at_targets(n, sim)
+            if self._ray_rows.full:
                 with self._failures("write"):
-                    send()
+                    self._send_rays()
+        if n % self.weights_every == 0:
+            self._weight_rows.append(n, snap)
+            if self._weight_rows.full:
+                with self._failures("write"):
+                    self._send_weights()
+        if self._samples.full:
+            self.flush()
+
+    def _look_at_targets(self, n: int, sim) -> None:
+        active = np.array(sim.target_active, dtype=bool)
+        if self._target_state is None or not np.array_equal(active, self._target_state):
+            self._target_rows.append(n, active)
+            self._target_state = active
+            if self._target_rows.full:
+                with self._failures("write"):
+                    self._send_targets()
 
     def end(self, results) -> None:
         """Send what is buffered, close the recording, and raise if any of it failed.
@@ -294,20 +357,12 @@ class Recorder:
 
     def _make_buffers(self) -> None:
         cap = self.flush_every
-        fields = {"pose": np.float64, "delta": np.float64}
-        fields.update(dict.fromkeys(_SCALAR_FIELDS + _FLAG_FIELDS, np.float64))
-        fields.update(dict.fromkeys(_BAR_FIELDS, np.float32))
-        self._samples = ColumnBuffer(cap, fields)
-        self._counts_rows = ColumnBuffer(cap, dict.fromkeys(_EVENT_KINDS, np.int64))
-        self._target_rows = ColumnBuffer(cap, {"active": bool})
+        self._samples = _Samples(cap, self._batch)  # at n % every == 0
+        self._target_rows = RowBuffer(cap)  # (active flags,) when they change
         # Rays and weights come at their own rates: size their buffers to fill about
-        # when the samples do, so one flush sends all of them.
-        n_rays = max(1, cap * self.every // self.ray_every)
-        self._ray_rows = ColumnBuffer(
-            n_rays, {"segments": np.float32, "colours": np.uint8, "contact": bool}
-        )
-        n_weights = max(1, cap * self.every // self.weights_every)
-        self._weight_rows = ColumnBuffer(n_weights, dict.fromkeys(_WEIGHT_FIELDS, np.float32))
+        # when the samples do, so one flush sends most of them.
+        self._ray_rows = RowBuffer(max(1, cap * self.every // self.ray_every))
+        self._weight_rows = RowBuffer(max(1, cap * self.every // self.weights_every))
 
     def flush(self) -> None:
         """Send every buffered row as columns, now; RecordingError if the sink failed."""
@@ -315,11 +370,10 @@ class Recorder:
             raise RecordingError(f"recording {self.target}: flush() outside begin()..end()")
         with self._failures("write"):
             self._send_samples()
-            self._send_counts()
+            self._send_events()  # and the cumulative counts, at the samples' iterations too
             self._send_targets()
             self._send_rays()
             self._send_weights()
-            self._send_events()
             # Starts the write without waiting; an earlier write's failure surfaces here.
             self._stream.flush(timeout_sec=0.0)
 
@@ -332,79 +386,95 @@ class Recorder:
         )
 
     def _send_samples(self) -> None:
-        if self._samples.size == 0:
+        times, pose, delta, scalars, bars = self._samples.drain()
+        if not len(times):
             return
-        times, rows = self._samples.drain()
-        pose = rows["pose"]
         xy = pose[:, :2]
         self._send(ent.ROBOT, times, rr.Points2D.columns(positions=xy))
         vectors = self.robot_radius * np.stack([np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
         self._send(ent.HEADING, times, rr.Arrows2D.columns(origins=xy, vectors=vectors))
         self._send(ent.TRAJECTORY, times, rr.Points2D.columns(positions=xy))
-        self._send(ent.DELTA, times, rr.Scalars.columns(scalars=rows["delta"]))
-        for field in _SCALAR_FIELDS + _FLAG_FIELDS:
-            self._send(ent.BRAIN_SCALARS[field], times, rr.Scalars.columns(scalars=rows[field]))
-        for field in _BAR_FIELDS:
-            self._send(ent.COLUMN_BARS[field], times, [bar_chart_column(rows[field])])
+        self._send(ent.DELTA, times, rr.Scalars.columns(scalars=delta))
+        start = 0
+        for entity, fields in _BRAIN_SERIES.items():
+            stop = start + len(fields)
+            self._send(entity, times, rr.Scalars.columns(scalars=scalars[:, start:stop]))
+            start = stop
+        for k, field in enumerate(_BAR_FIELDS):
+            self._send(ent.COLUMN_BARS[field], times, [bar_chart_column(bars[:, k])])
+        self._sample_times = times
 
-    def _send_counts(self) -> None:
-        if self._counts_rows.size == 0:
+    def _send_counts(self, events) -> None:
+        """Cumulative counts at every sampled iteration and every event of this flush."""
+        times = self._sample_times
+        self._sample_times = np.zeros(0, dtype=np.int64)
+        kinds = np.array([e.kind for e in events])
+        at = np.array([e.iteration for e in events], dtype=np.int64)
+        times = np.union1d(times, at)
+        if not len(times):
             return
-        times, rows = self._counts_rows.drain()
-        for kind in _EVENT_KINDS:
-            self._send(
-                ent.COUNT_ENTITIES[kind],
-                times,
-                rr.Scalars.columns(scalars=rows[kind].astype(float)),
-            )
+        totals = np.empty((len(times), len(ent.COUNT_SERIES)))
+        for i, kind in enumerate(ent.COUNT_SERIES):
+            mine = np.sort(at[kinds == kind]) if len(at) else at
+            totals[:, i] = self._counts[kind] + np.searchsorted(mine, times, side="right")
+            self._counts[kind] += len(mine)
+        self._send(ent.EVENT_COUNTS, times, rr.Scalars.columns(scalars=totals))
 
     def _send_targets(self) -> None:
-        if self._target_rows.size == 0 or not self._targets:
-            self._target_rows.drain()
+        times, columns = self._target_rows.drain()
+        if not len(times) or not self._targets:
             return
-        times, rows = self._target_rows.drain()
+        active = np.array(columns[0], dtype=bool)
         k = len(times)
         colours = np.where(
-            rows["active"][..., None], np.array(palette.ATTRACTIVE), np.array(palette.CONSUMED)
+            active[..., None], np.array(palette.ATTRACTIVE), np.array(palette.CONSUMED)
         ).astype(np.uint8)
-        strips = self._target_strips * k
         self._send(
             ent.TARGETS,
             times,
-            rr.LineStrips2D.columns(strips=strips, colors=colours.reshape(-1, 3)).partition(
-                [len(self._targets)] * k
-            ),
+            rr.LineStrips2D.columns(
+                strips=self._target_strips * k, colors=colours.reshape(-1, 3)
+            ).partition([len(self._targets)] * k),
         )
 
     def _send_rays(self) -> None:
-        if self._ray_rows.size == 0:
+        times, columns = self._ray_rows.drain()
+        if not len(times):
             return
-        times, rows = self._ray_rows.drain()
-        k, n_rays = rows["contact"].shape
-        radii = np.where(rows["contact"], 0.12, 0.03).astype(np.float32).reshape(-1)
+        poses, distances, colour_codes, contacts = (np.array(c) for c in columns)
+        k, n_rays = distances.shape
+        if self._bearings is None or len(self._bearings) != n_rays:
+            self._bearings = sensor_bearings(n_rays)
+        segments = ray_segments(
+            poses, distances, self._bearings, self.robot_radius, self.sensor_range
+        ).reshape(-1, 2, 2)
+        radii = np.where(contacts > 0, 0.12, 0.03).astype(np.float32).reshape(-1)
         self._send(
             ent.RAYS,
             times,
-            rr.LineStrips2D.columns(
-                strips=rows["segments"].reshape(-1, 2, 2),
-                colors=rows["colours"].reshape(-1, 3),
-                radii=radii,
-            ).partition([n_rays] * k),
+            [
+                line_strips_column(segments, n_rays),
+                *rr.LineStrips2D.columns(
+                    colors=palette.ray_colours(colour_codes).reshape(-1, 3), radii=radii
+                ).partition([n_rays] * k),
+            ],
         )
 
     def _send_weights(self) -> None:
-        if self._weight_rows.size == 0:
+        times, columns = self._weight_rows.drain()
+        if not len(times):
             return
-        times, rows = self._weight_rows.drain()
+        (snaps,) = columns
+        b = self.run_index
         for field in _WEIGHT_FIELDS:
-            self._send(
-                ent.WEIGHTS[field], times, [tensor_column(rows[field], ["column k", "neuron j"])]
-            )
+            rows = np.array([getattr(s, field)[b] for s in snaps], dtype=np.float32)
+            self._send(ent.WEIGHTS[field], times, [tensor_column(rows, ["column k", "neuron j"])])
 
     def _send_events(self) -> None:
-        if not self._events:
-            return
         events, self._events = self._events, []
+        self._send_counts(events)
+        if not events:
+            return
         times = np.array([e.iteration for e in events], dtype=np.int64)
         self._send(
             ent.EVENT_LOG,
@@ -454,14 +524,17 @@ class Recorder:
             rr.Points2D.from_fields(radii=[0.08], colors=[palette.TRAJECTORY]),
             static=True,
         )
-        for kind, entity in ent.COUNT_ENTITIES.items():
-            stream.log(
-                entity,
-                rr.SeriesLines(colors=[palette.EVENT_COLOURS[kind]], names=[_COUNT_KEYS[kind]]),
-                static=True,
-            )
-        for field, entity in ent.BRAIN_SCALARS.items():
-            stream.log(entity, rr.SeriesLines(names=[_SERIES_NAMES[field]]), static=True)
+        stream.log(
+            ent.EVENT_COUNTS,
+            rr.SeriesLines(
+                colors=[palette.EVENT_COLOURS[k] for k in ent.COUNT_SERIES],
+                names=[ent.SERIES_NAMES[k] for k in ent.COUNT_SERIES],
+            ),
+            static=True,
+        )
+        for entity, fields in _BRAIN_SERIES.items():
+            names = [ent.SERIES_NAMES[f] for f in fields]
+            stream.log(entity, rr.SeriesLines(names=names), static=True)
         stream.log(ent.DELTA, rr.SeriesLines(names=["δ (deg)"]), static=True)
 
     def _spec_values(self) -> dict:
@@ -478,17 +551,6 @@ class Recorder:
 
     def _failures(self, stage: str):
         return _Failures(self, stage)
-
-
-_SERIES_NAMES = {
-    "beta": "β",
-    "phi": "φ",
-    "theta": "Θ",
-    "lam": "λ",
-    "monotony_count": "monotony count",
-    "repulsive_learning": "repulsive learning",
-    "attractive_learning": "attractive learning",
-}
 
 
 def _event_text(event) -> str:

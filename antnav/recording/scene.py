@@ -39,19 +39,20 @@ def ray_segments(
     radius: float = ROBOT_RADIUS,
     max_range: float = SENSOR_RANGE,
 ) -> np.ndarray:
-    """The rays as segments (n, 2, 2) in u: from the rim point at θ_i to the hit point.
+    """The rays as segments (..., n, 2, 2) in u: from the rim point at θ_i to the hit point.
 
-    pose: (x u, y u, heading rad). distances: (n,) hit distances d_i in u from the
-    rim (MODEL R3), np.inf (or anything beyond ``max_range``) when nothing is hit,
-    in which case the ray is drawn ``max_range`` long.
+    pose: (..., 3) poses (x u, y u, heading rad). distances: (..., n) hit distances
+    d_i in u from the rim (MODEL R3), np.inf (or anything beyond ``max_range``) when
+    nothing is hit, in which case the ray is drawn ``max_range`` long. Leading axes
+    (several iterations) broadcast.
     """
-    x, y, heading = (float(v) for v in pose)
-    angles = heading + np.asarray(bearings, dtype=np.float64)
+    pose = np.asarray(pose, dtype=np.float64)
+    angles = pose[..., 2:3] + np.asarray(bearings, dtype=np.float64)
     directions = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
-    starts = np.array([x, y]) + radius * directions
+    starts = pose[..., None, :2] + radius * directions
     reach = np.minimum(np.asarray(distances, dtype=np.float64), max_range)
-    ends = starts + reach[:, None] * directions
-    return np.stack([starts, ends], axis=1)
+    ends = starts + reach[..., None] * directions
+    return np.stack([starts, ends], axis=-2)
 
 
 def heading_vector(pose: np.ndarray, length: float = ROBOT_RADIUS) -> np.ndarray:

@@ -1,49 +1,47 @@
-"""ColumnBuffer: bounded rows, shapes from the first row, drained in order."""
+"""RowBuffer: bounded rows, drained in order as columns."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
-from antnav.recording.buffers import ColumnBuffer
+from antnav.recording.buffers import RowBuffer
 
 
-def test_rows_come_back_in_order_and_the_buffer_empties():
-    buf = ColumnBuffer(3, {"pose": np.float64, "flag": bool})
+def test_rows_come_back_in_order_as_columns_and_the_buffer_empties():
+    buf = RowBuffer(3)
     for n in range(3):
-        buf.append(10 * n, pose=[n, -n, 0.5], flag=n % 2 == 1)
-    assert buf.full
-    times, rows = buf.drain()
+        buf.append(10 * n, (n, -n), n % 2 == 1)
+    assert buf.full and len(buf) == 3
+    times, (poses, flags) = buf.drain()
     assert times.tolist() == [0, 10, 20]
-    assert rows["pose"][:, 1].tolist() == [0.0, -1.0, -2.0]
-    assert rows["flag"].tolist() == [False, True, False]
-    assert buf.size == 0 and not buf.full
-    buf.append(30, pose=[9, 9, 9], flag=True)
-    times, rows = buf.drain()
-    assert times.tolist() == [30] and rows["pose"].tolist() == [[9.0, 9.0, 9.0]]
-
-
-def test_drained_rows_are_copies():
-    buf = ColumnBuffer(2, {"x": np.float32})
-    buf.append(0, x=[1.0, 2.0])
-    _, rows = buf.drain()
-    buf.append(1, x=[5.0, 6.0])
-    assert rows["x"].tolist() == [[1.0, 2.0]]
+    assert poses == ((0, 0), (1, -1), (2, -2))
+    assert flags == (False, True, False)
+    assert len(buf) == 0 and not buf.full
+    buf.append(30, "again", True)
+    times, columns = buf.drain()
+    assert times.tolist() == [30] and columns == [("again",), (True,)]
 
 
 def test_a_full_buffer_refuses_rows():
-    buf = ColumnBuffer(1, {"x": float})
-    buf.append(0, x=1.0)
+    buf = RowBuffer(1)
+    buf.append(0, 1.0)
     with pytest.raises(OverflowError):
-        buf.append(1, x=2.0)
+        buf.append(1, 2.0)
 
 
-def test_every_field_is_required():
-    buf = ColumnBuffer(2, {"x": float, "y": float})
-    with pytest.raises(KeyError, match="y"):
-        buf.append(0, x=1.0)
+def test_rows_must_have_the_same_length():
+    buf = RowBuffer(2)
+    buf.append(0, 1.0, 2.0)
+    buf.append(1, 1.0)
+    with pytest.raises(ValueError):
+        buf.drain()
 
 
 def test_an_empty_buffer_drains_to_nothing():
-    times, rows = ColumnBuffer(4, {"x": float}).drain()
-    assert len(times) == 0 and rows == {}
+    times, columns = RowBuffer(4).drain()
+    assert len(times) == 0 and columns == []
+
+
+def test_capacity_must_be_positive():
+    with pytest.raises(ValueError, match="got 0"):
+        RowBuffer(0)

@@ -35,8 +35,10 @@ def test_the_expected_entities_are_recorded(tmp_path):
         ent.event_mark_entity("collision"),
         ent.event_mark_entity("capture"),
         ent.event_mark_entity("monotony"),
-        *ent.COUNT_ENTITIES.values(),
-        *ent.BRAIN_SCALARS.values(),
+        ent.EVENT_COUNTS,
+        ent.BRAIN_PARAMETERS,
+        ent.MONOTONY,
+        ent.LEARNING,
         ent.DELTA,
         *ent.COLUMN_BARS.values(),
         *ent.WEIGHTS.values(),
@@ -53,7 +55,7 @@ def test_samples_on_the_timeline_follow_the_thinning(tmp_path, every):
     back = _read(path)
     expected = list(range(0, iterations, every))
     assert back[ent.ROBOT].times.tolist() == expected
-    assert back[ent.BRAIN_SCALARS["beta"]].times.tolist() == expected
+    assert back[ent.BRAIN_PARAMETERS].times.tolist() == expected
     assert back[ent.COLUMN_BARS["pi_output"]].times.tolist() == expected
     assert len(back[ent.ROBOT].times) == math.ceil(iterations / every)
 
@@ -65,12 +67,9 @@ def test_the_cumulative_counts_end_at_the_runs_counts(tmp_path, every):
     back = _read(path)
     counts = results[0].counts
     assert counts["collisions"] == 14  # n % 7 == 3 for n < 100
-    for kind, key in (
-        ("collision", "collisions"),
-        ("capture", "captures"),
-        ("monotony", "monotonies"),
-    ):
-        assert back[ent.COUNT_ENTITIES[kind]].scalars()[-1] == counts[key]
+    keys = ("collisions", "captures", "monotonies")  # the series of ent.EVENT_COUNTS, in order
+    for series, key in enumerate(keys):
+        assert back[ent.EVENT_COUNTS].scalars(series)[-1] == counts[key]
     # Every event is a text entry and a mark, at its own iteration, thinning or not.
     assert len(back[ent.EVENT_LOG].times) == sum(counts.values())
     assert back[ent.event_mark_entity("collision")].times.tolist() == list(range(3, 100, 7))
@@ -83,8 +82,8 @@ def test_it_records_the_run_it_was_asked_for(tmp_path):
     # Fake run b starts at x = b and its β is offset by b (see fakes.py).
     first_pose = back[ent.ROBOT].columns["Points2D:positions"][0][0]
     assert first_pose == pytest.approx([1.0, 0.0])
-    assert back[ent.BRAIN_SCALARS["beta"]].scalars()[0] == pytest.approx(2.1)
-    assert back[ent.COUNT_ENTITIES["capture"]].scalars()[-1] == results[1].counts["captures"] == 0
+    assert back[ent.BRAIN_PARAMETERS].scalars(0)[0] == pytest.approx(2.1)  # β of run 1
+    assert back[ent.EVENT_COUNTS].scalars(1)[-1] == results[1].counts["captures"] == 0
 
 
 def test_poses_and_rays_are_those_of_the_iteration(tmp_path):

@@ -53,3 +53,13 @@ def test_a_bad_footprint_is_refused_with_its_shape():
 
 def test_heading_vector_has_the_radius_length():
     assert heading_vector(np.array([5.0, 5.0, np.pi]), 2.0) == pytest.approx([-2.0, 0.0])
+
+
+def test_rays_of_several_iterations_at_once_match_one_by_one():
+    poses = np.array([[0.0, 0.0, 0.0], [3.0, -1.0, 2.0]])
+    distances = np.array([[1.0, np.inf, 2.5], [0.0, 4.0, np.inf]])
+    bearings = np.deg2rad([-90.0, 0.0, 90.0])
+    both = ray_segments(poses, distances, bearings)
+    assert both.shape == (2, 3, 2, 2)
+    for i in range(2):
+        assert np.allclose(both[i], ray_segments(poses[i], distances[i], bearings))

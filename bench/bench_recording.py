@@ -1,0 +1,104 @@
+"""Cost of recording a run: wall time without recording, with --record, with --record-every 10.
+
+The same run (world, system, seed) is stepped by ``run_batch`` three ways in one process,
+in turn, ``--repeat`` times; each wall time includes the Recorder's begin and end (the
+final flush and closing the file). Prints each configuration's wall time, its ratio
+against the unrecorded run measured in the same session, the file size, and a check
+that the file holds one sample per recorded iteration. Files go to logs/bench-recording/.
+
+    python bench/bench_recording.py                 # 20 000 iterations, empty world
+    python bench/bench_recording.py --iterations 5000 --repeat 3
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from antnav.recording import Recorder
+from antnav.recording import entities as ent
+from antnav.recording.readback import read_recording
+from antnav.runs import RunSpec, run_batch
+
+CONFIGS = (("no recording", None), ("--record", 1), ("--record-every 10", 10))
+
+
+def timed_run(spec: RunSpec, every: int | None, path: Path) -> tuple[float, float, object]:
+    """Wall and CPU seconds of one run (recorded every ``every`` iterations, or not), its result.
+
+    CPU time is the process's (all threads: rerun writes from its own), which other
+    programs on the machine disturb less than the wall time.
+    """
+    recorder = None
+    if every is not None:
+        recorder = Recorder(path=path, every=every, recording_name=f"bench every {every}")
+        recorder.check()
+    started, cpu = time.perf_counter(), time.process_time()
+    (result,) = run_batch([spec], observer=recorder)
+    return time.perf_counter() - started, time.process_time() - cpu, result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--iterations", type=int, default=20_000)
+    parser.add_argument("--world", default="empty")
+    parser.add_argument("--system", default="system2")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--repeat", type=int, default=1, help="rounds of the three runs")
+    parser.add_argument("--out", default="logs/bench-recording", help="where the files go")
+    args = parser.parse_args()
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    spec = RunSpec(args.world, args.system, "kinematic", args.seed, 0, args.iterations, {})
+    print(
+        f"bench_recording: {args.system} in {args.world}, seed {args.seed}, "
+        f"{args.iterations} iterations, {args.repeat} round(s)"
+    )
+    walls: dict[str, list[float]] = {label: [] for label, _ in CONFIGS}
+    cpus: dict[str, list[float]] = {label: [] for label, _ in CONFIGS}
+    results = {}
+    for _ in range(args.repeat):
+        for label, every in CONFIGS:
+            path = out / f"every{every}.rrd"
+            wall, cpu, result = timed_run(spec, every, path)
+            walls[label].append(wall)
+            cpus[label].append(cpu)
+            results[label] = result
+    # The least disturbed round of each configuration is the best estimate of its cost.
+    base, base_cpu = min(walls["no recording"]), min(cpus["no recording"])
+    print(
+        f"{'configuration':<20} {'wall s':>8} {'ratio':>7} {'overhead':>9} "
+        f"{'cpu s':>7} {'ratio':>7} {'file':>9}  check"
+    )
+    for label, every in CONFIGS:
+        wall, cpu = min(walls[label]), min(cpus[label])
+        size, check = "-", ""
+        if every is not None:
+            path = out / f"every{every}.rrd"
+            size = f"{path.stat().st_size / 1e6:.1f} MB"
+            back = read_recording(path, components={"Scalars:scalars"})
+            samples = len(back[ent.ROBOT].times)
+            expected = -(-args.iterations // every)
+            collisions = back[ent.EVENT_COUNTS].scalars(0)[-1]
+            reported = results[label].counts["collisions"]
+            check = (
+                f"{samples} samples (expected {expected}), cumulative collisions "
+                f"{collisions:.0f} (run: {reported})"
+            )
+        print(
+            f"{label:<20} {wall:8.2f} {wall / base:7.3f} {100 * (wall / base - 1):8.1f}% "
+            f"{cpu:7.2f} {cpu / base_cpu:7.3f} {size:>9}  {check}"
+        )
+    spread = {k: f"{min(v):.2f}-{max(v):.2f}" for k, v in walls.items()}
+    print(f"wall time range over the rounds: {spread}")
+    same = {label: r.counts for label, r in results.items()}
+    if len({str(c) for c in same.values()}) != 1:
+        raise SystemExit(f"recording changed the run's counts: {same}")
+    print(f"counts identical in all configurations: {same['no recording']}")
+    print(f"recordings kept in {out}/ (antnav view {out}/every1.rrd)")
+
+
+if __name__ == "__main__":
+    main()
