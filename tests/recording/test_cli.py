@@ -70,3 +70,55 @@ def test_view_command_calls_the_viewer(tmp_path, monkeypatch):
     args = parser.parse_args(["view", str(tmp_path), "--web"])
     assert args.func(args) == 7
     assert seen == [(tmp_path, True)]
+
+
+def test_antnav_run_record_writes_the_recording_beside_the_results(tmp_path, capsys):
+    from antnav.cli import main
+    from antnav.recording import entities as ent
+    from antnav.recording.readback import read_recording
+
+    out = tmp_path / "run"
+    argv = ["run", "--iterations", "150", "--seed", "3", "--out", str(out), "--record"]
+    assert main([*argv, "--record-every", "5"]) == 0
+    assert (out / "summary.json").is_file()
+    back = read_recording(out / "run.rrd", components={"Scalars:scalars"})
+    assert back[ent.ROBOT].times.tolist() == list(range(0, 150, 5))
+    assert str(out / "run.rrd") in capsys.readouterr().out
+
+
+def test_antnav_run_with_an_unwritable_recording_never_starts(tmp_path, capsys):
+    from antnav.cli import main
+
+    (tmp_path / "blocker").write_text("a file, not a directory")
+    out = tmp_path / "run"
+    bad = tmp_path / "blocker" / "run.rrd"
+    argv = ["run", "--iterations", "50", "--seed", "0", "--out", str(out), "--record", str(bad)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert f"cannot write recording {bad}" in err
+    assert not (out / "summary.json").exists()  # never reported as done
+
+
+def test_antnav_run_whose_recording_fails_midway_is_not_done(tmp_path, capsys, monkeypatch):
+    import rerun as rr
+
+    from antnav.cli import main
+    from antnav.recording import entities as ent
+
+    real = rr.RecordingStream.send_columns
+    sent = []
+
+    def fails_on_the_second_flush(self, entity, *args, **kwargs):
+        if entity == ent.ROBOT:
+            sent.append(entity)
+            if len(sent) > 1:
+                raise RuntimeError("Failed to write: No space left on device (os error 28)")
+        return real(self, entity, *args, **kwargs)
+
+    monkeypatch.setattr(rr.RecordingStream, "send_columns", fails_on_the_second_flush)
+    out = tmp_path / "run"
+    # 2000 samples per flush by default: 4500 iterations flush twice before the end.
+    argv = ["run", "--iterations", "4500", "--seed", "0", "--out", str(out), "--record"]
+    assert main(argv) != 0
+    assert "No space left" in capsys.readouterr().err
+    assert not (out / "summary.json").exists()
