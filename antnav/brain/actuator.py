@@ -55,9 +55,9 @@ class Actuator:
 
         y_second: (B, 2, q), row 0 y^RR, row 1 y^AR. Returns (B, A) in ``deltas`` order.
         The sum over the voters (a middle axis, no BLAS) runs in order for each run, so a
-        batch gives bit for bit what single runs give (test_actuator.py checks it). Voters active
-        in some run enter the sum: a silent voter adds an exact +0.0, so leaving it out
-        changes no bit, and most voters are silent most of the time.
+        batch gives bit for bit what single runs give (test_actuator.py checks it). Only the
+        voters active in some run enter the sum: a silent voter adds an exact +0.0, so
+        leaving it out changes no bit, and most voters are silent most of the time.
         """
         y = y_second.reshape(y_second.shape[0], -1)
         active = np.logical_or.reduce(y, axis=0).nonzero()[0]

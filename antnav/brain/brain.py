@@ -292,6 +292,12 @@ class Brain:
         if c.beta_dynamics:
             self._beta[event, _PI] = c.beta1
 
+    def _monotony_count(self) -> np.ndarray:
+        """(B,) quiet iterations counted by the monotony module (0 when it is switched off)."""
+        if not self.config.monotony:
+            return np.zeros(self.batch, dtype=np.int64)
+        return self._clock.count(self.iteration - 1)
+
     def _phi_theta_changed(self) -> None:
         self._neg_phi[:, _PI, 0] = -self._phi
         self._theta2 = (self._theta * self._theta)[:, None, None]
@@ -370,7 +376,7 @@ class Brain:
             phi=self._phi,
             theta=self._theta,
             lam=self._clock.lam,
-            monotony_count=self._clock.count(self.iteration - 1),
+            monotony_count=self._monotony_count(),
             monotony_event=event,
             repulsive_learning=onset[:, _REP],
             attractive_learning=onset[:, _ATT],
@@ -442,7 +448,7 @@ class Brain:
             phi=self._phi.copy(),
             theta=self._theta.copy(),
             lam=self._clock.lam.copy(),
-            monotony_count=self._clock.count(self.iteration - 1),
+            monotony_count=self._monotony_count(),
             innate=self._innate.copy(),
         )
         return state

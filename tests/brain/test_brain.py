@@ -183,6 +183,7 @@ def test_system0_has_no_proud_set_fixed_beta_and_no_monotony():
     assert brain.proud.sum() == 0
     snap = brain.snapshot()
     assert snap.beta[0] == 1.1 and np.all(snap.activity == 1.0) and snap.lam[0] == 50
+    assert snap.monotony_count[0] == 0
     assert brain.pi_potential.max() > 0.06  # it did learn
 
 
@@ -192,6 +193,7 @@ def test_system1_monotony_event_eq6_eq9_eq10_by_hand():
     for _ in range(49):
         brain.step(quiet())
         assert not brain.monotony_event[0]
+    assert brain.snapshot().monotony_count[0] == 49
     u, rr = brain.pi_potential.copy(), brain.rr_weights.copy()
     brain.step(quiet())  # the 50th quiet iteration
     snap = brain.snapshot()
