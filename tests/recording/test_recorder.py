@@ -175,3 +175,20 @@ def test_bad_arguments_are_named(kwargs, message):
 def test_a_run_index_outside_the_batch_fails_at_begin(tmp_path):
     with pytest.raises(RecordingError, match="run_index 2 is outside the batch of 2"):
         drive(Recorder(path=tmp_path / "r.rrd", run_index=2), iterations=5, batch=2)
+
+
+def test_the_default_blueprint_is_saved_with_the_recording(tmp_path):
+    from rerun.chunk import RrdReader
+
+    path = tmp_path / "run.rrd"
+    drive(Recorder(path=path), iterations=5, batch=1)
+    reader = RrdReader(path)
+    (blueprint,) = reader.blueprints()
+    assert blueprint.application_id == reader.recordings()[0].application_id
+    names = set()
+    for chunk in reader.stream(store=blueprint).to_chunks():
+        batch = chunk.to_record_batch()
+        if "ViewBlueprint:display_name" in batch.schema.names:
+            names.update(n[0] for n in batch.column("ViewBlueprint:display_name").to_pylist())
+    assert {"World now", "Path and events so far", "Events (cumulative)", "β, φ, Θ"} <= names
+    assert {"PI winner i^k", "RR weights", "AR weights", "Event log"} <= names
