@@ -83,16 +83,17 @@ class KinematicDrive:
     def move(self, x: float, y: float, heading: float, near) -> tuple[float, float]:
         """New (x, y) in m after moving v along ``heading`` from (x, y) (MODEL R6).
 
-        ``near`` lists the repulsive geoms found within the disc's gap at (x, y); the disc
-        geom's world position must be the one at (x, y) (true after a sense).
+        ``near`` maps the repulsive geoms found within the disc's gap at (x, y) to their
+        distance in m; the disc geom's world position must be the one at (x, y) (true after a
+        sense). A geom at least v away cannot be reached: a translation by s changes the
+        distance by at most s.
         """
         ux, uy = math.cos(heading), math.sin(heading)
         step = self.step_m
-        if len(near) == 0:
-            return x + step * ux, y + step * uy
         allowed = step
-        for geom in near:
-            geom = int(geom)
+        for geom, distance in near.items():
+            if distance >= step:
+                continue
             end = self._distance(geom, x + step * ux, y + step * uy) - self.stop_m
             if end + self.stop_m >= 0.0:
                 continue

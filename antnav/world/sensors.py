@@ -51,10 +51,11 @@ def contact_position(bearing: float) -> int:
 class Sensors:
     """Preallocated sensor state of one robot: rays (MODEL R3, R4) and contacts (MODEL R5).
 
-    ``cast`` and ``touch`` write into the arrays ``proximity``, ``colour``,
-    ``contact_repulsive`` and ``contact_attractive`` (each (67,) float64); the caller copies
-    them out. They work on any (MjModel, MjData) pair built by antnav.world.assembly, so the
-    dm-control Task and the fast Simulation share them.
+    ``cast`` and ``touch`` leave the arrays ``proximity``, ``colour``, ``contact_repulsive``
+    and ``contact_attractive`` (each (67,) float64); each ``cast`` makes new ``proximity`` and
+    ``colour`` arrays, each ``touch`` new contact arrays, so the caller may keep them. They
+    work on any (MjModel, MjData) pair built by antnav.world.assembly, so the dm-control Task
+    and the fast Simulation share them.
     """
 
     def __init__(self, index, sensor_range_u: float, contact_margin_u: float, noise=None):
@@ -65,29 +66,28 @@ class Sensors:
         self.cutoff_m = self.radius_m + self.range_m
         self.noise = noise  # (sigma, np.random.Generator) or None: MODEL R10
         n = N_SENSORS
-        self._base = np.column_stack([np.cos(BEARINGS_RAD), np.sin(BEARINGS_RAD)])
-        self._rotation = np.empty((2, 2))
+        # Ray directions as complex numbers e^{iθ}: turning them by the heading is one
+        # multiply, written straight into the x, y columns of the (67, 3) direction array.
+        self._base = np.exp(1j * BEARINGS_RAD)
         self._vec = np.zeros((n, 3))
-        self._vec_xy = self._vec[:, :2]
+        self._vec_xy = self._vec[:, :2].view(np.complex128)[:, 0]
         self._vec_flat = self._vec.reshape(-1)
         self._point = np.zeros(3)
         self.geom_id = np.full(n, -1, dtype=np.int32)
         self.hit_m = np.full(n, -1.0)
         """Distance from the disc centre to the hit, m; −1 when the ray hits nothing."""
-        self._valid = np.zeros(n)
-        self._unseen = np.zeros(n, dtype=bool)
         self.proximity = np.zeros(n)
         self.colour = np.zeros(n)
         self.contact_repulsive = np.zeros(n)
         self.contact_attractive = np.zeros(n)
-        # p = 1 − (hit − r)/R as one multiply-add
-        self._p_scale = -1.0 / self.range_m
-        self._p_offset = 1.0 + self.radius_m / self.range_m
-        self._touching = False
+        r, cutoff = self.radius_m, self.cutoff_m
+        self._p_hit = np.array([-1.0, -0.5, 0.0, r, cutoff])
+        self._p_value = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
         self._geom_class = index.geom_class.tolist()
         self._geom_target = index.geom_target.tolist()
-        self.near_repulsive: list[int] = []
-        """Repulsive geoms listed by the last ``touch``: all the next move could reach (R6)."""
+        self.near_repulsive: dict[int, float] = {}
+        """Repulsive geoms listed by the last ``touch`` with their distance in m: every one the
+        next move could reach (MODEL R6)."""
         self.touched_targets: list[int] = []
         self.repulsive_object: int = -1
         """Nearest repulsive geom in contact at the last ``touch``, −1 for none (MODEL R7)."""
@@ -98,13 +98,7 @@ class Sensors:
         p_i = max(0, 1 − d_i/R) with d_i = hit − r the distance from the rim; 0 when nothing
         is hit within R. c_i = the hit geom's colour code, 0 when nothing is within R.
         """
-        cos_h, sin_h = math.cos(heading), math.sin(heading)
-        rotation = self._rotation
-        rotation[0, 0] = cos_h
-        rotation[0, 1] = sin_h
-        rotation[1, 0] = -sin_h
-        rotation[1, 1] = cos_h
-        np.matmul(self._base, rotation, out=self._vec_xy)
+        np.multiply(self._base, complex(math.cos(heading), math.sin(heading)), out=self._vec_xy)
         point = self._point
         point[0] = x
         point[1] = y
@@ -123,23 +117,20 @@ class Sensors:
             N_SENSORS,
             self.cutoff_m,
         )
-        p = self.proximity
-        np.multiply(self.hit_m, self._p_scale, out=p)
-        p += self._p_offset
-        np.maximum(p, 0.0, out=p)
-        np.minimum(p, 1.0, out=p)
-        # A miss reports hit = −1, which the lines above turned into p = 1: zero it.
-        np.greater_equal(self.geom_id, 0, out=self._valid, casting="unsafe")
-        p *= self._valid
-        np.less_equal(p, 0.0, out=self._unseen)
-        # Geom id −1 reads the table's last entry, 0.
-        np.take(self.index.colour_table, self.geom_id, out=self.colour)
-        np.copyto(self.colour, 0.0, where=self._unseen)
+        # p(hit) as one piecewise-linear map: a miss (hit = −1) gives 0, a hit inside the disc
+        # (0 ≤ hit ≤ r, only when overlapping) gives 1, then 1 − (hit − r)/R down to 0 at r + R.
+        p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
+        # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
+        # the table's last entry, 0.
+        colour = self.index.colour_table.take(self.geom_id)
+        colour *= np.ceil(p)
         if self.noise is not None:
             sigma, rng = self.noise
-            seen = ~self._unseen
+            seen = p > 0.0
             p[seen] += rng.normal(0.0, sigma, N_SENSORS)[seen]
             np.clip(p, 0.0, 1.0, out=p)
+        self.proximity = p
+        self.colour = colour
 
     def touch(self, data, x: float, y: float, heading: float) -> None:
         """Contact flags per position from the contacts listed in ``data`` (MODEL R5).
@@ -149,13 +140,11 @@ class Sensors:
         Also lists the repulsive geoms within the disc's gap (``near_repulsive``, MODEL R6),
         the nearest repulsive geom touched and the targets touched (MODEL R7).
         """
-        if self._touching:
-            self.contact_repulsive.fill(0.0)
-            self.contact_attractive.fill(0.0)
-            self._touching = False
+        self.contact_repulsive = np.zeros(N_SENSORS)
+        self.contact_attractive = np.zeros(N_SENSORS)
         self.touched_targets = []
         self.repulsive_object = -1
-        self.near_repulsive = []
+        near = self.near_repulsive = {}
         ncon = data.ncon
         if ncon == 0:
             return
@@ -174,13 +163,12 @@ class Sensors:
             else:
                 continue
             cls = geom_class[other]
-            if cls == 1 and other not in self.near_repulsive:
-                self.near_repulsive.append(other)
+            if cls == 1 and dist < near.get(other, math.inf):
+                near[other] = dist
             if cls and dist <= margin:
                 touching.append((k, other, cls, dist))
         if not touching:
             return
-        self._touching = True
         pos = contact.pos
         nearest = math.inf
         for k, other, cls, dist in touching:

@@ -105,6 +105,9 @@ class Simulation:
         self._y = metres(y_u)
         self._heading = math.remainder(math.radians(heading_deg), 2.0 * math.pi)
         place_robot(model, data, index, self._x, self._y, self._heading)
+        mujoco.mj_kinematics(model, data)
+        self._sensor_z = float(data.site_xpos[index.sensor_site, 2])
+        """Height of the rays in m: fixed for the kinematic robot, which stays level."""
         self.iteration = 0
         self.events: list[Event] = []
         self._sensed = False
@@ -115,21 +118,23 @@ class Simulation:
         """Sense at the current pose, then find this iteration's events (MODEL §9 steps 1–2).
 
         Returns the four (67,) float64 arrays ``proximity``, ``colour``, ``contact_repulsive``
-        and ``contact_attractive`` (MODEL R3–R5), fresh copies, or written into ``out`` (a
+        and ``contact_attractive`` (MODEL R3–R5), new at every call, or written into ``out`` (a
         mapping with those keys, e.g. rows of batch arrays) and returned as ``out``. Events go
         to ``self.events``; a captured target is consumed after it is sensed.
         """
         model, data, index, sensors = self.model, self.data, self.index, self.sensors
         if self._kinematic is not None:
             place_robot(model, data, index, self._x, self._y, self._heading)
-        self._book.before_sensing(self.iteration)
+        if self._book.consumed >= 0:
+            self._book.before_sensing(self.iteration)
         mujoco.mj_kinematics(model, data)
         mujoco.mj_collision(model, data)
         if self._kinematic is not None:
             x, y, heading = self._x, self._y, self._heading
+            z = self._sensor_z
         else:
             x, y, heading = robot_pose(data, index)
-        z = data.site_xpos[index.sensor_site, 2]
+            z = data.site_xpos[index.sensor_site, 2]
         sensors.cast(model, data, x, y, z, heading)
         sensors.touch(data, x, y, heading)
         if sensors.repulsive_object >= 0 or sensors.touched_targets:
@@ -145,11 +150,12 @@ class Simulation:
             self.events = []
         self._sensed = True
         if out is None:
+            # the sensors make new arrays at every sense: handing them out is safe
             return {
-                "proximity": sensors.proximity.copy(),
-                "colour": sensors.colour.copy(),
-                "contact_repulsive": sensors.contact_repulsive.copy(),
-                "contact_attractive": sensors.contact_attractive.copy(),
+                "proximity": sensors.proximity,
+                "colour": sensors.colour,
+                "contact_repulsive": sensors.contact_repulsive,
+                "contact_attractive": sensors.contact_attractive,
             }
         out["proximity"][...] = sensors.proximity
         out["colour"][...] = sensors.colour
