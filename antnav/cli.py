@@ -29,7 +29,7 @@ class RunFailed(Exception):
     """The run raised; its error was written to DIR/error.txt."""
 
 
-def parse_set(items: list[str]) -> dict:
+def parse_set(items: list[str], flag: str = "--set") -> dict:
     """``--set KEY=VALUE`` pairs as overrides; VALUE is read as a TOML value (0.4, true, 3),
     else kept as a string."""
     overrides = {}
@@ -37,7 +37,7 @@ def parse_set(items: list[str]) -> dict:
         key, sep, text = item.partition("=")
         key = key.strip()
         if not sep or not key:
-            raise UsageError(f"--set {item!r}: expected KEY=VALUE")
+            raise UsageError(f"{flag} {item!r}: expected KEY=VALUE")
         try:
             value = tomllib.loads(f"v = {text.strip()}")["v"]
         except tomllib.TOMLDecodeError:
@@ -46,13 +46,16 @@ def parse_set(items: list[str]) -> dict:
     return overrides
 
 
-def _run_spec(args, overrides):
+def _run_spec(args, overrides, world_config):
     from antnav.runs import RunSpec
-    from antnav.runs.suite import check_overrides
+    from antnav.runs.suite import check_overrides, check_world_config
 
     problem = check_overrides(args.system, overrides)
     if problem is not None:
         raise UsageError(f"--set {problem}")
+    problem = check_world_config(world_config)
+    if problem is not None:
+        raise UsageError(f"--world-set {problem}")
     world = args.world
     if world.endswith(".xml") or "/" in world:
         world = str(Path(world).resolve())
@@ -75,6 +78,7 @@ def _run_spec(args, overrides):
         start=args.start,
         iterations=args.iterations,
         overrides=overrides,
+        world_config=world_config,
     )
     return spec, world_spec
 
@@ -120,7 +124,9 @@ def _print_run(summary: dict, out_dir: Path) -> None:
 
 
 def cmd_run(args) -> int:
-    spec, world_spec = _run_spec(args, parse_set(args.set))
+    spec, world_spec = _run_spec(
+        args, parse_set(args.set, "--set"), parse_set(args.world_set, "--world-set")
+    )
     out_dir = (
         Path(args.out)
         if args.out
@@ -328,6 +334,13 @@ def build_parser() -> argparse.ArgumentParser:
         default=[],
         metavar="KEY=VALUE",
         help="override a brain config value (repeatable), e.g. --set phi=0.4",
+    )
+    run.add_argument(
+        "--world-set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a world config value (repeatable), e.g. --world-set sensor_range=6",
     )
     run.add_argument(
         "--out",

@@ -85,7 +85,9 @@ def test_run_writes_the_files_described(run_dir):
         "kinematic",
     )
     assert (summary["seed"], summary["start"], summary["iterations"]) == (4, 2, 400)
-    assert summary["config"]["lambda0"] == 150.0 and summary["overrides"] == {"lambda0": 150}
+    assert summary["config"]["brain"]["lambda0"] == 150.0
+    assert summary["overrides"] == {"lambda0": 150}
+    assert summary["config"]["world"]["sensor_range"] == 8.0
     with (run_dir / "events.csv").open() as handle:
         header, *rows = list(csv.reader(handle))
     assert header == ["iteration", "kind", "x", "y", "object"]
@@ -270,7 +272,9 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(
         antnav.world,
         "Simulation",
-        lambda spec, drive, start: (Broken if start == 0 else real)(spec, drive=drive, start=start),
+        lambda spec, drive, start, config: (Broken if start == 0 else real)(
+            spec, drive=drive, start=start, config=config
+        ),
     )
     path = tmp_path / "s.toml"
     path.write_text(SUITE)
@@ -281,3 +285,52 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     assert "empty/system1/run_000: RuntimeError: sensor unplugged" in error
     assert (out / "empty/system1/run_001/summary.json").is_file()
     assert (out / "report.md").is_file()  # the finished run is still reported
+
+
+def test_world_set_changes_the_world(tmp_path):
+    out = tmp_path / "slow"
+    assert (
+        main(
+            [
+                "run",
+                "--iterations",
+                "30",
+                "--seed",
+                "1",
+                "--world-set",
+                "speed=0.14",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    with np.load(out / "trajectory.npz", allow_pickle=False) as data:
+        poses = data["poses"]
+    steps = np.hypot(*np.diff(poses[:, :2], axis=0).T)
+    assert np.median(steps) == pytest.approx(0.14)  # half the paper's v = 0.28 u
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["world_config"] == {"speed": 0.14}
+    assert summary["config"]["world"]["speed"] == 0.14
+
+
+def test_bad_world_set_exits_2(tmp_path, capsys):
+    out = tmp_path / "x"
+    assert (
+        main(
+            [
+                "run",
+                "--iterations",
+                "5",
+                "--seed",
+                "1",
+                "--world-set",
+                "gravity=0",
+                "--out",
+                str(out),
+            ]
+        )
+        == 2
+    )
+    assert "--world-set gravity: unknown world config key" in capsys.readouterr().err
+    assert not out.exists()

@@ -29,8 +29,8 @@ def check_batch(specs: Sequence[RunSpec]) -> None:
     for b, spec in enumerate(specs):
         if spec.batch_key() != key:
             raise ValueError(
-                f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations "
-                f"or overrides ({spec} vs {specs[0]}); a batch shares all of them"
+                f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations, "
+                f"overrides or world_config ({spec} vs {specs[0]}); a batch shares all of them"
             )
 
 
@@ -52,7 +52,7 @@ def run_batch(
     the failure are kept); the other runs go on. A brain failure ends the whole batch.
     """
     from antnav.brain import make_brain
-    from antnav.world import N_SENSORS, Event, Simulation, load_world
+    from antnav.world import N_SENSORS, Event, Simulation, WorldConfig, load_world
 
     check_batch(specs)
     first = specs[0]
@@ -64,7 +64,11 @@ def run_batch(
                 f"RunSpec.start: world {world_spec.name!r} has {len(world_spec.starts)} start "
                 f"poses, got {spec.start}"
             )
-    sims = [Simulation(world_spec, drive=spec.drive, start=spec.start) for spec in specs]
+    world_config = WorldConfig.from_dict(first.world_config)
+    sims = [
+        Simulation(world_spec, drive=spec.drive, start=spec.start, config=world_config)
+        for spec in specs
+    ]
     B, N = len(specs), first.iterations
     brain = make_brain(
         system=first.system, batch=B, seeds=[spec.seed for spec in specs], **first.overrides
@@ -119,7 +123,7 @@ def run_batch(
         progress(N)
 
     wall = time.perf_counter() - started
-    config = brain.config.to_dict()
+    config = {"brain": brain.config.to_dict(), "world": world_config.to_dict()}
     results = [
         RunResult(
             spec=spec,

@@ -30,6 +30,8 @@ class RunSpec:
     start: index into the world's start poses (MODEL R9: run i starts at pose i mod 3).
     iterations: number of iterations (one iteration = 0.1 s simulated, MODEL R1).
     overrides: brain config overrides (any R value is a default, MODEL intro).
+    world_config: world config overrides (antnav.world.WorldConfig fields: R3, R5, R6, R8,
+        R10 values), the same for every run of a batch.
     """
 
     world: str
@@ -39,6 +41,7 @@ class RunSpec:
     start: int
     iterations: int
     overrides: dict = field(default_factory=dict)
+    world_config: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.system not in SYSTEMS:
@@ -57,6 +60,7 @@ class RunSpec:
             raise ValueError(f"RunSpec.seed: must be >= 0, got {self.seed}")
         # A sorted private copy: the caller's dict can change without changing the spec.
         object.__setattr__(self, "overrides", dict(sorted(dict(self.overrides).items())))
+        object.__setattr__(self, "world_config", dict(sorted(dict(self.world_config).items())))
 
     def __hash__(self):
         return hash(
@@ -68,13 +72,16 @@ class RunSpec:
                 self.start,
                 self.iterations,
                 *((k, repr(v)) for k, v in self.overrides.items()),
+                "world",
+                *((k, repr(v)) for k, v in self.world_config.items()),
             )
         )
 
     def batch_key(self) -> tuple:
         """What runs must share to be stepped in one lockstep batch."""
         overrides = tuple((k, repr(v)) for k, v in self.overrides.items())
-        return (self.world, self.system, self.drive, self.iterations, overrides)
+        world = tuple((k, repr(v)) for k, v in self.world_config.items())
+        return (self.world, self.system, self.drive, self.iterations, overrides, world)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict (JSON-ready)."""
@@ -86,6 +93,7 @@ class RunSpec:
             "start": int(self.start),
             "iterations": int(self.iterations),
             "overrides": dict(self.overrides),
+            "world_config": dict(self.world_config),
         }
 
 
@@ -98,7 +106,8 @@ class RunResult:
         iteration n, the last row the pose after the last act.
     counts: {"collisions", "captures", "monotonies"}: the number of events of each kind.
     wall_seconds: wall time of the batch that stepped this run (s).
-    config: the full brain config used (BrainConfig.to_dict()).
+    config: the full config used: {"brain": BrainConfig.to_dict(), "world":
+        WorldConfig.to_dict()}.
     batch_size: how many runs that batch stepped in lockstep.
     error: None, or the error that ended the run (events and poses up to it are kept).
     """

@@ -23,6 +23,9 @@ Keys (all at the top level unless said)::
     [overrides.system2]          # brain config overrides, per system (MODEL intro)
     phi_tilde = 0.007
 
+    [world_config]               # world config overrides, every run (WorldConfig fields)
+    sensor_range = 8.0
+
     [reference]                  # the paper's values, shown beside ours in the report
     source = "Antonelo et al. 2006, Table I"
     [reference.system1]          # (or [reference.<world>.<system>] with several worlds)
@@ -60,6 +63,7 @@ _TOP_KEYS = {
     "batch_size": int,
     "record": list,
     "overrides": dict,
+    "world_config": dict,
     "reference": dict,
 }
 _REQUIRED = ("world", "systems", "runs", "iterations")
@@ -106,6 +110,7 @@ class Suite:
     batch_size: int
     record: tuple[int, ...]
     overrides: dict = field(default_factory=dict)  # system -> {key: value}
+    world_config: dict = field(default_factory=dict)  # WorldConfig overrides, every run
     reference: dict = field(default_factory=dict)  # world label -> system -> {metric: value}
     reference_source: str = ""
     world_start_counts: tuple[int, ...] = ()
@@ -126,6 +131,7 @@ class Suite:
             "seeds": list(self.seeds),
             "record": list(self.record),
             "overrides": self.overrides,
+            "world_config": self.world_config,
             "reference": self.reference,
             "reference_source": self.reference_source,
         }
@@ -152,6 +158,7 @@ class Suite:
                         start=start,
                         iterations=self.iterations,
                         overrides=self.overrides.get(system, {}),
+                        world_config=self.world_config,
                     )
                     planned.append(
                         PlannedRun(
@@ -224,6 +231,24 @@ def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
     except Exception as error:  # the brain's own validation names the value
         bad = next((k for k in overrides if k in str(error)), None)
         return f"{bad or 'overrides'}: {error}"
+    return None
+
+
+def check_world_config(values: dict[str, Any]) -> str | None:
+    """None when ``values`` are valid world config overrides; else "key: problem"."""
+    import dataclasses
+
+    from antnav.world import WorldConfig
+
+    known = {f.name for f in dataclasses.fields(WorldConfig)}
+    for key in values:
+        if key not in known:
+            return f"{key}: unknown world config key (known: {', '.join(sorted(known))})"
+    try:
+        WorldConfig.from_dict(values)
+    except Exception as error:  # the world's own validation names the value
+        bad = next((k for k in values if k in str(error)), None)
+        return f"{bad or 'world_config'}: {error}"
     return None
 
 
@@ -335,6 +360,13 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
                 )
         overrides[system] = dict(table)
 
+    world_config = dict(data.get("world_config", {}))
+    if check_brain and world_config:
+        problem = check_world_config(world_config)
+        if problem is not None:
+            key, detail = problem.split(":", 1)
+            raise SuiteError(path, f"world_config.{key}", detail.strip())
+
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
 
     return Suite(
@@ -352,6 +384,7 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         batch_size=batch_size,
         record=record,
         overrides=overrides,
+        world_config=world_config,
         reference=reference,
         reference_source=source,
         world_start_counts=tuple(start_counts),

@@ -69,7 +69,8 @@ def test_counts_are_the_events_by_kind(batch):
         iterations = [e.iteration for e in result.events]
         assert iterations == sorted(iterations) and all(0 <= n < N for n in iterations)
         assert result.error is None and result.batch_size == 3
-        assert result.config["proud_neurons"] is True  # system1's full config is kept
+        assert result.config["brain"]["proud_neurons"] is True  # system1's full config is kept
+        assert result.config["world"]["speed"] == 0.28
 
 
 def test_monotony_events_are_reported_at_the_robots_pose():
@@ -134,8 +135,8 @@ def test_a_failing_run_ends_alone(batch, monkeypatch):
                 raise RuntimeError("motor on fire")
             super().act(delta)
 
-    def build(world_spec, drive, start):
-        sim = Failing(world_spec, drive=drive, start=start)
+    def build(world_spec, drive, start, config):
+        sim = Failing(world_spec, drive=drive, start=start, config=config)
         sim._failing = start == 1
         return sim
 

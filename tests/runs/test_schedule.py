@@ -149,8 +149,8 @@ def test_failing_runs_are_reported_and_the_others_go_on(tmp_path, monkeypatch):
                 raise RuntimeError("wheel fell off")
             super().act(delta)
 
-    def build(world_spec, drive, start):
-        return (Broken if start == 1 else real)(world_spec, drive=drive, start=start)
+    def build(world_spec, drive, start, config):
+        return (Broken if start == 1 else real)(world_spec, drive=drive, start=start, config=config)
 
     monkeypatch.setattr(antnav.world, "Simulation", build)
     out = tmp_path / "out"

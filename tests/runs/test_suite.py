@@ -91,6 +91,8 @@ BAD = [
     ("[overrides.system1]\nno_such_field = 1.0", "overrides.system1.no_such_field", "unknown"),
     ('[overrides.system1]\nphi = "wide"', "overrides.system1.phi", "must be a number"),
     ("[reference.system1]\ncollisions = 'many'", "reference.system1.collisions", "expected"),
+    ("[world_config]\nbogus = 1", "world_config.bogus", "unknown world config key"),
+    ("[world_config]\nspeed = -1.0", "world_config.speed", "positive"),
     ("[reference.system1]\nspeed = 3", "reference.system1.speed", "unknown key"),
 ]
 
