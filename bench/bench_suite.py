@@ -45,6 +45,12 @@ def main() -> None:
     parser.add_argument(
         "--iterations", type=int, default=None, help="shrink the suite: iterations per run"
     )
+    parser.add_argument(
+        "--batch-size",
+        type=int,
+        default=None,
+        help="override the suite's batch_size (results do not change)",
+    )
     parser.add_argument("--scan-iterations", type=int, default=3000)
     parser.add_argument("--system", default="system2")
     parser.add_argument("--world", default="empty")
@@ -67,6 +73,8 @@ def main() -> None:
         return
     suite = load_suite(args.suite)
     changes = {k: v for k, v in (("runs", args.runs), ("iterations", args.iterations)) if v}
+    if args.batch_size:
+        suite = dataclasses.replace(suite, batch_size=args.batch_size)
     if changes:
         runs = changes.get("runs", suite.runs)
         changes["seeds"] = tuple(suite.seeds[0] + i for i in range(runs))
