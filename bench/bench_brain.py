@@ -26,10 +26,14 @@ import numpy as np  # noqa: E402
 from antnav.brain import make_brain  # noqa: E402
 
 WALL, TARGET = 0.2 + 0.8 * (2 / 3), 0.2 + 0.8 * (1 / 6)
+# Contact onsets per robot-iteration: the paper's highest rate (Table II, System 1: 445
+# collisions + 317 captures in 150 000 iterations, 0.5 %).
+CONTACT_RATE = 0.005
 
 
 def observations(batch: int, count: int, seed: int = 0) -> list[dict[str, np.ndarray]]:
-    """Synthetic input: a wall arc or nothing per position, colours, contacts at 1 %."""
+    """Synthetic input: 35 % of positions see something (a real run in the empty world sees
+    42 %), 80 % of it wall-coloured; repulsive contacts at CONTACT_RATE per robot."""
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(count):
@@ -40,7 +44,7 @@ def observations(batch: int, count: int, seed: int = 0) -> list[dict[str, np.nda
             "contact_repulsive": np.zeros((batch, 67)),
             "contact_attractive": np.zeros((batch, 67)),
         }
-        touch = rng.random(batch) < 0.01
+        touch = rng.random(batch) < CONTACT_RATE
         obs["contact_repulsive"][touch, 30:33] = 1.0
         obs["proximity"][touch, 30:33] = 1.0
         out.append(obs)

@@ -34,6 +34,7 @@ _CHUNK = 8  # runs per chunk of the distance computation
 _COLUMN_MEMBERS = np.zeros((N_SENSORS, N_COLUMNS))  # 1 where position i is in column k
 _COLUMN_MEMBERS[COLUMN_POSITIONS, np.arange(N_COLUMNS)[:, None]] = 1.0
 _COLUMN_MEMBERS.setflags(write=False)
+_ONE_BITS = np.array(1.0).view(np.uint64)
 
 
 class ObservationError(ValueError):
@@ -136,6 +137,7 @@ class Brain:
         self._obs = np.zeros((b, 4, N_SENSORS))
         # Distances in chunks of runs, so the differences stay in cache (elementwise work:
         # the chunking changes no result).
+        self._x = np.empty((b, 2, q, m))
         self._diff = np.empty((min(b, _CHUNK), *self._w.shape[1:]))
         self._d2 = np.empty(self._w.shape[:-1])
         self._shape = (b, N_SENSORS)
@@ -159,7 +161,8 @@ class Brain:
         """
         c = self.config
         obs = self._load(observation)
-        x = obs[:, :2, COLUMN_POSITIONS]  # (B, 2, q, m): column inputs of PI and CI (R11)
+        # (B, 2, q, m): the column inputs of PI and CI (R11).
+        x = np.take(obs[:, :2], COLUMN_POSITIONS, axis=2, out=self._x)
 
         # First layer: PI (eq. 1-3) and CI (R13) winners and outputs.
         d2 = self._d2  # (B, 2, l, q)
@@ -329,8 +332,10 @@ class Brain:
                 buf[:, i] = a
             except (TypeError, ValueError) as err:
                 raise ObservationError(f"observation[{key!r}] is not numeric: {err}") from None
-        # min/max are NaN when a NaN is present, and NaN fails both comparisons.
-        if not (
+        # One pass: the uint64 patterns of 0.0 … 1.0 are exactly those <= the pattern of 1.0
+        # (negatives, NaN and values above 1 have larger ones). −0.0 has a large pattern too,
+        # so a failure is confirmed by comparing values (NaN fails both comparisons).
+        if np.maximum.reduce(buf.view(np.uint64), axis=None) > _ONE_BITS and not (
             np.minimum.reduce(buf, axis=None) >= 0.0 and np.maximum.reduce(buf, axis=None) <= 1.0
         ):
             self._bad_values(lambda v: ~((v >= 0.0) & (v <= 1.0)), "outside [0, 1] or NaN")

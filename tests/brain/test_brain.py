@@ -52,6 +52,16 @@ def test_bad_observations_raise_a_clear_error(change, message):
         brain.step([1, 2, 3])
 
 
+def test_edge_values_are_accepted():
+    brain = make_brain("system2", batch=2)
+    obs = quiet(2)
+    obs["proximity"][0, :5] = -0.0  # a negative zero is a zero
+    obs["proximity"][1, :5] = 1.0
+    obs["contact_repulsive"][1, 2] = 1.0
+    assert brain.step(obs).shape == (2,)
+    assert brain.step({k: v.tolist() for k, v in obs.items()}).shape == (2,)  # nested lists
+
+
 def test_bad_construction_raises_naming_the_problem():
     with pytest.raises(ConfigError, match=r"unknown BrainConfig field\(s\) \['thetaa'\]"):
         make_brain("system2", thetaa=0.3)
