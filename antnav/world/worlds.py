@@ -279,8 +279,9 @@ def load_world(world: str | Path) -> WorldSpec:
 
     Raises :class:`WorldError` (a ``ValueError``) naming the file and the problem: unknown
     name, missing file, MJCF that does not parse or compile, no targets, no repulsive
-    objects, a geom of no class, a target that is not a mocap body, an object that misses the
-    sensor plane, a malformed or overlapping start pose.
+    objects, a geom of no class, a target that is not a mocap body or overlaps a repulsive
+    object, a moving repulsive object, an object that misses the sensor plane, a malformed
+    or overlapping start pose.
     """
     from antnav.world.assembly import build_model
 
@@ -306,6 +307,13 @@ def load_world(world: str | Path) -> WorldSpec:
         objects.append(
             WorldObject(name, ATTRACTIVE, outline(points), tuple(index.geom_rgba[geoms[0]]))
         )
+    for target_geom in index.attractive_geoms:
+        for wall_geom in index.repulsive_geoms:
+            if mujoco.mj_geomDistance(model, data, target_geom, wall_geom, 0.01, None) < 0:
+                raise WorldError(
+                    f"{path}: target {index.target_names[index.geom_target[target_geom]]!r} "
+                    f"overlaps repulsive object {index.geom_names[wall_geom]!r}"
+                )
     rings = np.vstack([o.footprint for o in objects])
     bounds = (
         float(rings[:, 0].min()),

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from antnav.world import Simulation
+from antnav.world import Simulation, WorldConfig
 
 # Wall face: the plane x = 2.5 u (centre 3 u, half thickness 0.5 u).
 WALL = '<geom name="wall" class="repulsive" pos="0.3 0 0.05" size="0.05 1.5 0.05"/>'
@@ -57,6 +57,16 @@ def test_one_collision_per_contact_episode_however_long(wall_world):
     assert episodes == 2 and len(contact_iterations) > 30
     assert len(collisions) == 2
     assert collisions[0] == contact_iterations[0]
+
+
+def test_stop_distance_is_a_parameter(make_world):
+    spec = make_world(WALL + TARGET, starts=STARTS)
+    sim = Simulation(spec, start=0, config=WorldConfig(stop_short=0.004, contact_margin=0.01))
+    for _ in range(8):
+        sim.sense()
+        sim.act(0.0)
+    assert sim.pose[0] == pytest.approx(2.5 - 1.0 - 0.004, abs=1e-7)
+    assert sim.sense()["contact_repulsive"][33] == 1.0
 
 
 def test_oblique_approach_stops_short_and_senses_the_contact_bearing(wall_world):

@@ -172,6 +172,28 @@ def test_target_that_is_not_a_mocap_body(write_world):
         load_world(path)
 
 
+def test_target_inside_a_wall(write_world):
+    body = (
+        WALL
+        + '<body name="target_a" mocap="true" pos="0.5 0 0.05"><geom class="attractive"/></body>'
+    )
+    path = write_world(body)
+    with pytest.raises(
+        WorldError, match=rf"{path}: target 'target_a' overlaps repulsive object 'wall_a'"
+    ):
+        load_world(path)
+
+
+def test_moving_repulsive_object(write_world):
+    body = TARGET + (
+        '<body name="cart" pos="0.5 0 0.05"><joint type="slide" axis="1 0 0"/>'
+        '<geom name="wall_cart" class="repulsive" size="0.05 0.5 0.05"/></body>'
+    )
+    path = write_world(body)
+    with pytest.raises(WorldError, match=rf"{path}: repulsive object 'wall_cart' is not static"):
+        load_world(path)
+
+
 def test_object_below_the_sensor_plane(write_world):
     body = '<geom name="wall_low" class="repulsive" pos="0.5 0 0.01" size="0.05 0.5 0.01"/>'
     path = write_world(body + TARGET)
