@@ -22,6 +22,18 @@ EVENT_COLOURS = {
 OBJECT_CLASS_COLOURS = {"repulsive": REPULSIVE, "attractive": ATTRACTIVE}
 
 
+def _code_to_rgb(codes: np.ndarray) -> np.ndarray:
+    hue = np.clip((codes - 0.2) / 0.8, 0.0, 1.0)
+    hsv = np.stack([hue, np.ones_like(hue), np.ones_like(hue)], axis=-1)
+    rgb = np.rint(hsv_to_rgb(hsv) * 255.0).astype(np.uint8)
+    rgb[codes <= 0.0] = NOTHING_SEEN
+    return rgb
+
+
+#: Colour codes seen are few (one per object colour): remember their RGB.
+_SEEN: dict[float, np.ndarray] = {}
+
+
 def ray_colours(colour_codes: np.ndarray) -> np.ndarray:
     """RGB (uint8, shape (..., 3)) of what each ray sees, from its colour code c_i.
 
@@ -30,8 +42,15 @@ def ray_colours(colour_codes: np.ndarray) -> np.ndarray:
     range) is drawn dark grey. Blue walls give blue rays, yellow targets yellow.
     """
     codes = np.asarray(colour_codes, dtype=np.float64)
-    hue = np.clip((codes - 0.2) / 0.8, 0.0, 1.0)
-    hsv = np.stack([hue, np.ones_like(hue), np.ones_like(hue)], axis=-1)
-    rgb = np.rint(hsv_to_rgb(hsv) * 255.0).astype(np.uint8)
-    rgb[codes <= 0.0] = NOTHING_SEEN
-    return rgb
+    values, inverse = np.unique(codes, return_inverse=True)
+    if len(values) > 64:  # not a handful of object colours: convert them all
+        return _code_to_rgb(codes)
+    missing = [v for v in values.tolist() if v not in _SEEN]
+    if len(_SEEN) + len(missing) > 4096:  # bounded, whatever the worlds' colours
+        _SEEN.clear()
+        missing = values.tolist()
+    if missing:
+        for value, rgb in zip(missing, _code_to_rgb(np.array(missing)), strict=True):
+            _SEEN[value] = rgb
+    table = np.array([_SEEN[v] for v in values.tolist()], dtype=np.uint8)
+    return table[inverse.reshape(codes.shape)]

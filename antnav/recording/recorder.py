@@ -318,10 +318,11 @@ class Recorder:
             self.flush()
 
     def _look_at_targets(self, n: int, sim) -> None:
-        active = np.array(sim.target_active, dtype=bool)
-        if self._target_state is None or not np.array_equal(active, self._target_state):
-            self._target_rows.append(n, active)
-            self._target_state = active
+        active = np.asarray(sim.target_active, dtype=bool)
+        state = active.tobytes()  # cheaper to compare than arrays, every K iterations
+        if state != self._target_state:
+            self._target_rows.append(n, active.copy())
+            self._target_state = state
             if self._target_rows.full:
                 with self._failures("write"):
                     self._send_targets()

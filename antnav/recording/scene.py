@@ -15,10 +15,15 @@ def sensor_bearings(n_sensors: int) -> np.ndarray:
     """Bearings θ_i in rad of the sensor positions, relative to the heading (MODEL P §1).
 
     θ_i = −90° + i·180°/(n−1), i = 0…n−1, spread evenly over the front half,
-    positive to the left; n = 67 in the paper.
+    positive to the left; n = 67 in the paper. For the world's own 67 positions
+    this is the world's ``BEARINGS_DEG`` (one source of truth).
     """
     if n_sensors < 2:
         raise ValueError(f"need at least 2 sensor positions, got {n_sensors}")
+    from antnav.world import BEARINGS_DEG
+
+    if len(BEARINGS_DEG) == n_sensors:
+        return np.deg2rad(np.asarray(BEARINGS_DEG, dtype=np.float64))
     return np.deg2rad(np.linspace(-90.0, 90.0, n_sensors))
 
 

@@ -23,3 +23,10 @@ def test_nothing_seen_is_grey():
 
 def test_colours_keep_the_batch_shape():
     assert palette.ray_colours(np.zeros((4, 67))).shape == (4, 67, 3)
+
+
+def test_many_distinct_codes_give_the_same_colours_as_few():
+    codes = np.linspace(0.0, 1.0, 500)
+    many = palette.ray_colours(codes)
+    few = np.concatenate([palette.ray_colours(codes[i : i + 10]) for i in range(0, 500, 10)])
+    assert np.array_equal(many, few)
