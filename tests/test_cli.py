@@ -151,6 +151,9 @@ def test_smoke_suite_then_report(tmp_path):
     assert "| system0 | 3 |" in text and "Mann–Whitney U" in text
     with (out / "table.csv").open() as handle:
         rows = list(csv.DictReader(handle))
+    extra = {"collisions_last_third", "collisions_after_last_monotony"}
+    assert {r["metric"] for r in rows} - extra == {"collisions", "captures", "monotonies"}
+    rows = [r for r in rows if r["metric"] not in extra]
     assert {(r["system"], r["metric"]) for r in rows} == {
         (s, m)
         for s in ("system0", "system1", "system2")

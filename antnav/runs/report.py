@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -18,6 +19,7 @@ from antnav.runs import figures
 from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of
 from antnav.runs.results import (
     SUMMARY,
+    EventTable,
     atomic_write_text,
     is_done,
     read_events,
@@ -29,6 +31,7 @@ from antnav.runs.tables import (
     METRICS,
     Comparison,
     Row,
+    cell,
     comparisons_csv,
     markdown_comparisons,
     markdown_table,
@@ -83,6 +86,49 @@ def report(directory: Path, example_run: int = 0) -> ReportFiles:
     )
 
 
+#: Whether collisions level off (MODEL §10: "after the last monotony event collisions stop";
+#: Table II: "collisions level off after about 80 000 iterations").
+LEVELLING = ("collisions_last_third", "collisions_after_last_monotony")
+
+
+def levelling_off(events: EventTable, iterations: int) -> dict[str, float]:
+    """Collisions in the last third of a run (iterations ≥ 2N/3), and collisions after its
+    last monotony event (nan when it had none) (MODEL §10)."""
+    collisions = events.iteration[events.of_kind("collision")]
+    monotony = events.iteration[events.of_kind("monotony")]
+    after = float(np.sum(collisions > monotony.max())) if len(monotony) else math.nan
+    return {
+        "collisions_last_third": float(np.sum(collisions >= 2 * iterations / 3)),
+        "collisions_after_last_monotony": after,
+    }
+
+
+def levelling_row(label, system, runs, tables: dict[int, EventTable], iterations) -> Row:
+    """One system's levelling-off statistics over its runs (runs without a monotony event
+    are left out of the second)."""
+    values = [levelling_off(t, iterations) for t in tables.values()]
+    stats = {}
+    for metric in LEVELLING:
+        sample = [v[metric] for v in values if not math.isnan(v[metric])]
+        stats[metric] = describe(sample)
+    return Row(world=label, system=system, runs_planned=runs, stats=stats, paper={})
+
+
+def markdown_levelling(rows: list[Row]) -> str:
+    """Do collisions level off? Per system: collisions in the last third of the runs, the
+    runs with none, and collisions after the last monotony event."""
+    header = [
+        "system",
+        "collisions in the last third: mean ± sd [95% CI]",
+        "collisions after the last monotony event: mean ± sd [95% CI] (runs with one)",
+    ]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        last, after = row.stats[LEVELLING[0]], row.stats[LEVELLING[1]]
+        lines.append(f"| {row.system} | {cell(last)} | {cell(after)} ({after.n}) |")
+    return "\n".join(lines) + "\n"
+
+
 def _sessions(out_dir: Path) -> list[dict]:
     path = Path(out_dir) / SESSIONS
     if not path.exists():
@@ -107,6 +153,7 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
     suite = _read_json(out_dir / SUITE_JSON)
     files = ReportFiles()
     rows: list[Row] = []
+    level_rows: list[Row] = []
     comparisons: list[Comparison] = []
     figure_dir = out_dir / "figures"
     sections = [f"# Suite {suite['name']}\n\n"]
@@ -135,6 +182,7 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
         world = _read_json(out_dir / label / WORLD_JSON)
         reference = suite["reference"].get(label, {})
         samples: dict[str, dict[int, dict]] = {}
+        event_tables: dict[str, dict[int, EventTable]] = {}
         wall = []
         for system in suite["systems"]:
             done = {}
@@ -146,6 +194,9 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
                 else:
                     files.missing.append(f"{label}/{system}/run_{i:03d}")
             samples[system] = done
+            event_tables[system] = {
+                i: read_events(run_dir_of(out_dir, label, system, i) / "events.csv") for i in done
+            }
             values = {m: [s[m] for s in done.values()] for m in METRICS}
             rows.append(
                 Row(
@@ -188,6 +239,12 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
         sections.append(markdown_table(world_rows))
         if world_comparisons:
             sections.append("\n" + markdown_comparisons(world_comparisons))
+        world_levels = [
+            levelling_row(label, system, suite["runs"], event_tables[system], suite["iterations"])
+            for system in suite["systems"]
+        ]
+        level_rows += world_levels
+        sections.append("\n" + markdown_levelling(world_levels))
         for system in suite["systems"]:
             note = reference.get(system, {}).get("note")
             if note:
@@ -211,9 +268,7 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
             done = samples[system]
             if not done:
                 continue
-            tables = [
-                read_events(run_dir_of(out_dir, label, system, i) / "events.csv") for i in done
-            ]
+            tables = list(event_tables[system].values())
             curves[system] = {
                 kind: np.stack([figures.cumulative(t, kind, grid) for t in tables])
                 for kind in ("collision", "capture")
@@ -256,7 +311,8 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
     files.markdown = out_dir / "report.md"
     atomic_write_text(files.markdown, "".join(sections))
     table_path, comparison_path = out_dir / "table.csv", out_dir / "comparisons.csv"
-    atomic_write_text(table_path, table_csv(rows))
+    level_lines = table_csv(level_rows, metrics=LEVELLING).splitlines(keepends=True)[1:]
+    atomic_write_text(table_path, table_csv(rows) + "".join(level_lines))
     atomic_write_text(comparison_path, comparisons_csv(comparisons))
     files.csv = [table_path, comparison_path]
     return files

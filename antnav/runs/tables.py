@@ -52,7 +52,8 @@ def _p(value: float | None) -> str:
     return f"{value:.2g}" if value >= 1e-4 else f"{value:.1e}"
 
 
-def _cell(stat: Described) -> str:
+def cell(stat: Described) -> str:
+    """ "mean ± sd [ci_low, ci_high]" with one decimal; "–" for an empty sample."""
     if stat.n == 0:
         return "–"
     ci = f"[{_number(stat.ci_low)}, {_number(stat.ci_high)}]"
@@ -81,7 +82,7 @@ def markdown_table(rows: list[Row], metrics=METRICS) -> str:
         cells = [row.system, runs]
         for metric in metrics:
             paper = row.paper.get(metric)
-            cells += [_cell(row.stats[metric]), "–" if paper is None else f"{paper:g}"]
+            cells += [cell(row.stats[metric]), "–" if paper is None else f"{paper:g}"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

@@ -51,3 +51,9 @@ def events():
 def make_result():
     """Build a hand-made RunResult from a list of events."""
     return _make_result
+
+
+@pytest.fixture
+def fake_event():
+    """The Event stand-in class, to build hand-made event lists."""
+    return FakeEvent
