@@ -23,7 +23,9 @@ contacts forceless in the dynamic drive while they are still listed for sensing 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import re
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -245,7 +247,23 @@ def index_model(model: mujoco.MjModel, path) -> ModelIndex:
 def build_model(
     path, drive: str, config: WorldConfig | None = None
 ) -> tuple[mujoco.MjModel, ModelIndex]:
-    """Assemble and compile a world with the robot: the fast path's model (raw MuJoCo)."""
-    arena, _ = assemble(path, drive, config)
-    model = compile_model(arena, path)
-    return model, index_model(model, path)
+    """Assemble and compile a world with the robot: the fast path's model (raw MuJoCo).
+
+    Compiled models are cached per (file, its modification time, drive, config) and shared:
+    MuJoCo never writes to an MjModel while simulating, and each Simulation has its own
+    MjData, so runs of a batch pay for one compilation.
+    """
+    path = Path(path)
+    config = config or WorldConfig()
+    try:
+        stamp = path.stat().st_mtime_ns
+    except OSError as error:
+        raise WorldError(f"world file {path} does not exist") from error
+    return _build_model_cached(str(path), stamp, drive, config)
+
+
+@functools.lru_cache(maxsize=16)
+def _build_model_cached(path: str, stamp: int, drive: str, config: WorldConfig):
+    arena, _ = assemble(Path(path), drive, config)
+    model = compile_model(arena, Path(path))
+    return model, index_model(model, Path(path))

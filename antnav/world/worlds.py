@@ -84,6 +84,8 @@ def resolve_world(world: str | Path) -> Path:
     is_path = isinstance(world, Path) or "/" in text or text.endswith(".xml")
     if is_path:
         path = Path(world).expanduser()
+        if path.is_dir():
+            raise WorldError(f"world file {path} is a directory, not an MJCF file")
         if not path.is_file():
             raise WorldError(f"world file {path} does not exist")
         return path.resolve()

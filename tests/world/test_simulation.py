@@ -123,3 +123,24 @@ def test_world_config_round_trips_and_counts_substeps():
     assert config.substeps == 50
     assert WorldConfig.from_dict(config.to_dict()) == config
     assert WorldConfig().substeps == 20
+
+
+def test_simulations_share_the_compiled_model_but_not_their_state(shipped_worlds):
+    """Two runs stepped in alternation give exactly what each gives alone."""
+    spec = shipped_worlds["risky"]
+    commands = np.random.default_rng(5).uniform(-15, 15, (2, 300))
+    alone = []
+    for k in range(2):
+        sim = Simulation(spec, start=k)
+        for delta in commands[k]:
+            sim.sense()
+            sim.act(delta)
+        alone.append(sim.pose)
+    pair = [Simulation(spec, start=k) for k in range(2)]
+    assert pair[0].model is pair[1].model and pair[0].data is not pair[1].data
+    for n in range(300):
+        for k in range(2):
+            pair[k].sense()
+            pair[k].act(commands[k, n])
+    for k in range(2):
+        assert np.array_equal(pair[k].pose, alone[k])

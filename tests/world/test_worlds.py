@@ -117,6 +117,11 @@ def test_missing_path(tmp_path):
         load_world(missing)
 
 
+def test_directory_instead_of_a_file(tmp_path):
+    with pytest.raises(WorldError, match=rf"{tmp_path} is a directory, not an MJCF file"):
+        load_world(tmp_path)
+
+
 def test_file_that_is_not_mjcf(tmp_path):
     path = tmp_path / "broken.xml"
     path.write_text("<mujoco><worldbody><geom type='box'</worldbody>")
