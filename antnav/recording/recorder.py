@@ -11,11 +11,7 @@ a readable file holding everything up to the last flush.
 
 from __future__ import annotations
 
-import operator
-import socket
-import uuid
 from pathlib import Path
-from urllib.parse import urlparse
 
 import numpy as np
 import rerun as rr
@@ -23,7 +19,7 @@ import rerun as rr
 from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
-from antnav.recording.buffers import RowBuffer
+from antnav.recording.buffers import RowBuffer, SampleBuffer
 from antnav.recording.columns import bar_chart_column, line_strips_column, tensor_column
 from antnav.recording.errors import RecordingError
 from antnav.recording.scene import (
@@ -33,10 +29,18 @@ from antnav.recording.scene import (
     ray_segments,
     sensor_bearings,
 )
+from antnav.recording.sinks import (
+    DEFAULT_CONNECT_URL,
+    check_path,
+    check_viewer,
+    failures,
+    grpc_address,
+    open_stream,
+)
+from antnav.recording.static import log_static
 
-#: Where ``--connect`` streams when no address is given (rerun's default viewer port).
-DEFAULT_CONNECT_URL = "rerun+http://127.0.0.1:9876/proxy"
-APPLICATION_ID = "antnav"
+__all__ = ["DEFAULT_CONNECT_URL", "Recorder"]
+
 _EVENT_KINDS = ("collision", "capture", "monotony")
 _COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
 #: Time-series entity -> the BrainSnapshot fields it holds, one series each.
@@ -49,82 +53,14 @@ _BAR_FIELDS = tuple(ent.COLUMN_BARS)
 _WEIGHT_FIELDS = tuple(ent.WEIGHTS)
 
 
-#: BrainSnapshot fields recorded at every sample, in the order of _Samples.scalars.
+#: BrainSnapshot fields recorded at every sample, in the order of SampleBuffer.scalars.
 _SCALAR_FIELDS = tuple(f for fields in _BRAIN_SERIES.values() for f in fields)
-_get_scalars = operator.attrgetter(*_SCALAR_FIELDS)
-_get_bars = operator.attrgetter(*_BAR_FIELDS)
-
-
-class _Samples:
-    """What is recorded at every sampled iteration, copied into preallocated arrays.
-
-    The hot path: a handful of row copies per iteration, no Python objects kept.
-    Arrays are sized at the first sample from the snapshot (q columns).
-    """
-
-    def __init__(self, capacity: int, batch: int) -> None:
-        self.capacity = capacity
-        self.batch = batch  # B: snapshot fields are (B,) or (B, q)
-        self.size = 0
-        self.times = np.empty(capacity, dtype=np.int64)
-        self.pose = np.empty((capacity, 3))
-        self.delta = np.empty(capacity)
-        self.scalars = np.empty((capacity, len(_SCALAR_FIELDS)))
-        self.bars: np.ndarray | None = None  # (capacity, len(_BAR_FIELDS), q) float32
-
-    def append(self, n: int, pose, delta: float, snap, b: int) -> None:
-        i = self.size
-        if self.bars is None:
-            q = np.shape(snap.pi_output)[1]
-            self.bars = np.empty((self.capacity, len(_BAR_FIELDS), q), dtype=np.float32)
-        self.times[i] = n
-        self.pose[i] = pose
-        self.delta[i] = delta
-        if self.batch == 1:
-            # One C call per group of fields, straight into the row.
-            np.concatenate(_get_scalars(snap), out=self.scalars[i], casting="same_kind")
-            np.concatenate(_get_bars(snap), out=self.bars[i], casting="same_kind")
-        else:
-            self.scalars[i] = np.concatenate(_get_scalars(snap))[b :: self.batch]
-            self.bars[i] = np.concatenate(_get_bars(snap))[b :: self.batch]
-        self.size = i + 1
-
-    @property
-    def full(self) -> bool:
-        return self.size >= self.capacity
-
-    def drain(self):
-        """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it."""
-        k, self.size = self.size, 0
-        bars = self.bars[:k].copy() if self.bars is not None else None
-        return (
-            self.times[:k].copy(),
-            self.pose[:k].copy(),
-            self.delta[:k].copy(),
-            self.scalars[:k].copy(),
-            bars,
-        )
 
 
 def _positive_int(name: str, value) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
         raise RecordingError(f"Recorder {name} must be a whole number >= 1, got {value!r}")
     return int(value)
-
-
-def _grpc_address(url: str) -> tuple[str, int]:
-    """(host, port) of a rerun gRPC URL; RecordingError naming the URL if it is not one."""
-    parsed = urlparse(url)
-    if parsed.scheme not in ("rerun", "rerun+http", "rerun+https") or not parsed.hostname:
-        raise RecordingError(
-            f"--connect {url!r}: expected a rerun gRPC address like {DEFAULT_CONNECT_URL}"
-        )
-    try:
-        port = parsed.port
-    except ValueError:
-        raise RecordingError(f"--connect {url!r}: the port is not a number") from None
-    default_port = 443 if parsed.scheme == "rerun+https" else 9876
-    return parsed.hostname, port if port is not None else default_port
 
 
 class Recorder:
@@ -193,9 +129,8 @@ class Recorder:
         self.robot_radius = float(robot_radius)
         self.sensor_range = float(sensor_range)
         if connect is not None:
-            _grpc_address(connect)
+            grpc_address(connect)
         self._stream: rr.RecordingStream | None = None
-        self._finished = False
 
     # -- where the recording goes ---------------------------------------------------------
 
@@ -215,31 +150,9 @@ class Recorder:
         that something listens at the address. Called before any run starts.
         """
         if self.path is not None:
-            self._check_path(self.path)
+            check_path(self.path)
         if self.connect is not None:
-            host, port = _grpc_address(self.connect)
-            try:
-                with socket.create_connection((host, port), timeout=2.0):
-                    pass
-            except OSError as err:
-                raise RecordingError(
-                    f"cannot stream the recording: no rerun viewer listens at {self.connect} "
-                    f"({err.strerror or err}); start one with `rerun` first"
-                ) from None
-
-    @staticmethod
-    def _check_path(path: Path) -> None:
-        if path.is_dir():
-            raise RecordingError(f"cannot write recording {path}: it is a directory")
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            existed = path.exists()
-            with open(path, "ab"):
-                pass
-            if not existed:
-                path.unlink()
-        except OSError as err:
-            raise RecordingError(f"cannot write recording {path}: {err.strerror or err}") from None
+            check_viewer(self.connect)
 
     # -- the observer protocol ------------------------------------------------------------
 
@@ -254,7 +167,6 @@ class Recorder:
         self.check()
         self._spec = specs[self.run_index]
         self._batch = len(specs)
-        self._world = world_spec
         self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
         self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
         self._bearings = None
@@ -263,18 +175,12 @@ class Recorder:
         self._target_state = None
         self._events: list = []
         self._make_buffers()
-        stream = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
-        self._stream = stream
-        sinks = []
         with self._failures("open"):
-            if self.path is not None:
-                sinks.append(rr.FileSink(str(self.path)))
-            if self.connect is not None:
-                sinks.append(rr.GrpcSink(self.connect))
-            stream.set_sinks(*sinks, default_blueprint=default_blueprint(world_spec.bounds))
+            blueprint = default_blueprint(world_spec.bounds)
+            self._stream = stream = open_stream(self.path, self.connect, blueprint)
             stream.send_recording_name(self.recording_name)
             stream.send_property("run", rr.AnyValues(**self._spec_values()))
-            self._log_static_world(world_spec)
+            log_static(stream, world_spec, self.robot_radius, _BRAIN_SERIES)
             stream.flush(timeout_sec=30.0)
 
     def iteration(self, n, sims, obs, deltas, brain, events) -> None:
@@ -343,7 +249,6 @@ class Recorder:
             self._stream.flush(timeout_sec=120.0)
             self._stream.disconnect()
         self._stream = None
-        self._finished = True
         if self.path is not None and not (self.path.is_file() and self.path.stat().st_size > 0):
             raise RecordingError(f"recording {self.path} was not written (no file after closing)")
         seen = {_COUNT_KEYS[k]: v for k, v in self._counts.items()}
@@ -358,7 +263,9 @@ class Recorder:
 
     def _make_buffers(self) -> None:
         cap = self.flush_every
-        self._samples = _Samples(cap, self._batch)  # at n % every == 0
+        self._samples = SampleBuffer(
+            cap, self._batch, _SCALAR_FIELDS, _BAR_FIELDS
+        )  # at n % every == 0
         self._target_rows = RowBuffer(cap)  # (active flags,) when they change
         # Rays and weights come at their own rates: size their buffers to fill about
         # when the samples do, so one flush sends most of them.
@@ -500,44 +407,6 @@ class Recorder:
                 ),
             )
 
-    # -- static content ---------------------------------------------------------------------
-
-    def _log_static_world(self, world_spec) -> None:
-        stream = self._stream
-        stream.log(ent.WORLD, rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
-        for obj in world_spec.objects:
-            if obj.cls != "repulsive":
-                continue
-            stream.log(
-                ent.obstacle_entity(obj.name),
-                rr.LineStrips2D(
-                    [closed_polygon(obj.footprint)], colors=[palette.REPULSIVE], radii=[0.15]
-                ),
-                static=True,
-            )
-        stream.log(
-            ent.ROBOT,
-            rr.Points2D.from_fields(radii=[self.robot_radius], colors=[palette.ROBOT]),
-            static=True,
-        )
-        stream.log(
-            ent.TRAJECTORY,
-            rr.Points2D.from_fields(radii=[0.08], colors=[palette.TRAJECTORY]),
-            static=True,
-        )
-        stream.log(
-            ent.EVENT_COUNTS,
-            rr.SeriesLines(
-                colors=[palette.EVENT_COLOURS[k] for k in ent.COUNT_SERIES],
-                names=[ent.SERIES_NAMES[k] for k in ent.COUNT_SERIES],
-            ),
-            static=True,
-        )
-        for entity, fields in _BRAIN_SERIES.items():
-            names = [ent.SERIES_NAMES[f] for f in fields]
-            stream.log(entity, rr.SeriesLines(names=names), static=True)
-        stream.log(ent.DELTA, rr.SeriesLines(names=["δ (deg)"]), static=True)
-
     def _spec_values(self) -> dict:
         spec = self._spec
         values = {
@@ -548,10 +417,8 @@ class Recorder:
         values["record_every"] = self.every
         return {k: (v if isinstance(v, (int, float, str)) else str(v)) for k, v in values.items()}
 
-    # -- failures -------------------------------------------------------------------------
-
     def _failures(self, stage: str):
-        return _Failures(self, stage)
+        return failures(self.target, stage)
 
 
 def _event_text(event) -> str:
@@ -561,21 +428,3 @@ def _event_text(event) -> str:
     if event.kind == "capture":
         return f"capture of {event.object} {where}"
     return f"monotony event {where}"
-
-
-class _Failures:
-    """Turns any rerun or OS error inside it into a RecordingError naming the target."""
-
-    def __init__(self, recorder: Recorder, stage: str) -> None:
-        self.recorder = recorder
-        self.stage = stage
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, err, tb):
-        if err is None or isinstance(err, RecordingError) or not isinstance(err, Exception):
-            return False
-        raise RecordingError(
-            f"recording {self.recorder.target} failed ({self.stage}): {err}"
-        ) from err

@@ -11,6 +11,7 @@ import pytest
 import rerun as rr
 
 from antnav.recording import Recorder, RecordingError
+from antnav.recording.sinks import grpc_address
 
 from .fakes import FakeBrain, FakeSim, FakeSpec, FakeWorldSpec, drive, obs_of
 
@@ -106,3 +107,22 @@ def test_connect_streams_to_a_listening_viewer(tmp_path):
         assert (tmp_path / "also.rrd").stat().st_size > 0
     finally:
         server.disconnect()
+
+
+@pytest.mark.parametrize(
+    ("url", "address"),
+    [
+        ("rerun+http://127.0.0.1:9876/proxy", ("127.0.0.1", 9876)),
+        ("rerun+http://viewer.lan/proxy", ("viewer.lan", 9876)),
+        ("rerun+https://example.org/proxy", ("example.org", 443)),
+        ("rerun://10.0.0.2:1234/proxy", ("10.0.0.2", 1234)),
+    ],
+)
+def test_viewer_addresses_are_understood(url, address):
+    assert grpc_address(url) == address
+
+
+@pytest.mark.parametrize("url", ["localhost:9876", "http://host/proxy", "rerun+http://:9/proxy"])
+def test_other_addresses_are_refused_by_name(url):
+    with pytest.raises(RecordingError, match=re.escape(repr(url))):
+        grpc_address(url)
