@@ -47,3 +47,12 @@ def test_runs_adapt_independently():
     v = np.stack([values(0, 22, 0), values(0, 0, 22), values(22, 0, 0)])
     _, _, case = adapt(np.full(3, 0.4), np.full(3, 0.63), v, C)
     assert list(case) == [CASE_NARROW, CASE_WIDEN, CASE_NARROW]
+
+
+def test_literal_reading_never_reaches_the_third_case():
+    # PI outputs are u · match <= γ = 0.6 < ȳ_b = 0.93, so ν = 22 > ν̄ always (MODEL R20).
+    rng = np.random.default_rng(0)
+    outputs = rng.uniform(0.0, 0.6, (5000, 22))
+    outputs[:2500] *= rng.random((2500, 22)) < 0.1  # mostly silent columns too
+    _, _, case = adapt(np.full(5000, 0.4), np.full(5000, 0.63), outputs, C)
+    assert set(case) == {CASE_NARROW, CASE_WIDEN}
