@@ -25,15 +25,21 @@ def clip_turn(delta_deg, max_turn_deg: float) -> float:
         value = float(delta_deg)
     except (TypeError, ValueError) as error:
         raise ValueError(f"turn δ must be a number of degrees, got {delta_deg!r}") from error
+    if -max_turn_deg <= value <= max_turn_deg:  # NaN fails this test too
+        return value
     if not math.isfinite(value):
         raise ValueError(f"turn δ must be finite, got {value!r} degrees")
-    return min(max(value, -max_turn_deg), max_turn_deg)
+    return max_turn_deg if value > 0 else -max_turn_deg
 
 
 def place_robot(model, data, index, x_m: float, y_m: float, heading: float) -> None:
     """Set the robot's free joint to (x, y) m on the floor, heading rad, at rest."""
-    qpos = data.qpos
-    a = index.qpos_adr
+    set_pose(data.qpos, index.qpos_adr, x_m, y_m, heading)
+    data.qvel[index.qvel_adr : index.qvel_adr + 6] = 0.0
+
+
+def set_pose(qpos, a: int, x_m: float, y_m: float, heading: float) -> None:
+    """Write (x, y) m on the floor, heading rad into a free joint's qpos starting at ``a``."""
     qpos[a] = x_m
     qpos[a + 1] = y_m
     qpos[a + 2] = 0.0
@@ -41,7 +47,6 @@ def place_robot(model, data, index, x_m: float, y_m: float, heading: float) -> N
     qpos[a + 4] = 0.0
     qpos[a + 5] = 0.0
     qpos[a + 6] = math.sin(0.5 * heading)
-    data.qvel[index.qvel_adr : index.qvel_adr + 6] = 0.0
 
 
 def robot_pose(data, index) -> tuple[float, float, float]:

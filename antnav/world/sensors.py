@@ -83,6 +83,8 @@ class Sensors:
         r, cutoff = self.radius_m, self.cutoff_m
         self._p_hit = np.array([-1.0, -0.5, 0.0, r, cutoff])
         self._p_value = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
+        self._chassis_body = int(index.chassis_body)
+        self._colour_table = index.colour_table
         self._geom_class = index.geom_class.tolist()
         self._geom_target = index.geom_target.tolist()
         self.near_repulsive: dict[int, float] = {}
@@ -110,7 +112,7 @@ class Sensors:
             self._vec_flat,
             RAY_GEOM_GROUPS,
             1,
-            self.index.chassis_body,
+            self._chassis_body,
             self.geom_id,
             self.hit_m,
             None,
@@ -122,7 +124,7 @@ class Sensors:
         p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
         # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
         # the table's last entry, 0.
-        colour = self.index.colour_table.take(self.geom_id)
+        colour = self._colour_table.take(self.geom_id)
         colour *= np.ceil(p)
         if self.noise is not None:
             sigma, rng = self.noise

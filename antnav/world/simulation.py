@@ -15,7 +15,14 @@ import numpy as np
 
 from antnav.world.assembly import ModelIndex, build_model, candidate_gap, index_model
 from antnav.world.config import WorldConfig
-from antnav.world.drive import DynamicDrive, KinematicDrive, clip_turn, place_robot, robot_pose
+from antnav.world.drive import (
+    DynamicDrive,
+    KinematicDrive,
+    clip_turn,
+    place_robot,
+    robot_pose,
+    set_pose,
+)
 from antnav.world.events import Event, EventBook
 from antnav.world.scale import UNITS_PER_METRE, metres
 from antnav.world.sensors import Sensors
@@ -124,7 +131,8 @@ class Simulation:
         """
         model, data, index, sensors = self.model, self.data, self.index, self.sensors
         if self._kinematic is not None:
-            place_robot(model, data, index, self._x, self._y, self._heading)
+            # the kinematic robot is always at rest: only its pose changes
+            set_pose(data.qpos, index.qpos_adr, self._x, self._y, self._heading)
         if self._book.consumed >= 0:
             self._book.before_sensing(self.iteration)
         mujoco.mj_kinematics(model, data)
