@@ -20,7 +20,13 @@ from antnav.brain import colour_identifier as ci
 from antnav.brain import proximity_identifier as pi
 from antnav.brain import repulsion_repertoire as rr
 from antnav.brain.actuator import Actuator
-from antnav.brain.columns import COLUMN_POSITIONS, COLUMN_SIZE, N_COLUMNS, N_SENSORS
+from antnav.brain.columns import (
+    COLUMN_POSITIONS,
+    COLUMN_SIZE,
+    N_COLUMNS,
+    N_SENSORS,
+    columns_touched,
+)
 from antnav.brain.config import BrainConfig, ConfigError, preset
 
 __all__ = ["OBSERVATION_KEYS", "Brain", "BrainSnapshot", "ObservationError", "make_brain"]
@@ -31,9 +37,6 @@ OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attract
 _PI, _CI = 0, 1  # first layer; in the second layer the same indices are RR, AR
 _REP, _ATT = 0, 1  # contact classes
 _CHUNK = 8  # runs per chunk of the distance computation
-_COLUMN_MEMBERS = np.zeros((N_SENSORS, N_COLUMNS))  # 1 where position i is in column k
-_COLUMN_MEMBERS[COLUMN_POSITIONS, np.arange(N_COLUMNS)[:, None]] = 1.0
-_COLUMN_MEMBERS.setflags(write=False)
 _ONE_BITS = np.array(1.0).view(np.uint64)
 
 
@@ -185,9 +188,9 @@ class Brain:
         # Second layer: RR (eq. 7) and AR (R17) outputs.
         s = y1 * self._w2.reshape(-1)[flat]
         y2 = rr.output(s, self._beta, c.alpha)
-        # Attraction needs some colour seen (R17): codes are >= 0, so a column's sum of codes
-        # (here by matrix product, in any order) is > 0 exactly when one code is.
-        y2[:, _CI] *= (obs[:, 1] @ _COLUMN_MEMBERS) > 0.0
+        # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
+        # no colour (R17; attraction_repertoire.output computes the same unfused).
+        y2[:, _CI] *= ar.sees_colour(obs[:, 1])
 
         # Actuator (R18).
         delta = self._actuator.choose(self._actuator.votes(y2))
@@ -246,8 +249,7 @@ class Brain:
         learning (R14); attractive onset: AR Hebbian learning (R17).
         """
         c = self.config
-        # Flags are 0/1, so a column's sum (by matrix product) is > 0 when one flag is (R11).
-        touched = ((obs[:, 2:] @ _COLUMN_MEMBERS) > 0.0) & onset[:, :, None]  # (B, 2, q)
+        touched = columns_touched(obs[:, 2:]) & onset[:, :, None]  # (B, 2, q), R11
         rep_cols = touched[:, _REP]
         if rep_cols.any():
             bi, ki = np.nonzero(rep_cols)

@@ -9,6 +9,7 @@ import numpy as np
 
 __all__ = [
     "COLUMN_BEARINGS_DEG",
+    "COLUMN_MEMBERS",
     "COLUMN_POSITIONS",
     "COLUMN_SIZE",
     "COLUMN_STRIDE",
@@ -39,9 +40,13 @@ COLUMN_POSITIONS = COLUMN_STRIDE * np.arange(N_COLUMNS)[:, None] + np.arange(COL
 COLUMN_BEARINGS_DEG = SENSOR_BEARINGS_DEG[COLUMN_POSITIONS].mean(axis=1)
 """θ_k, the mean of column k's four bearings, degrees (MODEL R11)."""
 
+COLUMN_MEMBERS = np.zeros((N_SENSORS, N_COLUMNS))
+"""(67, 22): 1 where position i belongs to column k, else 0 (MODEL R11)."""
+COLUMN_MEMBERS[COLUMN_POSITIONS, np.arange(N_COLUMNS)[:, None]] = 1.0
+
 assert COLUMN_POSITIONS[-1, -1] == N_SENSORS - 1  # the columns cover every position
 
-for _a in (SENSOR_BEARINGS_DEG, COLUMN_POSITIONS, COLUMN_BEARINGS_DEG):
+for _a in (SENSOR_BEARINGS_DEG, COLUMN_POSITIONS, COLUMN_BEARINGS_DEG, COLUMN_MEMBERS):
     _a.setflags(write=False)
 
 

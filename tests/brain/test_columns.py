@@ -6,6 +6,7 @@ import numpy as np
 
 from antnav.brain.columns import (
     COLUMN_BEARINGS_DEG,
+    COLUMN_MEMBERS,
     COLUMN_POSITIONS,
     N_COLUMNS,
     SENSOR_BEARINGS_DEG,
@@ -41,3 +42,10 @@ def test_a_contact_concerns_every_column_holding_it():
     touched = columns_touched(flags)
     assert list(np.flatnonzero(touched[0])) == [0, 1]
     assert list(np.flatnonzero(touched[1])) == [21]
+
+
+def test_membership_matrix():
+    assert np.all(COLUMN_MEMBERS.sum(axis=0) == 4)
+    shared = COLUMN_MEMBERS.sum(axis=1)
+    assert set(np.flatnonzero(shared == 2)) == set(range(3, 64, 3))
+    assert COLUMN_MEMBERS[34, 11] == 1 and COLUMN_MEMBERS[34, 10] == 0
