@@ -43,7 +43,14 @@ from antnav.world.robot import (
 )
 from antnav.world.scale import SECONDS_PER_ITERATION, metres
 from antnav.world.sensors import colour_code
-from antnav.world.worlds import ATTRACTIVE, REPULSIVE, WorldError, classify, read_mjcf
+from antnav.world.worlds import (
+    ATTRACTIVE,
+    REPULSIVE,
+    WorldError,
+    classify,
+    is_floor,
+    read_mjcf,
+)
 
 ROBOT_PREFIX = "robot/"
 FLOOR_BIT, REPULSIVE_BIT, ATTRACTIVE_BIT = 1, 2, 4
@@ -87,14 +94,14 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
         )
     if not any(cls == ATTRACTIVE for _, cls in classes):
         raise WorldError(f"{path}: the world has no targets (attractive objects)")
-    if not any(cls is None and _is_plane(g) for g, cls in classes):
+    if not any(cls is None and is_floor(g) for g, cls in classes):
         raise WorldError(f"{path}: the world has no floor (a geom of type 'plane')")
     for geom, cls in classes:
         if cls == REPULSIVE:
             _set(geom, REPULSIVE_GROUP, REPULSIVE_BIT, 0, 0.0, 0.0)
         elif cls == ATTRACTIVE:
             _set(geom, ATTRACTIVE_GROUP, ATTRACTIVE_BIT, 0, TARGET_MARGIN, -TARGET_MARGIN)
-        elif _is_plane(geom):
+        elif is_floor(geom):
             _set(geom, OTHER_GROUP, FLOOR_BIT if dynamic else 0, 0, 0.0, 0.0)
         else:
             geom.group = OTHER_GROUP
@@ -115,12 +122,6 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
             _set(geom, ROBOT_GEOM_GROUP, 0, FLOOR_BIT if dynamic else 0, 0.0, 0.0)
     arena.add_free_entity(robot)
     return arena, robot
-
-
-def _is_plane(geom) -> bool:
-    from antnav.world.worlds import _is_floor
-
-    return _is_floor(geom)
 
 
 def _set(geom, group, contype, conaffinity, margin, gap) -> None:
@@ -194,7 +195,6 @@ def index_model(model: mujoco.MjModel, path) -> ModelIndex:
     geom_class = np.zeros(ngeom + 1, dtype=np.int8)
     geom_class[:ngeom][group == REPULSIVE_GROUP] = CLASS_REPULSIVE
     geom_class[:ngeom][group == ATTRACTIVE_GROUP] = CLASS_ATTRACTIVE
-    geom_class[:ngeom][np.array([n.startswith(ROBOT_PREFIX) for n in names])] = CLASS_NONE
     colour = np.zeros(ngeom + 1)
     for g in range(ngeom):
         colour[g] = colour_code(rgba[g])

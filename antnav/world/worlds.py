@@ -21,6 +21,7 @@ import dataclasses
 import math
 from pathlib import Path
 
+import mujoco
 import numpy as np
 from dm_control import mjcf
 from scipy.spatial import ConvexHull
@@ -151,7 +152,7 @@ def classify(root, path: Path) -> list[tuple[object, str | None]]:
     result = []
     for geom in root.find_all("geom"):
         cls = object_class(geom)
-        if cls is None and not _is_floor(geom) and not _is_visual(geom):
+        if cls is None and not is_floor(geom) and not _is_visual(geom):
             label = geom.name or f"an unnamed geom in body {geom.parent.name!r}"
             raise WorldError(
                 f"{path}: geom {label} is neither repulsive nor attractive: give it (or its "
@@ -183,7 +184,8 @@ def _resolved(geom, attribute: str):
     return None
 
 
-def _is_floor(geom) -> bool:
+def is_floor(geom) -> bool:
+    """True for a plane geom: the floor (or another plane), never an object."""
     return _resolved(geom, "type") == "plane"
 
 
@@ -238,8 +240,6 @@ _SPHERE = np.array(
 
 def geom_points(model, data, geom_id: int) -> np.ndarray:
     """Points of a geom's surface (M, 3) in metres, world frame, enough for its convex hull."""
-    import mujoco
-
     size = model.geom_size[geom_id]
     kind = model.geom_type[geom_id]
     if kind == mujoco.mjtGeom.mjGEOM_BOX:
@@ -289,8 +289,6 @@ def load_world(world: str | Path) -> WorldSpec:
 
     path = resolve_world(world)
     model, index = build_model(path, drive="kinematic")
-    import mujoco
-
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
     starts = read_starts(model, path)
@@ -343,8 +341,6 @@ def _object_points(model, data, geom_id, name, path, z_sensor) -> np.ndarray:
 
 def _check_starts(model, data, index, starts, bounds, path) -> None:
     """Each start pose lies inside the world and leaves the robot clear of repulsive objects."""
-    import mujoco
-
     from antnav.world.drive import place_robot
 
     xmin, xmax, ymin, ymax = bounds
