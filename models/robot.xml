@@ -5,7 +5,8 @@
   through the centre, so the robot turns on the spot like the paper's kinematic robot.
 
   Every robot geom is in geom group 3, which the sensor rays mask out (antnav/world/sensors.py);
-  the rays also exclude the chassis body. The 67 sensor positions are not geoms: they are the
+  the rays also exclude the chassis body. The wheels (r = 0.03 m, axle at z = 0.03 m) reach above
+  the sensor plane (z = 0.05 m): rays cast from the centre would hit them without the mask. The 67 sensor positions are not geoms: they are the
   bearings theta_i = -90 + i*180/66 degrees on the rim at the height of the site "sensor_plane".
   Collision bits are set by antnav/world/assembly.py from each geom's role.
 -->
