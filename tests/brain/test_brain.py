@@ -6,10 +6,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import WALL, Stream, quiet, stack, touching
 
 from antnav import make_brain as make_brain_lazy
 from antnav.brain import BrainSnapshot, ConfigError, ObservationError, make_brain
+
+from .synthetic import WALL, Stream, quiet, stack, touching
 
 
 def test_lazy_package_entry_point_builds_the_same_brain():

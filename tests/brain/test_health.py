@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import TARGET, WALL
 
 from antnav.brain import make_brain
+
+from .synthetic import TARGET, WALL
 
 STEPS = 150_000
 B = 2

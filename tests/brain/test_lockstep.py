@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import Stream, stack
 
 from antnav.brain import make_brain
+
+from .synthetic import Stream, stack
 
 
 @pytest.mark.parametrize(
