@@ -170,7 +170,7 @@ class Brain:
         # First layer: PI (eq. 1-3) and CI (R13) winners and outputs.
         d2 = self._d2  # (B, 2, l, q)
         for lo in range(0, self.batch, _CHUNK):
-            hi = lo + _CHUNK
+            hi = min(lo + _CHUNK, self.batch)
             pi.squared_distances(
                 x[lo:hi, :, None], self._w[lo:hi], self._diff[: hi - lo], d2[lo:hi]
             )

@@ -55,3 +55,19 @@ def test_batch_equals_single_runs_with_events_at_different_iterations(system, ov
             assert delta[0] == deltas[n, b], (b, n)
         for name, value in single.state_arrays().items():
             assert np.array_equal(value[0], final[name][b]), (b, name)
+
+
+def test_a_batch_of_several_distance_chunks_equals_single_runs():
+    # 19 runs: two full chunks of 8 and a partial one of 3 in the distance pass.
+    seeds = list(range(19))
+    batch = make_brain("system2", seeds=seeds, lambda0=40)
+    streams = [Stream(500 + i, contact_rate=0.03) for i in seeds]
+    deltas = [batch.step(stack([s.next() for s in streams])) for _ in range(120)]
+    final = batch.state_arrays()
+    for b in (0, 8, 15, 16, 18):
+        single = make_brain("system2", seeds=[b], lambda0=40)
+        stream = Stream(500 + b, contact_rate=0.03)
+        for n in range(120):
+            assert single.step(stream.next())[0] == deltas[n][b], (b, n)
+        for name, value in single.state_arrays().items():
+            assert np.array_equal(value[0], final[name][b]), (b, name)
