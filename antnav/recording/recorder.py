@@ -11,6 +11,7 @@ a readable file holding everything up to the last flush.
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -78,7 +79,10 @@ class Recorder:
     ray_every: draw the 67 rays every this many iterations (default 10 · every).
     weights_every: record the RR and AR weights every this many iterations
         (default 500 · every).
-    flush_every: send the buffers as columns after this many recorded iterations.
+    flush_every: send the buffers as columns after this many recorded iterations
+        (the memory bound, and what a crash can lose at most)...
+    flush_seconds: ...or when this many seconds of wall time passed since the last
+        send, so a viewer fed by ``connect`` stays current.
     robot_radius, sensor_range: r and R in u, to draw the disc and the rays
         (MODEL R2, R3).
 
@@ -98,7 +102,8 @@ class Recorder:
         *,
         ray_every: int | None = None,
         weights_every: int | None = None,
-        flush_every: int = 2000,
+        flush_every: int = 5000,
+        flush_seconds: float = 2.0,
         robot_radius: float = ROBOT_RADIUS,
         sensor_range: float = SENSOR_RANGE,
     ) -> None:
@@ -126,6 +131,9 @@ class Recorder:
                     f"({self.every}): rays and weights are drawn at recorded iterations"
                 )
         self.flush_every = _positive_int("flush_every", flush_every)
+        if not (isinstance(flush_seconds, (int, float)) and flush_seconds > 0):
+            raise RecordingError(f"Recorder flush_seconds must be > 0, got {flush_seconds!r}")
+        self.flush_seconds = float(flush_seconds)
         self.robot_radius = float(robot_radius)
         self.sensor_range = float(sensor_range)
         if connect is not None:
@@ -174,6 +182,7 @@ class Recorder:
         self._sample_times = np.zeros(0, dtype=np.int64)
         self._target_state = None
         self._events: list = []
+        self._flush_deadline = time.monotonic() + self.flush_seconds
         self._make_buffers()
         with self._failures("open"):
             blueprint = default_blueprint(world_spec.bounds)
@@ -220,7 +229,7 @@ class Recorder:
             if self._weight_rows.full:
                 with self._failures("write"):
                     self._send_weights()
-        if self._samples.full:
+        if self._samples.full or time.monotonic() >= self._flush_deadline:
             self.flush()
 
     def _look_at_targets(self, n: int, sim) -> None:
@@ -276,6 +285,7 @@ class Recorder:
         """Send every buffered row as columns, now; RecordingError if the sink failed."""
         if self._stream is None:
             raise RecordingError(f"recording {self.target}: flush() outside begin()..end()")
+        self._flush_deadline = time.monotonic() + self.flush_seconds
         with self._failures("write"):
             self._send_samples()
             self._send_events()  # and the cumulative counts, at the samples' iterations too

@@ -192,3 +192,22 @@ def test_the_default_blueprint_is_saved_with_the_recording(tmp_path):
             names.update(n[0] for n in batch.column("ViewBlueprint:display_name").to_pylist())
     assert {"World now", "Path and events so far", "Events (cumulative)", "β, φ, Θ"} <= names
     assert {"PI winner i^k", "RR weights", "AR weights", "Event log"} <= names
+
+
+def test_buffers_are_also_sent_after_flush_seconds(tmp_path, monkeypatch):
+    import antnav.recording.recorder as recorder_module
+
+    clock = [0.0]
+    monkeypatch.setattr(recorder_module.time, "monotonic", lambda: clock[0])
+    path = tmp_path / "run.rrd"
+    recorder = Recorder(path=path, flush_every=1000, flush_seconds=2.0)
+    sims, brain = [FakeSim()], FakeBrain(1)
+    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    for n in range(30):
+        clock[0] = 0.1 * n  # 0.1 s per iteration: a send every 2 s, i.e. every 20 iterations
+        recorder.iteration(n, sims, obs_of(1), np.zeros(1), brain, [[]])
+        sims[0].iteration += 1
+    recorder._stream.flush(timeout_sec=30.0)
+    with pytest.warns(Warning, match="no footer"):
+        back = _read(path)
+    assert back[ent.ROBOT].times.tolist() == list(range(21))  # sent at n = 20
