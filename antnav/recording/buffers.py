@@ -104,3 +104,49 @@ class SampleBuffer:
             self.scalars[:k].copy(),
             bars,
         )
+
+
+class ArrayRows:
+    """Rows of fixed-shape arrays copied into preallocated storage, ``capacity`` rows at most.
+
+    Like RowBuffer, but nothing of the caller's is kept: each value is copied in
+    (a ray's distances, colours, ...), so no fresh memory is touched per row,
+    which matters in the hot loop more than the copy itself. Shapes and dtypes
+    come from the first row.
+    """
+
+    def __init__(self, capacity: int) -> None:
+        if capacity < 1:
+            raise ValueError(f"buffer capacity must be >= 1, got {capacity}")
+        self.capacity = capacity
+        self.size = 0
+        self.times = np.empty(capacity, dtype=np.int64)
+        self.columns: list[np.ndarray] | None = None
+
+    def append(self, n: int, *values) -> None:
+        """Copy the row ``values`` (arrays or scalars) at iteration ``n``."""
+        i = self.size
+        if i >= self.capacity:
+            raise OverflowError("ArrayRows full: drain it before appending")
+        if self.columns is None:
+            self.columns = [
+                np.empty((self.capacity, *np.shape(v)), dtype=np.asarray(v).dtype) for v in values
+            ]
+        self.times[i] = n
+        for column, value in zip(self.columns, values, strict=True):
+            column[i] = value
+        self.size = i + 1
+
+    def __len__(self) -> int:
+        return self.size
+
+    @property
+    def full(self) -> bool:
+        return self.size >= self.capacity
+
+    def drain(self) -> tuple[np.ndarray, list[np.ndarray]]:
+        """(times (k,), [column (k, ...)]) as copies; the buffer is empty after."""
+        k, self.size = self.size, 0
+        if self.columns is None or k == 0:
+            return np.zeros(0, dtype=np.int64), []
+        return self.times[:k].copy(), [c[:k].copy() for c in self.columns]

@@ -20,7 +20,7 @@ import rerun as rr
 from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
-from antnav.recording.buffers import RowBuffer, SampleBuffer
+from antnav.recording.buffers import ArrayRows, RowBuffer, SampleBuffer
 from antnav.recording.columns import bar_chart_column, line_strips_column, tensor_column
 from antnav.recording.errors import RecordingError
 from antnav.recording.scene import (
@@ -216,9 +216,14 @@ class Recorder:
         pose = sim.pose
         self._samples.append(n, pose, deltas[b], snap, b)
         if n % self.ray_every == 0:
-            contact = obs["contact_repulsive"][b] + obs["contact_attractive"][b]
-            # obs rows are the batch's reused buffers: keep copies.
-            self._ray_rows.append(n, pose, sim.distances, obs["colour"][b].copy(), contact)
+            self._ray_rows.append(
+                n,
+                pose,
+                sim.distances,
+                obs["colour"][b],
+                obs["contact_repulsive"][b],
+                obs["contact_attractive"][b],
+            )
             # A lone target comes back without an event (MODEL R8): look now and then.
             self._look_at_targets(n, sim)
             if self._ray_rows.full:
@@ -278,7 +283,7 @@ class Recorder:
         self._target_rows = RowBuffer(cap)  # (active flags,) when they change
         # Rays and weights come at their own rates: size their buffers to fill about
         # when the samples do, so one flush sends most of them.
-        self._ray_rows = RowBuffer(max(1, cap * self.every // self.ray_every))
+        self._ray_rows = ArrayRows(max(1, cap * self.every // self.ray_every))
         self._weight_rows = RowBuffer(max(1, cap * self.every // self.weights_every))
 
     def flush(self) -> None:
@@ -359,7 +364,8 @@ class Recorder:
         times, columns = self._ray_rows.drain()
         if not len(times):
             return
-        poses, distances, colour_codes, contacts = (np.array(c) for c in columns)
+        poses, distances, colour_codes, repulsive, attractive = columns
+        contacts = repulsive + attractive
         k, n_rays = distances.shape
         if self._bearings is None or len(self._bearings) != n_rays:
             self._bearings = sensor_bearings(n_rays)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from antnav.recording.buffers import RowBuffer
@@ -45,3 +46,23 @@ def test_an_empty_buffer_drains_to_nothing():
 def test_capacity_must_be_positive():
     with pytest.raises(ValueError, match="got 0"):
         RowBuffer(0)
+
+
+def test_array_rows_copy_values_in():
+    from antnav.recording.buffers import ArrayRows
+
+    rows = ArrayRows(2)
+    source = np.array([1.0, 2.0, 3.0])
+    rows.append(4, source, 7)
+    source[:] = -1.0  # the caller reuses its array: the row must not change
+    rows.append(5, source, 8)
+    assert rows.full
+    times, (values, ints) = rows.drain()
+    assert times.tolist() == [4, 5]
+    assert values.tolist() == [[1.0, 2.0, 3.0], [-1.0, -1.0, -1.0]]
+    assert ints.tolist() == [7, 8]
+    assert len(rows) == 0
+    with pytest.raises(OverflowError):
+        rows.append(6, source, 1)
+        rows.append(7, source, 1)
+        rows.append(8, source, 1)
