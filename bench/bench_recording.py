@@ -1,13 +1,16 @@
 """Cost of recording a run: wall time without recording, with --record, with --record-every 10.
 
-The same run (world, system, seed) is stepped by ``run_batch`` three ways in one process,
-in turn, ``--repeat`` times; each wall time includes the Recorder's begin and end (the
-final flush and closing the file). Prints each configuration's wall time, its ratio
-against the unrecorded run measured in the same session, the file size, and a check
-that the file holds one sample per recorded iteration. Files go to logs/bench-recording/.
+The same run (world, system, seed) is stepped by ``run_batch`` in each configuration in
+one process, in turn, ``--repeat`` times, and the least disturbed (minimum) time of each
+is kept; each includes the Recorder's begin and end (the final flush and closing the
+file). Prints wall and CPU time, ratios against the unrecorded run measured in the same
+session, the file sizes, and a check that each file holds one sample per recorded
+iteration and ends at the run's collision count. A reference line times an observer
+that only takes the brain's snapshot and the pose, the part of the cost that is not the
+recording layer's. Files go to logs/bench-recording/.
 
     python bench/bench_recording.py                 # 20 000 iterations, empty world
-    python bench/bench_recording.py --iterations 5000 --repeat 3
+    python bench/bench_recording.py --iterations 5000 --repeat 5
 """
 
 from __future__ import annotations
@@ -21,7 +24,28 @@ from antnav.recording import entities as ent
 from antnav.recording.readback import read_recording
 from antnav.runs import RunSpec, run_batch
 
-CONFIGS = (("no recording", None), ("--record", 1), ("--record-every 10", 10))
+SNAPSHOT_ONLY = 0  # not a recording: an observer that only takes brain.snapshot() and the pose
+CONFIGS = (
+    ("no recording", None),
+    ("--record", 1),
+    ("--record-every 10", 10),
+    ("snapshot only (ref.)", SNAPSHOT_ONLY),
+)
+
+
+class SnapshotOnly:
+    """The part of a recording's cost that is the brain's and the world's: the snapshot and
+    the pose the Recorder needs at every recorded iteration, and nothing else."""
+
+    def begin(self, specs, world_spec, brain):
+        pass
+
+    def iteration(self, n, sims, obs, deltas, brain, events):
+        brain.snapshot()
+        sims[0].pose  # noqa: B018 (a property: its cost is the point)
+
+    def end(self, results):
+        pass
 
 
 def timed_run(spec: RunSpec, every: int | None, path: Path) -> tuple[float, float, object]:
@@ -31,7 +55,9 @@ def timed_run(spec: RunSpec, every: int | None, path: Path) -> tuple[float, floa
     programs on the machine disturb less than the wall time.
     """
     recorder = None
-    if every is not None:
+    if every == SNAPSHOT_ONLY:
+        recorder = SnapshotOnly()
+    elif every is not None:
         recorder = Recorder(path=path, every=every, recording_name=f"bench every {every}")
         recorder.check()
     started, cpu = time.perf_counter(), time.process_time()
@@ -45,7 +71,7 @@ def main() -> None:
     parser.add_argument("--world", default="empty")
     parser.add_argument("--system", default="system2")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--repeat", type=int, default=1, help="rounds of the three runs")
+    parser.add_argument("--repeat", type=int, default=3, help="rounds of the runs (min is kept)")
     parser.add_argument("--out", default="logs/bench-recording", help="where the files go")
     args = parser.parse_args()
 
@@ -75,7 +101,7 @@ def main() -> None:
     for label, every in CONFIGS:
         wall, cpu = min(walls[label]), min(cpus[label])
         size, check = "-", ""
-        if every is not None:
+        if every:
             path = out / f"every{every}.rrd"
             size = f"{path.stat().st_size / 1e6:.1f} MB"
             back = read_recording(path, components={"Scalars:scalars"})
