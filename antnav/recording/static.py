@@ -33,6 +33,9 @@ def log_static(stream: rr.RecordingStream, world_spec, robot_radius: float, brai
             ),
             static=True,
         )
+    targets = [obj.name for obj in world_spec.objects if obj.cls == "attractive"]
+    if targets:  # names only: their outlines and colours are on the timeline
+        stream.log(ent.TARGETS, rr.LineStrips2D.from_fields(labels=targets), static=True)
     stream.log(
         ent.ROBOT,
         rr.Points2D.from_fields(radii=[robot_radius], colors=[palette.ROBOT]),
