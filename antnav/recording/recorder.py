@@ -25,7 +25,6 @@ from antnav.recording.columns import bar_chart_column, line_strips_column, tenso
 from antnav.recording.errors import RecordingError
 from antnav.recording.scene import (
     ROBOT_RADIUS,
-    SENSOR_RANGE,
     closed_polygon,
     ray_segments,
     sensor_bearings,
@@ -58,6 +57,17 @@ _WEIGHT_FIELDS = tuple(ent.WEIGHTS)
 _SCALAR_FIELDS = tuple(f for fields in _BRAIN_SERIES.values() for f in fields)
 
 
+def _run_sensor_range(spec) -> float:
+    """R in u of the run ``spec`` (its world_config overrides, MODEL R3)."""
+    from antnav.world import WorldConfig
+
+    overrides = getattr(spec, "world_config", None) or {}
+    try:
+        return float(WorldConfig.from_dict(overrides).sensor_range)
+    except ValueError as err:
+        raise RecordingError(f"recording: the run's world_config: {err}") from None
+
+
 def _positive_int(name: str, value) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
         raise RecordingError(f"Recorder {name} must be a whole number >= 1, got {value!r}")
@@ -83,8 +93,10 @@ class Recorder:
         (the memory bound, and what a crash can lose at most)...
     flush_seconds: ...or when this many seconds of wall time passed since the last
         send, so a viewer fed by ``connect`` stays current.
-    robot_radius, sensor_range: r and R in u, to draw the disc and the rays
-        (MODEL R2, R3).
+    robot_radius: r in u, to draw the disc and start the rays on its rim (MODEL R2).
+    sensor_range: R in u, the length of a ray that hits nothing (MODEL R3); by
+        default the recorded run's own (its spec's ``world_config``, else
+        WorldConfig's default).
 
     Raises RecordingError (naming the file, address or value) on bad arguments,
     from ``check()`` when the file cannot be written or no viewer listens, and
@@ -105,7 +117,7 @@ class Recorder:
         flush_every: int = 5000,
         flush_seconds: float = 2.0,
         robot_radius: float = ROBOT_RADIUS,
-        sensor_range: float = SENSOR_RANGE,
+        sensor_range: float | None = None,
     ) -> None:
         if path is None and connect is None:
             raise RecordingError("Recorder needs a path to write or a viewer to connect to")
@@ -135,7 +147,7 @@ class Recorder:
             raise RecordingError(f"Recorder flush_seconds must be > 0, got {flush_seconds!r}")
         self.flush_seconds = float(flush_seconds)
         self.robot_radius = float(robot_radius)
-        self.sensor_range = float(sensor_range)
+        self.sensor_range = None if sensor_range is None else float(sensor_range)
         if connect is not None:
             grpc_address(connect)
         self._stream: rr.RecordingStream | None = None
@@ -175,6 +187,7 @@ class Recorder:
         self.check()
         self._spec = specs[self.run_index]
         self._batch = len(specs)
+        self._ray_range = self.sensor_range or _run_sensor_range(self._spec)
         self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
         self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
         self._bearings = None
@@ -259,7 +272,8 @@ class Recorder:
         self.flush()
         with self._failures("finish"):
             counts = {k: int(v) for k, v in result.counts.items()}
-            self._stream.send_property("summary", rr.AnyValues(**counts))
+            if counts:
+                self._stream.send_property("summary", rr.AnyValues(**counts))
             self._stream.flush(timeout_sec=120.0)
             self._stream.disconnect()
         self._stream = None
@@ -370,7 +384,7 @@ class Recorder:
         if self._bearings is None or len(self._bearings) != n_rays:
             self._bearings = sensor_bearings(n_rays)
         segments = ray_segments(
-            poses, distances, self._bearings, self.robot_radius, self.sensor_range
+            poses, distances, self._bearings, self.robot_radius, self._ray_range
         ).reshape(-1, 2, 2)
         radii = np.where(contacts > 0, 0.12, 0.03).astype(np.float32).reshape(-1)
         self._send(

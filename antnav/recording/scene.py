@@ -6,8 +6,8 @@ import numpy as np
 
 #: Robot disc radius r in u (MODEL R2): rays start on its rim.
 ROBOT_RADIUS = 1.0
-#: Range R of the distance and colour sensors in u (MODEL R3): a ray that hits nothing
-#: is drawn this long.
+#: Range R of the distance and colour sensors in u (MODEL R3), WorldConfig's default;
+#: a ray that hits nothing is drawn this long.
 SENSOR_RANGE = 8.0
 
 

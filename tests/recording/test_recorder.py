@@ -211,3 +211,19 @@ def test_buffers_are_also_sent_after_flush_seconds(tmp_path, monkeypatch):
     with pytest.warns(Warning, match="no footer"):
         back = _read(path)
     assert back[ent.ROBOT].times.tolist() == list(range(21))  # sent at n = 20
+
+
+def test_rays_that_hit_nothing_reach_the_runs_sensor_range(tmp_path):
+    import dataclasses
+
+    path = tmp_path / "run.rrd"
+    recorder = Recorder(path=path)
+    sims, brain = [FakeSim()], FakeBrain(1)
+    spec = dataclasses.replace(FakeSpec(), iterations=1)
+    object.__setattr__(spec, "world_config", {"sensor_range": 5.0})  # a suite's [world] override
+    recorder.begin([spec], FakeWorldSpec(), brain)
+    recorder.iteration(0, sims, obs_of(1), np.zeros(1), brain, [[]])
+    recorder.end([type("R", (), {"counts": {}})()])
+    strips = _read(path)[ent.RAYS].columns["LineStrips2D:strips"][0]
+    start, end = np.array(strips[0])
+    assert np.linalg.norm(end - start) == pytest.approx(5.0, abs=1e-5)  # nothing seen: R long
