@@ -71,7 +71,7 @@ def main() -> None:
     parser.add_argument("--world", default="empty")
     parser.add_argument("--system", default="system2")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--repeat", type=int, default=3, help="rounds of the runs (min is kept)")
+    parser.add_argument("--repeat", type=int, default=5, help="rounds of the runs (min is kept)")
     parser.add_argument("--out", default="logs/bench-recording", help="where the files go")
     args = parser.parse_args()
 
