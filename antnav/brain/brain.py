@@ -1,9 +1,9 @@
 """The brain: B independent runs of the modular neural network, stepped in lockstep (MODEL §2–9).
 
-State lives in arrays with a leading batch axis B. To keep the number of numpy calls per
-iteration small, the two first-layer repertoires share arrays: index 0 of the second axis is
-the PI (and, in the second layer, RR), index 1 the CI (and AR). The CI is a PI with no proud
-neuron and u ≡ 1 (MODEL R13), so one distance, winner and output computation serves both.
+To keep the number of numpy calls per iteration small, the two first-layer repertoires share
+arrays: index 0 of the repertoire axis is the PI (and, in the second layer, RR), index 1 the
+CI (and AR). The CI is a PI with no proud neuron and u ≡ 1 (MODEL R13), so one distance,
+winner and output computation serves both.
 Learning and the monotony module run only on the iterations where their events happen.
 """
 
@@ -13,6 +13,7 @@ import dataclasses
 from collections.abc import Mapping, Sequence
 
 import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
 
 from antnav.brain import adaptation, innate, monotony
 from antnav.brain import attraction_repertoire as ar
@@ -23,6 +24,7 @@ from antnav.brain.actuator import Actuator
 from antnav.brain.columns import (
     COLUMN_POSITIONS,
     COLUMN_SIZE,
+    COLUMN_STRIDE,
     N_COLUMNS,
     N_SENSORS,
     columns_touched,
@@ -36,8 +38,11 @@ OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attract
 
 _PI, _CI = 0, 1  # first layer; in the second layer the same indices are RR, AR
 _REP, _ATT = 0, 1  # contact classes
-_CHUNK = 8  # runs per chunk of the distance computation
 _ONE_BITS = np.array(1.0).view(np.uint64)
+# The strided column view of step() is R11's positions 3k + i.
+assert np.array_equal(
+    sliding_window_view(np.arange(N_SENSORS), COLUMN_SIZE)[::COLUMN_STRIDE], COLUMN_POSITIONS
+)
 
 
 class ObservationError(ValueError):
@@ -80,9 +85,11 @@ class Brain:
     config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
     weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,).
 
-    Internally the per-neuron arrays are laid out (B, 2, l, q) and the first-layer weights
-    (B, 2, l, q, m), so each column's inputs broadcast over the l neurons with long inner
-    loops; the public views and the snapshot use (B, q, l) like the contract.
+    Internally the per-neuron arrays are laid out (l, 2, B, q) and the first-layer weights
+    (m, l, 2, B, q): the inputs broadcast over the outermost neuron axis and each of the m
+    components is one contiguous block, so every pass of the distance computation and of the
+    winner search runs over rows of 2·B·q values. Per-run arrays keep B first: (2, B, q) for
+    column values. The public views and the snapshot use (B, q, l) like the contract.
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
@@ -103,32 +110,32 @@ class Brain:
 
         # Initial weights, per run from its own seed (R10), drawn in the contract's (q, l)
         # order so a run's weights do not depend on the internal layout.
-        self._w = np.empty((b, 2, ll, q, m))  # first-layer weights: PI, CI
-        self._w2 = np.empty((b, 2, ll, q))  # second-layer weights: RR, AR
+        self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
+        self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
         for i, seed in enumerate(self.seeds):
             rng = np.random.default_rng(seed)
-            self._w[i, _PI] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).transpose(1, 0, 2)
-            self._w[i, _CI] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).transpose(1, 0, 2)
-            self._w2[i, _PI] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
-            self._w2[i, _CI] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
-        self._u = np.ones((b, 2, ll, q))  # u_j (PI); the CI has no u (≡ 1)
+            self._w[:, :, _PI, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
+            self._w[:, :, _CI, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
+            self._w2[:, _PI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+            self._w2[:, _CI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+        self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _PI] = c.u0
-        self._eta = np.empty((b, 2, ll, q))
+        self._eta = np.empty((ll, 2, b, q))
         self._eta[:, _PI] = c.pi_eta0
         self._eta[:, _CI] = c.ci_eta0
-        self._ci_m = np.full((b, ll, q), c.ci_m0)
-        self._proud = np.zeros((b, 2, ll, q), dtype=bool)  # W^k; the CI's stays empty
+        self._ci_m = np.full((ll, b, q), c.ci_m0)
+        self._proud = np.zeros((ll, 2, b, q), dtype=bool)  # W^k; the CI's stays empty
 
         self._e = np.full((b, q), c.e0)
-        self._beta = np.empty((b, 2, 1))  # β (RR), β_A (AR)
-        self._beta[:, _PI] = c.beta_init
-        self._beta[:, _CI] = c.beta_a
+        self._beta = np.empty((2, b, 1))  # β (RR), β_A (AR)
+        self._beta[_PI] = c.beta_init
+        self._beta[_CI] = c.beta_a
         phi0 = c.phi_hat if c.adaptive_phi_theta else c.phi
         theta0 = c.theta_hat if c.adaptive_phi_theta else c.theta
         self._phi = np.full(b, phi0)
         self._theta = np.full(b, theta0)
-        self._neg_phi = np.empty((b, 2, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
-        self._neg_phi[:, _CI] = -c.phi_c
+        self._neg_phi = np.empty((2, b, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
+        self._neg_phi[_CI] = -c.phi_c
         self._radii = self._ranks = None
         self._phi_theta_changed()
         self._proud_changed()
@@ -137,15 +144,17 @@ class Brain:
         self._present = np.zeros((b, 2), dtype=bool)  # contacts of each class at n − 1
         self._innate = np.zeros(b)  # the current repulsive episode's innate δ
 
-        self._obs = np.zeros((b, 4, N_SENSORS))
-        # Distances in chunks of runs, so the differences stay in cache (elementwise work:
-        # the chunking changes no result).
-        self._x = np.empty((b, 2, q, m))
-        self._diff = np.empty((min(b, _CHUNK), *self._w.shape[1:]))
-        self._d2 = np.empty(self._w.shape[:-1])
+        self._obs = np.zeros((4, b, N_SENSORS))  # one (B, 67) block per observation key
+        # The column inputs (R11) as a strided view of the proximity and colour blocks:
+        # component i of column k is position 3k + i. step() copies it into the contiguous
+        # (m, 2, B, q) array x.
+        self._x_view = sliding_window_view(self._obs[:2], m, axis=2)[:, :, ::COLUMN_STRIDE]
+        self._x_view = self._x_view.transpose(3, 0, 1, 2)
+        self._x = np.empty((m, 2, b, q))
+        self._diff = np.empty(self._w.shape)
+        self._d2 = np.empty(self._w.shape[1:])
         self._shape = (b, N_SENSORS)
-        self._win = np.zeros((b, 2, q), dtype=np.int64)
-        self._base = ((np.arange(b * 2) * (ll * q))[:, None] + np.arange(q)).reshape(b, 2, q)
+        self._base = np.arange(2 * b * q).reshape(2, b, q)
         self._actuator = Actuator(c)
         self._acceptance2 = c.acceptance**2
         self._no_event = np.zeros(b, dtype=bool)
@@ -164,23 +173,18 @@ class Brain:
         """
         c = self.config
         obs = self._load(observation)
-        # (B, 2, q, m): the column inputs of PI and CI (R11).
-        x = np.take(obs[:, :2], COLUMN_POSITIONS, axis=2, out=self._x)
+        # (m, 2, B, q): the column inputs of PI and CI (R11).
+        x = self._x
+        np.copyto(x, self._x_view)
 
-        # First layer: PI (eq. 1-3) and CI (R13) winners and outputs.
-        d2 = self._d2  # (B, 2, l, q)
-        for lo in range(0, self.batch, _CHUNK):
-            hi = min(lo + _CHUNK, self.batch)
-            pi.squared_distances(
-                x[lo:hi, :, None], self._w[lo:hi], self._diff[: hi - lo], d2[lo:hi]
-            )
-        win = self._win
+        # First layer: PI (eq. 1-3) and CI (R13) winners and outputs. With no proud neuron
+        # the ranks are all equal and eq. (3) is the plain argmin; the CI is always so.
+        d2 = pi.squared_distances_by_component(x, self._w, self._diff, self._d2)  # (l, 2, B, q)
         if c.proud_neurons:
-            win[:, _PI] = pi.select_winner_ranked(d2[:, _PI], self._radii, self._ranks, axis=1)
-            win[:, _CI] = d2[:, _CI].argmin(axis=1)
+            win = pi.select_winner_ranked(d2, self._radii, self._ranks, axis=0)
         else:
-            win[...] = d2.argmin(axis=2)
-        flat = win * N_COLUMNS
+            win = pi.first_argmin(d2)
+        flat = win * win.size  # (2, B, q) indices into the flat (l, 2, B, q) arrays
         flat += self._base
         match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
         y1 = self._u.reshape(-1)[flat] * match
@@ -189,14 +193,15 @@ class Brain:
         s = y1 * self._w2.reshape(-1)[flat]
         y2 = rr.output(s, self._beta, c.alpha)
         # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
-        # no colour (R17; attraction_repertoire.output computes the same unfused).
-        y2[:, _CI] *= ar.sees_colour(obs[:, 1])
+        # no colour (R17; attraction_repertoire.output and sees_colour compute the same
+        # unfused: colour codes are >= 0, so "some code non-zero" is their logical or).
+        y2[_CI] *= np.logical_or.reduce(x[:, _CI], axis=0)
 
-        # Actuator (R18).
-        delta = self._actuator.choose(self._actuator.votes(y2))
+        # Actuator (R18), voters in the contract's (B, 2, q) order.
+        delta = self._actuator.choose(self._actuator.votes(y2.transpose(1, 0, 2)))
 
         # Contact onsets (R7, R19) and learning (§3-4), only where they happen.
-        present = np.logical_or.reduce(obs[:, 2:], axis=-1)
+        present = np.logical_or.reduce(obs[2:], axis=-1).T  # (B, 2)
         onset = innate.contact_onsets(present, self._present)
         self._present = present
         learned = bool(np.logical_or.reduce(onset, axis=None))
@@ -205,9 +210,9 @@ class Brain:
 
         # Degree of activity (eq. 8) and β dynamics (R15).
         if c.degree_of_activity:
-            self._e = rr.activity_update(self._e, y2[:, _PI], c)
+            self._e = rr.activity_update(self._e, y2[_PI], c)
         if c.beta_dynamics:
-            self._beta[:, _PI] = rr.relax_beta(self._beta[:, _PI], c)
+            self._beta[_PI] = rr.relax_beta(self._beta[_PI], c)
 
         # Monotony module (§6, eq. 6, 9, 10).
         event = None
@@ -221,22 +226,22 @@ class Brain:
 
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
         if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
-            values = match[:, _PI] if c.adaptation_compares_match else y1[:, _PI]
+            values = match[_PI] if c.adaptation_compares_match else y1[_PI]
             self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
             self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k.
         if c.proud_neurons and not c.proud_from_learning_only:
-            self._proud.reshape(-1)[flat[:, _PI]] = True
+            self._proud.reshape(-1)[flat[_PI]] = True
             self._proud_changed()
 
         # Innate override while a repulsive contact lasts (R19).
         if learned and onset[:, _REP].any():
             runs = onset[:, _REP]
-            self._innate[runs] = innate.innate_turn(obs[runs, 2], obs[runs, 0], c.innate_delta)
+            self._innate[runs] = innate.innate_turn(obs[2, runs], obs[0, runs], c.innate_delta)
         delta = np.where(present[:, _REP], self._innate, delta)
 
-        self._last = (win.copy(), y1, y2, onset, self.monotony_event)
+        self._last = (win, y1, y2, onset, self.monotony_event)
         self.iteration += 1
         return delta
 
@@ -249,42 +254,47 @@ class Brain:
         learning (R14); attractive onset: AR Hebbian learning (R17).
         """
         c = self.config
-        touched = columns_touched(obs[:, 2:]) & onset[:, :, None]  # (B, 2, q), R11
-        rep_cols = touched[:, _REP]
+        touched = columns_touched(obs[2:]) & onset.T[:, :, None]  # (2, B, q), R11
+        rep_cols = touched[_REP]
+        # Weights are gathered as (m, n) and handed to the repertoires as (n, m).
         if rep_cols.any():
             bi, ki = np.nonzero(rep_cols)
-            d2_k = d2[bi, _PI, :, ki]  # (n, l): the touched columns only
+            d2_k = d2[:, _PI, bi, ki].T  # (n, l): the touched columns only
             if c.proud_neurons:
-                j = pi.select_winner(d2_k, self._proud[bi, _PI, :, ki], self._acceptance2)
+                j = pi.select_winner(d2_k, self._proud[:, _PI, bi, ki].T, self._acceptance2)
             else:
                 j = d2_k.argmin(axis=1)
-            xs = x[bi, _PI, ki]
-            at = (bi, _PI, j, ki)
-            w_new, eta_new, u_new = pi.learn(xs, self._w[at], self._eta[at], self._u[at], c)
-            self._w[at] = w_new
+            xs = x[:, _PI, bi, ki].T
+            at = (j, _PI, bi, ki)
+            w_at = (slice(None), *at)
+            w_new, eta_new, u_new = pi.learn(xs, self._w[w_at].T, self._eta[at], self._u[at], c)
+            self._w[w_at] = w_new.T
             self._eta[at] = eta_new
             self._u[at] = u_new
             if c.proud_neurons and c.proud_from_learning_only:
                 self._proud[at] = True
                 now_proud = np.ones(len(bi), dtype=bool)
-                self._radii[bi, j, ki] = pi.radius_map(now_proud, self._theta2[bi, 0, 0])
-                self._ranks[bi, j, ki] = pi.winner_ranks(now_proud)
+                self._radii[at] = pi.radius_map(now_proud, self._theta2[bi, 0])
+                self._ranks[at] = pi.winner_ranks(now_proud)
             y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
             self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
 
-        ci_cols = rep_cols | touched[:, _ATT]
+        ci_cols = rep_cols | touched[_ATT]
         if ci_cols.any():
             bi, ki = np.nonzero(ci_cols)
-            j = win[bi, _CI, ki]
-            xs = x[bi, _CI, ki]
-            at = (bi, _CI, j, ki)
-            w_new, eta_new, m_new = ci.learn(xs, self._w[at], self._eta[at], self._ci_m[bi, j, ki])
-            self._w[at] = w_new
+            j = win[_CI, bi, ki]
+            xs = x[:, _CI, bi, ki].T
+            at = (j, _CI, bi, ki)
+            w_at = (slice(None), *at)
+            w_new, eta_new, m_new = ci.learn(
+                xs, self._w[w_at].T, self._eta[at], self._ci_m[j, bi, ki]
+            )
+            self._w[w_at] = w_new.T
             self._eta[at] = eta_new
-            self._ci_m[bi, j, ki] = m_new
-            att = touched[bi, _ATT, ki]
+            self._ci_m[j, bi, ki] = m_new
+            att = touched[_ATT, bi, ki]
             if att.any():
-                at = (bi[att], _CI, j[att], ki[att])
+                at = (j[att], _CI, bi[att], ki[att])
                 y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
                 self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
 
@@ -292,10 +302,13 @@ class Brain:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
         c = self.config
         e = self._e[event]
-        self._u[event, _PI] = pi.monotony_decay(self._u[event, _PI], e, c)
-        self._w2[event, _PI] = rr.monotony_decay(self._w2[event, _PI], e, c)
+        # The repertoires take (n, l, q); the state is (l, n, q) for these runs.
+        u = self._u[:, _PI, event].swapaxes(0, 1)
+        self._u[:, _PI, event] = pi.monotony_decay(u, e, c).swapaxes(0, 1)
+        w2 = self._w2[:, _PI, event].swapaxes(0, 1)
+        self._w2[:, _PI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         if c.beta_dynamics:
-            self._beta[event, _PI] = c.beta1
+            self._beta[_PI, event] = c.beta1
 
     def _monotony_count(self) -> np.ndarray:
         """(B,) quiet iterations counted by the monotony module (0 when it is switched off)."""
@@ -304,19 +317,21 @@ class Brain:
         return self._clock.count(self.iteration - 1)
 
     def _phi_theta_changed(self) -> None:
-        self._neg_phi[:, _PI, 0] = -self._phi
-        self._theta2 = (self._theta * self._theta)[:, None, None]
+        self._neg_phi[_PI, :, 0] = -self._phi
+        self._theta2 = (self._theta * self._theta)[:, None]  # (B, 1)
         if self._radii is not None:
-            self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
+            self._radii = pi.radius_map(self._proud, self._theta2)
 
     def _proud_changed(self) -> None:
-        self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
-        self._ranks = pi.winner_ranks(self._proud[:, _PI])
+        # Over both repertoires: the CI's empty proud set gives radius −1 and equal ranks,
+        # so the one ranked search is the CI's plain argmin too.
+        self._radii = pi.radius_map(self._proud, self._theta2)
+        self._ranks = pi.winner_ranks(self._proud)
 
     # --- input -----------------------------------------------------------------------------
 
     def _load(self, observation: Mapping[str, np.ndarray]) -> np.ndarray:
-        """Copy the observation into the (B, 4, 67) buffer, or raise ObservationError."""
+        """Copy the observation into the (4, B, 67) buffer, or raise ObservationError."""
         buf = self._obs
         for i, key in enumerate(OBSERVATION_KEYS):
             try:
@@ -331,7 +346,7 @@ class Brain:
                 want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
                 raise ObservationError(f"observation[{key!r}] has shape {shape}, expected {want}")
             try:
-                buf[:, i] = a
+                buf[i] = a
             except (TypeError, ValueError) as err:
                 raise ObservationError(f"observation[{key!r}] is not numeric: {err}") from None
         # One pass: the uint64 patterns of 0.0 … 1.0 are exactly those <= the pattern of 1.0
@@ -341,7 +356,7 @@ class Brain:
             np.minimum.reduce(buf, axis=None) >= 0.0 and np.maximum.reduce(buf, axis=None) <= 1.0
         ):
             self._bad_values(lambda v: ~((v >= 0.0) & (v <= 1.0)), "outside [0, 1] or NaN")
-        contacts = buf[:, 2:]
+        contacts = buf[2:]
         # Values in [0, 1] sum to the number of non-zeros only if every non-zero is a 1.
         if np.count_nonzero(contacts) != np.add.reduce(contacts, axis=None):
             self._bad_values(lambda v: (v != 0.0) & (v != 1.0), "not a 0/1 contact flag", 2)
@@ -349,12 +364,12 @@ class Brain:
 
     def _bad_values(self, is_bad, what: str, first: int = 0) -> None:
         for i in range(first, len(OBSERVATION_KEYS)):
-            where = np.argwhere(is_bad(self._obs[:, i]))
+            where = np.argwhere(is_bad(self._obs[i]))
             if len(where):
                 run, pos = where[0]
                 raise ObservationError(
                     f"observation[{OBSERVATION_KEYS[i]!r}] run {run} position {pos} = "
-                    f"{float(self._obs[run, i, pos])!r}: {what}"
+                    f"{float(self._obs[i, run, pos])!r}: {what}"
                 )
         raise AssertionError("unreachable: a bad value was detected but not found")
 
@@ -364,22 +379,22 @@ class Brain:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
         b, q = self.batch, N_COLUMNS
         if self._last is None:
-            win = np.zeros((b, 2, q), dtype=np.int64)
-            y1 = np.zeros((b, 2, q))
-            y2 = np.zeros((b, 2, q))
+            win = np.zeros((2, b, q), dtype=np.int64)
+            y1 = np.zeros((2, b, q))
+            y2 = np.zeros((2, b, q))
             onset = np.zeros((b, 2), dtype=bool)
             event = self._no_event
         else:
             win, y1, y2, onset, event = self._last
         fields = dict(
-            pi_winner=win[:, _PI],
-            pi_output=y1[:, _PI],
-            ci_winner=win[:, _CI],
-            ci_output=y1[:, _CI],
-            rr_output=y2[:, _PI],
-            ar_output=y2[:, _CI],
+            pi_winner=win[_PI],
+            pi_output=y1[_PI],
+            ci_winner=win[_CI],
+            ci_output=y1[_CI],
+            rr_output=y2[_PI],
+            ar_output=y2[_CI],
             activity=self._e,
-            beta=self._beta[:, _PI, 0],
+            beta=self._beta[_PI, :, 0],
             phi=self._phi,
             theta=self._theta,
             lam=self._clock.lam,
@@ -387,8 +402,8 @@ class Brain:
             monotony_event=event,
             repulsive_learning=onset[:, _REP],
             attractive_learning=onset[:, _ATT],
-            rr_weights=self._w2[:, _PI].transpose(0, 2, 1),
-            ar_weights=self._w2[:, _CI].transpose(0, 2, 1),
+            rr_weights=self.rr_weights,
+            ar_weights=self.ar_weights,
         )
         for name, value in fields.items():
             value = np.array(value, copy=True, order="C")
@@ -401,47 +416,47 @@ class Brain:
     @property
     def pi_weights(self) -> np.ndarray:
         """(B, 22, l, 4) PI weights w_j^k (a read-only view)."""
-        return _readonly(self._w[:, _PI].transpose(0, 2, 1, 3))
+        return _readonly(self._w[:, :, _PI].transpose(2, 3, 1, 0))
 
     @property
     def ci_weights(self) -> np.ndarray:
         """(B, 22, l, 4) CI weights (a read-only view)."""
-        return _readonly(self._w[:, _CI].transpose(0, 2, 1, 3))
+        return _readonly(self._w[:, :, _CI].transpose(2, 3, 1, 0))
 
     @property
     def rr_weights(self) -> np.ndarray:
         """(B, 22, l) RR weights w^RR_k (a read-only view)."""
-        return _readonly(self._w2[:, _PI].transpose(0, 2, 1))
+        return _readonly(self._w2[:, _PI].transpose(1, 2, 0))
 
     @property
     def ar_weights(self) -> np.ndarray:
         """(B, 22, l) AR weights w^AR_k (a read-only view)."""
-        return _readonly(self._w2[:, _CI].transpose(0, 2, 1))
+        return _readonly(self._w2[:, _CI].transpose(1, 2, 0))
 
     @property
     def pi_potential(self) -> np.ndarray:
         """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
-        return _readonly(self._u[:, _PI].transpose(0, 2, 1))
+        return _readonly(self._u[:, _PI].transpose(1, 2, 0))
 
     @property
     def pi_rate(self) -> np.ndarray:
         """(B, 22, l) PI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _PI].transpose(0, 2, 1))
+        return _readonly(self._eta[:, _PI].transpose(1, 2, 0))
 
     @property
     def ci_rate(self) -> np.ndarray:
         """(B, 22, l) CI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _CI].transpose(0, 2, 1))
+        return _readonly(self._eta[:, _CI].transpose(1, 2, 0))
 
     @property
     def ci_uses(self) -> np.ndarray:
         """(B, 22, l) CI use counts m_j (a read-only view)."""
-        return _readonly(self._ci_m.transpose(0, 2, 1))
+        return _readonly(self._ci_m.transpose(1, 2, 0))
 
     @property
     def proud(self) -> np.ndarray:
         """(B, 22, l) bool, the PI proud sets W^k (a read-only view)."""
-        return _readonly(self._proud[:, _PI].transpose(0, 2, 1))
+        return _readonly(self._proud[:, _PI].transpose(1, 2, 0))
 
     def state_arrays(self) -> dict[str, np.ndarray]:
         """Every array of the state by name (copies, (B, q, l) order), for health checks."""
@@ -451,7 +466,7 @@ class Brain:
         state = {name: np.array(getattr(self, name)) for name in names}
         state.update(
             activity=self._e.copy(),
-            beta=self._beta[:, _PI, 0].copy(),
+            beta=self._beta[_PI, :, 0].copy(),
             phi=self._phi.copy(),
             theta=self._theta.copy(),
             lam=self._clock.lam.copy(),

@@ -7,17 +7,21 @@ neurons is an argument where it matters.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from antnav.brain.config import BrainConfig
 
 __all__ = [
+    "first_argmin",
     "learn",
     "monotony_decay",
     "radius_map",
     "select_winner",
     "select_winner_ranked",
     "squared_distances",
+    "squared_distances_by_component",
     "winner_output",
     "winner_ranks",
 ]
@@ -37,6 +41,22 @@ def squared_distances(x: np.ndarray, w: np.ndarray, scratch=None, out=None) -> n
     d2 = np.add(diff[..., 0], diff[..., 1], out=out)
     for i in range(2, diff.shape[-1]):
         d2 += diff[..., i]
+    return d2
+
+
+def squared_distances_by_component(x: np.ndarray, w: np.ndarray, scratch=None, out=None):
+    """‖x − w‖² over the first axis, the m inputs (MODEL P eq. 2, 3).
+
+    The brain's layout: w (m, l, ...) against x (m, ...), broadcast over the l neurons, so
+    every pass runs over long contiguous rows. The sum is spelt out in the order of
+    :func:`squared_distances` (((d_0² + d_1²) + d_2²) + d_3²), so both give the same bits.
+    scratch: an optional array of w's shape for the differences; out: for the result.
+    """
+    diff = np.subtract(w, x[:, None], out=scratch)
+    np.multiply(diff, diff, out=diff)
+    d2 = np.add(diff[0], diff[1], out=out)
+    for i in range(2, diff.shape[0]):
+        d2 += diff[i]
     return d2
 
 
@@ -62,6 +82,37 @@ def radius_map(proud: np.ndarray, radius2) -> np.ndarray:
     return np.where(proud, radius2, -1.0)
 
 
+# From this many values per neuron on, first_argmin's three contiguous passes beat numpy's
+# argmin over a leading axis (which copies the array to put that axis last, then searches
+# each short row); below it the single argmin call is cheaper. Both give the same index.
+_MATCHED_SEARCH_MIN = 256
+
+
+@functools.lru_cache(maxsize=16)
+def _index_and_count_rows(n: int) -> np.ndarray:
+    rows = np.stack([np.arange(n, dtype=float), np.ones(n)])
+    rows.setflags(write=False)
+    return rows
+
+
+def first_argmin(a: np.ndarray) -> np.ndarray:
+    """``a.argmin(axis=0)``: the index of the first minimum over the first axis (MODEL P eq. 3).
+
+    a: (l, ...) real or unsigned values, the neurons on the first axis. Returns int64 of
+    shape a.shape[1:]. For large arrays the minimum is found with one elementwise pass, the
+    positions holding it with a second, and their index with a small matrix product (index
+    and count of the hits, exact small integers); where the minimum is held twice (a tie)
+    or not at all (NaN), numpy's argmin decides.
+    """
+    if a[0].size < _MATCHED_SEARCH_MIN:
+        return a.argmin(axis=0)
+    hits = np.equal(a, np.minimum.reduce(a, axis=0)).reshape(len(a), -1)
+    index, count = _index_and_count_rows(len(a)) @ hits
+    if np.maximum.reduce(count) != 1.0 or np.minimum.reduce(count) != 1.0:
+        return a.argmin(axis=0)
+    return index.astype(np.int64).reshape(a.shape[1:])
+
+
 def select_winner_ranked(d2: np.ndarray, radii: np.ndarray, ranks: np.ndarray, axis=-1):
     """The winner of eq. (3) from precomputed :func:`radius_map` and :func:`winner_ranks`.
 
@@ -69,7 +120,8 @@ def select_winner_ranked(d2: np.ndarray, radii: np.ndarray, ranks: np.ndarray, a
     iterations because W^k and Θ change rarely (MODEL P eq. 3, R12).
     """
     bits = d2.view(np.uint64)
-    return np.where(d2 < radii, bits, bits + ranks).argmin(axis=axis)
+    keys = np.where(d2 < radii, bits, bits + ranks)
+    return first_argmin(keys) if axis == 0 else keys.argmin(axis=axis)
 
 
 def select_winner(d2: np.ndarray, proud: np.ndarray, radius2, axis=-1) -> np.ndarray:
