@@ -47,6 +47,7 @@ class Actuator:
         self.kernel = np.exp(-((self.deltas - targets[..., None]) ** 2) / width2)
         self.threshold = config.actuator_threshold
         self._kernel2 = self.kernel.reshape(-1, self.kernel.shape[-1])
+        self._silent = float(self.choose(np.zeros((1, len(self.deltas))))[0])
         for a in (self.deltas, self.delta_attract, self.delta_repel, self.kernel):
             a.setflags(write=False)
 
@@ -60,8 +61,22 @@ class Actuator:
         leaving it out changes no bit, and most voters are silent most of the time.
         """
         y = y_second.reshape(y_second.shape[0], -1)
-        active = np.logical_or.reduce(y, axis=0).nonzero()[0]
+        return self._sum_votes(y, np.logical_or.reduce(y, axis=0).nonzero()[0])
+
+    def _sum_votes(self, y: np.ndarray, active: np.ndarray) -> np.ndarray:
         return np.add.reduce(y[:, active, None] * self._kernel2[active], axis=1)
+
+    def adjust(self, y_second: np.ndarray) -> np.ndarray:
+        """δ in degrees (B,) from the second layer's outputs (B, 2, q): choose(votes(y)) (R18).
+
+        When every voter of every run is silent, all h_a are 0 and δ is what :meth:`choose`
+        gives for zero votes (0°, straight on), known without the vote arithmetic.
+        """
+        y = y_second.reshape(y_second.shape[0], -1)
+        active = np.logical_or.reduce(y, axis=0).nonzero()[0]
+        if not len(active):
+            return np.full(len(y), self._silent)
+        return self.choose(self._sum_votes(y, active))
 
     def choose(self, h: np.ndarray) -> np.ndarray:
         """δ in degrees (B,): the adjustment with the largest vote, 0 when max h < threshold.

@@ -198,7 +198,7 @@ class Brain:
         y2[_CI] *= np.logical_or.reduce(x[:, _CI], axis=0)
 
         # Actuator (R18), voters in the contract's (B, 2, q) order.
-        delta = self._actuator.choose(self._actuator.votes(y2.transpose(1, 0, 2)))
+        delta = self._actuator.adjust(y2.transpose(1, 0, 2))
 
         # Contact onsets (R7, R19) and learning (§3-4), only where they happen.
         present = np.logical_or.reduce(obs[2:], axis=-1).T  # (B, 2)

@@ -44,19 +44,34 @@ def squared_distances(x: np.ndarray, w: np.ndarray, scratch=None, out=None) -> n
     return d2
 
 
+# Up to this many values per component, one subtraction over all m components costs fewer
+# numpy calls; above it, the differences of one component at a time stay in cache. Same
+# arithmetic either way.
+_ONE_PASS_MAX = 4096
+
+
 def squared_distances_by_component(x: np.ndarray, w: np.ndarray, scratch=None, out=None):
     """‖x − w‖² over the first axis, the m inputs (MODEL P eq. 2, 3).
 
     The brain's layout: w (m, l, ...) against x (m, ...), broadcast over the l neurons, so
     every pass runs over long contiguous rows. The sum is spelt out in the order of
-    :func:`squared_distances` (((d_0² + d_1²) + d_2²) + d_3²), so both give the same bits.
-    scratch: an optional array of w's shape for the differences; out: for the result.
+    :func:`squared_distances` (((d_0² + d_1²) + d_2²) + d_3²), so both give the same bits
+    whatever the array's size. scratch: an optional array of w's shape for the
+    differences; out: an optional array of shape w.shape[1:] for the result.
     """
-    diff = np.subtract(w, x[:, None], out=scratch)
-    np.multiply(diff, diff, out=diff)
-    d2 = np.add(diff[0], diff[1], out=out)
-    for i in range(2, diff.shape[0]):
-        d2 += diff[i]
+    if w[0].size <= _ONE_PASS_MAX:
+        diff = np.subtract(w, x[:, None], out=scratch)
+        np.multiply(diff, diff, out=diff)
+        d2 = np.add(diff[0], diff[1], out=out)
+        for i in range(2, len(w)):
+            d2 += diff[i]
+        return d2
+    d2 = np.subtract(w[0], x[0], out=out)
+    np.multiply(d2, d2, out=d2)
+    for i in range(1, len(w)):
+        diff = np.subtract(w[i], x[i], out=None if scratch is None else scratch[0])
+        np.multiply(diff, diff, out=diff)
+        d2 += diff
     return d2
 
 
