@@ -153,6 +153,8 @@ class Brain:
         self._x = np.empty((m, 2, b, q))
         self._diff = np.empty(self._w.shape)
         self._d2 = np.empty(self._w.shape[1:])
+        self._keys = np.empty(self._d2.shape, dtype=np.uint64)  # eq. (3)'s ranked distances
+        self._inside = np.empty(self._radii.shape, dtype=bool)
         self._shape = (b, N_SENSORS)
         self._base = np.arange(2 * b * q).reshape(2, b, q)
         self._actuator = Actuator(c)
@@ -181,7 +183,13 @@ class Brain:
         # the ranks are all equal and eq. (3) is the plain argmin; the CI is always so.
         d2 = pi.squared_distances_by_component(x, self._w, self._diff, self._d2)  # (l, 2, B, q)
         if c.proud_neurons:
-            win = pi.select_winner_ranked(d2, self._radii, self._ranks, axis=0)
+            # pi.select_winner_ranked with out= buffers; the CI has no proud neuron, so its
+            # keys are its distances plus one constant rank and skip the radius test.
+            bits = d2.view(np.uint64)
+            keys = np.add(bits, self._ranks, out=self._keys)
+            inside = np.less(d2[:, _PI], self._radii, out=self._inside)
+            np.copyto(keys[:, _PI], bits[:, _PI], where=inside)
+            win = pi.first_argmin(keys)
         else:
             win = pi.first_argmin(d2)
         flat = win * win.size  # (2, B, q) indices into the flat (l, 2, B, q) arrays
@@ -274,7 +282,7 @@ class Brain:
             if c.proud_neurons and c.proud_from_learning_only:
                 self._proud[at] = True
                 now_proud = np.ones(len(bi), dtype=bool)
-                self._radii[at] = pi.radius_map(now_proud, self._theta2[bi, 0])
+                self._radii[j, bi, ki] = pi.radius_map(now_proud, self._theta2[bi, 0])
                 self._ranks[at] = pi.winner_ranks(now_proud)
             y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
             self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
@@ -320,12 +328,12 @@ class Brain:
         self._neg_phi[_PI, :, 0] = -self._phi
         self._theta2 = (self._theta * self._theta)[:, None]  # (B, 1)
         if self._radii is not None:
-            self._radii = pi.radius_map(self._proud, self._theta2)
+            self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
 
     def _proud_changed(self) -> None:
-        # Over both repertoires: the CI's empty proud set gives radius −1 and equal ranks,
-        # so the one ranked search is the CI's plain argmin too.
-        self._radii = pi.radius_map(self._proud, self._theta2)
+        # Ranks over both repertoires: the CI's empty proud set gives equal ranks, so the one
+        # ranked search is the CI's plain argmin too. Radii (l, B, q) for the PI only.
+        self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
         self._ranks = pi.winner_ranks(self._proud)
 
     # --- input -----------------------------------------------------------------------------

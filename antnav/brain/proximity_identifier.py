@@ -105,7 +105,8 @@ _MATCHED_SEARCH_MIN = 256
 
 @functools.lru_cache(maxsize=16)
 def _index_and_count_rows(n: int) -> np.ndarray:
-    rows = np.stack([np.arange(n, dtype=float), np.ones(n)])
+    # float32: the products and sums are integers below 2**24 (n < 2**24), so exact.
+    rows = np.stack([np.arange(n), np.ones(n)]).astype(np.float32)
     rows.setflags(write=False)
     return rows
 
@@ -119,7 +120,7 @@ def first_argmin(a: np.ndarray) -> np.ndarray:
     and count of the hits, exact small integers); where the minimum is held twice (a tie)
     or not at all (NaN), numpy's argmin decides.
     """
-    if a[0].size < _MATCHED_SEARCH_MIN:
+    if a[0].size < _MATCHED_SEARCH_MIN or len(a) >= 2**24:
         return a.argmin(axis=0)
     hits = np.equal(a, np.minimum.reduce(a, axis=0)).reshape(len(a), -1)
     index, count = _index_and_count_rows(len(a)) @ hits
