@@ -89,4 +89,4 @@ class Actuator:
 
     def __call__(self, y_rr: np.ndarray, y_ar: np.ndarray) -> np.ndarray:
         """δ in degrees (B,) from RR and AR outputs (B, q) each (MODEL R18)."""
-        return self.choose(self.votes(np.stack([y_rr, y_ar], axis=1)))
+        return self.adjust(np.stack([y_rr, y_ar], axis=1))

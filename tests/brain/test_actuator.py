@@ -75,3 +75,17 @@ def test_votes_of_a_batch_equal_single_runs_bit_for_bit():
         for v in range(44):
             total += flat[v] * kernel[v, a]
         assert total == batch[5, a]
+
+
+@pytest.mark.parametrize("threshold", [0.05, 0.0])
+def test_adjust_is_choose_of_votes_also_when_every_voter_is_silent(threshold):
+    act = Actuator(BrainConfig(actuator_threshold=threshold))
+    rng = np.random.default_rng(4)
+    y = rng.random((6, 2, 22)) * (rng.random((6, 2, 22)) < 0.1)
+    y[2] = 0.0  # one silent run among active ones
+    assert np.array_equal(act.adjust(y), act.choose(act.votes(y)))
+    silent = np.zeros((3, 2, 22))
+    # All votes 0: below a positive threshold δ = 0; at threshold 0 the first adjustment
+    # in tie-break order, which is also 0° (straight on).
+    assert np.array_equal(act.adjust(silent), act.choose(act.votes(silent)))
+    assert list(act.adjust(silent)) == [0.0, 0.0, 0.0]

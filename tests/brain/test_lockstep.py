@@ -71,3 +71,22 @@ def test_a_batch_of_several_distance_chunks_equals_single_runs():
             assert single.step(stream.next())[0] == deltas[n][b], (b, n)
         for name, value in single.state_arrays().items():
             assert np.array_equal(value[0], final[name][b]), (b, name)
+
+
+def test_tied_neurons_choose_the_first_in_a_large_batch_as_in_single_runs():
+    # CI weights all 0: every CI neuron of a column is equally far, so eq. (3)'s argmin
+    # takes neuron 0; a batch of 8 runs uses the matched first-minimum search.
+    seeds = list(range(8))
+    batch = make_brain("system2", seeds=seeds, ci_weight_high=0.0, lambda0=50)
+    streams = [Stream(700 + i, contact_rate=0.05) for i in seeds]
+    first = batch.step(stack([s.next() for s in streams]))
+    assert (batch.snapshot().ci_winner == 0).all()
+    deltas = [first] + [batch.step(stack([s.next() for s in streams])) for _ in range(99)]
+    final = batch.state_arrays()
+    for b in (0, 5):
+        single = make_brain("system2", seeds=[b], ci_weight_high=0.0, lambda0=50)
+        stream = Stream(700 + b, contact_rate=0.05)
+        for n in range(100):
+            assert single.step(stream.next())[0] == deltas[n][b], (b, n)
+        for name, value in single.state_arrays().items():
+            assert np.array_equal(value[0], final[name][b]), (b, name)

@@ -104,3 +104,33 @@ def test_monotony_decay_eq6_by_hand():
     np.testing.assert_allclose(out[:, 0], 0.5 * (1 - 0.09 * 2.0))  # 0.41
     np.testing.assert_allclose(out[:, 1], 0.5)
     np.testing.assert_allclose(out[:, 2], 0.0)  # factor 1 − 1.8 kept at 0
+
+
+@pytest.mark.parametrize("runs", [1, 32])
+def test_distances_by_component_give_the_bits_of_the_last_axis_form(runs):
+    # The brain's (m, l, 2, B, q) layout against the (..., m) form, for a small batch (one
+    # pass over all components) and a large one (one component at a time).
+    rng = np.random.default_rng(2)
+    w = rng.random((4, 12, 2, runs, 22))
+    x = rng.random((4, 2, runs, 22))
+    got = pi.squared_distances_by_component(x, w, np.empty_like(w), np.empty(w.shape[1:]))
+    want = pi.squared_distances(np.moveaxis(x, 0, -1)[None], np.moveaxis(w, 0, -1))
+    assert np.array_equal(got, want)
+    w[:, 3, 1, 0, 5], x[:, 1, 0, 5] = 0.5, 0.3
+    got = pi.squared_distances_by_component(x, w)
+    assert got[3, 1, 0, 5] == pytest.approx(0.16)  # 4 · 0.2²
+
+
+@pytest.mark.parametrize("size", [10, 1408])
+def test_first_argmin_is_the_first_minimum_over_the_neuron_axis(size):
+    rng = np.random.default_rng(3)
+    a = rng.random((12, size))
+    assert np.array_equal(pi.first_argmin(a), np.argmin(a, axis=0))
+    bits = a.view(np.uint64) + np.uint64(5)
+    assert np.array_equal(pi.first_argmin(bits), np.argmin(bits, axis=0))
+    # Ties: the minimum held by neurons 4 and 9 of column 0 -> 4; all equal -> 0.
+    a[4, 0] = a[9, 0] = -1.0
+    a[:, 1] = 2.0
+    got = pi.first_argmin(a.reshape(12, 2, size // 2)).reshape(-1)
+    assert got[0] == 4 and got[1] == 0
+    assert np.array_equal(got, np.argmin(a, axis=0))
