@@ -88,8 +88,9 @@ class Brain:
     Internally the per-neuron arrays are laid out (l, 2, B, q) and the first-layer weights
     (m, l, 2, B, q): the inputs broadcast over the outermost neuron axis and each of the m
     components is one contiguous block, so every pass of the distance computation and of the
-    winner search runs over rows of 2·B·q values. Per-run arrays keep B first: (2, B, q) for
-    column values. The public views and the snapshot use (B, q, l) like the contract.
+    winner search runs over rows of 2·B·q values; one value per column is (2, B, q). Every
+    operation is elementwise across runs (or sums in a fixed order), so the layout changes
+    no result. The public views and the snapshot use (B, q, l) like the contract.
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
@@ -148,8 +149,8 @@ class Brain:
         # The column inputs (R11) as a strided view of the proximity and colour blocks:
         # component i of column k is position 3k + i. step() copies it into the contiguous
         # (m, 2, B, q) array x.
-        self._x_view = sliding_window_view(self._obs[:2], m, axis=2)[:, :, ::COLUMN_STRIDE]
-        self._x_view = self._x_view.transpose(3, 0, 1, 2)
+        windows = sliding_window_view(self._obs[:2], m, axis=2)  # (2, B, 64, m)
+        self._x_view = windows[:, :, ::COLUMN_STRIDE].transpose(3, 0, 1, 2)
         self._x = np.empty((m, 2, b, q))
         self._diff = np.empty(self._w.shape)
         self._d2 = np.empty(self._w.shape[1:])
