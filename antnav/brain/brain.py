@@ -164,6 +164,10 @@ class Brain:
         self._no_event.setflags(write=False)
         self.monotony_event = self._no_event
         self._last = None
+        # Second-layer weights change only on learning and monotony events: snapshots
+        # share one read-only copy until they do (every write to _w2 bumps the version).
+        self._w2_version = 0
+        self._w2_copies: tuple[int, np.ndarray, np.ndarray] | None = None
 
     # --- one iteration ---------------------------------------------------------------------
 
@@ -287,6 +291,7 @@ class Brain:
                 self._ranks[at] = pi.winner_ranks(now_proud)
             y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
             self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
+            self._w2_version += 1
 
         ci_cols = rep_cols | touched[_ATT]
         if ci_cols.any():
@@ -306,6 +311,7 @@ class Brain:
                 at = (j[att], _CI, bi[att], ki[att])
                 y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
                 self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
+                self._w2_version += 1
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
@@ -316,6 +322,7 @@ class Brain:
         self._u[:, _PI, event] = pi.monotony_decay(u, e, c).swapaxes(0, 1)
         w2 = self._w2[:, _PI, event].swapaxes(0, 1)
         self._w2[:, _PI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
+        self._w2_version += 1
         if c.beta_dynamics:
             self._beta[_PI, event] = c.beta1
 
@@ -395,29 +402,38 @@ class Brain:
             event = self._no_event
         else:
             win, y1, y2, onset, event = self._last
+        # One copy per dtype and shape, then views: a snapshot is taken every recorded
+        # iteration, and 17 separate copies cost more than the recording of them.
+        # Views of a read-only array are read-only themselves.
+        winners = _frozen_copy(win)
+        outputs = _frozen(np.concatenate((y1, y2, self._e[None])))  # (5, B, q)
+        # np.concatenate, not np.stack / np.column_stack: those cost several µs of Python.
+        scalars = np.concatenate((self._beta[_PI, :, 0], self._phi, self._theta, self._clock.lam))
+        scalars = _frozen(scalars.reshape(4, b))
+        flags = _frozen(np.concatenate((onset, event[:, None]), axis=1))  # (B, 3)
+        if self._w2_copies is None or self._w2_copies[0] != self._w2_version:
+            rr_copy, ar_copy = _frozen_copy(self.rr_weights), _frozen_copy(self.ar_weights)
+            self._w2_copies = (self._w2_version, rr_copy, ar_copy)
+        _, rr_weights, ar_weights = self._w2_copies
         fields = dict(
-            pi_winner=win[_PI],
-            pi_output=y1[_PI],
-            ci_winner=win[_CI],
-            ci_output=y1[_CI],
-            rr_output=y2[_PI],
-            ar_output=y2[_CI],
-            activity=self._e,
-            beta=self._beta[_PI, :, 0],
-            phi=self._phi,
-            theta=self._theta,
-            lam=self._clock.lam,
-            monotony_count=self._monotony_count(),
-            monotony_event=event,
-            repulsive_learning=onset[:, _REP],
-            attractive_learning=onset[:, _ATT],
-            rr_weights=self.rr_weights,
-            ar_weights=self.ar_weights,
+            pi_winner=winners[_PI],
+            pi_output=outputs[0],
+            ci_winner=winners[_CI],
+            ci_output=outputs[1],
+            rr_output=outputs[2],
+            ar_output=outputs[3],
+            activity=outputs[4],
+            beta=scalars[0],
+            phi=scalars[1],
+            theta=scalars[2],
+            lam=scalars[3],
+            monotony_count=_frozen(self._monotony_count()),
+            monotony_event=flags[:, 2],
+            repulsive_learning=flags[:, _REP],
+            attractive_learning=flags[:, _ATT],
+            rr_weights=rr_weights,
+            ar_weights=ar_weights,
         )
-        for name, value in fields.items():
-            value = np.array(value, copy=True, order="C")
-            value.setflags(write=False)
-            fields[name] = value
         return BrainSnapshot(**fields)
 
     # --- read-only views in the contract's (B, q, l) order, for tests and analysis ---------
@@ -483,6 +499,17 @@ class Brain:
             innate=self._innate.copy(),
         )
         return state
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    """``a`` itself, made read-only: only for arrays just made, that nothing else holds."""
+    a.setflags(write=False)
+    return a
+
+
+def _frozen_copy(a: np.ndarray) -> np.ndarray:
+    """A read-only C-ordered copy of ``a``."""
+    return _frozen(np.array(a, copy=True, order="C"))
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

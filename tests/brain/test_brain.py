@@ -117,6 +117,27 @@ def test_snapshot_has_the_contract_fields_and_is_read_only():
     assert np.array_equal(snap.rr_weights, before)  # a copy, not a view
 
 
+def test_snapshot_weights_follow_learning_and_monotony_events():
+    # Snapshots share one weight copy between events: each must still show the weights
+    # of its own step, before and after RR learning (an onset) and a monotony event (eq. 9).
+    brain = make_brain("system1", seeds=[5], lambda0=3)
+    brain.step(quiet())
+    first = brain.snapshot()
+    brain.step(touching([33]))  # a repulsive onset: RR learns in columns 10 and 11
+    learned = brain.snapshot()
+    assert np.array_equal(learned.rr_weights, brain.rr_weights)
+    changed = np.argwhere(learned.rr_weights[0] != first.rr_weights[0])
+    assert sorted(changed[:, 0]) == [10, 11]
+    events = 0
+    for _ in range(6):  # the contact ends, then three quiet iterations fire the event
+        brain.step(quiet())
+        snap = brain.snapshot()
+        assert np.array_equal(snap.rr_weights, brain.rr_weights)
+        events += int(snap.monotony_event[0])
+    assert events >= 1
+    assert not np.array_equal(snap.rr_weights, learned.rr_weights)
+
+
 def test_repulsive_onset_learns_once_in_the_columns_holding_the_contact():
     brain = make_brain("system2", seeds=[11])
     w0, u0, rr0 = brain.pi_weights.copy(), brain.pi_potential.copy(), brain.rr_weights.copy()
