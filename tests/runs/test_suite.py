@@ -4,6 +4,7 @@ runs follows the paper (start i mod 3, visible seeds) and batches keep workers b
 from __future__ import annotations
 
 import textwrap
+from pathlib import Path
 
 import pytest
 
@@ -175,3 +176,12 @@ def test_recorded_runs_are_batches_of_one(tmp_path):
     assert [[r.index for r in b] for b in recorded] == [[0], [4]]
     rest = [r.index for b in batches if not b[0].record for r in b]
     assert sorted(rest) == [1, 2, 3, 5]
+
+
+@pytest.mark.parametrize(
+    "path", sorted((Path(__file__).parents[2] / "tasks").glob("*.toml")), ids=lambda p: p.name
+)
+def test_every_provided_suite_file_is_valid(path):
+    # The files users run must pass the same validation, worlds and brain configs included.
+    suite = load_suite(path)
+    assert suite.runs > 0 and suite.iterations > 0 and suite.systems
