@@ -14,6 +14,7 @@ import tomllib
 from pathlib import Path
 
 from antnav import __version__
+from antnav.argtypes import whole_number
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 #: The demo: one run of System 2 in the empty world, about a minute on one core.
@@ -217,24 +218,8 @@ def cmd_report(args) -> int:
     return EXIT_OK
 
 
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
-    return value
-
-
-def _non_negative(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {value}")
-    return value
+_positive = whole_number(1)
+_non_negative = whole_number(0)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from antnav.argtypes import whole_number
 from antnav.recording.recorder import DEFAULT_CONNECT_URL, Recorder
 from antnav.recording.viewer import RUN_RECORDING_NAME, open_viewer
 
@@ -16,14 +17,7 @@ from antnav.recording.viewer import RUN_RECORDING_NAME, open_viewer
 _BESIDE_RESULTS = ""
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
-    return value
+_positive_int = whole_number(1)
 
 
 def add_record_arguments(run_parser: argparse.ArgumentParser) -> None:
