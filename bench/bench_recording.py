@@ -5,9 +5,10 @@ one process, in turn, ``--repeat`` times, and the least disturbed (minimum) time
 is kept; each includes the Recorder's begin and end (the final flush and closing the
 file). Prints wall and CPU time, ratios against the unrecorded run measured in the same
 session, the file sizes, and a check that each file holds one sample per recorded
-iteration and ends at the run's collision count. A reference line times an observer
-that only takes the brain's snapshot and the pose, the part of the cost that is not the
-recording layer's. Files go to logs/bench-recording/.
+iteration and ends at the run's collision count. Two reference lines time observers
+that only read the brain and the pose: with ``brain.write_row`` (what the Recorder does,
+the part of the cost that is not the recording layer's) and with a full
+``brain.snapshot()`` every iteration (what it did before). Files go to logs/bench-recording/.
 
     python bench/bench_recording.py                 # 20 000 iterations, empty world
     python bench/bench_recording.py --iterations 5000 --repeat 5
@@ -19,29 +20,40 @@ import argparse
 import time
 from pathlib import Path
 
+import numpy as np
+
+from antnav.brain import ROW_BARS, ROW_SCALARS
 from antnav.recording import Recorder
 from antnav.recording import entities as ent
 from antnav.recording.readback import read_recording
 from antnav.runs import RunSpec, run_batch
 
-SNAPSHOT_ONLY = 0  # not a recording: an observer that only takes brain.snapshot() and the pose
+ROWS_ONLY, SNAPSHOT_ONLY = 0, -1  # not recordings: observers that only read the brain
 CONFIGS = (
     ("no recording", None),
     ("--record", 1),
     ("--record-every 10", 10),
+    ("brain rows only (ref.)", ROWS_ONLY),
     ("snapshot only (ref.)", SNAPSHOT_ONLY),
 )
 
 
-class SnapshotOnly:
-    """The part of a recording's cost that is the brain's and the world's: the snapshot and
-    the pose the Recorder needs at every recorded iteration, and nothing else."""
+class BrainReadsOnly:
+    """The part of a recording's cost that is the brain's and the world's: the brain's
+    values (by ``write_row``, or by a full snapshot) and the pose at every iteration."""
+
+    def __init__(self, snapshot: bool) -> None:
+        self.snapshot = snapshot
+        self.scalars, self.bars = np.empty(len(ROW_SCALARS)), np.empty((len(ROW_BARS), 22))
 
     def begin(self, specs, world_spec, brain):
         pass
 
     def iteration(self, n, sims, obs, deltas, brain, events):
-        brain.snapshot()
+        if self.snapshot:
+            brain.snapshot()
+        else:
+            brain.write_row(0, self.scalars, self.bars)
         sims[0].pose  # noqa: B018 (a property: its cost is the point)
 
     def end(self, results):
@@ -55,8 +67,8 @@ def timed_run(spec: RunSpec, every: int | None, path: Path) -> tuple[float, floa
     programs on the machine disturb less than the wall time.
     """
     recorder = None
-    if every == SNAPSHOT_ONLY:
-        recorder = SnapshotOnly()
+    if every in (ROWS_ONLY, SNAPSHOT_ONLY):
+        recorder = BrainReadsOnly(snapshot=every == SNAPSHOT_ONLY)
     elif every is not None:
         recorder = Recorder(path=path, every=every, recording_name=f"bench every {every}")
         recorder.check()
@@ -95,13 +107,13 @@ def main() -> None:
     # The least disturbed round of each configuration is the best estimate of its cost.
     base, base_cpu = min(walls["no recording"]), min(cpus["no recording"])
     print(
-        f"{'configuration':<20} {'wall s':>8} {'ratio':>7} {'overhead':>9} "
+        f"{'configuration':<24} {'wall s':>8} {'ratio':>7} {'overhead':>9} "
         f"{'cpu s':>7} {'ratio':>7} {'file':>9}  check"
     )
     for label, every in CONFIGS:
         wall, cpu = min(walls[label]), min(cpus[label])
         size, check = "-", ""
-        if every:
+        if every is not None and every > 0:
             path = out / f"every{every}.rrd"
             size = f"{path.stat().st_size / 1e6:.1f} MB"
             back = read_recording(path, components={"Scalars:scalars"})
@@ -114,7 +126,7 @@ def main() -> None:
                 f"{collisions:.0f} (run: {reported})"
             )
         print(
-            f"{label:<20} {wall:8.2f} {wall / base:7.3f} {100 * (wall / base - 1):8.1f}% "
+            f"{label:<24} {wall:8.2f} {wall / base:7.3f} {100 * (wall / base - 1):8.1f}% "
             f"{cpu:7.2f} {cpu / base_cpu:7.3f} {size:>9}  {check}"
         )
     spread = {k: f"{min(v):.2f}-{max(v):.2f}" for k, v in walls.items()}

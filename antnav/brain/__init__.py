@@ -6,6 +6,8 @@ B runs stepped in lockstep; ``brain.step(observation)`` returns δ in degrees fo
 
 from antnav.brain.brain import (
     OBSERVATION_KEYS,
+    ROW_BARS,
+    ROW_SCALARS,
     Brain,
     BrainSnapshot,
     ObservationError,
@@ -16,6 +18,8 @@ from antnav.brain.config import PRESETS, BrainConfig, ConfigError, preset
 __all__ = [
     "OBSERVATION_KEYS",
     "PRESETS",
+    "ROW_BARS",
+    "ROW_SCALARS",
     "Brain",
     "BrainConfig",
     "BrainSnapshot",

@@ -79,6 +79,29 @@ class BrainSnapshot:
     ar_weights: np.ndarray
 
 
+#: BrainSnapshot fields that :meth:`Brain.write_row` writes, in its order: one value per run
+ROW_SCALARS = (
+    "beta",
+    "phi",
+    "theta",
+    "lam",
+    "monotony_count",
+    "monotony_event",
+    "repulsive_learning",
+    "attractive_learning",
+)
+#: ... and q values per run (one per column k).
+ROW_BARS = (
+    "pi_winner",
+    "pi_output",
+    "ci_winner",
+    "ci_output",
+    "rr_output",
+    "ar_output",
+    "activity",
+)
+
+
 class Brain:
     """B runs of the neural navigation system in lockstep (MODEL §2–9).
 
@@ -390,6 +413,36 @@ class Brain:
         raise AssertionError("unreachable: a bad value was detected but not found")
 
     # --- output for logging ----------------------------------------------------------------
+
+    def write_row(self, b: int, scalars: np.ndarray, bars: np.ndarray) -> None:
+        """Run ``b``'s snapshot values after the last step, written into preallocated rows.
+
+        scalars: (8,) in :data:`ROW_SCALARS` order; bars: (7, 22) in :data:`ROW_BARS`
+        order (assignment casts, e.g. to float32). The same values as :meth:`snapshot`
+        without building one: a recorder samples every iteration, and a snapshot's 17
+        arrays cost more than the recording of them.
+        """
+        if self._last is None:
+            raise RuntimeError("Brain.write_row: no step yet")
+        win, y1, y2, onset, event = self._last
+        bars[0] = win[_PI, b]
+        bars[1] = y1[_PI, b]
+        bars[2] = win[_CI, b]
+        bars[3] = y1[_CI, b]
+        bars[4] = y2[_PI, b]
+        bars[5] = y2[_CI, b]
+        bars[6] = self._e[b]
+        count = self._monotony_count()[b]
+        scalars[:] = (
+            self._beta[_PI, b, 0],
+            self._phi[b],
+            self._theta[b],
+            self._clock.lam[b],
+            count,
+            event[b],
+            onset[b, _REP],
+            onset[b, _ATT],
+        )
 
     def snapshot(self) -> BrainSnapshot:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""

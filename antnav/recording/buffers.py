@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import operator
-
 import numpy as np
 
 
@@ -53,40 +51,27 @@ class RowBuffer:
 class SampleBuffer:
     """What is recorded at every sampled iteration, copied into preallocated arrays.
 
-    Per row: the iteration, the pose (3,), δ, the snapshot's ``scalar_fields``
-    (one value per run) and its ``bar_fields`` (q values per run), for run b of a
-    batch of ``batch``. The hot path: a handful of row copies, no Python objects
-    kept; the bar arrays are sized at the first row (q columns).
+    Per row: the iteration, the pose (3,), δ, and run b's brain values written by
+    ``brain.write_row`` (``n_scalars`` values, ``n_bars`` × q bars, in the brain's
+    ROW_SCALARS / ROW_BARS order). The hot path: a handful of row copies, no Python
+    objects kept.
     """
 
-    def __init__(self, capacity: int, batch: int, scalar_fields, bar_fields) -> None:
+    def __init__(self, capacity: int, n_scalars: int, n_bars: int, q: int) -> None:
         self.capacity = capacity
-        self.batch = batch  # B: snapshot fields are (B,) or (B, q)
-        self._get_scalars = operator.attrgetter(*scalar_fields)
-        self._get_bars = operator.attrgetter(*bar_fields)
-        self._n_bars = len(bar_fields)
         self.size = 0
         self.times = np.empty(capacity, dtype=np.int64)
         self.pose = np.empty((capacity, 3))
         self.delta = np.empty(capacity)
-        self.scalars = np.empty((capacity, len(scalar_fields)))
-        self.bars: np.ndarray | None = None  # (capacity, self._n_bars, q) float32
+        self.scalars = np.empty((capacity, n_scalars))
+        self.bars = np.empty((capacity, n_bars, q), dtype=np.float32)
 
-    def append(self, n: int, pose, delta: float, snap, b: int) -> None:
+    def append(self, n: int, pose, delta: float, brain, b: int) -> None:
         i = self.size
-        if self.bars is None:
-            q = np.shape(snap.pi_output)[1]
-            self.bars = np.empty((self.capacity, self._n_bars, q), dtype=np.float32)
         self.times[i] = n
         self.pose[i] = pose
         self.delta[i] = delta
-        if self.batch == 1:
-            # One C call per group of fields, straight into the row.
-            np.concatenate(self._get_scalars(snap), out=self.scalars[i], casting="same_kind")
-            np.concatenate(self._get_bars(snap), out=self.bars[i], casting="same_kind")
-        else:
-            self.scalars[i] = np.concatenate(self._get_scalars(snap))[b :: self.batch]
-            self.bars[i] = np.concatenate(self._get_bars(snap))[b :: self.batch]
+        brain.write_row(b, self.scalars[i], self.bars[i])
         self.size = i + 1
 
     @property
@@ -96,13 +81,12 @@ class SampleBuffer:
     def drain(self):
         """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it."""
         k, self.size = self.size, 0
-        bars = self.bars[:k].copy() if self.bars is not None else None
         return (
             self.times[:k].copy(),
             self.pose[:k].copy(),
             self.delta[:k].copy(),
             self.scalars[:k].copy(),
-            bars,
+            self.bars[:k].copy(),
         )
 
 

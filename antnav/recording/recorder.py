@@ -17,6 +17,8 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
+from antnav.brain import ROW_BARS, ROW_SCALARS
+from antnav.brain.columns import N_COLUMNS
 from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
@@ -49,12 +51,7 @@ _BRAIN_SERIES = {
     ent.MONOTONY: ent.MONOTONY_SERIES,
     ent.LEARNING: ent.LEARNING_SERIES,
 }
-_BAR_FIELDS = tuple(ent.COLUMN_BARS)
 _WEIGHT_FIELDS = tuple(ent.WEIGHTS)
-
-
-#: BrainSnapshot fields recorded at every sample, in the order of SampleBuffer.scalars.
-_SCALAR_FIELDS = tuple(f for fields in _BRAIN_SERIES.values() for f in fields)
 
 
 def _run_sensor_range(spec) -> float:
@@ -225,9 +222,8 @@ class Recorder:
         if n % self.every:
             return
         sim = sims[b]
-        snap = brain.snapshot()
         pose = sim.pose
-        self._samples.append(n, pose, deltas[b], snap, b)
+        self._samples.append(n, pose, deltas[b], brain, b)
         if n % self.ray_every == 0:
             self._ray_rows.append(
                 n,
@@ -243,7 +239,7 @@ class Recorder:
                 with self._failures("write"):
                     self._send_rays()
         if n % self.weights_every == 0:
-            self._weight_rows.append(n, snap)
+            self._weight_rows.append(n, brain.snapshot())
             if self._weight_rows.full:
                 with self._failures("write"):
                     self._send_weights()
@@ -291,9 +287,8 @@ class Recorder:
 
     def _make_buffers(self) -> None:
         cap = self.flush_every
-        self._samples = SampleBuffer(
-            cap, self._batch, _SCALAR_FIELDS, _BAR_FIELDS
-        )  # at n % every == 0
+        # at n % every == 0, in the brain's row order (brain.write_row)
+        self._samples = SampleBuffer(cap, len(ROW_SCALARS), len(ROW_BARS), N_COLUMNS)
         self._target_rows = RowBuffer(cap)  # (active flags,) when they change
         # Rays and weights come at their own rates: size their buffers to fill about
         # when the samples do, so one flush sends most of them.
@@ -332,13 +327,12 @@ class Recorder:
         self._send(ent.HEADING, times, rr.Arrows2D.columns(origins=xy, vectors=vectors))
         self._send(ent.TRAJECTORY, times, rr.Points2D.columns(positions=xy))
         self._send(ent.DELTA, times, rr.Scalars.columns(scalars=delta))
-        start = 0
         for entity, fields in _BRAIN_SERIES.items():
-            stop = start + len(fields)
-            self._send(entity, times, rr.Scalars.columns(scalars=scalars[:, start:stop]))
-            start = stop
-        for k, field in enumerate(_BAR_FIELDS):
-            self._send(ent.COLUMN_BARS[field], times, [bar_chart_column(bars[:, k])])
+            at = [ROW_SCALARS.index(f) for f in fields]
+            self._send(entity, times, rr.Scalars.columns(scalars=scalars[:, at]))
+        for field, entity in ent.COLUMN_BARS.items():
+            k = ROW_BARS.index(field)
+            self._send(entity, times, [bar_chart_column(bars[:, k])])
         self._sample_times = times
 
     def _send_counts(self, events) -> None:

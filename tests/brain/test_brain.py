@@ -8,7 +8,14 @@ import numpy as np
 import pytest
 
 from antnav import make_brain as make_brain_lazy
-from antnav.brain import BrainSnapshot, ConfigError, ObservationError, make_brain
+from antnav.brain import (
+    ROW_BARS,
+    ROW_SCALARS,
+    BrainSnapshot,
+    ConfigError,
+    ObservationError,
+    make_brain,
+)
 
 from .synthetic import WALL, Stream, quiet, stack, touching
 
@@ -136,6 +143,23 @@ def test_snapshot_weights_follow_learning_and_monotony_events():
         events += int(snap.monotony_event[0])
     assert events >= 1
     assert not np.array_equal(snap.rr_weights, learned.rr_weights)
+
+
+def test_write_row_gives_each_runs_snapshot_values():
+    brain = make_brain("system2", batch=3, seeds=[1, 2, 3], lambda0=2)
+    with pytest.raises(RuntimeError, match="no step"):
+        brain.write_row(0, np.empty(8), np.empty((7, 22)))
+    steps = [stack([quiet(), touching([20]), touching([40], "attractive")]), quiet(3), quiet(3)]
+    for obs in steps:  # onsets of both classes, then a monotony event (λ = 2)
+        brain.step(obs)
+        snap = brain.snapshot()
+        for b in range(3):
+            scalars, bars = np.full(8, np.nan), np.full((7, 22), np.nan, dtype=np.float32)
+            brain.write_row(b, scalars, bars)
+            assert list(scalars) == [float(getattr(snap, f)[b]) for f in ROW_SCALARS]
+            for k, f in enumerate(ROW_BARS):
+                assert np.array_equal(bars[k], getattr(snap, f)[b].astype(np.float32)), f
+    assert snap.monotony_event.any()  # the rows saw an event too
 
 
 def test_repulsive_onset_learns_once_in_the_columns_holding_the_contact():

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.brain import ROW_BARS, ROW_SCALARS
+
 N_SENSORS = 67
 Q, L = 22, 12
 
@@ -116,9 +118,19 @@ class FakeBrain:
         self.batch = batch
         self.n = 0
         self.snapshots = 0
+        self.rows = 0
+
+    def write_row(self, b, scalars, bars):
+        self.rows += 1
+        snap = self._state()
+        scalars[:] = [getattr(snap, f)[b] for f in ROW_SCALARS]
+        bars[:] = [getattr(snap, f)[b] for f in ROW_BARS]
 
     def snapshot(self):
         self.snapshots += 1
+        return self._state()
+
+    def _state(self):
         B, n = self.batch, self.n
         rows = np.arange(B, dtype=float)[:, None]
         cols = np.tile(np.arange(Q) % L, (B, 1))

@@ -147,13 +147,14 @@ def test_a_crash_leaves_a_readable_file_up_to_the_last_flush(tmp_path):
     assert back[ent.ROBOT].times.tolist() == list(range(48))  # three flushes of 16
 
 
-def test_without_every_sample_the_brain_builds_fewer_snapshots(tmp_path):
+def test_without_every_sample_the_brain_is_read_less(tmp_path):
     brains = {}
     for every in (1, 10):
         recorder = Recorder(path=tmp_path / f"r{every}.rrd", every=every, weights_every=1000)
         drive(recorder, 100, batch=1, on_brain=lambda brain, e=every: brains.setdefault(e, brain))
-    assert brains[1].snapshots == 100
-    assert brains[10].snapshots == 10
+    assert (brains[1].rows, brains[10].rows) == (100, 10)
+    # Full snapshots only for the weights, at iterations 0 and 1000·every: once here.
+    assert (brains[1].snapshots, brains[10].snapshots) == (1, 1)
 
 
 @pytest.mark.parametrize(
