@@ -120,8 +120,26 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
             geom.gap = candidate_gap(config)
         else:
             _set(geom, ROBOT_GEOM_GROUP, 0, FLOOR_BIT if dynamic else 0, 0.0, 0.0)
-    arena.add_free_entity(robot)
+    if dynamic:
+        # Upright: x, y, z and yaw, no roll or pitch. With a free joint the robot pressed
+        # against a wall rolls onto one wheel and cannot turn away (a pinned robot, 30
+        # iterations of +15° turned it 17°). The paper's robot is planar; z keeps gravity
+        # on the wheels, so traction is MuJoCo's.
+        frame = arena.attach(robot)
+        for name, kind, axis in UPRIGHT_JOINTS:
+            frame.add("joint", name=name, type=kind, axis=axis)
+    else:
+        arena.add_free_entity(robot)
     return arena, robot
+
+
+#: The dynamic robot's joints, in qpos order: slide x, y, z (m), hinge z (yaw, rad) (MODEL R6).
+UPRIGHT_JOINTS = (
+    ("x", "slide", (1, 0, 0)),
+    ("y", "slide", (0, 1, 0)),
+    ("z", "slide", (0, 0, 1)),
+    ("yaw", "hinge", (0, 0, 1)),
+)
 
 
 def _set(geom, group, contype, conaffinity, margin, gap) -> None:
@@ -149,8 +167,11 @@ class ModelIndex:
     chassis_geom: int
     chassis_body: int
     qpos_adr: int
-    """Start of the robot's free joint in qpos: x, y, z, then the quaternion w, x, y, z."""
+    """Start of the robot's joints in qpos: x, y, z, then the quaternion w, x, y, z (free
+    joint, kinematic) or the yaw (upright joints, dynamic: ``upright``)."""
     qvel_adr: int
+    upright: bool
+    """True for the dynamic robot's upright joints (no roll or pitch), False for a free joint."""
     sensor_site: int
     radius_m: float
     """r, the disc radius in metres (MODEL R2)."""
@@ -227,6 +248,7 @@ def index_model(model: mujoco.MjModel, path) -> ModelIndex:
         chassis_body=chassis_body,
         qpos_adr=int(model.jnt_qposadr[joint]),
         qvel_adr=int(model.jnt_dofadr[joint]),
+        upright=model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_FREE,
         sensor_site=model.site(ROBOT_PREFIX + SENSOR_SITE).id,
         radius_m=float(model.geom_size[chassis_geom][0]),
         geom_class=geom_class,

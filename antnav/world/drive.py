@@ -33,9 +33,14 @@ def clip_turn(delta_deg, max_turn_deg: float) -> float:
 
 
 def place_robot(model, data, index, x_m: float, y_m: float, heading: float) -> None:
-    """Set the robot's free joint to (x, y) m on the floor, heading rad, at rest."""
-    set_pose(data.qpos, index.qpos_adr, x_m, y_m, heading)
-    data.qvel[index.qvel_adr : index.qvel_adr + 6] = 0.0
+    """Set the robot's joints to (x, y) m on the floor, heading rad, at rest."""
+    a = index.qpos_adr
+    if index.upright:
+        data.qpos[a : a + 4] = (x_m, y_m, 0.0, heading)
+        data.qvel[index.qvel_adr : index.qvel_adr + 4] = 0.0
+    else:
+        set_pose(data.qpos, a, x_m, y_m, heading)
+        data.qvel[index.qvel_adr : index.qvel_adr + 6] = 0.0
 
 
 def set_pose(qpos, a: int, x_m: float, y_m: float, heading: float) -> None:
@@ -50,9 +55,11 @@ def set_pose(qpos, a: int, x_m: float, y_m: float, heading: float) -> None:
 
 
 def robot_pose(data, index) -> tuple[float, float, float]:
-    """(x m, y m, heading rad) of the robot from its free joint (the yaw of its quaternion)."""
+    """(x m, y m, heading rad in (−π, π]) of the robot from its joints."""
     qpos = data.qpos
     a = index.qpos_adr
+    if index.upright:
+        return float(qpos[a]), float(qpos[a + 1]), math.remainder(float(qpos[a + 3]), math.tau)
     w, qx, qy, qz = qpos[a + 3], qpos[a + 4], qpos[a + 5], qpos[a + 6]
     heading = math.atan2(2.0 * (w * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
     return float(qpos[a]), float(qpos[a + 1]), heading

@@ -172,5 +172,24 @@ def test_dynamic_drive_pushing_a_wall_is_stable_and_does_not_tunnel(shipped_worl
     assert obs["contact_repulsive"][30:37].any()
     assert len(collisions) == 1 and collisions[0].object == "wall_north"
     assert sim.warnings() == {}
-    tilt = 2.0 * math.degrees(math.asin(math.hypot(*sim.data.qpos[sim.index.qpos_adr + 4 :][:2])))
-    assert tilt < 5.0
+    up = sim.data.xmat[sim.index.chassis_body].reshape(3, 3)[:, 2]  # the body's z axis
+    assert math.degrees(math.acos(min(1.0, up[2]))) < 5.0  # upright
+
+
+def test_dynamic_robot_pressed_against_a_wall_turns_away(shipped_worlds):
+    """Pinned against the north wall, the innate turn (+15° per iteration) must free the robot:
+    with a free joint it rolled onto one wheel and turned 17° in 30 iterations."""
+    sim = Simulation(shipped_worlds["empty"], drive="dynamic", start=0)  # heading 90°, north
+    for _ in range(90):
+        sim.sense()
+        sim.act(0.0)
+    assert sim.sense()["contact_repulsive"].any()
+    turned = 0.0
+    for _ in range(30):
+        before = sim.pose[2]
+        sim.sense()
+        sim.act(15.0)
+        turned += math.remainder(sim.pose[2] - before, math.tau)
+    assert math.degrees(turned) > 180.0  # kinematic: 450°
+    assert not sim.sense()["contact_repulsive"].any()
+    assert sim.warnings() == {}
