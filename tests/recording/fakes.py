@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from antnav.brain import ROW_BARS, ROW_SCALARS
+from antnav.brain import ROW_BARS, ROW_SCALARS, BrainSnapshot
+from antnav.world import Event
 
 N_SENSORS = 67
 Q, L = 22, 12
@@ -23,15 +24,6 @@ class FakeObject:
     cls: str
     footprint: np.ndarray
     rgba: tuple
-
-
-@dataclass(frozen=True)
-class FakeEvent:
-    iteration: int
-    kind: str
-    x: float
-    y: float
-    object: str
 
 
 def square(cx, cy, half):
@@ -90,27 +82,6 @@ class FakeSim:
         return d
 
 
-@dataclass
-class FakeSnapshot:
-    pi_winner: np.ndarray
-    pi_output: np.ndarray
-    ci_winner: np.ndarray
-    ci_output: np.ndarray
-    rr_output: np.ndarray
-    ar_output: np.ndarray
-    activity: np.ndarray
-    beta: np.ndarray
-    phi: np.ndarray
-    theta: np.ndarray
-    lam: np.ndarray
-    monotony_count: np.ndarray
-    monotony_event: np.ndarray
-    repulsive_learning: np.ndarray
-    attractive_learning: np.ndarray
-    rr_weights: np.ndarray
-    ar_weights: np.ndarray
-
-
 class FakeBrain:
     """β(n) = 1.1 + n/1000 + b for run b (runs told apart); PI winner of column k = k mod 12."""
 
@@ -135,7 +106,7 @@ class FakeBrain:
         rows = np.arange(B, dtype=float)[:, None]
         cols = np.tile(np.arange(Q) % L, (B, 1))
         per_col = rows + np.tile(np.linspace(0, 1, Q), (B, 1))
-        return FakeSnapshot(
+        return BrainSnapshot(
             pi_winner=cols,
             pi_output=per_col * 0.5,
             ci_winner=(cols + 1) % L,
@@ -179,11 +150,11 @@ def scripted_events(n, b):
     (run 1 has none), a monotony event at 50."""
     out = []
     if n % 7 == 3:
-        out.append(FakeEvent(n, "collision", 0.28 * n, 0.0, "wall_north"))
+        out.append(Event(n, "collision", 0.28 * n, 0.0, "wall_north"))
     if b == 0 and n % 30 == 29:
-        out.append(FakeEvent(n, "capture", 0.28 * n, 0.0, "target_a"))
+        out.append(Event(n, "capture", 0.28 * n, 0.0, "target_a"))
     if n == 50:
-        out.append(FakeEvent(n, "monotony", 0.28 * n, 0.0, ""))
+        out.append(Event(n, "monotony", 0.28 * n, 0.0, ""))
     return out
 
 

@@ -2,23 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import pytest
 
 from antnav.runs.spec import RunResult, RunSpec, count_events
-
-
-@dataclass(frozen=True)
-class FakeEvent:
-    """Same fields as antnav.world.Event; the results layer only reads them."""
-
-    iteration: int
-    kind: str
-    x: float
-    y: float
-    object: str
+from antnav.world import Event
 
 
 def _make_result(events, iterations=10, seed=3, start=1, error=None) -> RunResult:
@@ -40,10 +28,10 @@ def _make_result(events, iterations=10, seed=3, start=1, error=None) -> RunResul
 @pytest.fixture
 def events():
     return [
-        FakeEvent(2, "collision", 0.1, -0.2, "wall_north"),
-        FakeEvent(4, "capture", 1 / 3, 2.0, "target_0"),
-        FakeEvent(7, "monotony", -5.5, 1e-17, ""),
-        FakeEvent(9, "collision", 3.0, 4.0, "wall_east"),
+        Event(2, "collision", 0.1, -0.2, "wall_north"),
+        Event(4, "capture", 1 / 3, 2.0, "target_0"),
+        Event(7, "monotony", -5.5, 1e-17, ""),
+        Event(9, "collision", 3.0, 4.0, "wall_east"),
     ]
 
 
@@ -55,5 +43,5 @@ def make_result():
 
 @pytest.fixture
 def fake_event():
-    """The Event stand-in class, to build hand-made event lists."""
-    return FakeEvent
+    """The world's Event class, to build hand-made event lists."""
+    return Event
