@@ -267,10 +267,10 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     real = antnav.world.Simulation
 
     class Broken(real):
-        def sense(self):
+        def sense(self, out=None):
             if self.iteration == 5:
                 raise RuntimeError("sensor unplugged")
-            return super().sense()
+            return super().sense(out=out)
 
     monkeypatch.setattr(
         antnav.world,

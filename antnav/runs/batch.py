@@ -74,6 +74,8 @@ def run_batch(
         system=first.system, batch=B, seeds=[spec.seed for spec in specs], **first.overrides
     )
     obs = {key: np.zeros((B, N_SENSORS)) for key in SENSOR_KEYS}
+    # Each Simulation senses straight into its row of the batch arrays.
+    rows = [{key: obs[key][b] for key in SENSOR_KEYS} for b in range(B)]
     poses = np.full((B, N + 1, 3), np.nan)
     events: list[list] = [[] for _ in range(B)]
     errors: list[str | None] = [None] * B
@@ -92,9 +94,7 @@ def run_batch(
         for b in alive:
             sim = sims[b]
             try:
-                reading = sim.sense()
-                for key in SENSOR_KEYS:
-                    obs[key][b] = reading[key]
+                sim.sense(out=rows[b])
                 poses[b, n] = sim.pose
                 new[b].extend(sim.events)
             except Exception:
