@@ -32,6 +32,7 @@ import numpy as np
 from dm_control import composer
 
 from antnav.world.config import WorldConfig
+from antnav.world.families import FamilyParams
 from antnav.world.robot import (
     CHASSIS_BODY,
     CHASSIS_GEOM,
@@ -80,7 +81,10 @@ def candidate_gap(config: WorldConfig) -> float:
 
 
 def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[WorldArena, Robot]:
-    """Build the world Arena with the robot attached and every geom's role applied."""
+    """Build the world Arena with the robot attached and every geom's role applied.
+
+    ``path``: a world file, or a family's parameters (``WorldSpec.source``, MODEL R25).
+    """
     config = config or WorldConfig()
     if drive not in ("kinematic", "dynamic"):
         raise ValueError(f"drive must be 'kinematic' or 'dynamic', got {drive!r}")
@@ -271,17 +275,27 @@ def build_model(
 ) -> tuple[mujoco.MjModel, ModelIndex]:
     """Assemble and compile a world with the robot: the fast path's model (raw MuJoCo).
 
-    Compiled models are cached per (file, its modification time, drive, config) and shared:
-    MuJoCo never writes to an MjModel while simulating, and each Simulation has its own
-    MjData, so runs of a batch pay for one compilation.
+    ``path``: a world file, or a family's parameters (``WorldSpec.source``, MODEL R25).
+    Compiled models are cached per (file and its modification time, or parameters; drive,
+    config) and shared: MuJoCo never writes to an MjModel while simulating, and each
+    Simulation has its own MjData, so runs of a batch pay for one compilation.
     """
-    path = Path(path)
     config = config or WorldConfig()
+    if isinstance(path, FamilyParams):
+        return _build_family_cached(path, drive, config)
+    path = Path(path)
     try:
         stamp = path.stat().st_mtime_ns
     except OSError as error:
         raise WorldError(f"world file {path} does not exist") from error
     return _build_model_cached(str(path), stamp, drive, config)
+
+
+@functools.lru_cache(maxsize=16)
+def _build_family_cached(params: FamilyParams, drive: str, config: WorldConfig):
+    arena, _ = assemble(params, drive, config)
+    model = compile_model(arena, params)
+    return model, index_model(model, params)
 
 
 @functools.lru_cache(maxsize=16)

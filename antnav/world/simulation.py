@@ -54,7 +54,7 @@ class Simulation:
     ):
         _check_drive(drive)
         config = config or WorldConfig()
-        model, index = build_model(spec.path, drive, config)
+        model, index = build_model(spec.source, drive, config)
         data = mujoco.MjData(model)
         self._bind(spec, model, data, index, drive, start, config, integrate=True)
 
@@ -76,14 +76,14 @@ class Simulation:
         _check_drive(drive)
         config = config or WorldConfig()
         self = cls.__new__(cls)
-        self._bind(spec, model, data, index_model(model, spec.path), drive, start, config, False)
+        self._bind(spec, model, data, index_model(model, spec.source), drive, start, config, False)
         return self
 
     def _bind(self, spec, model, data, index: ModelIndex, drive, start, config, integrate):
         if not isinstance(start, (int, np.integer)) or not 0 <= start < len(spec.starts):
             raise ValueError(
                 f"start must be an index into the {len(spec.starts)} start poses of world "
-                f"{spec.name!r} ({spec.path}), got {start!r}"
+                f"{spec.name!r} ({spec.source}), got {start!r}"
             )
         self.spec = spec
         self.model = model

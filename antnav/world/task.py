@@ -82,13 +82,13 @@ class NavigationTask(composer.Task):
         if not isinstance(start, (int, np.integer)) or not 0 <= start < len(self.spec.starts):
             raise ValueError(
                 f"start must be an index into the {len(self.spec.starts)} start poses of "
-                f"world {self.spec.name!r} ({self.spec.path}), got {start!r}"
+                f"world {self.spec.name!r} ({self.spec.source}), got {start!r}"
             )
         self.drive = drive
         self.iterations = int(iterations)
         self.start = int(start)
         self.config = config or WorldConfig()
-        self._arena, self._robot = assemble(self.spec.path, drive, self.config)
+        self._arena, self._robot = assemble(self.spec.source, drive, self.config)
         physics_timestep = (
             self.config.physics_timestep if drive == "dynamic" else SECONDS_PER_ITERATION
         )

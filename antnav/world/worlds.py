@@ -19,13 +19,17 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
 from dm_control import mjcf
 from scipy.spatial import ConvexHull
 
+from antnav.world.errors import WorldError, WorldParamError  # noqa: F401 (re-exported)
+from antnav.world.families import FAMILIES, FamilyParams, family_params, no_params_error
 from antnav.world.robot import MODELS_DIR
 from antnav.world.scale import metres, units
 
@@ -36,10 +40,6 @@ REPULSIVE_PREFIXES = ("repulsive", "wall", "obstacle")
 ATTRACTIVE_PREFIXES = ("attractive", "target")
 N_STARTS = 3
 """Start poses per world; run i starts at pose i mod 3 (MODEL R9)."""
-
-
-class WorldError(ValueError):
-    """A world that cannot be used; the message names the file and the problem."""
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -61,12 +61,20 @@ class WorldSpec:
     """A validated world (MODEL R9): what runs, figures and recordings need to know of it."""
 
     name: str
-    path: Path
+    path: Path | None
+    """The MJCF file; None for a family world built in code (MODEL R25)."""
     starts: list[tuple[float, float, float]]
     """(x u, y u, heading degrees) per start pose, three of them (MODEL R9)."""
     objects: list[WorldObject]
     bounds: tuple[float, float, float, float]
     """xmin, xmax, ymin, ymax of all objects, in u."""
+    params: FamilyParams | None = None
+    """A family world's parameters, every one (MODEL R25); None for a world file."""
+
+    @property
+    def source(self) -> Path | FamilyParams:
+        """What the model is built from: the family's parameters, else the file."""
+        return self.params if self.params is not None else self.path
 
     @property
     def target_names(self) -> list[str]:
@@ -99,8 +107,13 @@ def resolve_world(world: str | Path) -> Path:
     return path
 
 
-def read_mjcf(path: Path):
-    """Parse a world file into a dm_control ``mjcf`` tree; any failure names the file."""
+def read_mjcf(path: Path | FamilyParams):
+    """A world's dm_control ``mjcf`` tree: a family's, built from its parameters (MODEL R25),
+    or a world file's, parsed; any failure names the file."""
+    if isinstance(path, FamilyParams):
+        from antnav.world.arenas import build_arena
+
+        return build_arena(path)
     try:
         return mjcf.from_path(str(path))
     except Exception as error:  # lxml, schema and attribute errors all mean: not usable MJCF
@@ -276,8 +289,13 @@ def outline(points_m: np.ndarray) -> np.ndarray:
     return np.vstack([ring, ring[:1]])
 
 
-def load_world(world: str | Path) -> WorldSpec:
-    """Load and validate a world by name (``models/worlds/<name>.xml``) or path (MODEL R9).
+def load_world(world: str | Path, params: Mapping[str, Any] | None = None) -> WorldSpec:
+    """Load and validate a world by name or path (MODEL R9, R25).
+
+    ``empty`` and ``risky`` are families built in code from their parameters, ``params``
+    overriding the defaults (antnav.world.families; a bad one is a :class:`WorldParamError`,
+    a WorldError naming the key); any other name is ``models/worlds/<name>.xml``, and a path
+    is a user's MJCF file; those take no parameters.
 
     Raises :class:`WorldError` (a ``ValueError``) naming the file and the problem: unknown
     name, missing file, MJCF that does not parse or compile, no targets, no repulsive
@@ -287,33 +305,44 @@ def load_world(world: str | Path) -> WorldSpec:
     """
     from antnav.world.assembly import build_model
 
-    path = resolve_world(world)
-    model, index = build_model(path, drive="kinematic")
+    is_family = not isinstance(world, Path) and str(world) in FAMILIES
+    if not is_family and params:
+        raise no_params_error(world, params)
+    family = family_params(str(world), params) if is_family else None
+    path = None if is_family else resolve_world(world)
+    source = family if family is not None else path
+    model, index = build_model(source, drive="kinematic")
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
-    starts = read_starts(model, path)
+    starts = read_starts(model, source)
 
     z_sensor = float(data.site_xpos[index.sensor_site][2])
     objects: list[WorldObject] = []
     for geom_id in index.repulsive_geoms:
         name = index.geom_names[geom_id]
-        points = _object_points(model, data, geom_id, name, path, z_sensor)
+        points = _object_points(model, data, geom_id, name, source, z_sensor)
         objects.append(
             WorldObject(name, REPULSIVE, outline(points), tuple(index.geom_rgba[geom_id]))
         )
     for target, name in enumerate(index.target_names):
         geoms = [g for g in index.attractive_geoms if index.geom_target[g] == target]
-        points = np.vstack([_object_points(model, data, g, name, path, z_sensor) for g in geoms])
+        points = np.vstack(
+            [_object_points(model, data, g, name, source, z_sensor) for g in geoms]
+        )
         objects.append(
             WorldObject(name, ATTRACTIVE, outline(points), tuple(index.geom_rgba[geoms[0]]))
         )
     for target_geom in index.attractive_geoms:
         for wall_geom in index.repulsive_geoms:
             if mujoco.mj_geomDistance(model, data, target_geom, wall_geom, 0.01, None) < 0:
-                raise WorldError(
-                    f"{path}: target {index.target_names[index.geom_target[target_geom]]!r} "
-                    f"overlaps repulsive object {index.geom_names[wall_geom]!r}"
-                )
+                target = index.target_names[index.geom_target[target_geom]]
+                wall = index.geom_names[wall_geom]
+                if family is not None:
+                    raise family.error(
+                        family.overlap_key,
+                        f"target {target!r} overlaps {wall!r} in {family}",
+                    )
+                raise WorldError(f"{path}: target {target!r} overlaps repulsive object {wall!r}")
     rings = np.vstack([o.footprint for o in objects])
     bounds = (
         float(rings[:, 0].min()),
@@ -321,8 +350,9 @@ def load_world(world: str | Path) -> WorldSpec:
         float(rings[:, 1].min()),
         float(rings[:, 1].max()),
     )
-    _check_starts(model, data, index, starts, bounds, path)
-    return WorldSpec(path.stem, path, starts, objects, bounds)
+    _check_starts(model, data, index, starts, bounds, source)
+    name = family.family if family is not None else path.stem
+    return WorldSpec(name, path, starts, objects, bounds, family)
 
 
 def _object_points(model, data, geom_id, name, path, z_sensor) -> np.ndarray:

@@ -1,0 +1,17 @@
+"""The world layer's input errors: each names the file or the parameter (MODEL R9, R25)."""
+
+from __future__ import annotations
+
+
+class WorldError(ValueError):
+    """A world that cannot be used; the message names the file and the problem."""
+
+
+class WorldParamError(WorldError):
+    """A bad world parameter (MODEL R25); ``key`` is the parameter, the message says why."""
+
+    def __init__(self, world: str, key: str, problem: str):
+        self.world = world
+        self.key = key
+        self.problem = problem
+        super().__init__(f"{key}: {problem}")
