@@ -47,7 +47,7 @@ def parse_set(items: list[str], flag: str = "--set") -> dict:
     return overrides
 
 
-def _run_spec(args, overrides, world_config):
+def _run_spec(args, overrides, world_config, world_params=None):
     from antnav.runs import RunSpec
     from antnav.runs.suite import check_overrides, check_world_config
 
@@ -61,9 +61,12 @@ def _run_spec(args, overrides, world_config):
     if world.endswith(".xml") or "/" in world:
         world = str(Path(world).resolve())
     from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
 
     try:
-        world_spec = load_world(world)
+        world_spec = load_world(world, world_params)
+    except WorldParamError as error:
+        raise UsageError(f"--world-param {error}") from None
     except Exception as error:
         raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
     if not 0 <= args.start < len(world_spec.starts):
@@ -80,6 +83,7 @@ def _run_spec(args, overrides, world_config):
         iterations=args.iterations,
         overrides=overrides,
         world_config=world_config,
+        world_params=world_params or {},
     )
     return spec, world_spec
 
@@ -126,7 +130,10 @@ def _print_run(summary: dict, out_dir: Path) -> None:
 
 def cmd_run(args) -> int:
     spec, world_spec = _run_spec(
-        args, parse_set(args.set, "--set"), parse_set(args.world_set, "--world-set")
+        args,
+        parse_set(args.set, "--set"),
+        parse_set(args.world_set, "--world-set"),
+        parse_set(args.world_param, "--world-param"),
     )
     out_dir = (
         Path(args.out)
@@ -326,6 +333,14 @@ def build_parser() -> argparse.ArgumentParser:
         default=[],
         metavar="KEY=VALUE",
         help="override a world config value (repeatable), e.g. --world-set sensor_range=6",
+    )
+    run.add_argument(
+        "--world-param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a family world's geometry (repeatable; empty and risky only, MODEL R25), "
+        "e.g. --world-param arena_side=60 --world-param target_side=1",
     )
     run.add_argument(
         "--out",

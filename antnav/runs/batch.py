@@ -30,7 +30,8 @@ def check_batch(specs: Sequence[RunSpec]) -> None:
         if spec.batch_key() != key:
             raise ValueError(
                 f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations, "
-                f"overrides or world_config ({spec} vs {specs[0]}); a batch shares all of them"
+                f"overrides, world_config or world_params ({spec} vs {specs[0]}); a batch "
+                "shares all of them"
             )
 
 
@@ -57,7 +58,7 @@ def run_batch(
     check_batch(specs)
     first = specs[0]
     started = time.perf_counter()
-    world_spec = load_world(first.world)
+    world_spec = load_world(first.world, first.world_params)
     for spec in specs:
         if spec.start >= len(world_spec.starts):
             raise ValueError(
@@ -123,7 +124,11 @@ def run_batch(
         progress(N)
 
     wall = time.perf_counter() - started
-    config = {"brain": brain.config.to_dict(), "world": world_config.to_dict()}
+    config = {
+        "brain": brain.config.to_dict(),
+        "world": world_config.to_dict(),
+        "world_params": None if world_spec.params is None else world_spec.params.to_dict(),
+    }
     results = [
         RunResult(
             spec=spec,

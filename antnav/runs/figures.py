@@ -68,9 +68,13 @@ def draw_world(ax, world: dict) -> None:
 
 
 def world_drawing(world_spec) -> dict:
-    """The JSON-ready drawing of an antnav.world.WorldSpec: bounds and object footprints."""
+    """The JSON-ready drawing of an antnav.world.WorldSpec: bounds and object footprints,
+    drawn from the built world, and a family world's parameters (MODEL R25; None for a file).
+    """
+    params = getattr(world_spec, "params", None)
     return {
         "name": world_spec.name,
+        "params": None if params is None else params.to_dict(),
         "bounds": [float(b) for b in world_spec.bounds],
         "objects": [
             {

@@ -89,7 +89,8 @@ def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
     from antnav.world import load_world
 
     for world, label in zip(suite.worlds, suite.world_labels, strict=True):
-        drawing = json.dumps(world_drawing(load_world(world)), indent=1) + "\n"
+        built = load_world(world, suite.world_params.get(label))  # the geometry the runs use
+        drawing = json.dumps(world_drawing(built), indent=1) + "\n"
         atomic_write_text(out_dir / label / WORLD_JSON, drawing)
     atomic_write_text(out_dir / SUITE_TOML, suite.path.read_text())
     atomic_write_text(meta_path, json.dumps(meta, indent=2) + "\n")

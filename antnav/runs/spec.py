@@ -31,7 +31,9 @@ class RunSpec:
     iterations: number of iterations (one iteration = 0.1 s simulated, MODEL R1).
     overrides: brain config overrides (any R value is a default, MODEL intro).
     world_config: world config overrides (antnav.world.WorldConfig fields: R3, R5, R6, R8,
-        R10 values), the same for every run of a batch.
+        R10, R25 values), the same for every run of a batch.
+    world_params: a family world's parameter overrides (MODEL R25: ``empty`` and ``risky``,
+        antnav.world.families), the same for every run of a batch; empty for other worlds.
     """
 
     world: str
@@ -42,6 +44,7 @@ class RunSpec:
     iterations: int
     overrides: dict = field(default_factory=dict)
     world_config: dict = field(default_factory=dict)
+    world_params: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.system not in SYSTEMS:
@@ -61,6 +64,7 @@ class RunSpec:
         # A sorted private copy: the caller's dict can change without changing the spec.
         object.__setattr__(self, "overrides", dict(sorted(dict(self.overrides).items())))
         object.__setattr__(self, "world_config", dict(sorted(dict(self.world_config).items())))
+        object.__setattr__(self, "world_params", dict(sorted(dict(self.world_params).items())))
 
     def __hash__(self):
         return hash(
@@ -74,6 +78,8 @@ class RunSpec:
                 *((k, repr(v)) for k, v in self.overrides.items()),
                 "world",
                 *((k, repr(v)) for k, v in self.world_config.items()),
+                "geometry",
+                *((k, repr(v)) for k, v in self.world_params.items()),
             )
         )
 
@@ -81,7 +87,8 @@ class RunSpec:
         """What runs must share to be stepped in one lockstep batch."""
         overrides = tuple((k, repr(v)) for k, v in self.overrides.items())
         world = tuple((k, repr(v)) for k, v in self.world_config.items())
-        return (self.world, self.system, self.drive, self.iterations, overrides, world)
+        geometry = tuple((k, repr(v)) for k, v in self.world_params.items())
+        return (self.world, self.system, self.drive, self.iterations, overrides, world, geometry)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict (JSON-ready)."""
@@ -94,6 +101,7 @@ class RunSpec:
             "iterations": int(self.iterations),
             "overrides": dict(self.overrides),
             "world_config": dict(self.world_config),
+            "world_params": dict(self.world_params),
         }
 
 
@@ -107,7 +115,8 @@ class RunResult:
     counts: {"collisions", "captures", "monotonies"}: the number of events of each kind.
     wall_seconds: wall time of the batch that stepped this run (s).
     config: the full config used: {"brain": BrainConfig.to_dict(), "world":
-        WorldConfig.to_dict()}.
+        WorldConfig.to_dict(), "world_params": every parameter of a family world (MODEL R25),
+        None for a world file}.
     batch_size: how many runs that batch stepped in lockstep.
     error: None, or the error that ended the run (events and poses up to it are kept).
     """

@@ -23,8 +23,20 @@ Keys (all at the top level unless said)::
     [overrides.system2]          # brain config overrides, per system (MODEL intro)
     phi_tilde = 0.007
 
-    [world_config]               # world config overrides, every run (WorldConfig fields)
-    sensor_range = 8.0
+    [world_config]               # world config overrides, every run (WorldConfig fields):
+    sensor_range = 8.0           # R, u (MODEL R3; any world)
+    target_return = "capture"    # consumed target returns: "capture" | "iterations" | "first"
+    target_return_after = 500    # N of "iterations" / "first", 0..20000 (MODEL R8, R25)
+
+    [world_params]               # a family world's geometry (MODEL R25; empty and risky
+    arena_side = 60.0            # only; rich and MJCF files take none). With several worlds
+    target_side = 1.0            # give one table per world: [world_params.risky] ...
+    # empty:  arena_side (u, 30..100, default 40), target_side (u, 0.5..4, default 2),
+    #         targets (centres as fractions of arena_side, default [[-0.25, 0.25],
+    #         [0.25, -0.25]]; 1 to 8 of them)
+    # risky:  arena_side, target_side as above, corridor_width (u, 4.1..10, default 6),
+    #         gap_beside_block (u, 2.5..6, default 3.5), corner_angle (degrees, 30..90,
+    #         default 60)
 
     [reference]                  # the paper's values, shown beside ours in the report
     source = "Antonelo et al. 2006, Table I"
@@ -64,6 +76,7 @@ _TOP_KEYS = {
     "record": list,
     "overrides": dict,
     "world_config": dict,
+    "world_params": dict,
     "reference": dict,
 }
 _REQUIRED = ("world", "systems", "runs", "iterations")
@@ -111,6 +124,7 @@ class Suite:
     record: tuple[int, ...]
     overrides: dict = field(default_factory=dict)  # system -> {key: value}
     world_config: dict = field(default_factory=dict)  # WorldConfig overrides, every run
+    world_params: dict = field(default_factory=dict)  # world label -> family params (R25)
     reference: dict = field(default_factory=dict)  # world label -> system -> {metric: value}
     reference_source: str = ""
     world_start_counts: tuple[int, ...] = ()
@@ -132,6 +146,8 @@ class Suite:
             "record": list(self.record),
             "overrides": self.overrides,
             "world_config": self.world_config,
+            # only when given, so a suite folder from before world families still resumes
+            **({"world_params": self.world_params} if self.world_params else {}),
             "reference": self.reference,
             "reference_source": self.reference_source,
         }
@@ -159,6 +175,7 @@ class Suite:
                         iterations=self.iterations,
                         overrides=self.overrides.get(system, {}),
                         world_config=self.world_config,
+                        world_params=self.world_params.get(label, {}),
                     )
                     planned.append(
                         PlannedRun(
@@ -204,15 +221,59 @@ def resolve_world(path: Path, value: str) -> tuple[str, str]:
     return value, value
 
 
-def _check_world(path: Path, key: str, world: str) -> int:
-    """Load the world to check it exists; returns its number of start poses."""
+def _check_world(path: Path, key: str, world: str, params=None, params_key="") -> int:
+    """Load the world (with its family parameters) to check it; returns its start poses."""
     from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
 
     try:
-        spec = load_world(world)
+        spec = load_world(world, params)
+    except WorldParamError as error:
+        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
     except Exception as error:  # any failure to load is the suite's problem, named
         raise SuiteError(path, key, f"unknown or invalid world {world!r}: {error}") from None
     return len(spec.starts)
+
+
+def _check_params(path: Path, world: str, params: dict, params_key: str) -> None:
+    """Validate family parameters without building the world (``check_worlds=False``)."""
+    from antnav.world.errors import WorldParamError
+    from antnav.world.families import FAMILIES, family_params, no_params_error
+
+    try:
+        if world in FAMILIES:
+            family_params(world, params)
+        elif params:
+            raise no_params_error(world, params)
+    except WorldParamError as error:
+        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
+
+
+def _world_params(path: Path, table: dict, labels: list[str]) -> tuple[dict, dict]:
+    """The ``[world_params]`` table as (label -> params, label -> key prefix for errors).
+
+    One world: its keys directly (or a ``[world_params.<world>]`` table); several worlds:
+    one table per world (MODEL R25).
+    """
+    per_world = {k: v for k, v in table.items() if k in labels and isinstance(v, dict)}
+    flat = {k: v for k, v in table.items() if k not in per_world}
+    if per_world and flat:
+        key = sorted(flat)[0]
+        raise SuiteError(
+            path, f"world_params.{key}", "give either parameters or [world_params.<world>] tables"
+        )
+    if flat:
+        if len(labels) > 1:
+            raise SuiteError(
+                path,
+                f"world_params.{sorted(flat)[0]}",
+                f"with several worlds ({', '.join(labels)}), give [world_params.<world>]",
+            )
+        return {labels[0]: flat}, {labels[0]: "world_params"}
+    return (
+        {label: dict(values) for label, values in per_world.items()},
+        {label: f"world_params.{label}" for label in per_world},
+    )
 
 
 def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
@@ -293,7 +354,15 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
             raise SuiteError(path, key, f"world {label!r} listed twice")
         worlds.append(world)
         labels.append(label)
-        start_counts.append(_check_world(path, key, world) if check_worlds else 3)
+    world_params, params_keys = _world_params(path, data.get("world_params", {}), labels)
+    for j, (world, label) in enumerate(zip(worlds, labels, strict=True)):
+        key = "world" if isinstance(data["world"], str) else f"world[{j}]"
+        params, params_key = world_params.get(label, {}), params_keys.get(label, "")
+        if check_worlds:
+            start_counts.append(_check_world(path, key, world, params, params_key))
+        else:
+            start_counts.append(3)
+            _check_params(path, world, params, params_key)
 
     systems = data["systems"]
     if not systems:
@@ -385,6 +454,7 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         record=record,
         overrides=overrides,
         world_config=world_config,
+        world_params=world_params,
         reference=reference,
         reference_source=source,
         world_start_counts=tuple(start_counts),

@@ -147,7 +147,10 @@ def risky_arena(params: RiskyParams) -> mjcf.RootElement:
     width, gap = params.corridor_width, params.gap_beside_block
     half = side / 2.0
     root, repulsive, attractive = _root("risky", s)
-    _starts(root, [(-side / 4, side / 8, 0.0), (0.0, 0.0, 90.0), (-3 * side / 8, 3 * side / 8, -45.0)])
+    corner_start = 3 * side / 8
+    _starts(
+        root, [(-side / 4, side / 8, 0.0), (0.0, 0.0, 90.0), (-corner_start, corner_start, -45.0)]
+    )
     walls = _room(root, repulsive, side)
 
     # corridor: the long wall's south face is `width` from the outer wall's inner face

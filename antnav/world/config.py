@@ -11,6 +11,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
+from antnav.world.events import MAX_RETURN_AFTER, RETURN_RULES
 from antnav.world.scale import SECONDS_PER_ITERATION
 
 
@@ -28,6 +29,8 @@ class WorldConfig:
     ``stop_short``                0.01       a blocked kinematic move stops this short, u R6
     ``physics_timestep``          0.005      dynamic drive: MuJoCo step, s                R6
     ``single_target_return``      500        lone target returns after, iterations        R8
+    ``target_return``             capture    when a consumed target returns               R25
+    ``target_return_after``       500        N of the "iterations" / "first" rules        R25
     ``proximity_noise``           0.0        σ of Gaussian noise on proximities           R10
     ``noise_seed``                0          seed of that noise (not the run's seed)      R10
     ============================  =========  ===========================================  =====
@@ -49,6 +52,12 @@ class WorldConfig:
     many physics steps (MODEL R6)."""
     single_target_return: int = 500
     """With a single target, a consumed target comes back after this many iterations (MODEL R8)."""
+    target_return: str = "capture"
+    """When a consumed target returns (MODEL R8, R25): "capture" (when another target is
+    captured; a lone one after ``single_target_return``), "iterations" (after
+    ``target_return_after`` iterations) or "first" (whichever of the two comes first)."""
+    target_return_after: int = 500
+    """N, iterations, of the "iterations" and "first" rules; 0 … 20 000 (MODEL R25)."""
     proximity_noise: float = 0.0
     """σ of zero-mean Gaussian noise added to the proximities of rays that hit something, then
     clipped to [0, 1]; 0 turns noise off (MODEL R10)."""
@@ -79,6 +88,18 @@ class WorldConfig:
             raise ValueError(
                 "world config: single_target_return must be a positive integer, "
                 f"got {self.single_target_return!r}"
+            )
+        if self.target_return not in RETURN_RULES:
+            raise ValueError(
+                f"world config: target_return must be one of {', '.join(RETURN_RULES)}, "
+                f"got {self.target_return!r}"
+            )
+        after = self.target_return_after
+        whole = isinstance(after, int) and not isinstance(after, bool)
+        if not whole or not 0 <= after <= MAX_RETURN_AFTER:
+            raise ValueError(
+                f"world config: target_return_after must be an integer in 0..{MAX_RETURN_AFTER} "
+                f"(iterations), got {after!r}"
             )
         if not (math.isfinite(self.proximity_noise) and self.proximity_noise >= 0):
             raise ValueError(

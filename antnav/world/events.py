@@ -29,6 +29,14 @@ class Event:
     object: str
 
 
+#: When a consumed target comes back (MODEL R8, R25): "capture" (today) when another target
+#: is captured, a lone target after ``single_return`` iterations; "iterations" after N
+#: iterations; "first" whichever of the two comes first.
+RETURN_RULES = ("capture", "iterations", "first")
+MAX_RETURN_AFTER = 20_000
+"""The largest N of the "iterations" and "first" rules (MODEL §11: N ∈ [0, 20 000])."""
+
+
 class EventBook:
     """Contact episodes and target states of one run (MODEL R7, R8).
 
@@ -36,17 +44,32 @@ class EventBook:
     number of them; the episode lasts while some repulsive contact does). A capture is contact
     with an active target: the target is consumed at once, so each capture is the onset of
     its contact. A consumed target is out of the world (moved below the floor, so it is
-    neither seen nor touched) until another target is captured; a lone target comes back
-    after ``single_return`` iterations. Its state lives in MjData (``mocap_pos``), per run.
+    neither seen nor touched) until it returns by ``rule`` (:data:`RETURN_RULES`):
+
+    - ``"capture"`` (default, MODEL R8): when another target is captured; a lone target
+      after ``single_return`` iterations;
+    - ``"iterations"``: N = ``after`` iterations after its capture (at the first sensing of
+      an iteration ≥ capture + N; N = 0 and 1 both mean the next iteration), whatever else is
+      captured, so several targets can be out at once;
+    - ``"first"``: whichever of the two comes first (a lone target: after N).
+
+    Its state lives in MjData (``mocap_pos``), per run.
     """
 
-    def __init__(self, data, index, single_return: int):
+    def __init__(self, data, index, single_return: int, rule: str = "capture", after: int = 0):
+        if rule not in RETURN_RULES:
+            raise ValueError(f"target return rule must be one of {RETURN_RULES}, got {rule!r}")
         self.data = data
         self.index = index
         self.single_return = single_return
+        self.rule = rule
+        self.after = after
         self.home = np.array(data.mocap_pos[index.target_mocap], dtype=float)
         self.active = np.ones(len(index.target_mocap), dtype=bool)
+        self.consumed_since = np.zeros(len(index.target_mocap), dtype=np.int64)
+        """Iteration each consumed target was captured (meaningful where not active)."""
         self.consumed: int = -1
+        """The target consumed last while any is out, −1 when all are active."""
         self.consumed_at: int = 0
         self.in_repulsive_contact = False
 
@@ -68,14 +91,26 @@ class EventBook:
         self.active[target] = False
 
     def before_sensing(self, iteration: int) -> None:
-        """Bring a lone consumed target back after ``single_return`` iterations (MODEL R8)."""
-        if (
-            self.consumed >= 0
-            and len(self.active) == 1
-            and iteration - self.consumed_at >= self.single_return
-        ):
-            self._show(self.consumed)
+        """Bring back the consumed targets whose time has come (MODEL R8)."""
+        if self.consumed < 0:
+            return
+        if self.rule == "capture":
+            if len(self.active) == 1 and iteration - self.consumed_at >= self.single_return:
+                self._show(self.consumed)
+                self.consumed = -1
+            return
+        for target in np.flatnonzero(~self.active):
+            if iteration - self.consumed_since[target] >= self.after:
+                self._show(int(target))
+        self._update_consumed()
+
+    def _update_consumed(self) -> None:
+        out = np.flatnonzero(~self.active)
+        if len(out) == 0:
             self.consumed = -1
+        else:
+            last = int(out[np.argmax(self.consumed_since[out])])
+            self.consumed, self.consumed_at = last, int(self.consumed_since[last])
 
     def update(
         self,
@@ -100,9 +135,14 @@ class EventBook:
             if not self.active[target]:
                 continue
             events.append(Event(iteration, "capture", x_u, y_u, self.index.target_names[target]))
-            if self.consumed >= 0:
-                self._show(self.consumed)
+            if self.rule == "capture":
+                if self.consumed >= 0:
+                    self._show(self.consumed)
+            elif self.rule == "first":
+                for other in np.flatnonzero(~self.active):
+                    self._show(int(other))
             self._hide(target)
+            self.consumed_since[target] = iteration
             self.consumed = target
             self.consumed_at = iteration
         return events

@@ -97,7 +97,13 @@ class Simulation:
         if config.proximity_noise > 0:
             noise = (config.proximity_noise, np.random.default_rng(config.noise_seed))
         self.sensors = Sensors(index, config.sensor_range, config.contact_margin, noise)
-        self._book = EventBook(data, index, config.single_target_return)
+        self._book = EventBook(
+            data,
+            index,
+            config.single_target_return,
+            config.target_return,
+            config.target_return_after,
+        )
         self._max_turn = config.max_turn_deg
         if drive == "kinematic":
             self._kinematic = KinematicDrive(

@@ -326,9 +326,7 @@ def load_world(world: str | Path, params: Mapping[str, Any] | None = None) -> Wo
         )
     for target, name in enumerate(index.target_names):
         geoms = [g for g in index.attractive_geoms if index.geom_target[g] == target]
-        points = np.vstack(
-            [_object_points(model, data, g, name, source, z_sensor) for g in geoms]
-        )
+        points = np.vstack([_object_points(model, data, g, name, source, z_sensor) for g in geoms])
         objects.append(
             WorldObject(name, ATTRACTIVE, outline(points), tuple(index.geom_rgba[geoms[0]]))
         )
