@@ -337,3 +337,61 @@ def test_bad_world_set_exits_2(tmp_path, capsys):
     )
     assert "--world-set gravity: unknown world config key" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_world_param_builds_the_world_the_run_uses(tmp_path):
+    out = tmp_path / "big"
+    args = ["run", "--iterations", "40", "--seed", "1", "--out", str(out)]
+    params = ["--world-param", "arena_side=60", "--world-param", "target_side=1"]
+    assert main([*args, *params]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["world_params"] == {"arena_side": 60, "target_side": 1}
+    # every parameter actually used, defaults included (MODEL R25)
+    assert summary["config"]["world_params"] == {
+        "arena_side": 60.0,
+        "target_side": 1.0,
+        "targets": [[-0.25, 0.25], [0.25, -0.25]],
+    }
+    world = json.loads((out / "world.json").read_text())
+    assert world["params"] == summary["config"]["world_params"]
+    east = next(o for o in world["objects"] if o["name"] == "wall_east")
+    assert min(x for x, _ in east["footprint"]) == pytest.approx(30.0)  # inner face at L/2
+    target = next(o for o in world["objects"] if o["name"] == "target_0")
+    xs = [x for x, _ in target["footprint"]]
+    assert (min(xs), max(xs)) == pytest.approx((-15.5, -14.5))  # −L/4 ± 0.5 u
+    # the default run's files say the shipped geometry, in the same keys
+    default = tmp_path / "default"
+    assert main(["run", "--iterations", "5", "--seed", "1", "--out", str(default)]) == 0
+    assert json.loads((default / "summary.json").read_text())["world_params"] == {}
+    assert json.loads((default / "world.json").read_text())["params"]["arena_side"] == 40.0
+
+
+@pytest.mark.parametrize(
+    ("world", "param", "message"),
+    [
+        ("empty", "arena_side=20", "--world-param arena_side: 20 u is outside its range 30..100"),
+        ("empty", "arena_side=nan", "--world-param arena_side: must be a finite number"),
+        ("empty", "arena_side=wide", "--world-param arena_side: expected a number"),
+        ("empty", "colour=3", "--world-param colour: unknown parameter of world 'empty'"),
+        ("empty", "sensor_range=6", "--world-param sensor_range: is a world config value"),
+        (
+            "empty",
+            "targets=[[0.5,0]]",
+            "--world-param targets: target 0 at (0.5, 0) L does not fit",
+        ),
+        ("risky", "corridor_width=3", "--world-param corridor_width: 3 u is outside its range"),
+        ("risky", "gap_beside_block=7", "--world-param gap_beside_block: 7 u is outside"),
+        ("risky", "corner_angle=120", "--world-param corner_angle: 120 degrees is outside"),
+        ("rich", "arena_side=50", "--world-param arena_side: world 'rich' is an MJCF file"),
+    ],
+)
+def test_bad_world_param_exits_2_naming_the_key_and_writes_nothing(
+    tmp_path, capsys, world, param, message
+):
+    out = tmp_path / "x"
+    args = ["run", "--world", world, "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--world-param", param]) == 2
+    error = capsys.readouterr().err
+    assert message in error
+    assert len(error.strip().splitlines()) == 1  # one message
+    assert not out.exists()

@@ -214,12 +214,6 @@ class RiskyParams(FamilyParams):
                 f"{self.corridor_width:g} u corridor; it must be at most corridor_width − "
                 f"{MIN_BLOCK_DEPTH:g} u = {self.corridor_width - MIN_BLOCK_DEPTH:g} u",
             )
-        if self.target_side >= self.corridor_width:
-            raise self.error(
-                "target_side",
-                f"{self.target_side:g} u does not fit in the {self.corridor_width:g} u "
-                "corridor (corridor_width)",
-            )
 
 
 #: The world families by name (MODEL R25); every other world is an MJCF file.

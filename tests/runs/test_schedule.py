@@ -215,3 +215,22 @@ def test_recorded_run_gets_its_recording_and_the_same_numbers(serial, tmp_path):
         assert not (recorded / "empty" / system / "run_000" / "run.rrd").exists()
         assert read_summary(rrd.parent)["batch_size"] == 1  # recorded alone
     assert run_files(recorded) == run_files(out)
+
+
+def test_a_suites_world_json_and_summaries_show_its_world_params(tmp_path):
+    path = tmp_path / "wide.toml"
+    path.write_text(
+        'world = "risky"\nsystems = ["system1"]\nruns = 1\niterations = 20\n'
+        "[world_params]\ncorridor_width = 8.0\n"
+    )
+    out = tmp_path / "out"
+    run_suite(load_suite(path), out, workers=1)
+    world = json.loads((out / "risky" / "world.json").read_text())
+    assert world["params"]["corridor_width"] == 8.0
+    walls = {o["name"]: o["footprint"] for o in world["objects"]}
+    south_face = min(y for _, y in walls["wall_corridor"])
+    outer_face = max(y for _, y in walls["wall_south"])
+    assert south_face - outer_face == pytest.approx(8.0)
+    summary = read_summary(out / "risky" / "system1" / "run_000")
+    assert summary["world_params"] == {"corridor_width": 8.0}
+    assert summary["config"]["world_params"]["corridor_width"] == 8.0

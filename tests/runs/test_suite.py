@@ -185,3 +185,85 @@ def test_every_provided_suite_file_is_valid(path):
     # The files users run must pass the same validation, worlds and brain configs included.
     suite = load_suite(path)
     assert suite.runs > 0 and suite.iterations > 0 and suite.systems
+
+
+#: [world_params] problems (MODEL R25): (suite lines, key named, a word of the problem)
+BAD_WORLD_PARAMS = [
+    ('world = "empty"\n[world_params]\narena_side = 20', "world_params.arena_side", "range"),
+    ('world = "empty"\n[world_params]\narena_side = nan', "world_params.arena_side", "finite"),
+    ('world = "empty"\n[world_params]\narena_side = "big"', "world_params.arena_side", "number"),
+    ('world = "empty"\n[world_params]\nbogus = 1', "world_params.bogus", "unknown parameter"),
+    ('world = "empty"\n[world_params]\nsensor_range = 6', "world_params.sensor_range", "config"),
+    (
+        'world = "empty"\n[world_params]\ntargets = [[0.6, 0.0]]',
+        "world_params.targets[0]",
+        "range",
+    ),
+    ('world = "rich"\n[world_params]\narena_side = 50', "world_params.arena_side", "no world"),
+    (
+        'world = ["empty", "risky"]\n[world_params]\narena_side = 50',
+        "world_params.arena_side",
+        "give [world_params.<world>]",
+    ),
+    (
+        'world = ["empty", "risky"]\n[world_params.risky]\ncorner_angle = 20',
+        "world_params.risky.corner_angle",
+        "range 30..90",
+    ),
+    (
+        'world = ["empty", "risky"]\n[world_params.empty]\ncorner_angle = 45',
+        "world_params.empty.corner_angle",
+        "unknown parameter of world 'empty'",
+    ),
+    (
+        'world = ["empty", "rich"]\n[world_params.rich]\narena_side = 50',
+        "world_params.rich.arena_side",
+        "takes no world parameters",
+    ),
+]
+
+
+@pytest.mark.parametrize("check_worlds", [False, True])
+@pytest.mark.parametrize(("lines", "key", "problem"), BAD_WORLD_PARAMS)
+def test_bad_world_params_name_the_key(tmp_path, lines, key, problem, check_worlds):
+    head = 'systems = ["system1"]\nruns = 2\niterations = 10\n'
+    path = write(tmp_path, head + lines + "\n")
+    with pytest.raises(SuiteError) as caught:
+        load_suite(path, check_worlds=check_worlds)
+    assert caught.value.key == key
+    assert problem in caught.value.problem
+
+
+def test_world_params_reach_every_run_of_their_world(tmp_path):
+    text = """
+    world = ["empty", "risky", "rich"]
+    systems = ["system1"]
+    runs = 2
+    iterations = 10
+    [world_params.empty]
+    arena_side = 60.0
+    target_side = 1.0
+    [world_params.risky]
+    corner_angle = 45.0
+    """
+    suite = load_suite(write(tmp_path, text))
+    by_world = {p.spec.world: p.spec.world_params for p in suite.planned_runs()}
+    assert by_world == {
+        "empty": {"arena_side": 60.0, "target_side": 1.0},
+        "risky": {"corner_angle": 45.0},
+        "rich": {},
+    }
+    assert suite.to_dict()["world_params"]["risky"] == {"corner_angle": 45.0}
+    one = load(tmp_path, _with("[world_params]\narena_side = 50"))
+    assert {p.spec.world_params["arena_side"] for p in one.planned_runs()} == {50}
+    # a suite without world_params writes suite.json as before (old folders still resume)
+    assert "world_params" not in load(tmp_path, VALID).to_dict()
+
+
+def test_world_params_are_part_of_the_batch_key(tmp_path):
+    from antnav.runs.spec import RunSpec
+
+    a = RunSpec("empty", "system1", "kinematic", 1, 0, 10, {}, {}, {"arena_side": 60})
+    b = RunSpec("empty", "system1", "kinematic", 1, 0, 10, {}, {}, {})
+    assert a.batch_key() != b.batch_key() and hash(a) != hash(b)
+    assert a.to_dict()["world_params"] == {"arena_side": 60}

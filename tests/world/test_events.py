@@ -107,3 +107,77 @@ def test_touching_a_wall_and_a_target_gives_both_events(make_world):
         sim.act(0.0)
     assert kinds == [("capture", "target"), ("collision", "wall_end")]
     assert np.isclose(sim.pose[0], 4.0 - 1.0 - 0.01)
+
+
+def straight_run(sim, iterations):
+    """Drive straight ahead; per iteration the captured targets and the targets active."""
+    captures, active = {}, {}
+    for _ in range(iterations):
+        sim.sense()
+        captures[sim.iteration] = [e.object for e in sim.events if e.kind == "capture"]
+        active[sim.iteration] = sim.target_active.tolist()
+        sim.act(0.0)
+    return captures, active
+
+
+def _captured(captures):
+    return [(n, name) for n, names in captures.items() for name in names]
+
+
+def test_rule_iterations_brings_a_target_back_after_n_whatever_is_captured(make_world):
+    # A is captured at 4 and B at 26 (the first test); with N = 30 A stays out through B's
+    # capture and is back at 4 + 30 = 34, B at 26 + 30 = 56 (MODEL R25).
+    config = WorldConfig(target_return="iterations", target_return_after=30)
+    sim = Simulation(make_world(FAR_WALL + TWO_TARGETS), start=0, config=config)
+    captures, active = straight_run(sim, 60)
+    assert _captured(captures) == [(4, "target_a"), (26, "target_b")]
+    # a capture consumes its target after the sensing that found it
+    assert active[25] == [False, True] and active[26] == [False, False]  # both out at once
+    assert active[33] == [False, False] and active[34] == [True, False]
+    assert active[55] == [True, False] and active[56] == [True, True]
+
+
+def test_rule_first_takes_whichever_comes_first(make_world):
+    world = make_world(FAR_WALL + TWO_TARGETS)
+    # N = 30: B's capture (26) comes before 4 + 30, so A is back at 26, as today
+    late = Simulation(
+        world, start=0, config=WorldConfig(target_return="first", target_return_after=30)
+    )
+    captures, active = straight_run(late, 60)
+    assert _captured(captures) == [(4, "target_a"), (26, "target_b")]
+    assert active[27] == [True, False] and active[55] == [True, False]
+    assert active[56] == [True, True]  # a lone consumed target (B) comes back after N
+    # N = 15: A is back at 19, before B's capture; the robot's rim has left A (at 5.32 − 1 u)
+    early = Simulation(
+        world, start=0, config=WorldConfig(target_return="first", target_return_after=15)
+    )
+    captures, active = straight_run(early, 45)
+    assert _captured(captures) == [(4, "target_a"), (26, "target_b")]
+    assert active[18] == [False, True] and active[19] == [True, True]
+    assert active[40] == [True, False] and active[41] == [True, True]
+
+
+def test_rule_iterations_with_n_0_brings_a_target_back_at_the_next_iteration(make_world):
+    config = WorldConfig(target_return="iterations", target_return_after=0)
+    sim = Simulation(make_world(FAR_WALL + LONE_TARGET), start=0, config=config)
+    captures, _ = straight_run(sim, 20)
+    # the rim enters the target (front face at 2 u) at iteration 4 and the disc overlaps it
+    # until its centre passes the back face (4 u) + r (1 u), after iteration 17: each of these
+    # iterations is a new capture, the target being back at once
+    assert [n for n, _ in _captured(captures)] == list(range(4, 18))  # 0.28·17 < 5.02 u
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "problem"),
+    [
+        ("target_return", "later", "must be one of capture, iterations, first"),
+        ("target_return_after", -1, "0..20000"),
+        ("target_return_after", 20001, "0..20000"),
+        ("target_return_after", 2.5, "integer"),
+        ("target_return_after", True, "integer"),
+    ],
+)
+def test_bad_return_rule_is_named(field, value, problem):
+    with pytest.raises(ValueError, match=field) as caught:
+        WorldConfig(**{field: value})
+    assert problem in str(caught.value)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from antnav.world import WorldError, load_world
+from antnav.world.families import FAMILIES
 from antnav.world.worlds import WORLDS_DIR, known_worlds
 
 WALL = '<geom name="wall_a" class="repulsive" pos="0.5 0 0.05" size="0.05 0.5 0.05"/>'
@@ -18,7 +19,9 @@ def test_shipped_worlds_are_the_three_of_the_spec(shipped_worlds):
     assert set(known_worlds()) == {"empty", "risky", "rich"}
     for name, spec in shipped_worlds.items():
         assert spec.name == name
-        assert spec.path == WORLDS_DIR / f"{name}.xml"
+        # empty and risky are built in code from their parameters (MODEL R25)
+        assert spec.path == (None if name in FAMILIES else WORLDS_DIR / f"{name}.xml")
+        assert (spec.params is None) == (name not in FAMILIES)
         assert len(spec.starts) == 3
 
 
