@@ -40,6 +40,13 @@ U_TURN = 4.1
 """The robot's U-turn diameter 2r + 2v/δ_max ≈ 4.1 u (MODEL R9): the narrowest corridor."""
 
 
+#: Why a lower bound is what it is, said when a value falls below it.
+_BELOW = {
+    "corridor_width": "narrower than the robot's U-turn 2r + 2v/δ_max ≈ 4.1 u (MODEL R9)",
+    "gap_beside_block": "too narrow for the robot (diameter 2 u) to pass with room to sense",
+}
+
+
 def _number(world: str, key: str, value, low: float, high: float, unit: str) -> float:
     """A finite number (int or float, not bool) within [low, high]."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -48,8 +55,9 @@ def _number(world: str, key: str, value, low: float, high: float, unit: str) -> 
     if not math.isfinite(value):
         raise WorldParamError(world, key, f"must be a finite number ({unit}), got {value!r}")
     if not low <= value <= high:
+        why = f": {_BELOW[key]}" if value < low and key in _BELOW else ""
         raise WorldParamError(
-            world, key, f"{value:g} {unit} is outside its range {low:g}..{high:g} {unit}"
+            world, key, f"{value:g} {unit} is outside its range {low:g}..{high:g} {unit}{why}"
         )
     return value
 

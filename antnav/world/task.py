@@ -63,6 +63,7 @@ class NavigationTask(composer.Task):
     ``iterations``  int                  1000        steps per episode
     ``start``       int                  0           start pose index (MODEL R9)
     ``config``      WorldConfig          defaults    world parameters
+    ``world_params`` mapping             None        a family world's geometry (MODEL R25)
     ==============  ===================  ==========  =========================================
     """
 
@@ -73,12 +74,18 @@ class NavigationTask(composer.Task):
         iterations: int = 1000,
         start: int = 0,
         config: WorldConfig | None = None,
+        world_params=None,
     ):
         if drive not in DRIVES:
             raise ValueError(f"drive must be one of {', '.join(DRIVES)}, got {drive!r}")
         if not isinstance(iterations, (int, np.integer)) or iterations < 1:
             raise ValueError(f"iterations must be a positive integer, got {iterations!r}")
-        self.spec = world if isinstance(world, WorldSpec) else load_world(world)
+        if isinstance(world, WorldSpec):
+            if world_params:
+                raise ValueError("world_params: give them to load_world, not with a WorldSpec")
+            self.spec = world
+        else:
+            self.spec = load_world(world, world_params)
         if not isinstance(start, (int, np.integer)) or not 0 <= start < len(self.spec.starts):
             raise ValueError(
                 f"start must be an index into the {len(self.spec.starts)} start poses of "
@@ -180,19 +187,28 @@ def make_env(
     seed: int = 0,
     start: int = 0,
     config: WorldConfig | None = None,
+    world_params=None,
     **overrides,
 ) -> composer.Environment:
     """The reward-free dm-control environment (a ``composer.Environment``) of one world.
 
     ``seed`` seeds composer's ``np.random.RandomState``; the world itself draws nothing
-    (MODEL R10). ``overrides`` are :class:`WorldConfig` fields (e.g. ``sensor_range=6``).
+    (MODEL R10). ``overrides`` are :class:`WorldConfig` fields (e.g. ``sensor_range=6``);
+    ``world_params`` a family world's parameters (e.g. ``{"arena_side": 60}``, MODEL R25).
     Composer environments cannot be pickled: build one inside each worker.
     """
     if overrides:
         base = (config or WorldConfig()).to_dict()
         base.update(overrides)
         config = WorldConfig.from_dict(base)
-    task = NavigationTask(world, drive=drive, iterations=iterations, start=start, config=config)
+    task = NavigationTask(
+        world,
+        drive=drive,
+        iterations=iterations,
+        start=start,
+        config=config,
+        world_params=world_params,
+    )
     return composer.Environment(
         task,
         time_limit=math.inf,

@@ -30,7 +30,7 @@ BAD = [
     ("empty", {"side": 40}, "side", "unknown parameter"),
     ("empty", {"sensor_range": 6}, "sensor_range", "--world-set sensor_range"),
     ("risky", {"target_return": "first"}, "target_return", "world config value"),
-    ("risky", {"corridor_width": 4.0}, "corridor_width", "outside its range 4.1..10"),
+    ("risky", {"corridor_width": 4.0}, "corridor_width", "10 u: narrower than the robot's U-turn"),
     ("risky", {"corridor_width": 11}, "corridor_width", "outside its range"),
     ("risky", {"gap_beside_block": 2.4}, "gap_beside_block", "outside its range 2.5..6"),
     ("risky", {"corridor_width": 4.1, "gap_beside_block": 4}, "gap_beside_block", "deep"),

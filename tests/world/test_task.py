@@ -126,5 +126,15 @@ def test_make_env_passes_world_overrides_and_rejects_unknown_ones():
         antnav.make_env("empty", sensor_rnage=3.0)
 
 
+def test_make_env_builds_a_family_world_from_its_parameters():
+    env = antnav.make_env("empty", iterations=5, sensor_range=30.0, world_params={"arena_side": 60})
+    assert env.task.spec.params.arena_side == 60.0
+    step = env.reset()
+    # start 0 heads north from the centre: the wall's inner face is at L/2 = 30 u, the rim 1 u out
+    assert step.observation["proximity"][33] == pytest.approx(1 - 29 / 30)
+    with pytest.raises(ValueError, match="corner_angle: unknown parameter"):
+        antnav.make_env("empty", world_params={"corner_angle": 45})
+
+
 if __name__ == "__main__":
     absltest.main()
