@@ -143,15 +143,23 @@ def test_risky_extremes_build_with_valid_starts_and_no_overlap(params):
 
 
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
-def test_a_short_run_in_a_non_default_world_raises_no_mujoco_warning(drive):
-    spec = load_world("empty", {"arena_side": 60, "target_side": 1})
+@pytest.mark.parametrize(
+    ("world", "params"),
+    [
+        ("empty", {"arena_side": 60, "target_side": 1}),
+        ("risky", {"arena_side": 30, "corridor_width": 4.1, "corner_angle": 30}),
+    ],
+)
+def test_a_short_run_in_a_non_default_world_raises_no_mujoco_warning(drive, world, params):
+    spec = load_world(world, params)
+    side = spec.params.arena_side
     sim = Simulation(spec, drive=drive, start=1)
     for n in range(300):
         sim.sense()
         sim.act(15.0 if (n // 40) % 2 else 0.0)
     assert [int(w.number) for w in sim.data.warning] == [0] * len(sim.data.warning)
     x, y, _ = sim.pose
-    assert abs(x) < 30 and abs(y) < 30  # still inside the walls
+    assert abs(x) < side / 2 and abs(y) < side / 2  # still inside the walls
 
 
 def test_params_are_frozen_and_hashable():
