@@ -8,6 +8,11 @@ number below ȳ_b (the paper's sum "to l" means the q columns). In this order of
     otherwise:  φ ← φ + α3 (φ̂ − φ),  Θ ← Θ̂
 
 The winner value is its output y (the literal reading, default) or its match y/u (R20).
+
+R24 (``adaptation_cases = "as_written"``): the paper's third line asks ψ < ψ̄ *and* ν < ν̄,
+strictly, and its last line keeps φ(n), Θ(n); so when no case holds (ψ = ψ̄ with ν ≤ ν̄, or
+ψ < ψ̄ with ν = ν̄) φ and Θ stay as they are. The default ("otherwise") takes the third
+line for every step where the first two do not hold.
 """
 
 from __future__ import annotations
@@ -16,17 +21,19 @@ import numpy as np
 
 from antnav.brain.config import BrainConfig
 
-__all__ = ["CASE_NARROW", "CASE_OTHER", "CASE_WIDEN", "adapt"]
+__all__ = ["CASE_NARROW", "CASE_NONE", "CASE_OTHER", "CASE_WIDEN", "adapt"]
 
-CASE_NARROW, CASE_WIDEN, CASE_OTHER = 1, 2, 3
-"""Which case of eq. (11)-(12) applied: ψ > ψ̄, ν > ν̄, otherwise."""
+CASE_NONE, CASE_NARROW, CASE_WIDEN, CASE_OTHER = 0, 1, 2, 3
+"""Which case of eq. (11)-(12) applied: none (R24 only), ψ > ψ̄, ν > ν̄, the third."""
 
 
 def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainConfig):
     """One adaptation of φ and Θ (MODEL P eq. 11, 12, R20).
 
     phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20). Returns
-    (phi, theta, case) with case (B,) int in {CASE_NARROW, CASE_WIDEN, CASE_OTHER}.
+    (phi, theta, case) with case (B,) int in {CASE_NARROW, CASE_WIDEN, CASE_OTHER}, and
+    CASE_NONE where, under ``adaptation_cases = "as_written"`` (R24), no case holds and
+    φ, Θ are returned unchanged.
     """
     psi = (values > config.y_a).sum(axis=1)
     nu = (values < config.y_b).sum(axis=1)
@@ -43,4 +50,10 @@ def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainC
         config.theta_tilde,
         np.where(widen, theta + config.beta_theta * (config.theta_hat - theta), config.theta_hat),
     )
+    if config.adaptation_cases == "as_written":
+        third = (psi < config.psi_bar) & (nu < config.nu_bar)
+        none = ~narrow & ~widen & ~third
+        case = np.where(none, CASE_NONE, case)
+        phi_new = np.where(none, phi, phi_new)
+        theta_new = np.where(none, theta, theta_new)
     return phi_new, theta_new, case

@@ -136,12 +136,21 @@ class Brain:
         # order so a run's weights do not depend on the internal layout.
         self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
         self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
+        # R21 "both": the crossed weights, indexed by their first-layer source like _w, so
+        # one gather at the winners serves both: [:, _PI] AR's from the PI, [:, _CI] RR's
+        # from the CI.
+        self._both = c.second_layer_wiring == "both"
+        self._w2x = np.empty((ll, 2, b, q)) if self._both else None
         for i, seed in enumerate(self.seeds):
             rng = np.random.default_rng(seed)
             self._w[:, :, _PI, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
             self._w[:, :, _CI, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
             self._w2[:, _PI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
             self._w2[:, _CI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+            if self._both:
+                # Drawn after the default's draws: the other weights are the same either way.
+                self._w2x[:, _CI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+                self._w2x[:, _PI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _PI] = c.u0
         self._eta = np.empty((ll, 2, b, q))
@@ -165,6 +174,11 @@ class Brain:
         self._proud_changed()
 
         self._clock = monotony.MonotonyClock(b, c)
+        self._quiet_no_contact = c.monotony_quiet == "no_contact"  # R22
+        # W^k grows by PI learning winners: R12b's default, or R23 under the literal reading.
+        self._learners_join = c.proud_neurons and (
+            c.proud_from_learning_only or c.proud_literal_complete
+        )
         self._present = np.zeros((b, 2), dtype=bool)  # contacts of each class at n − 1
         self._innate = np.zeros(b)  # the current repulsive episode's innate δ
 
@@ -225,8 +239,11 @@ class Brain:
         match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
         y1 = self._u.reshape(-1)[flat] * match
 
-        # Second layer: RR (eq. 7) and AR (R17) outputs.
+        # Second layer: RR (eq. 7) and AR (R17) outputs. Under R21 "both" each also reads
+        # the other repertoire's winner (second_layer.inner_product, fused).
         s = y1 * self._w2.reshape(-1)[flat]
+        if self._both:
+            s += (y1 * self._w2x.reshape(-1)[flat])[::-1]
         y2 = rr.output(s, self._beta, c.alpha)
         # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
         # no colour (R17; attraction_repertoire.output and sees_colour compute the same
@@ -242,7 +259,7 @@ class Brain:
         self._present = present
         learned = bool(np.logical_or.reduce(onset, axis=None))
         if learned:
-            self._learn(obs, x, d2, win, onset)
+            self._learn(obs, x, d2, win, y1, onset)
 
         # Degree of activity (eq. 8) and β dynamics (R15).
         if c.degree_of_activity:
@@ -253,7 +270,11 @@ class Brain:
         # Monotony module (§6, eq. 6, 9, 10).
         event = None
         if c.monotony:
-            event = self._clock.tick(self.iteration, onset.any(axis=1) if learned else None)
+            if self._quiet_no_contact:  # R22: every iteration in contact restarts the count
+                restart = present.any(axis=1) if present.any() else None
+            else:
+                restart = onset.any(axis=1) if learned else None
+            event = self._clock.tick(self.iteration, restart)
             if event is not None and event.any():
                 self._monotony(event)
             else:
@@ -266,7 +287,8 @@ class Brain:
             self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
             self._phi_theta_changed()
 
-        # Literal eq. (3) (R12b off): every reasoning winner joins W^k.
+        # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
+        # the learning winners already joined in _learn).
         if c.proud_neurons and not c.proud_from_learning_only:
             self._proud.reshape(-1)[flat[_PI]] = True
             self._proud_changed()
@@ -283,11 +305,12 @@ class Brain:
 
     # --- events ----------------------------------------------------------------------------
 
-    def _learn(self, obs, x, d2, win, onset) -> None:
+    def _learn(self, obs, x, d2, win, y1, onset) -> None:
         """The learning of §3–4 for every contact onset, in the columns holding the contacts.
 
         Repulsive onset: PI learning (eq. 4-5) and RR Hebbian learning (R16); any onset: CI
-        learning (R14); attractive onset: AR Hebbian learning (R17).
+        learning (R14); attractive onset: AR Hebbian learning (R17). Under R21 "both" the
+        crossed weights learn too (:meth:`_learn_crossed`).
         """
         c = self.config
         touched = columns_touched(obs[2:]) & onset.T[:, :, None]  # (2, B, q), R11
@@ -307,7 +330,7 @@ class Brain:
             self._w[w_at] = w_new.T
             self._eta[at] = eta_new
             self._u[at] = u_new
-            if c.proud_neurons and c.proud_from_learning_only:
+            if self._learners_join:
                 self._proud[at] = True
                 now_proud = np.ones(len(bi), dtype=bool)
                 self._radii[j, bi, ki] = pi.radius_map(now_proud, self._theta2[bi, 0])
@@ -335,6 +358,30 @@ class Brain:
                 y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
                 self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
                 self._w2_version += 1
+            if self._both:
+                self._learn_crossed(xs, w_new, j, bi, ki, touched, win, y1)
+
+    def _learn_crossed(self, xs, w_ci, j_ci, bi, ki, touched, win, y1) -> None:
+        """R21 "both": each second-layer neuron's weights from the other repertoire learn.
+
+        xs, w_ci, j_ci: the CI inputs, updated weights and learning winners of the columns
+        (bi, ki) the CI learned in (R14). Repulsive onset: RR's CI weight of the CI learning
+        winner grows by η_R · y^CI (its output after the CI update; R16's rate and cap).
+        Attractive onset: AR's PI weight grows by η' · y^PI (R17's rate and cap) for the PI
+        reasoning winner with this iteration's output, since the PI does not learn on an
+        attractive contact.
+        """
+        c = self.config
+        rep = touched[_REP, bi, ki]
+        if rep.any():
+            at = (j_ci[rep], _CI, bi[rep], ki[rep])
+            y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), c)
+            self._w2x[at] = rr.hebbian(self._w2x[at], y_new, c)
+        att = touched[_ATT, bi, ki]
+        if att.any():
+            ba, ka = bi[att], ki[att]
+            at = (win[_PI, ba, ka], _PI, ba, ka)
+            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_PI, ba, ka], c)
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
@@ -346,6 +393,9 @@ class Brain:
         w2 = self._w2[:, _PI, event].swapaxes(0, 1)
         self._w2[:, _PI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         self._w2_version += 1
+        if self._both:  # eq. (9) decays all of RR neuron k's weights, its CI ones too (R21)
+            w2 = self._w2x[:, _CI, event].swapaxes(0, 1)
+            self._w2x[:, _CI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         if c.beta_dynamics:
             self._beta[_PI, event] = c.beta1
 
@@ -512,6 +562,16 @@ class Brain:
         return _readonly(self._w2[:, _CI].transpose(1, 2, 0))
 
     @property
+    def rr_ci_weights(self) -> np.ndarray | None:
+        """(B, 22, l) RR neuron k's weights from CI column k (R21 "both"; else None)."""
+        return None if self._w2x is None else _readonly(self._w2x[:, _CI].transpose(1, 2, 0))
+
+    @property
+    def ar_pi_weights(self) -> np.ndarray | None:
+        """(B, 22, l) AR neuron k's weights from PI column k (R21 "both"; else None)."""
+        return None if self._w2x is None else _readonly(self._w2x[:, _PI].transpose(1, 2, 0))
+
+    @property
     def pi_potential(self) -> np.ndarray:
         """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
         return _readonly(self._u[:, _PI].transpose(1, 2, 0))
@@ -537,10 +597,15 @@ class Brain:
         return _readonly(self._proud[:, _PI].transpose(1, 2, 0))
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """Every array of the state by name (copies, (B, q, l) order), for health checks."""
+        """Every array of the state by name (copies, (B, q, l) order), for health checks.
+
+        Under R21 "both" also ``rr_ci_weights`` and ``ar_pi_weights``.
+        """
         names = (
             "pi_weights ci_weights rr_weights ar_weights pi_potential pi_rate ci_rate ci_uses proud"
         ).split()
+        if self._both:
+            names += ["rr_ci_weights", "ar_pi_weights"]
         state = {name: np.array(getattr(self, name)) for name in names}
         state.update(
             activity=self._e.copy(),

@@ -1,9 +1,11 @@
 """The brain's configuration: every paper (P) and reconstructed (R) value, validated once.
 
-One frozen dataclass holds every constant of MODEL §2–8 with the paper's default, and one
+One frozen dataclass holds every constant of MODEL §2–8 with the paper's default, one
 boolean switch per addition of §8, so System 0, 1 and 2 (and their ablations) are data, not
-code. Suite files override fields by name (:meth:`BrainConfig.from_dict`); the runs layer
-stores :meth:`BrainConfig.to_dict` in each run's summary.
+code, and one switch per other reading of §11 (R21–R24; categorical ones are strings from a
+fixed list), whose default is the reading of §2–8. Suite files override fields by name
+(:meth:`BrainConfig.from_dict`); the runs layer stores :meth:`BrainConfig.to_dict` in each
+run's summary.
 """
 
 from __future__ import annotations
@@ -27,12 +29,20 @@ def _f(default, tag: str, lo=None, hi=None, lo_open=False, meaning: str = ""):
     )
 
 
+def _choice(default: str, choices: tuple[str, ...], tag: str, meaning: str):
+    """A categorical field: one of ``choices`` (checked in ``__post_init__``)."""
+    assert default in choices
+    return dataclasses.field(
+        default=default, metadata={"tag": tag, "choices": choices, "meaning": meaning}
+    )
+
+
 _RATE = {"lo": 0.0, "hi": 1.0}
 
 
 @dataclasses.dataclass(frozen=True)
 class BrainConfig:
-    """Every constant and switch of the neural navigation system (MODEL §2–8, P and R11–R20).
+    """Every constant and switch of the neural navigation system (MODEL §2–8, §11, P, R11–R24).
 
     Floats are in the paper's units: proximities and colour codes are in [0, 1], angles in
     degrees, times in iterations. Each field's metadata carries its MODEL tag; bounds are
@@ -63,6 +73,34 @@ class BrainConfig:
     adaptation_compares_match: bool = dataclasses.field(
         default=False,
         metadata={"tag": "R20", "meaning": "ψ, ν count the match y/u (else the output y)"},
+    )
+
+    # --- other readings (MODEL §11, R21-R24); each default is the reading above ------------
+    second_layer_wiring: str = _choice(
+        "own",
+        ("own", "both"),
+        "R21",
+        "own: RR neuron k reads PI column k, AR neuron k CI column k; both: each reads both",
+    )
+    monotony_quiet: str = _choice(
+        "no_onset",
+        ("no_onset", "no_contact"),
+        "R22",
+        "what restarts the monotony count: a contact onset, or every iteration in contact",
+    )
+    proud_literal_complete: bool = dataclasses.field(
+        default=False,
+        metadata={
+            "tag": "R23",
+            "meaning": "under literal R12b, PI learning winners join W^k too (else only by "
+            "reasoning); no effect when proud_from_learning_only",
+        },
+    )
+    adaptation_cases: str = _choice(
+        "otherwise",
+        ("otherwise", "as_written"),
+        "R24",
+        "eq. 11-12's third case: otherwise; or as written (ψ < ψ̄ and ν < ν̄, else φ, Θ unchanged)",
     )
 
     # --- PI repertoire (MODEL §3, P) -------------------------------------------------------
@@ -192,6 +230,11 @@ def _checked(fld: dataclasses.Field, value: Any) -> Any:
     if fld.type in ("bool", bool):
         if not isinstance(value, bool):
             raise ConfigError(f"{name} = {value!r}: must be true or false")
+        return value
+    if "choices" in meta:
+        if not isinstance(value, str) or value not in meta["choices"]:
+            allowed = ", ".join(repr(c) for c in meta["choices"])
+            raise ConfigError(f"{name} = {value!r}: must be one of {allowed}")
         return value
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ConfigError(f"{name} = {value!r}: must be a number")
