@@ -14,6 +14,8 @@ import dataclasses
 import math
 from typing import Any
 
+from antnav.brain.second_layer import WIRINGS
+
 __all__ = ["PRESETS", "BrainConfig", "ConfigError", "preset"]
 
 
@@ -78,7 +80,7 @@ class BrainConfig:
     # --- other readings (MODEL §11, R21-R24); each default is the reading above ------------
     second_layer_wiring: str = _choice(
         "own",
-        ("own", "both"),
+        WIRINGS,
         "R21",
         "own: RR neuron k reads PI column k, AR neuron k CI column k; both: each reads both",
     )

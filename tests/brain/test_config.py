@@ -28,6 +28,11 @@ def test_defaults_are_the_papers_values():
         10, 2, 20, 2.0, 0.05,
     )  # fmt: skip
     assert c.proud_from_learning_only and not c.adaptation_compares_match
+    # Other readings (MODEL §11): every default is the reading of §2-8.
+    assert (c.second_layer_wiring, c.monotony_quiet, c.adaptation_cases) == (
+        "own", "no_onset", "otherwise",
+    )  # fmt: skip
+    assert c.proud_literal_complete is False
 
 
 def test_every_field_carries_its_model_tag():
@@ -49,6 +54,12 @@ def test_every_field_carries_its_model_tag():
         ("monotony", 1, "true or false"),
         ("alpha", "fast", "number"),
         ("beta0", float("nan"), "finite"),
+        ("second_layer_wiring", "crossed", "one of 'own', 'both'"),
+        ("monotony_quiet", "never", "one of 'no_onset', 'no_contact'"),
+        ("adaptation_cases", "strict", "one of 'otherwise', 'as_written'"),
+        ("adaptation_cases", True, "one of"),
+        ("second_layer_wiring", 1, "one of"),
+        ("proud_literal_complete", "yes", "true or false"),
     ],
 )
 def test_bad_values_raise_naming_the_field(field, value, words):
@@ -89,3 +100,19 @@ def test_presets_switch_exactly_the_additions_of_section_8():
     assert diff == {"adaptive_phi_theta"}
     with pytest.raises(dataclasses.FrozenInstanceError):
         s2.theta = 0.1
+
+
+def test_reading_switches_carry_their_model_tags_and_choices():
+    fields = {f.name: f for f in dataclasses.fields(BrainConfig)}
+    tags = {
+        "second_layer_wiring": "R21",
+        "monotony_quiet": "R22",
+        "proud_literal_complete": "R23",
+        "adaptation_cases": "R24",
+    }
+    for name, tag in tags.items():
+        assert fields[name].metadata["tag"] == tag
+    assert fields["monotony_quiet"].metadata["choices"] == ("no_onset", "no_contact")
+    assert fields["adaptation_cases"].metadata["choices"] == ("otherwise", "as_written")
+    c = preset("system1", second_layer_wiring="both", monotony_quiet="no_contact")
+    assert BrainConfig.from_dict(c.to_dict()) == c  # strings survive summary.json

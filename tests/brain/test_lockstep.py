@@ -17,6 +17,28 @@ from .synthetic import Stream, stack
         ("system2", {"adaptation_compares_match": True, "proud_from_learning_only": False}),
         ("system1", {}),
         ("system0", {}),
+        # The other readings of MODEL §11, each switch on; with ȳ_b = 0.3 (< ȳ_a) R24 meets
+        # all four outcomes (none, narrow, widen, third) in these runs.
+        ("system2", {"second_layer_wiring": "both"}),
+        ("system0", {"second_layer_wiring": "both"}),
+        ("system1", {"monotony_quiet": "no_contact"}),
+        ("system1", {"proud_from_learning_only": False, "proud_literal_complete": True}),
+        ("system2", {"adaptation_cases": "as_written", "adaptation_compares_match": True}),
+        (
+            "system2",
+            {"adaptation_cases": "as_written", "adaptation_compares_match": True, "y_b": 0.3},
+        ),
+        (
+            "system2",
+            {
+                "second_layer_wiring": "both",
+                "monotony_quiet": "no_contact",
+                "proud_from_learning_only": False,
+                "proud_literal_complete": True,
+                "adaptation_cases": "as_written",
+                "adaptation_compares_match": True,
+            },
+        ),
     ],
 )
 def test_batch_equals_single_runs_with_events_at_different_iterations(system, overrides):
