@@ -232,6 +232,34 @@ def test_set_values_are_read_as_toml():
     }
 
 
+def test_set_takes_the_reading_switches_as_bare_words(tmp_path):
+    values = [
+        "second_layer_wiring=both",
+        "monotony_quiet=no_contact",
+        "adaptation_cases=as_written",
+    ]
+    assert parse_set([*values, "proud_literal_complete=true"]) == {
+        "second_layer_wiring": "both",
+        "monotony_quiet": "no_contact",
+        "adaptation_cases": "as_written",
+        "proud_literal_complete": True,
+    }
+    out = tmp_path / "r22"
+    args = ["run", "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--set", "monotony_quiet=no_contact"]) == 0
+    brain = json.loads((out / "summary.json").read_text())["config"]["brain"]
+    assert brain["monotony_quiet"] == "no_contact" and brain["second_layer_wiring"] == "own"
+
+
+def test_a_bad_reading_switch_exits_2_listing_the_choices(tmp_path, capsys):
+    out = tmp_path / "x"
+    args = ["run", "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--set", "second_layer_wiring=crossed"]) == 2
+    err = capsys.readouterr().err
+    assert "--set second_layer_wiring: " in err and "one of 'own', 'both'" in err
+    assert not out.exists()
+
+
 def test_every_flag_is_documented_in_help():
     parser = build_parser()
     commands = parser._subparsers._group_actions[0].choices

@@ -57,6 +57,30 @@ def test_valid_suite_plans_runs_like_the_paper(tmp_path):
     assert suite.reference_source == "Table I"
 
 
+def test_reading_switches_are_overridable_by_name(tmp_path):
+    suite = load(
+        tmp_path,
+        """
+        world = "empty"
+        systems = ["system1", "system2"]
+        runs = 2
+        iterations = 5
+
+        [overrides.system1]
+        second_layer_wiring = "both"
+        monotony_quiet = "no_contact"
+
+        [overrides.system2]
+        proud_from_learning_only = false
+        proud_literal_complete = true
+        adaptation_cases = "as_written"
+        """,
+    )
+    by_system = {p.spec.system: p.spec.overrides for p in suite.planned_runs()}
+    assert by_system["system1"] == {"monotony_quiet": "no_contact", "second_layer_wiring": "both"}
+    assert by_system["system2"]["adaptation_cases"] == "as_written"
+
+
 def test_listed_starts_and_seeds(tmp_path):
     suite = load(
         tmp_path,
@@ -91,6 +115,16 @@ BAD = [
     ("[overrides.system0]\nphi = 1.0", "overrides.system0", "not one of this suite"),
     ("[overrides.system1]\nno_such_field = 1.0", "overrides.system1.no_such_field", "unknown"),
     ('[overrides.system1]\nphi = "wide"', "overrides.system1.phi", "must be a number"),
+    (
+        '[overrides.system1]\nmonotony_quiet = "never"',
+        "overrides.system1.monotony_quiet",
+        "must be one of 'no_onset', 'no_contact'",
+    ),
+    (
+        "[overrides.system1]\nsecond_layer_wiring = 2",
+        "overrides.system1.second_layer_wiring",
+        "one of",
+    ),
     ("[reference.system1]\ncollisions = 'many'", "reference.system1.collisions", "expected"),
     ("[world_config]\nbogus = 1", "world_config.bogus", "unknown world config key"),
     ("[world_config]\nspeed = -1.0", "world_config.speed", "positive"),
