@@ -106,7 +106,9 @@ class Brain:
     """B runs of the neural navigation system in lockstep (MODEL §2–9).
 
     config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
-    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,).
+    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,). The other
+    readings of MODEL §11 (R21 wiring, R22 quiet, R23 proud, R24 cases) are config fields;
+    their defaults take the same path as before they existed.
 
     Internally the per-neuron arrays are laid out (l, 2, B, q) and the first-layer weights
     (m, l, 2, B, q): the inputs broadcast over the outermost neuron axis and each of the m
