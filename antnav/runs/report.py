@@ -2,13 +2,16 @@
 
 A suite's output directory holds suite.json (the validated suite), <world>/world.json
 (the world's drawing), and <world>/<system>/run_NNN/ (each run's files). The report
-writes report.md, table.csv, comparisons.csv and figures/ beside them.
+writes report.md, table.csv, comparisons.csv and figures/ beside them (or into another
+folder), in three steps: collect (:func:`antnav.runs.collect.collect_suite`: read and check
+the saved files), compute (:func:`compute_suite`: the numbers) and render
+(:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
+suites (claims.md, claims.csv; :mod:`antnav.runs.claims`).
 """
 
 from __future__ import annotations
 
 import itertools
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,14 +19,21 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs import figures
-from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of
+from antnav.runs.collect import (
+    ReportError,
+    RunData,
+    Skipped,
+    SuiteData,
+    collect_suite,
+    read_json,
+    read_trajectory,
+)
+from antnav.runs.layout import SUITE_JSON, WORLD_JSON
 from antnav.runs.results import (
     SUMMARY,
     EventTable,
     atomic_write_text,
-    is_done,
     read_events,
-    read_poses,
     read_summary,
 )
 from antnav.runs.statistics import compare, describe
@@ -43,8 +53,7 @@ from antnav.runs.tables import (
 CURVE_POINTS = 301
 
 
-class ReportError(ValueError):
-    """The directory holds neither a suite's results nor a run's."""
+__all__ = ["ReportError", "ReportFiles", "report", "report_many", "run_figures", "suite_report"]
 
 
 @dataclass
@@ -55,32 +64,42 @@ class ReportFiles:
     csv: list[Path] = field(default_factory=list)
     figures: list[Path] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)  # planned runs without results
+    skipped: list[Skipped] = field(default_factory=list)  # runs with unusable files
+    claims: list[Path] = field(default_factory=list)  # claims.md, claims.csv
 
 
-def run_figures(run_dir: Path, world: dict, title: str = "") -> list[Path]:
-    """A run's trajectory figure and learning-evolution figure, from its saved files."""
+def run_figures(
+    run_dir: Path, world: dict, title: str = "", dest: Path | None = None
+) -> list[Path]:
+    """A run's trajectory figure and learning-evolution figure, from its saved files, into
+    ``dest`` (default: the run's directory)."""
     run_dir = Path(run_dir)
     summary = read_summary(run_dir)
     events = read_events(run_dir / "events.csv")
-    poses = read_poses(run_dir)
+    poses = read_trajectory(run_dir)
     title = title or (
         f"{summary['system']} in {summary['world']} (seed {summary['seed']}, "
         f"start {summary['start']})"
     )
+    dest = Path(dest) if dest is not None else run_dir
     return [
-        figures.trajectory_figure(run_dir / "trajectory.png", world, poses, events, title),
-        figures.learning_figure(run_dir / "learning.png", events, summary["iterations"], title),
+        figures.trajectory_figure(dest / "trajectory.png", world, poses, events, title),
+        figures.learning_figure(dest / "learning.png", events, summary["iterations"], title),
     ]
 
 
-def report(directory: Path, example_run: int = 0) -> ReportFiles:
-    """Write the report of a suite's output directory, or the figures of one run's."""
+def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> ReportFiles:
+    """Write the report of a suite's output directory, or the figures of one run's, into
+    ``dest`` (default: the directory itself)."""
     directory = Path(directory)
     if (directory / SUITE_JSON).is_file():
-        return suite_report(directory, example_run=example_run)
+        return suite_report(directory, example_run=example_run, dest=dest)
     if (directory / SUMMARY).is_file():
-        world = _read_json(directory / WORLD_JSON)
-        return ReportFiles(figures=run_figures(directory, world))
+        world = read_json(directory / WORLD_JSON)
+        try:
+            return ReportFiles(figures=run_figures(directory, world, dest=dest))
+        except (ValueError, KeyError) as error:
+            raise ReportError(f"{directory}: cannot draw the run: {error}") from None
     raise ReportError(
         f"{directory}: no {SUITE_JSON} (a suite's results) nor {SUMMARY} (a run's) here"
     )
@@ -129,150 +148,172 @@ def markdown_levelling(rows: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _sessions(out_dir: Path) -> list[dict]:
-    path = Path(out_dir) / SESSIONS
-    if not path.exists():
-        return []
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+def seeds_text(seeds: list[int]) -> str:
+    """How a suite's seeds read in its report (MODEL R10): a base and run i's offset when
+    they are consecutive, else the list itself."""
+    seeds = list(seeds)
+    if len(seeds) == 1:
+        return f"seed {seeds[0]}"
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        return f"seeds {seeds[0]}…{seeds[-1]} (run i: seed {seeds[0]} + i)"
+    return f"seeds {seeds} (run i: the i-th)"
 
 
-def _read_json(path: Path) -> dict:
-    try:
-        return json.loads(Path(path).read_text())
-    except (OSError, ValueError) as error:
-        raise ReportError(f"{path}: cannot read: {error}") from None
+@dataclass
+class WorldTables:
+    """The computed tables of one world of a suite."""
+
+    label: str
+    rows: list[Row]
+    comparisons: list[Comparison]
+    levels: list[Row]
 
 
-def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
-    """Table I / II layout (markdown and CSV) and the figures of a suite's saved results.
+def _metric(runs: list[RunData], metric: str) -> list[float]:
+    return [r.counts[metric] for r in runs]
 
-    example_run: the run (index per system) whose trajectory and learning evolution are
-    drawn, like the paper's "randomly chosen" run.
-    """
-    out_dir = Path(out_dir)
-    suite = _read_json(out_dir / SUITE_JSON)
-    files = ReportFiles()
-    rows: list[Row] = []
-    level_rows: list[Row] = []
-    comparisons: list[Comparison] = []
-    figure_dir = out_dir / "figures"
-    sections = [f"# Suite {suite['name']}\n\n"]
-    if suite.get("description"):
-        sections.append(" ".join(suite["description"].split()) + "\n\n")
-    sections.append(
-        f"{suite['runs']} runs per system × {suite['iterations']} iterations, drive "
-        f"{suite['drive']}, seeds {suite['seeds'][0]}…{suite['seeds'][-1]} (run i: seed "
-        f"{suite['seeds'][0]} + i), starts "
-        f"{suite['starts'] if suite['starts'] else 'i mod 3'}.\n"
-    )
-    if suite.get("reference_source"):
-        sections.append(f"\nPaper values: {suite['reference_source']}.\n")
-    sessions = _sessions(out_dir)
-    if sessions:
-        total = sum(s["wall_seconds"] for s in sessions)
-        iterations = sum(s["robot_iterations"] for s in sessions)
-        where = ", ".join(f"{s['backend']} x{s['workers']}" for s in sessions)
-        sections.append(
-            f"\nWall time: {total:.1f} s over {len(sessions)} session(s) ({where}), "
-            f"{iterations} robot-iterations, {iterations / max(total, 1e-9):.0f} "
-            "robot-iterations per second.\n"
-        )
 
+def world_comparisons(data: SuiteData, label: str) -> list[Comparison]:
+    """Every pair of the suite's systems, every metric: ratio of means and Mann–Whitney U
+    over all usable runs, and the Wilcoxon signed-rank test over the seed-matched pairs
+    (same seed and start, :func:`antnav.runs.claims.pairs`), never over run indices."""
+    from antnav.runs.claims import pairs
+
+    reference = data.suite.get("reference", {}).get(label, {})
+    comparisons = []
+    for a, b in itertools.combinations(data.suite["systems"], 2):
+        runs_a, runs_b = data.of(label, a), data.of(label, b)
+        matched = pairs(runs_a, runs_b)
+        for metric in METRICS:
+            result = compare(_metric(runs_a, metric), _metric(runs_b, metric))
+            paired = compare(
+                [ra.counts[metric] for ra, _ in matched],
+                [rb.counts[metric] for _, rb in matched],
+                paired=True,
+            )
+            result = type(result)(result.ratio, result.u, result.p, paired.wilcoxon_p)
+            comparisons.append(
+                Comparison(
+                    world=label,
+                    metric=metric,
+                    system_a=a,
+                    system_b=b,
+                    result=result,
+                    paper_ratio=paper_ratio(reference.get(a, {}), reference.get(b, {}), metric),
+                )
+            )
+    return comparisons
+
+
+def compute_suite(data: SuiteData) -> list[WorldTables]:
+    """The compute step: per world, the Table I / II rows, the comparisons and the
+    levelling-off rows, from collected results only."""
+    suite = data.suite
+    tables = []
     for label in suite["world_labels"]:
-        world = _read_json(out_dir / label / WORLD_JSON)
-        reference = suite["reference"].get(label, {})
-        samples: dict[str, dict[int, dict]] = {}
-        event_tables: dict[str, dict[int, EventTable]] = {}
-        wall = []
+        reference = suite.get("reference", {}).get(label, {})
+        rows, levels = [], []
         for system in suite["systems"]:
-            done = {}
-            for i in range(suite["runs"]):
-                run_dir = run_dir_of(out_dir, label, system, i)
-                if is_done(run_dir):
-                    done[i] = read_summary(run_dir)
-                    wall.append(done[i])
-                else:
-                    files.missing.append(f"{label}/{system}/run_{i:03d}")
-            samples[system] = done
-            event_tables[system] = {
-                i: read_events(run_dir_of(out_dir, label, system, i) / "events.csv") for i in done
-            }
-            values = {m: [s[m] for s in done.values()] for m in METRICS}
+            runs = data.of(label, system)
             rows.append(
                 Row(
                     world=label,
                     system=system,
                     runs_planned=suite["runs"],
-                    stats={m: describe(values[m]) for m in METRICS},
+                    stats={m: describe(_metric(runs, m)) for m in METRICS},
                     paper=reference.get(system, {}),
                 )
             )
-        world_rows = [r for r in rows if r.world == label]
-        world_comparisons = []
-        for a, b in itertools.combinations(suite["systems"], 2):
-            common = sorted(set(samples[a]) & set(samples[b]))
-            for metric in METRICS:
-                result = compare(
-                    [s[metric] for s in samples[a].values()],
-                    [s[metric] for s in samples[b].values()],
+            levels.append(
+                levelling_row(
+                    label,
+                    system,
+                    suite["runs"],
+                    {r.index: r.events for r in runs},
+                    suite["iterations"],
                 )
-                # Same index = same seed and start: a seed-paired test on the common runs.
-                paired = compare(
-                    [samples[a][i][metric] for i in common],
-                    [samples[b][i][metric] for i in common],
-                    paired=True,
-                )
-                result = type(result)(result.ratio, result.u, result.p, paired.wilcoxon_p)
-                world_comparisons.append(
-                    Comparison(
-                        world=label,
-                        metric=metric,
-                        system_a=a,
-                        system_b=b,
-                        result=result,
-                        paper_ratio=paper_ratio(reference.get(a, {}), reference.get(b, {}), metric),
-                    )
-                )
-        comparisons += world_comparisons
+            )
+        tables.append(WorldTables(label, rows, world_comparisons(data, label), levels))
+    return tables
 
+
+def _header(data: SuiteData) -> list[str]:
+    suite = data.suite
+    sections = [f"# Suite {suite['name']}\n\n"]
+    if suite.get("description"):
+        sections.append(" ".join(suite["description"].split()) + "\n\n")
+    sections.append(
+        f"{suite['runs']} runs per system × {suite['iterations']} iterations, drive "
+        f"{suite.get('drive', 'kinematic')}, {seeds_text(suite['seeds'])}, starts "
+        f"{suite['starts'] if suite.get('starts') else 'i mod 3'}.\n"
+    )
+    if suite.get("reference_source"):
+        sections.append(f"\nPaper values: {suite['reference_source']}.\n")
+    sessions = data.sessions
+    if sessions:
+        try:
+            total = sum(s["wall_seconds"] for s in sessions)
+            iterations = sum(s["robot_iterations"] for s in sessions)
+            where = ", ".join(f"{s['backend']} x{s['workers']}" for s in sessions)
+            sections.append(
+                f"\nWall time: {total:.1f} s over {len(sessions)} session(s) ({where}), "
+                f"{iterations} robot-iterations, {iterations / max(total, 1e-9):.0f} "
+                "robot-iterations per second.\n"
+            )
+        except (KeyError, TypeError):
+            sections.append("\nWall time: sessions.jsonl is unreadable.\n")
+    return sections
+
+
+def _speed(runs: list[RunData]) -> str:
+    if not runs:
+        return ""
+    robot_iterations = sum(r.iterations for r in runs)
+    batch_walls = {}
+    for r in runs:
+        batch_walls.setdefault(r.summary.get("batch_id", id(r)), r.summary.get("wall_seconds", 0))
+    total = sum(batch_walls.values())
+    return (
+        f"\nSpeed: {robot_iterations} robot-iterations in {len(batch_walls)} batches "
+        f"totalling {total:.1f} s of worker wall time "
+        f"({robot_iterations / max(total, 1e-9):.0f} robot-iterations per worker-second).\n"
+    )
+
+
+def render_suite(
+    data: SuiteData, tables: list[WorldTables], dest: Path, example_run: int = 0
+) -> ReportFiles:
+    """The render step: report.md, table.csv, comparisons.csv and figures/ into ``dest``."""
+    suite = data.suite
+    dest = Path(dest)
+    figure_dir = dest / "figures"
+    files = ReportFiles(missing=list(data.missing), skipped=list(data.skipped))
+    sections = _header(data)
+    for world in tables:
+        label = world.label
         sections.append(f"\n## World `{label}`\n\n")
-        sections.append(markdown_table(world_rows))
-        if world_comparisons:
-            sections.append("\n" + markdown_comparisons(world_comparisons))
-        world_levels = [
-            levelling_row(label, system, suite["runs"], event_tables[system], suite["iterations"])
-            for system in suite["systems"]
-        ]
-        level_rows += world_levels
-        sections.append("\n" + markdown_levelling(world_levels))
+        sections.append(markdown_table(world.rows))
+        if world.comparisons:
+            sections.append("\n" + markdown_comparisons(world.comparisons))
+        sections.append("\n" + markdown_levelling(world.levels))
+        reference = suite.get("reference", {}).get(label, {})
         for system in suite["systems"]:
             note = reference.get(system, {}).get("note")
             if note:
                 sections.append(f"\nPaper, {system}: {note}\n")
-        if wall:
-            robot_iterations = sum(s["iterations"] for s in wall)
-            batch_walls = {}
-            for s in wall:
-                batch_walls.setdefault(s.get("batch_id", id(s)), s["wall_seconds"])
-            sections.append(
-                f"\nSpeed: {robot_iterations} robot-iterations in {len(batch_walls)} batches "
-                f"totalling {sum(batch_walls.values()):.1f} s of worker wall time "
-                f"({robot_iterations / max(sum(batch_walls.values()), 1e-9):.0f} "
-                "robot-iterations per worker-second).\n"
-            )
+        sections.append(_speed([r for s in suite["systems"] for r in data.of(label, s)]))
 
         # Figures: per-suite mean curves, and one example run per system.
+        drawing = data.worlds.get(label, {})
         grid = np.linspace(0, suite["iterations"], CURVE_POINTS).round().astype(np.int64)
         curves = {}
         for system in suite["systems"]:
-            done = samples[system]
-            if not done:
-                continue
-            tables = list(event_tables[system].values())
-            curves[system] = {
-                kind: np.stack([figures.cumulative(t, kind, grid) for t in tables])
-                for kind in ("collision", "capture")
-            }
+            runs = data.of(label, system)
+            if runs:
+                curves[system] = {
+                    kind: np.stack([figures.cumulative(r.events, kind, grid) for r in runs])
+                    for kind in ("collision", "capture")
+                }
         if curves:
             path = figure_dir / f"{label}_mean_curves.png"
             files.figures.append(
@@ -282,21 +323,25 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
             )
             sections.append(f"\n![mean curves](figures/{path.name})\n")
         for system in suite["systems"]:
-            if example_run not in samples[system]:
+            run = next((r for r in data.of(label, system) if r.index == example_run), None)
+            if run is None:
+                sections.append(
+                    f"\nExample run {example_run} of {system}: no usable results "
+                    "(missing or skipped, below).\n"
+                )
                 continue
-            run_dir = run_dir_of(out_dir, label, system, example_run)
-            summary = samples[system][example_run]
-            events = read_events(run_dir / "events.csv")
+            if not drawing:
+                sections.append(f"\nNo {label}/{WORLD_JSON}: no trajectory figure.\n")
+                continue
             title = (
-                f"{suite['name']}: {system}, run {example_run} (seed {summary['seed']}, "
-                f"start {summary['start']})"
+                f"{suite['name']}: {system}, run {example_run} (seed {run.seed}, start {run.start})"
             )
             stem = f"{label}_{system}_run{example_run:03d}"
             trajectory = figures.trajectory_figure(
-                figure_dir / f"{stem}_trajectory.png", world, read_poses(run_dir), events, title
+                figure_dir / f"{stem}_trajectory.png", drawing, run.poses(), run.events, title
             )
             learning = figures.learning_figure(
-                figure_dir / f"{stem}_learning.png", events, summary["iterations"], title
+                figure_dir / f"{stem}_learning.png", run.events, run.iterations, title
             )
             files.figures += [trajectory, learning]
             sections.append(
@@ -308,11 +353,95 @@ def suite_report(out_dir: Path, example_run: int = 0) -> ReportFiles:
         sections.append(
             f"\nMissing runs ({len(files.missing)}): " + ", ".join(files.missing) + "\n"
         )
-    files.markdown = out_dir / "report.md"
+    if files.skipped:
+        sections.append(f"\nSkipped runs ({len(files.skipped)}), their files are unusable:\n\n")
+        sections += [f"- {s.relpath}: {s}\n" for s in files.skipped]
+    files.markdown = dest / "report.md"
     atomic_write_text(files.markdown, "".join(sections))
-    table_path, comparison_path = out_dir / "table.csv", out_dir / "comparisons.csv"
-    level_lines = table_csv(level_rows, metrics=LEVELLING).splitlines(keepends=True)[1:]
+    rows = [r for w in tables for r in w.rows]
+    levels = [r for w in tables for r in w.levels]
+    comparisons = [c for w in tables for c in w.comparisons]
+    table_path, comparison_path = dest / "table.csv", dest / "comparisons.csv"
+    level_lines = table_csv(levels, metrics=LEVELLING).splitlines(keepends=True)[1:]
     atomic_write_text(table_path, table_csv(rows) + "".join(level_lines))
     atomic_write_text(comparison_path, comparisons_csv(comparisons))
     files.csv = [table_path, comparison_path]
     return files
+
+
+def check_example_run(data: SuiteData, example_run: int) -> None:
+    """ReportError when ``example_run`` is not a run index of the suite."""
+    runs = data.suite["runs"]
+    if not 0 <= example_run < runs:
+        raise ReportError(
+            f"example run {example_run} is not a run of suite {data.name!r} "
+            f"({data.path}: runs 0…{runs - 1})"
+        )
+
+
+def suite_report(out_dir: Path, example_run: int = 0, dest: Path | None = None) -> ReportFiles:
+    """Table I / II layout (markdown and CSV) and the figures of a suite's saved results:
+    collect, compute, render into ``dest`` (default ``out_dir``).
+
+    example_run: the run (index per system) whose trajectory and learning evolution are
+    drawn, like the paper's "randomly chosen" run; ReportError when the suite has no such run.
+    """
+    data = collect_suite(out_dir)
+    check_example_run(data, example_run)
+    return render_suite(data, compute_suite(data), dest or out_dir, example_run)
+
+
+def report_many(
+    directories: list[Path], out: Path | None = None, example_run: int = 0
+) -> list[ReportFiles]:
+    """The report of each directory (a suite's or a run's) and the paper's claims over all
+    the suites among them (claims.md, claims.csv; MODEL §10, docs/CLAIMS.md).
+
+    Without ``out``: each report goes into its directory and the claims into the first
+    suite's. With ``out``: nothing is written into the directories; directory D's report
+    goes into out/<D's name>/ and the claims into out/. Every directory is read and checked
+    before anything is written (ReportError: exit code 2 at the CLI).
+    """
+    from antnav.runs.claims import compute_claims
+    from antnav.runs.claims_table import write_claims
+
+    directories = [Path(d) for d in directories]
+    if not directories:
+        raise ReportError("no directory given")
+    if out is not None:
+        out = Path(out)
+        if out.exists() and not out.is_dir():
+            raise ReportError(f"{out}: exists and is not a directory")
+        names = [d.resolve().name for d in directories]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ReportError(
+                f"two directories have the same name {twice[0]!r}: with --out, each report "
+                "goes into OUT/<name>/; give them different names"
+            )
+    collected: list[SuiteData | None] = []
+    for directory in directories:
+        if (directory / SUITE_JSON).is_file():
+            data = collect_suite(directory)
+            check_example_run(data, example_run)
+            collected.append(data)
+        elif (directory / SUMMARY).is_file():
+            collected.append(None)
+        else:
+            raise ReportError(
+                f"{directory}: no {SUITE_JSON} (a suite's results) nor {SUMMARY} (a run's) here"
+            )
+    results = []
+    for directory, data in zip(directories, collected, strict=True):
+        dest = directory if out is None else out / directory.resolve().name
+        if data is None:
+            results.append(report(directory, dest=dest))
+        else:
+            results.append(render_suite(data, compute_suite(data), dest, example_run))
+    suites = [d for d in collected if d is not None]
+    if suites:
+        claims_dir = out if out is not None else suites[0].path
+        results[collected.index(suites[0])].claims = write_claims(
+            compute_claims(suites), suites, claims_dir
+        )
+    return results

@@ -53,8 +53,9 @@ class SuiteOutcome:
 
 
 def _comparable(meta: dict) -> dict:
-    # Where the suite file sits does not change its runs.
-    return {k: v for k, v in meta.items() if k not in ("source", "description")}
+    # Where the suite file sits, and which of the paper's claims it measures, do not change
+    # its runs.
+    return {k: v for k, v in meta.items() if k not in ("source", "description", "claims")}
 
 
 def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:

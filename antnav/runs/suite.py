@@ -19,6 +19,10 @@ Keys (all at the top level unless said)::
     seeds = [...]                # or an explicit list, one per run
     batch_size = 16              # optional: runs stepped in lockstep per batch
     record = [0]                 # optional: run indices (per system) recorded to run.rrd
+    claims = ["C3", "C2"]        # optional: the paper's claims this suite measures
+                                 # (antnav.runs.paper_claims), in every world; or a table
+                                 # per world: claims = { empty = ["C3"], risky = ["C4"] }.
+                                 # Without it the report infers them (docs/CLAIMS.md).
 
     [overrides.system2]          # brain config overrides, per system (MODEL intro)
     phi_tilde = 0.007
@@ -44,6 +48,7 @@ from pathlib import Path
 from typing import Any
 
 from antnav.runs.layout import run_relpath
+from antnav.runs.paper_claims import CLAIM_IDS, CLAIMS
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 
 DEFAULT_BATCH_SIZE = 16
@@ -62,6 +67,7 @@ _TOP_KEYS = {
     "seeds": list,
     "batch_size": int,
     "record": list,
+    "claims": (list, dict),
     "overrides": dict,
     "world_config": dict,
     "reference": dict,
@@ -114,10 +120,12 @@ class Suite:
     reference: dict = field(default_factory=dict)  # world label -> system -> {metric: value}
     reference_source: str = ""
     world_start_counts: tuple[int, ...] = ()
+    claims: dict | None = None  # world label -> claim ids (None: not given, inferred)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain dict of the validated suite (written as suite.json beside its results)."""
-        return {
+        """Plain dict of the validated suite (written as suite.json beside its results;
+        ``claims`` only when the suite file names them)."""
+        data = {
             "name": self.name,
             "description": self.description,
             "source": str(self.path),
@@ -135,6 +143,9 @@ class Suite:
             "reference": self.reference,
             "reference_source": self.reference_source,
         }
+        if self.claims is not None:
+            data["claims"] = {label: list(ids) for label, ids in self.claims.items()}
+        return data
 
     def planned_runs(self) -> list[PlannedRun]:
         """Every run of the suite, world by world, system by system, in run order.
@@ -368,6 +379,7 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
             raise SuiteError(path, f"world_config.{key}", detail.strip())
 
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
+    claims = _claims(path, data["claims"], labels, systems) if "claims" in data else None
 
     return Suite(
         path=path,
@@ -388,7 +400,38 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         reference=reference,
         reference_source=source,
         world_start_counts=tuple(start_counts),
+        claims=claims,
     )
+
+
+def _claim_list(path, key, values, systems) -> tuple[str, ...]:
+    if not isinstance(values, list):
+        raise SuiteError(path, key, f"expected a list of claim ids, got {values!r}")
+    for j, claim in enumerate(values):
+        if claim not in CLAIM_IDS:
+            raise SuiteError(path, f"{key}[{j}]", f"unknown claim {claim!r}; one of {CLAIM_IDS}")
+        if not CLAIMS[claim].fits(systems):
+            needs = CLAIMS[claim].systems or CLAIMS[claim].any_of
+            word = "all" if CLAIMS[claim].systems else "one"
+            raise SuiteError(
+                path, f"{key}[{j}]", f"{claim} needs {word} of the systems {list(needs)}"
+            )
+    if len(set(values)) != len(values):
+        raise SuiteError(path, key, f"a claim is listed twice: {values}")
+    return tuple(values)
+
+
+def _claims(path, value, labels: list[str], systems: list[str]) -> dict[str, tuple[str, ...]]:
+    """The paper's claims a suite measures (MODEL §10): world label -> claim ids."""
+    if isinstance(value, list):
+        ids = _claim_list(path, "claims", value, systems)
+        return {label: ids for label in labels}
+    claims = {label: () for label in labels}
+    for label, ids in value.items():
+        if label not in labels:
+            raise SuiteError(path, f"claims.{label}", f"not one of this suite's worlds {labels}")
+        claims[label] = _claim_list(path, f"claims.{label}", ids, systems)
+    return claims
 
 
 def _reference_entry(path, key, table) -> dict:

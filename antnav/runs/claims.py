@@ -1,0 +1,507 @@
+"""The paper's claims C1–C5, measured on saved suites (MODEL §10; rules in docs/CLAIMS.md).
+
+The compute step of the claims: :class:`~antnav.runs.collect.SuiteData` in (saved files
+only), one :class:`ClaimRow` per claim, suite, world and measure out, each with its
+statistic, 95% CI, test, the paper's value and a verdict (:mod:`antnav.runs.verdicts`).
+Claims no suite given can measure get one "not measured" row each.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import stats
+
+from antnav.runs import verdicts
+from antnav.runs.collect import RunData, SuiteData
+from antnav.runs.cycles import find_cycle
+from antnav.runs.paper_claims import (
+    CLAIM_IDS,
+    CLAIMS,
+    CYCLE_CAPTURES,
+    LEVEL_OFF_ITERATION,
+    PAPER_TABLES,
+)
+from antnav.runs.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
+
+#: C2: runs whose last monotony event leaves fewer iterations than this are left out (too
+#: little time after it to tell whether collisions stopped).
+MIN_TAIL = 10_000
+#: C2: cumulative captures after the last monotony event "grow linearly" when there are at
+#: least MIN_CAPTURES of them and a least-squares line fits them with R² ≥ MIN_R2.
+MIN_CAPTURES = 5
+MIN_R2 = 0.95
+NAN = math.nan
+
+
+@dataclass(frozen=True)
+class ClaimRow:
+    """One line of claims.md / claims.csv.
+
+    statistic, ci_low, ci_high: the measure's value and 95% CI (nan when none).
+    n: runs (or seed-matched pairs) it is computed from.
+    test, p: the test applied and its p-value ("" and None when none applies).
+    paper: the paper's value, as text; paper_value: as a number when it is one.
+    ratio_to_paper, ratio_low, ratio_high: ours / paper with its CI, for cells with a
+        paper value (the numbers a calibration aims at).
+    """
+
+    claim: str
+    suite: str
+    world: str
+    systems: str
+    measure: str
+    n: int
+    statistic: float
+    ci_low: float
+    ci_high: float
+    test: str
+    p: float | None
+    paper: str
+    paper_value: float | None
+    verdict: str
+    note: str = ""
+    ratio_to_paper: float = NAN
+    ratio_low: float = NAN
+    ratio_high: float = NAN
+
+
+def wilson(k: int, n: int) -> tuple[float, float]:
+    """95% Wilson score interval of k successes in n (nan, nan when n = 0)."""
+    if n == 0:
+        return NAN, NAN
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def pairs(runs_a: list[RunData], runs_b: list[RunData]) -> list[tuple[RunData, RunData]]:
+    """Seed-matched pairs: runs of two systems with the same seed and start (MODEL R10), in
+    seed order; runs without a partner are left out."""
+    by_key = {(r.seed, r.start): r for r in runs_b}
+    matched = [(a, by_key[(a.seed, a.start)]) for a in runs_a if (a.seed, a.start) in by_key]
+    return sorted(matched, key=lambda pair: pair[0].seed)
+
+
+def _ratio_of_means(a, b, axis=-1):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.mean(a, axis=axis) / np.mean(b, axis=axis)
+
+
+def ratio_ci(a, b) -> tuple[float, float]:
+    """95% CI of mean(a) / mean(b) over seed-matched pairs (a[i], b[i]): scipy's paired
+    bootstrap, BCa (percentile when BCa is undefined), fixed random state. A sample with no
+    spread in either system gives the point value; fewer than two pairs, none."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    ratio = ratio_of(float(a.mean()), float(b.mean())) if len(a) else NAN
+    if len(a) < 2 or not math.isfinite(ratio):
+        return NAN, NAN
+    if np.all(a == a[0]) and np.all(b == b[0]):
+        return ratio, ratio
+    for method in ("BCa", "percentile"):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            result = stats.bootstrap(
+                (a, b),
+                _ratio_of_means,
+                paired=True,
+                vectorized=True,
+                confidence_level=CONFIDENCE,
+                n_resamples=RESAMPLES,
+                method=method,
+                rng=np.random.default_rng(BOOTSTRAP_SEED),
+            )
+        low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
+        if math.isfinite(low) and math.isfinite(high):
+            return low, high
+    return NAN, NAN
+
+
+def wilcoxon(a, b) -> float:
+    """Two-sided Wilcoxon signed-rank p of a − b (nan when every difference is zero)."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if len(a) == 0 or np.all(a == b):
+        return NAN
+    return float(stats.wilcoxon(a, b).pvalue)
+
+
+def _row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
+    return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
+
+
+# C1 ----------------------------------------------------------------------------------------
+
+
+def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
+    """C1 (§II): the fraction of System 0's runs that end in a cycle (cycles.find_cycle),
+    with a Wilson interval, and captures per run against the paper's 2."""
+    runs = suite.of(world, "system0")
+    found = [find_cycle(r.poses(), r.events, **cycle_options) for r in runs]
+    k, n = sum(c.cyclic for c in found), len(found)
+    low, high = wilson(k, n)
+    reasons = {}
+    for c in found:
+        reasons[c.reason] = reasons.get(c.reason, 0) + 1
+    periods = sorted(c.period for c in found if c.cyclic)
+    note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
+    if periods:
+        note += f"; periods {periods[0]}…{periods[-1]} iterations"
+    rows = [
+        _row(
+            suite,
+            world,
+            "C1",
+            systems="system0",
+            measure="fraction of runs ending in a cycle",
+            n=n,
+            statistic=k / n if n else NAN,
+            ci_low=low,
+            ci_high=high,
+            test="",
+            p=None,
+            paper="ends in an endless cycle (Fig. 1)",
+            paper_value=None,
+            verdict=verdicts.fraction_verdict(n, low, high),
+            note=note,
+        )
+    ]
+    captures = describe([r.counts["captures"] for r in runs])
+    rows.append(_cell_row(suite, world, "C1", "system0", "captures", captures, CYCLE_CAPTURES))
+    return rows
+
+
+# C2 ----------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class AfterMonotony:
+    """A run after its last monotony event (C2): the event's iteration m, collisions after
+    it, collision rates before and after (per 1000 iterations), captures after it and the R²
+    of a straight line through their cumulative count (nan when they do not vary)."""
+
+    last: int
+    collisions_after: int
+    rate_before: float
+    rate_after: float
+    captures_after: int
+    r2: float
+
+    @property
+    def linear(self) -> bool:
+        return self.captures_after >= MIN_CAPTURES and self.r2 >= MIN_R2
+
+
+def after_last_monotony(run: RunData, min_tail: int = MIN_TAIL) -> AfterMonotony | None:
+    """C2's measures of one run; None when it has no monotony event or fewer than
+    ``min_tail`` iterations follow its last one."""
+    events, n = run.events, run.iterations
+    monotony = events.iteration[events.of_kind("monotony")]
+    if len(monotony) == 0 or n - monotony.max() < min_tail:
+        return None
+    last = int(monotony.max())
+    collisions = events.iteration[events.of_kind("collision")]
+    captures = np.sort(events.iteration[events.of_kind("capture")])
+    after = int(np.sum(collisions > last))
+    t = np.arange(last, n + 1)
+    cumulative = np.searchsorted(captures, t, side="right") - np.searchsorted(
+        captures, last, side="right"
+    )
+    r2 = NAN
+    if np.ptp(cumulative) > 0:
+        r2 = float(stats.linregress(t, cumulative).rvalue ** 2)
+    return AfterMonotony(
+        last=last,
+        collisions_after=after,
+        rate_before=1000 * float(np.sum(collisions <= last)) / max(last, 1),
+        rate_after=1000 * after / (n - last),
+        captures_after=int(cumulative[-1]),
+        r2=r2,
+    )
+
+
+def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[ClaimRow]:
+    """C2 (Table I): per system, among runs with a monotony event and ≥ ``min_tail``
+    iterations after the last one: the fraction whose collisions stop after it, and the
+    fraction whose captures grow linearly after it."""
+    rows = []
+    paper = CLAIMS["C2"]
+    for system in [s for s in paper.any_of if s in suite.suite["systems"]]:
+        runs = suite.of(world, system)
+        measured = [m for m in (after_last_monotony(r, min_tail) for r in runs) if m is not None]
+        n = len(measured)
+        base = (
+            f"{n} of {len(runs)} runs have a monotony event with ≥ {min_tail} iterations after it"
+        )
+        stop = sum(m.collisions_after == 0 for m in measured)
+        low, high = wilson(stop, n)
+        before = [m.rate_before for m in measured]
+        after = [m.rate_after for m in measured]
+        p = wilcoxon(after, before)
+        change = float(np.mean(after) - np.mean(before)) if n else NAN
+        rate = (
+            f"; collisions per 1000 iterations before {np.mean(before):.3g}, after "
+            f"{np.mean(after):.3g}"
+            if n
+            else ""
+        )
+        rows.append(
+            _row(
+                suite,
+                world,
+                "C2",
+                systems=system,
+                measure="fraction of runs whose collisions stop after the last monotony event",
+                n=n,
+                statistic=stop / n if n else NAN,
+                ci_low=low,
+                ci_high=high,
+                test="Wilcoxon signed-rank, collision rate after vs before (paired by run)",
+                p=p,
+                paper="collisions stop (Figs. 5–8)",
+                paper_value=None,
+                verdict=verdicts.fraction_or_direction(n, low, high, change, -1.0, p),
+                note=base + rate,
+            )
+        )
+        linear = sum(m.linear for m in measured)
+        low, high = wilson(linear, n)
+        r2 = [m.r2 for m in measured if math.isfinite(m.r2)]
+        rows.append(
+            _row(
+                suite,
+                world,
+                "C2",
+                systems=system,
+                measure=(
+                    f"fraction of runs whose captures grow linearly after the last monotony "
+                    f"event (≥ {MIN_CAPTURES} captures, R² ≥ {MIN_R2})"
+                ),
+                n=n,
+                statistic=linear / n if n else NAN,
+                ci_low=low,
+                ci_high=high,
+                test="",
+                p=None,
+                paper="captures grow linearly (Fig. 6)",
+                paper_value=None,
+                verdict=verdicts.fraction_verdict(n, low, high),
+                note=base + (f"; median R² {np.median(r2):.3f}" if r2 else ""),
+            )
+        )
+    return rows
+
+
+# C3, C4 ------------------------------------------------------------------------------------
+
+
+def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
+    """C3 (Table I) or C4 (Table II): System 1 / System 2, collisions and captures: ratio of
+    means over seed-matched pairs with a paired bootstrap CI, the Wilcoxon signed-rank test,
+    against the paper's ratio; then every table cell ours / paper."""
+    table_name, table = PAPER_TABLES[claim]
+    matched = pairs(suite.of(world, "system1"), suite.of(world, "system2"))
+    rows = []
+    for metric in ("collisions", "captures"):
+        a = [pa.counts[metric] for pa, _ in matched]
+        b = [pb.counts[metric] for _, pb in matched]
+        paper = table["system1"][metric] / table["system2"][metric]
+        ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
+        low, high = ratio_ci(a, b)
+        p = wilcoxon(a, b) if len(matched) >= 2 else NAN
+        rows.append(
+            _row(
+                suite,
+                world,
+                claim,
+                systems="system1 / system2",
+                measure=f"{metric}: ratio of means System 1 / System 2",
+                n=len(matched),
+                statistic=ratio,
+                ci_low=low,
+                ci_high=high,
+                test="Wilcoxon signed-rank (seed-matched pairs)",
+                p=p,
+                paper=(
+                    f"{table['system1'][metric]} / {table['system2'][metric]} = {paper:.3g} "
+                    f"({table_name})"
+                ),
+                paper_value=paper,
+                verdict=verdicts.ratio_verdict(ratio, low, high, p, paper),
+                note=f"{len(matched)} seed-matched pairs",
+            )
+        )
+    for system, values in table.items():
+        for metric, value in values.items():
+            sample = describe([r.counts[metric] for r in suite.of(world, system)])
+            rows.append(_cell_row(suite, world, claim, system, metric, sample, value))
+    return rows
+
+
+def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> ClaimRow:
+    """A cell with a paper value: our mean with its CI, and ours / paper with its CI."""
+    return _row(
+        suite,
+        world,
+        claim,
+        systems=system,
+        measure=f"{metric} per run (mean), ours / paper",
+        n=sample.n,
+        statistic=sample.mean,
+        ci_low=sample.ci_low,
+        ci_high=sample.ci_high,
+        test="",
+        p=None,
+        paper=f"{paper:g}",
+        paper_value=float(paper),
+        verdict=verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper),
+        ratio_to_paper=sample.mean / paper,
+        ratio_low=sample.ci_low / paper,
+        ratio_high=sample.ci_high / paper,
+    )
+
+
+# C5 ----------------------------------------------------------------------------------------
+
+
+def levels_off(run: RunData, after: int = LEVEL_OFF_ITERATION) -> bool:
+    """C5: no collision after iteration ``after``."""
+    collisions = run.events.iteration[run.events.of_kind("collision")]
+    return not np.any(collisions > after)
+
+
+def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> list[ClaimRow]:
+    """C5 (Table II): per system, the fraction of runs with no collision after ``after``
+    iterations (System 2: most, System 1: few), then System 2 against System 1 on
+    seed-matched pairs (exact McNemar test)."""
+    if suite.suite["iterations"] <= after:
+        reason = f"runs of {suite.suite['iterations']} iterations end before {after}"
+        return [
+            _row(
+                suite,
+                world,
+                "C5",
+                systems="system1 / system2",
+                measure=f"fraction of runs with no collision after {after} iterations",
+                n=0,
+                statistic=NAN,
+                ci_low=NAN,
+                ci_high=NAN,
+                test="",
+                p=None,
+                paper="System 2 levels off, System 1 never",
+                paper_value=None,
+                verdict=verdicts.NOT_MEASURED,
+                note=reason,
+            )
+        ]
+    rows, per_system = [], {}
+    for system, most, paper in (
+        ("system1", False, "never levels off (Fig. 10)"),
+        ("system2", True, "levels off after about 80 000 iterations (Fig. 12)"),
+    ):
+        runs = suite.of(world, system)
+        k, n = sum(levels_off(r, after) for r in runs), len(runs)
+        low, high = wilson(k, n)
+        per_system[system] = verdicts.fraction_verdict(n, low, high, most=most)
+        rows.append(
+            _row(
+                suite,
+                world,
+                "C5",
+                systems=system,
+                measure=f"fraction of runs with no collision after {after} iterations",
+                n=n,
+                statistic=k / n if n else NAN,
+                ci_low=low,
+                ci_high=high,
+                test="",
+                p=None,
+                paper=paper,
+                paper_value=None,
+                verdict=per_system[system],
+            )
+        )
+    matched = pairs(suite.of(world, "system2"), suite.of(world, "system1"))
+    only2 = sum(levels_off(a, after) and not levels_off(b, after) for a, b in matched)
+    only1 = sum(levels_off(b, after) and not levels_off(a, after) for a, b in matched)
+    p = float(stats.binomtest(only2, only2 + only1).pvalue) if only1 + only2 else NAN
+    n = len(matched)
+    difference = (only2 - only1) / n if n else NAN
+    if not n:
+        verdict = verdicts.NOT_MEASURED
+    elif all(v == verdicts.REPRODUCED for v in per_system.values()):
+        verdict = verdicts.REPRODUCED
+    else:
+        verdict = verdicts.direction(difference, 1.0, p)
+    rows.append(
+        _row(
+            suite,
+            world,
+            "C5",
+            systems="system2 − system1",
+            measure=f"difference of the fractions with no collision after {after} iterations",
+            n=n,
+            statistic=difference,
+            ci_low=NAN,
+            ci_high=NAN,
+            test="exact McNemar (seed-matched pairs)",
+            p=p,
+            paper="System 2 levels off, System 1 never",
+            paper_value=None,
+            verdict=verdict,
+            note=f"pairs where only System 2 levels off: {only2}, only System 1: {only1}",
+        )
+    )
+    return rows
+
+
+# All claims ---------------------------------------------------------------------------------
+
+
+def suite_claim_rows(suite: SuiteData, claim: str, world: str) -> list[ClaimRow]:
+    """The rows of one claim measured on one world of one suite."""
+    if claim == "C1":
+        return c1_rows(suite, world)
+    if claim == "C2":
+        return c2_rows(suite, world)
+    if claim in ("C3", "C4"):
+        return ratio_rows(suite, world, claim)
+    if claim == "C5":
+        return c5_rows(suite, world)
+    raise ValueError(f"unknown claim {claim!r}; one of {CLAIM_IDS}")
+
+
+def compute_claims(suites: list[SuiteData]) -> list[ClaimRow]:
+    """Every claim over every suite given, claim by claim; a claim no suite measures gets
+    one "not measured" row."""
+    rows = []
+    for claim in CLAIM_IDS:
+        found = False
+        for suite in suites:
+            for world, ids in suite.claims.items():
+                if claim in ids:
+                    found = True
+                    rows += suite_claim_rows(suite, claim, world)
+        if not found:
+            c = CLAIMS[claim]
+            needs = c.systems or c.any_of
+            rows.append(
+                ClaimRow(
+                    claim=claim,
+                    suite="–",
+                    world=c.world,
+                    systems=" / ".join(needs),
+                    measure=c.text,
+                    n=0,
+                    statistic=NAN,
+                    ci_low=NAN,
+                    ci_high=NAN,
+                    test="",
+                    p=None,
+                    paper=c.source,
+                    paper_value=None,
+                    verdict=verdicts.NOT_MEASURED,
+                    note="no suite given measures this claim",
+                )
+            )
+    return rows

@@ -1,0 +1,273 @@
+"""Read a suite's saved results for the report, checking each run against the suite.
+
+The first of the report's three steps (collect, compute, render): everything the report
+and the claims use comes from here, and only from saved files (suite.json, each run's
+summary.json, events.csv, trajectory.npz). A run whose files are unreadable or do not match
+suite.json is not used: it becomes a :class:`Skipped` entry naming the file and the
+problem, which the report lists and ``antnav report`` prints (exit code 1). A suite.json
+that cannot be read is a :class:`ReportError` (exit code 2).
+"""
+
+from __future__ import annotations
+
+import json
+import zipfile
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
+from antnav.runs.paper_claims import infer_claims
+from antnav.runs.results import (
+    EVENTS,
+    SUMMARY,
+    TRAJECTORY,
+    EventTable,
+    is_done,
+    read_events,
+)
+from antnav.runs.spec import COUNTED_KINDS
+
+#: suite.json keys the report reads.
+SUITE_KEYS = ("name", "world_labels", "worlds", "systems", "runs", "iterations", "seeds")
+
+
+class ReportError(ValueError):
+    """The directory holds neither a suite's results nor a run's, or its suite.json is
+    unreadable; the message names the file."""
+
+
+@dataclass(frozen=True)
+class RunData:
+    """One finished run, checked against its suite (MODEL §10).
+
+    counts: {"collisions", "captures", "monotonies"} from summary.json (equal to the events').
+    """
+
+    world: str  # the world's label in the suite
+    system: str
+    index: int
+    seed: int
+    start: int
+    iterations: int
+    counts: dict
+    events: EventTable
+    path: Path
+    summary: dict = field(repr=False, default_factory=dict)
+
+    def poses(self) -> np.ndarray:
+        """The run's poses (iterations + 1, 3): x u, y u, heading rad (read on demand)."""
+        return read_trajectory(self.path, self.iterations)
+
+
+@dataclass(frozen=True)
+class Skipped:
+    """A run with results that the report does not use, and why."""
+
+    relpath: str
+    file: Path
+    problem: str
+
+    def __str__(self) -> str:
+        return f"{self.file}: {self.problem}"
+
+
+@dataclass
+class SuiteData:
+    """A suite's saved results: its suite.json, its finished runs, what is missing."""
+
+    path: Path
+    suite: dict
+    runs: dict  # (world label, system) -> list[RunData], by run index
+    worlds: dict  # world label -> world.json content ({} when missing)
+    sessions: list
+    claims: dict  # world label -> claim ids
+    claims_inferred: bool  # True when suite.json names no claims (docs/CLAIMS.md)
+    missing: list = field(default_factory=list)  # relpaths of planned runs without results
+    skipped: list = field(default_factory=list)  # Skipped
+
+    @property
+    def name(self) -> str:
+        return self.suite["name"]
+
+    def of(self, world: str, system: str) -> list[RunData]:
+        """The usable runs of one system in one world."""
+        return self.runs.get((world, system), [])
+
+
+def read_json(path: Path) -> dict:
+    """A JSON object from ``path``; ReportError naming the file otherwise."""
+    try:
+        data = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as error:
+        raise ReportError(f"{path}: cannot read: {error}") from None
+    if not isinstance(data, dict):
+        raise ReportError(f"{path}: expected a JSON object, got {type(data).__name__}")
+    return data
+
+
+def read_suite_json(out_dir: Path) -> dict:
+    """suite.json of a suite's output directory, with the keys the report needs checked."""
+    path = Path(out_dir) / SUITE_JSON
+    suite = read_json(path)
+    for key in SUITE_KEYS:
+        if key not in suite:
+            raise ReportError(f"{path}: {key}: missing")
+    if not _is_int(suite["runs"]) or suite["runs"] < 1:
+        raise ReportError(f"{path}: runs: expected a positive integer, got {suite['runs']!r}")
+    if not _is_int(suite["iterations"]) or suite["iterations"] < 1:
+        problem = f"expected a positive integer, got {suite['iterations']!r}"
+        raise ReportError(f"{path}: iterations: {problem}")
+    seeds = suite["seeds"]
+    if not isinstance(seeds, list) or len(seeds) != suite["runs"] or not all(map(_is_int, seeds)):
+        raise ReportError(f"{path}: seeds: expected {suite['runs']} integers, got {seeds!r}")
+    for key in ("world_labels", "worlds", "systems"):
+        if not isinstance(suite[key], list) or not all(isinstance(v, str) for v in suite[key]):
+            raise ReportError(f"{path}: {key}: expected a list of strings, got {suite[key]!r}")
+    if len(suite["worlds"]) != len(suite["world_labels"]):
+        raise ReportError(f"{path}: worlds: does not match world_labels")
+    return suite
+
+
+def read_trajectory(run_dir: Path, iterations: int | None = None) -> np.ndarray:
+    """trajectory.npz's poses, checked: shape (iterations + 1, 3), finite. ValueError
+    naming the file when it is truncated, corrupt or of another shape."""
+    path = Path(run_dir) / TRAJECTORY
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            poses = data["poses"]
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as error:
+        problem = f"cannot read the poses ({type(error).__name__}: {error})"
+        raise ValueError(f"{path}: {problem}") from None
+    rows = iterations + 1 if iterations is not None else (poses.shape[0] if poses.ndim else 0)
+    expected = (rows, 3)
+    if poses.shape != expected:
+        raise ValueError(f"{path}: poses have shape {poses.shape}, expected {expected}")
+    if not np.all(np.isfinite(poses)):
+        raise ValueError(f"{path}: poses are not all finite")
+    return poses
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _expected(suite: dict, label: str, system: str, index: int) -> dict:
+    """What summary.json of run ``index`` must say, from suite.json (MODEL R9, R10)."""
+    world = suite["worlds"][suite["world_labels"].index(label)]
+    expected = {
+        "world": world,
+        "system": system,
+        "seed": suite["seeds"][index],
+        "iterations": suite["iterations"],
+    }
+    if "drive" in suite:
+        expected["drive"] = suite["drive"]
+    if suite.get("starts"):
+        expected["start"] = suite["starts"][index % len(suite["starts"])]
+    if "overrides" in suite:
+        expected["overrides"] = suite["overrides"].get(system, {})
+    if "world_config" in suite:
+        expected["world_config"] = suite["world_config"]
+    return expected
+
+
+def check_run(run_dir: Path, suite: dict, label: str, system: str, index: int) -> RunData:
+    """Read one finished run and check it against suite.json; ValueError naming the file
+    and the problem when it cannot be used."""
+    run_dir = Path(run_dir)
+    summary = read_json(run_dir / SUMMARY)  # ReportError is a ValueError
+    path = run_dir / SUMMARY
+    for key, want in _expected(suite, label, system, index).items():
+        if key not in summary:
+            raise ValueError(f"{path}: {key}: missing")
+        if summary[key] != want:
+            raise ValueError(
+                f"{path}: {key} is {summary[key]!r}, the suite's {SUITE_JSON} says {want!r} "
+                "(a run of another suite?)"
+            )
+    for key in ("start", *COUNTED_KINDS.values()):
+        value = summary.get(key)
+        if not _is_int(value) or value < 0:
+            raise ValueError(f"{path}: {key}: expected a whole number >= 0, got {value!r}")
+    events = read_events(run_dir / EVENTS)
+    for kind, key in COUNTED_KINDS.items():
+        n = int(np.sum(events.of_kind(kind)))
+        if n != summary[key]:
+            problem = f"{key} is {summary[key]}, but {EVENTS} has {n} {kind} events"
+            raise ValueError(f"{path}: {problem}")
+    last = summary["iterations"]
+    if len(events) and (events.iteration.min() < 0 or events.iteration.max() > last):
+        raise ValueError(f"{run_dir / EVENTS}: an event iteration is outside 0…{last}")
+    read_trajectory(run_dir, summary["iterations"])
+    return RunData(
+        world=label,
+        system=system,
+        index=index,
+        seed=summary["seed"],
+        start=summary["start"],
+        iterations=summary["iterations"],
+        counts={key: summary[key] for key in COUNTED_KINDS.values()},
+        events=events,
+        path=run_dir,
+        summary=summary,
+    )
+
+
+def _problem_file(run_dir: Path, message: str) -> Path:
+    for name in (SUMMARY, EVENTS, TRAJECTORY):
+        if str(run_dir / name) in message:
+            return run_dir / name
+    return run_dir
+
+
+def _sessions(out_dir: Path) -> list[dict]:
+    path = Path(out_dir) / SESSIONS
+    if not path.exists():
+        return []
+    sessions = []
+    for line in path.read_text().splitlines():
+        try:
+            sessions.append(json.loads(line))
+        except ValueError:
+            continue  # a line cut by a kill: the wall-time line is informative only
+    return [s for s in sessions if isinstance(s, dict)]
+
+
+def collect_suite(out_dir: Path) -> SuiteData:
+    """Every run of a suite's output directory, checked (see the module docstring)."""
+    out_dir = Path(out_dir)
+    suite = read_suite_json(out_dir)
+    if suite.get("claims") is None:
+        claims, inferred = infer_claims(suite["world_labels"], suite["systems"]), True
+    else:
+        claims, inferred = {k: list(v) for k, v in suite["claims"].items()}, False
+    data = SuiteData(
+        path=out_dir,
+        suite=suite,
+        runs={},
+        worlds={},
+        sessions=_sessions(out_dir),
+        claims=claims,
+        claims_inferred=inferred,
+    )
+    for label in suite["world_labels"]:
+        world_json = out_dir / label / WORLD_JSON
+        data.worlds[label] = read_json(world_json) if world_json.is_file() else {}
+        for system in suite["systems"]:
+            runs = []
+            for i in range(suite["runs"]):
+                run_dir = run_dir_of(out_dir, label, system, i)
+                relpath = run_relpath(label, system, i)
+                if not is_done(run_dir):
+                    data.missing.append(relpath)
+                    continue
+                try:
+                    runs.append(check_run(run_dir, suite, label, system, i))
+                except ValueError as error:
+                    message = str(error)
+                    data.skipped.append(Skipped(relpath, _problem_file(run_dir, message), message))
+            data.runs[(label, system)] = runs
+    return data
