@@ -169,6 +169,14 @@ def test_smoke_suite_then_report(tmp_path):
     assert "empty_mean_curves.png" in figures
     assert "empty_system2_run000_trajectory.png" in figures
     assert "empty_system2_run000_learning.png" in figures
+    # the claims over this suite: smoke names none, so they are inferred from its world
+    # (empty) and systems (0, 1, 2): C1, C2, C3; C4 and C5 need the risky world
+    assert f"claims: {out / 'claims.md'}" in report.stdout
+    with (out / "claims.csv").open() as handle:
+        claims = list(csv.DictReader(handle))
+    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C2", "C3"}
+    assert {r["verdict"] for r in claims if r["claim"] in ("C4", "C5")} == {"not measured"}
+    assert "inferred from its world and systems" in (out / "claims.md").read_text()
 
 
 SUITE = """world = "empty"
@@ -337,3 +345,27 @@ def test_bad_world_set_exits_2(tmp_path, capsys):
     )
     assert "--world-set gravity: unknown world config key" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_report_exit_codes(tmp_path, capsys):
+    from tests.runs.synthetic import table_suite
+
+    folder = table_suite(tmp_path / "s", "s", "empty", [3, 4, 5], [6, 8, 10])
+    # a flag naming a run the suite does not have: exit 2, nothing written
+    assert main(["report", str(folder), "--example-run", "99"]) == 2
+    err = capsys.readouterr().err
+    assert "--example-run 99: example run 99 is not a run of suite 's'" in err
+    assert "runs 0…2" in err
+    assert not (folder / "report.md").exists() and not (folder / "claims.md").exists()
+    # a corrupt run: reported without it, named on stderr, exit 1
+    summary = folder / "empty" / "system1" / "run_002" / "summary.json"
+    summary.write_text(summary.read_text().replace('"collisions": 5', '"collisions": "five"'))
+    assert main(["report", str(folder), "--out", str(tmp_path / "out")]) == 1
+    captured = capsys.readouterr()
+    assert f"{summary}: collisions: expected a whole number >= 0, got 'five'" in captured.err
+    assert f"claims: {tmp_path / 'out' / 'claims.md'}" in captured.out
+    assert not (folder / "report.md").exists()  # --out: nothing written into the suite
+    # a suite.json that is not JSON: exit 2 naming it
+    (folder / "suite.json").write_text("{")
+    assert main(["report", str(folder)]) == 2
+    assert f"{folder / 'suite.json'}: cannot read" in capsys.readouterr().err

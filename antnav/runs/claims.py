@@ -9,6 +9,7 @@ Claims no suite given can measure get one "not measured" row each.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,7 +101,10 @@ def ratio_ci(a, b) -> tuple[float, float]:
     if np.all(a == a[0]) and np.all(b == b[0]):
         return ratio, ratio
     for method in ("BCa", "percentile"):
-        with np.errstate(divide="ignore", invalid="ignore"):
+        # BCa is undefined when the jackknife is degenerate; scipy warns and gives nan, and
+        # the percentile interval is used instead.
+        with np.errstate(divide="ignore", invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", stats.DegenerateDataWarning)
             result = stats.bootstrap(
                 (a, b),
                 _ratio_of_means,

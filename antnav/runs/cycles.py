@@ -6,16 +6,20 @@ empty world, but gives no test. Here a run ends in a cycle when, over its final 
 
 1. no contact happens (no collision and no capture event: a loop that keeps hitting a wall
    or capturing a target is the world resetting the robot, not a free cycle), and
-2. the trajectory repeats itself with some period T (in iterations): every pose of the
-   window, compared with the pose T iterations later, is within ``position_tol`` u in
-   position and ``heading_tol`` rad in heading, with the window covering at least
-   ``min_periods`` periods (T ≤ window / min_periods).
+2. the trajectory repeats itself with some period T (in iterations) over at least
+   ``min_periods`` periods: every pose of the window, compared with the poses T, 2T, …,
+   min_periods·T iterations later (those inside the window), is within ``position_tol`` u
+   in position and ``heading_tol`` rad in heading (so T ≤ window / min_periods). Comparing
+   k periods apart, not only one, rejects a slow drift (a spiral) that stays within the
+   tolerance per lap. A period must also be longer than the robot needs to move
+   ``position_tol`` away (else a slow robot would "repeat" a step later).
 
 The smallest such T is the period. Poses are sampled once per iteration, so a loop whose true
-period is not a whole number of iterations repeats only up to half a step; the default
-tolerances (0.5 u, 0.3 rad) are above half a step at the default speed (0.28 u) and turn
-limit (15° = 0.26 rad) per iteration, and below the robot's size (1 u). A robot that does not
-move (every pose the same) is not on a cycle: it has no trajectory to repeat.
+period is not a whole number of iterations repeats only up to a fraction of a step; its
+period is then the smallest whole multiple that repeats (37.5 → 75). The default tolerances
+(0.5 u, 0.3 rad) are above one step at the default speed (0.28 u) and turn limit
+(15° = 0.26 rad) per iteration, and below the robot's size (1 u). A robot that does not move
+(every pose within position_tol of the first) is not on a cycle: it has no trajectory.
 
 Used by the report (C1) and, with other tolerances, by calibration; numpy only.
 """
@@ -43,8 +47,9 @@ class Cycle:
 
     cyclic: the run ends in a cycle.
     period: the smallest period T (iterations) when cyclic, else None.
-    error: when cyclic, the largest position error (u) at T; otherwise the smallest over the
-        tried periods of the largest position error (nan when no period was tried).
+    error: when cyclic, the largest position error (u) at T, 2T, …; otherwise the smallest
+        over the tried periods of the largest error found before the period failed (a lower
+        bound of its error; nan when no period was tried).
     reason: "cycle", "contact in the window", "stationary", "no period", "too short".
     """
 
@@ -101,11 +106,27 @@ def find_cycle(
     xy, heading = tail[:, :2], tail[:, 2]
     if np.all(np.hypot(*(xy - xy[0]).T) <= position_tol):
         return Cycle(False, None, math.nan, "stationary")
+    # A lag shorter than the time the robot needs to move position_tol away repeats
+    # trivially (a slow robot is "within tolerance" of itself a step later): periods start
+    # after the first lag at which some pose is more than position_tol from the pose that
+    # lag earlier.
+    longest = window // min_periods
+    first_lag = min_period
+    while first_lag <= longest and np.hypot(*(xy[first_lag:] - xy[:-first_lag]).T).max() <= (
+        position_tol
+    ):
+        first_lag += 1
     best = math.inf
-    for period in range(min_period, window // min_periods + 1):
-        distance = np.hypot(*(xy[period:] - xy[:-period]).T).max()
-        turn = np.angle(np.exp(1j * (heading[period:] - heading[:-period])))
-        best = min(best, float(distance))
-        if distance <= position_tol and np.abs(turn).max() <= heading_tol:
-            return Cycle(True, period, float(distance), "cycle")
+    for period in range(first_lag + (first_lag > min_period), longest + 1):
+        distance = turn = 0.0
+        for k in range(1, min_periods + 1):
+            lag = k * period
+            distance = max(distance, float(np.hypot(*(xy[lag:] - xy[:-lag]).T).max()))
+            if distance > position_tol:
+                break  # this period fails; no need to look further apart
+            wrapped = np.angle(np.exp(1j * (heading[lag:] - heading[:-lag])))
+            turn = max(turn, float(np.abs(wrapped).max()))
+        best = min(best, distance)
+        if distance <= position_tol and turn <= heading_tol:
+            return Cycle(True, period, distance, "cycle")
     return Cycle(False, None, best if math.isfinite(best) else math.nan, "no period")

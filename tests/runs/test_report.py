@@ -4,8 +4,21 @@ from __future__ import annotations
 
 import math
 
-from antnav.runs.report import levelling_off, levelling_row, markdown_levelling
+import pytest
+
+from antnav.runs.collect import ReportError, collect_suite
+from antnav.runs.report import (
+    compute_suite,
+    levelling_off,
+    levelling_row,
+    markdown_levelling,
+    report_many,
+    seeds_text,
+    suite_report,
+)
 from antnav.runs.results import read_events, write_run
+
+from .synthetic import events_at, line_poses, suite_json, table_suite, write_suite
 
 
 def saved(tmp_path, make_result, events, name):
@@ -50,3 +63,80 @@ def test_runs_without_a_monotony_event_are_left_out(tmp_path, make_result, fake_
     assert after.n == 1 and after.mean == 1.0
     assert "| system1 | 1.5 ± 0.7 [" in markdown_levelling([row])
     assert "(1) |" in markdown_levelling([row])
+
+
+# collect / compute / render and several suites ---------------------------------------------
+
+
+def test_seeds_text():
+    assert seeds_text([5, 3, 9]) == "seeds [5, 3, 9] (run i: the i-th)"
+    assert seeds_text([5, 6, 7]) == "seeds 5…7 (run i: seed 5 + i)"
+    assert seeds_text([4]) == "seed 4"
+
+
+def test_explicit_seeds_are_reported_as_listed(tmp_path):
+    suite = suite_json("listed", "empty", ("system1",), 3, 50, seeds=[5, 3, 9])
+    runs = {("system1", i): (events_at(collisions=[i + 1]), line_poses(50)) for i in range(3)}
+    folder = write_suite(tmp_path / "listed", suite, runs)
+    files = suite_report(folder)
+    text = files.markdown.read_text()
+    assert "seeds [5, 3, 9] (run i: the i-th)" in text and "seed 5 + i" not in text
+    assert (folder / "figures" / "empty_system1_run000_trajectory.png").is_file()
+
+
+def test_the_comparisons_pair_runs_by_seed(tmp_path):
+    folder = table_suite(tmp_path / "p", "p", "empty", [1, 2, 3, 4, 5, 6], [2, 4, 6, 8, 10, 12])
+    data = collect_suite(folder)
+    # reverse System 2's list: pairing by position would pair seed 1 with seed 6
+    data.runs[("empty", "system2")].reverse()
+    (world,) = compute_suite(data)
+    collisions = next(c for c in world.comparisons if c.metric == "collisions")
+    assert collisions.result.ratio == pytest.approx(0.5)
+    assert collisions.result.wilcoxon_p == pytest.approx(2 / 2**6)  # all 6 pairs: 1 < 2
+
+
+def test_report_many_writes_claims_in_the_first_suite_or_out(tmp_path):
+    a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
+    b = table_suite(tmp_path / "b", "b", "risky", [3, 4, 5], [6, 8, 10])
+    results = report_many([a, b])
+    assert results[0].claims == [a / "claims.md", a / "claims.csv"] and not results[1].claims
+    assert (b / "report.md").is_file() and not (b / "claims.md").exists()
+    text = (a / "claims.md").read_text()
+    assert "| C3 | a / empty |" in text and "| C4 | b / risky |" in text
+    out = tmp_path / "out"
+    before = sorted(p.name for p in a.rglob("*"))
+    (a / "claims.md").unlink()
+    results = report_many([a, b], out=out)
+    assert (out / "claims.md").is_file() and (out / "a" / "report.md").is_file()
+    assert (out / "b" / "figures" / "risky_mean_curves.png").is_file()
+    assert not (a / "claims.md").exists()  # nothing written into the directories
+    assert sorted(p.name for p in a.rglob("*")) == [n for n in before if n != "claims.md"]
+
+
+def test_report_many_refuses_before_writing(tmp_path):
+    a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
+    with pytest.raises(ReportError, match="example run 99 is not a run of suite 'a'"):
+        report_many([a], example_run=99)
+    with pytest.raises(ReportError, match="same name 'a'"):
+        report_many([a, a], out=tmp_path / "out")
+    (tmp_path / "file").write_text("")
+    with pytest.raises(ReportError, match="not a directory"):
+        report_many([a], out=tmp_path / "file")
+    with pytest.raises(ReportError, match=r"nor summary\.json"):
+        report_many([a, tmp_path / "nothing"])
+    assert not (a / "report.md").exists() and not (a / "claims.md").exists()
+    assert not (tmp_path / "out").exists()
+
+
+def test_skipped_runs_are_listed_in_the_reports(tmp_path):
+    a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
+    events = a / "empty" / "system2" / "run_001" / "events.csv"
+    events.write_text(events.read_text().replace("capture", "warp", 1))
+    (files,) = report_many([a])
+    assert [s.relpath for s in files.skipped] == ["empty/system2/run_001"]
+    report_text = (a / "report.md").read_text()
+    assert "Skipped runs (1)" in report_text and str(events) in report_text
+    assert "1 skipped" in (a / "claims.md").read_text()
+    assert "Example run 0" not in report_text  # run 0 is usable
+    files = report_many([a], example_run=1)[0]
+    assert "Example run 1 of system2: no usable results" in (a / "report.md").read_text()

@@ -185,3 +185,46 @@ def test_every_provided_suite_file_is_valid(path):
     # The files users run must pass the same validation, worlds and brain configs included.
     suite = load_suite(path)
     assert suite.runs > 0 and suite.iterations > 0 and suite.systems
+
+
+def test_claims_key(tmp_path):
+    assert load(tmp_path, VALID).claims is None
+    assert "claims" not in load(tmp_path, VALID).to_dict()  # not given: the report infers
+    suite = load(tmp_path, 'claims = ["C3", "C2"]\n' + VALID)
+    assert suite.claims == {"empty": ("C3", "C2")}
+    assert suite.to_dict()["claims"] == {"empty": ["C3", "C2"]}
+    two = VALID.replace('world = "empty"', 'world = ["empty", "risky"]').split("[reference]")[0]
+    suite = load(tmp_path, 'claims = { risky = ["C4"] }\n' + two)
+    assert suite.claims == {"empty": (), "risky": ("C4",)}
+
+
+@pytest.mark.parametrize(
+    "line, key, problem",
+    [
+        ('claims = ["C9"]', "claims[0]", "unknown claim 'C9'"),
+        ('claims = ["C1"]', "claims[0]", "C1 needs all of the systems ['system0']"),
+        ('claims = ["C3", "C3"]', "claims", "listed twice"),
+        ('claims = "C3"', "claims", "expected a list or a table"),
+        ('claims = { moon = ["C3"] }', "claims.moon", "not one of this suite's worlds"),
+        ('claims = { empty = "C3" }', "claims.empty", "expected a list of claim ids"),
+    ],
+)
+def test_bad_claims_name_the_key(tmp_path, line, key, problem):
+    with pytest.raises(SuiteError) as error:
+        load(tmp_path, line + "\n" + VALID)
+    assert error.value.key == key and problem in error.value.problem
+
+
+def test_provided_suites_name_their_claims():
+    tasks = Path(__file__).resolve().parents[2] / "tasks"
+    expected = {
+        "cycles": ("C1",),
+        "table1": ("C2", "C3"),
+        "table1_dynamic": ("C2", "C3"),
+        "table2": ("C4", "C5"),
+        "table2_match": ("C4", "C5"),
+        "table2_literal": ("C4", "C5"),
+    }
+    for name, claims in expected.items():
+        suite = load_suite(tasks / f"{name}.toml", check_worlds=False, check_brain=False)
+        assert set(suite.claims.values()) == {claims}, name
