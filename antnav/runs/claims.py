@@ -98,7 +98,8 @@ def ratio_ci(a, b) -> tuple[float, float]:
     ratio = ratio_of(float(a.mean()), float(b.mean())) if len(a) else NAN
     if len(a) < 2 or not math.isfinite(ratio):
         return NAN, NAN
-    if np.all(a == a[0]) and np.all(b == b[0]):
+    if (np.all(a == a[0]) and np.all(b == b[0])) or np.all(a == b):
+        # no spread, or every pair equal: every resample's ratio is this one (or 0 / 0)
         return ratio, ratio
     for method in ("BCa", "percentile"):
         # BCa is undefined when the jackknife is degenerate; scipy warns and gives nan, and
@@ -138,14 +139,17 @@ def _row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
 
 def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     """C1 (§II): the fraction of System 0's runs that end in a cycle (cycles.find_cycle),
-    with a Wilson interval, and captures per run against the paper's 2."""
+    with a Wilson interval (runs shorter than the window left out), and captures per run
+    against the paper's 2."""
     runs = suite.of(world, "system0")
-    found = [find_cycle(r.poses(), r.events, **cycle_options) for r in runs]
+    tried = [find_cycle(r.poses(), r.events, **cycle_options) for r in runs]
+    reasons = {}
+    for c in tried:
+        reasons[c.reason] = reasons.get(c.reason, 0) + 1
+    # a run shorter than the window cannot say whether it ends in a cycle
+    found = [c for c in tried if c.reason != "too short"]
     k, n = sum(c.cyclic for c in found), len(found)
     low, high = wilson(k, n)
-    reasons = {}
-    for c in found:
-        reasons[c.reason] = reasons.get(c.reason, 0) + 1
     periods = sorted(c.period for c in found if c.cyclic)
     note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
     if periods:

@@ -345,3 +345,17 @@ def test_every_claim_gets_a_row_and_unmeasured_ones_say_so(tmp_path):
     assert [r.claim for r in rows if r.suite == "–"] == ["C1", "C4", "C5"]
     assert all(r.verdict == verdicts.NOT_MEASURED for r in rows if r.suite == "–")
     assert {r.claim for r in rows if r.suite == "t1"} == {"C2", "C3"}
+
+
+def test_c1_not_measured_on_runs_shorter_than_the_window(tmp_path):
+    suite = suite_json("short", "empty", ("system0",), 3, 300)
+    runs = {("system0", i): (events_at(), circle_poses(300, 40)) for i in range(3)}
+    fraction, _ = c1_rows(collect_suite(write_suite(tmp_path / "s", suite, runs)), "empty")
+    assert fraction.n == 0 and fraction.verdict == verdicts.NOT_MEASURED
+    assert "too short: 3" in fraction.note
+
+
+def test_equal_pairs_have_a_point_interval_even_with_zero_means_in_resamples(tmp_path):
+    ratios, _ = c3_rows(tmp_path, [0, 1, 1, 2], [0, 1, 1, 2])
+    assert (ratios["collisions"].ci_low, ratios["collisions"].ci_high) == (1.0, 1.0)
+    assert ratios["collisions"].verdict == verdicts.NOT_REPRODUCED

@@ -140,3 +140,15 @@ def test_skipped_runs_are_listed_in_the_reports(tmp_path):
     assert "Example run 0" not in report_text  # run 0 is usable
     files = report_many([a], example_run=1)[0]
     assert "Example run 1 of system2: no usable results" in (a / "report.md").read_text()
+
+
+def test_a_corrupt_run_directory_is_an_error_naming_the_file(tmp_path, make_result, events):
+    from antnav.runs.report import report
+
+    run = tmp_path / "run"
+    write_run(run, make_result(events))
+    (run / "world.json").write_text('{"name": "empty", "bounds": [-5, 5, -5, 5], "objects": []}')
+    (run / "trajectory.npz").write_bytes(b"PK\x03\x04 cut")
+    with pytest.raises(ReportError, match=r"trajectory\.npz: cannot read the poses"):
+        report(run)
+    assert not (run / "trajectory.png").exists()
