@@ -7,7 +7,11 @@
   worker processes or a Ray cluster; resume.
 - :mod:`~antnav.runs.results`: a run's files, written atomically.
 - :mod:`~antnav.runs.statistics`, :mod:`~antnav.runs.tables`, :mod:`~antnav.runs.figures`,
-  :mod:`~antnav.runs.report`: the paper's tables and figures from saved results.
+  :mod:`~antnav.runs.report`: the paper's tables and figures from saved results
+  (:mod:`~antnav.runs.collect` reads and checks them).
+- :mod:`~antnav.runs.paper_claims`, :mod:`~antnav.runs.claims`, :mod:`~antnav.runs.verdicts`,
+  :mod:`~antnav.runs.claims_table`, :mod:`~antnav.runs.cycles`: the paper's claims C1–C5
+  measured on saved suites, with verdicts (docs/CLAIMS.md).
 """
 
 from __future__ import annotations
