@@ -380,7 +380,8 @@ def levels_off(run: RunData, after: int = LEVEL_OFF_ITERATION) -> bool:
 def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> list[ClaimRow]:
     """C5 (Table II): per system, the fraction of runs with no collision after ``after``
     iterations (System 2: most, System 1: few), then System 2 against System 1 on
-    seed-matched pairs (exact McNemar test)."""
+    seed-matched pairs: the mean per-pair difference with its bootstrap CI, and the exact
+    McNemar test."""
     if suite.suite["iterations"] <= after:
         reason = f"runs of {suite.suite['iterations']} iterations end before {after}"
         return [
@@ -434,7 +435,9 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
     only1 = sum(levels_off(b, after) and not levels_off(a, after) for a, b in matched)
     p = float(stats.binomtest(only2, only2 + only1).pvalue) if only1 + only2 else NAN
     n = len(matched)
-    difference = (only2 - only1) / n if n else NAN
+    # per pair: +1 only System 2 levels off, −1 only System 1, 0 both or neither
+    per_pair = describe([float(levels_off(a, after)) - levels_off(b, after) for a, b in matched])
+    difference = per_pair.mean
     if not n:
         verdict = verdicts.NOT_MEASURED
     elif all(v == verdicts.REPRODUCED for v in per_system.values()):
@@ -450,8 +453,8 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
             measure=f"difference of the fractions with no collision after {after} iterations",
             n=n,
             statistic=difference,
-            ci_low=NAN,
-            ci_high=NAN,
+            ci_low=per_pair.ci_low,
+            ci_high=per_pair.ci_high,
             test="exact McNemar (seed-matched pairs)",
             p=p,
             paper="System 2 levels off, System 1 never",

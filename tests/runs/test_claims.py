@@ -322,6 +322,7 @@ def test_c5_reproduced_when_system2_levels_off_and_system1_does_not():
     assert (two.systems, two.statistic, two.verdict) == ("system2", 1.0, verdicts.REPRODUCED)
     assert (one.ci_low, one.ci_high) == pytest.approx(wilson_by_hand(0, 10))
     assert both.statistic == 1.0 and both.p == pytest.approx(2 / 2**10)
+    assert (both.ci_low, both.ci_high) == (1.0, 1.0)  # every pair +1
     assert both.verdict == verdicts.REPRODUCED
 
 
