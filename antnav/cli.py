@@ -87,7 +87,7 @@ def _run_spec(args, overrides, world_config):
 def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
     """Run ``spec`` alone, write its files and figures into ``out_dir``; returns the summary."""
     from antnav.runs import run_batch
-    from antnav.runs.figures import world_drawing
+    from antnav.runs.drawing import world_drawing
     from antnav.runs.layout import WORLD_JSON
     from antnav.runs.report import run_figures
     from antnav.runs.results import atomic_write_text, read_summary, write_run

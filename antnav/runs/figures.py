@@ -4,6 +4,10 @@ Visual key (the paper's): repulsive objects blue, attractive objects yellow, the
 trajectory black, collisions small green circles, captures red circles (Figs. 1, 5,
 7, 9, 11); learning evolution: cumulative collisions blue, captures yellow, monotony
 events vertical lines (Figs. 6, 8, 10, 12).
+
+Drawn with matplotlib's object-oriented API (``matplotlib.figure.Figure``, saved by the Agg
+canvas), never pyplot: importing this module or drawing a figure leaves the user's
+matplotlib backend and pyplot's figure list untouched.
 """
 
 from __future__ import annotations
@@ -11,12 +15,8 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only; never needs a display
-
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
@@ -34,10 +34,10 @@ SYSTEM_STYLES = {"system0": ":", "system1": "--", "system2": "-"}
 
 
 def save_figure(fig: Figure, path: Path, dpi: int = 120) -> Path:
-    """Save a figure as PNG atomically and free it."""
+    """Save a figure as PNG atomically (Agg, whatever the user's backend)."""
     buffer = io.BytesIO()
+    FigureCanvasAgg(fig)  # attaches itself: PNG by Agg, whatever the user's backend
     fig.savefig(buffer, format="png", dpi=dpi)
-    plt.close(fig)
     atomic_write_bytes(Path(path), buffer.getvalue())
     return Path(path)
 
@@ -46,7 +46,7 @@ def draw_world(ax, world: dict) -> None:
     """Draw a world from above: repulsive footprints blue, attractive yellow.
 
     world: {"bounds": [xmin, xmax, ymin, ymax] u, "objects": [{"name", "cls",
-    "footprint": [[x, y], ...] u}, ...]} (see :func:`world_drawing`).
+    "footprint": [[x, y], ...] u}, ...]} (see :func:`antnav.runs.drawing.world_drawing`).
     """
     for obj in world["objects"]:
         colour = REPULSIVE if obj["cls"] == "repulsive" else ATTRACTIVE
@@ -67,22 +67,6 @@ def draw_world(ax, world: dict) -> None:
     ax.set_ylabel("y (u)")
 
 
-def world_drawing(world_spec) -> dict:
-    """The JSON-ready drawing of an antnav.world.WorldSpec: bounds and object footprints."""
-    return {
-        "name": world_spec.name,
-        "bounds": [float(b) for b in world_spec.bounds],
-        "objects": [
-            {
-                "name": obj.name,
-                "cls": obj.cls,
-                "footprint": np.asarray(obj.footprint, dtype=float).tolist(),
-            }
-            for obj in world_spec.objects
-        ],
-    }
-
-
 def trajectory_figure(
     path: Path,
     world: dict,
@@ -97,7 +81,8 @@ def trajectory_figure(
     last: draw only the last ``last`` iterations (the paper shows the learned behaviour);
     None draws the whole run.
     """
-    fig, ax = plt.subplots(figsize=(6.0, 6.0), layout="constrained")
+    fig = Figure(figsize=(6.0, 6.0), layout="constrained")
+    ax = fig.subplots()
     draw_world(ax, world)
     first = 0 if last is None else max(0, len(poses) - 1 - last)
     draw_trajectory(ax, poses, events, first)
@@ -136,7 +121,8 @@ def cumulative(events: EventTable, kind: str, grid: np.ndarray) -> np.ndarray:
 def learning_figure(path: Path, events: EventTable, iterations: int, title: str = "") -> Path:
     """Learning evolution: cumulative collisions (blue) and captures (yellow) against
     iterations, monotony events as vertical lines (paper Figs. 6, 8, 10, 12)."""
-    fig, ax = plt.subplots(figsize=(7.0, 4.0), layout="constrained")
+    fig = Figure(figsize=(7.0, 4.0), layout="constrained")
+    ax = fig.subplots()
     draw_learning(ax, events, iterations)
     if title:
         ax.set_title(title, fontsize="medium")
@@ -173,7 +159,8 @@ def suite_curves_figure(
 
     curves: system -> {"collision": (runs, len(grid)), "capture": (runs, len(grid))}.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2), layout="constrained")
+    fig = Figure(figsize=(10.0, 4.2), layout="constrained")
+    axes = fig.subplots(1, 2)
     for ax, (kind, colour) in zip(
         axes, (("collision", REPULSIVE), ("capture", ATTRACTIVE)), strict=True
     ):

@@ -24,7 +24,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from antnav.runs import backends
-from antnav.runs.figures import world_drawing
+from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.results import atomic_write_text, is_done, write_run
 from antnav.runs.spec import RunResult

@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-import matplotlib
-
-matplotlib.use("Agg")
-
 import matplotlib.colors as mcolors
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from antnav.runs import figures
 from antnav.runs.results import read_events, write_run
@@ -34,7 +30,7 @@ def same_colour(a, b) -> bool:
 
 def test_world_and_trajectory_in_the_papers_key(tmp_path, events, make_result):
     table = saved_events(tmp_path, events, make_result)
-    fig, ax = plt.subplots()
+    ax = Figure().subplots()
     figures.draw_world(ax, WORLD)
     faces = [p.get_facecolor() for p in ax.patches]
     assert same_colour(faces[0], "tab:blue") and same_colour(faces[1], "gold")
@@ -48,12 +44,11 @@ def test_world_and_trajectory_in_the_papers_key(tmp_path, events, make_result):
     assert same_colour(captures.get_edgecolor()[0], "red")
     np.testing.assert_array_equal(collisions.get_offsets(), [[0.1, -0.2], [3.0, 4.0]])
     np.testing.assert_array_equal(captures.get_offsets(), [[1 / 3, 2.0]])
-    plt.close(fig)
 
 
 def test_learning_evolution_counts_and_monotony_lines(tmp_path, events, make_result):
     table = saved_events(tmp_path, events, make_result)
-    fig, ax = plt.subplots()
+    ax = Figure().subplots()
     figures.draw_learning(ax, table, iterations=10)
     curves = {line.get_label().split(" ")[0]: line for line in ax.lines if len(line.get_xdata())}
     # collisions at iterations 2 and 9; a capture at 4; a monotony event at 7
@@ -69,7 +64,6 @@ def test_learning_evolution_counts_and_monotony_lines(tmp_path, events, make_res
         if len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1]
     ]
     assert [line.get_xdata()[0] for line in vertical] == [7]
-    plt.close(fig)
 
 
 def test_figure_files_are_pngs(tmp_path, events, make_result):
