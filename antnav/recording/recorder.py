@@ -58,9 +58,8 @@ def _run_sensor_range(spec) -> float:
     """R in u of the run ``spec`` (its world_config overrides, MODEL R3)."""
     from antnav.world import WorldConfig
 
-    overrides = getattr(spec, "world_config", None) or {}
     try:
-        return float(WorldConfig.from_dict(overrides).sensor_range)
+        return float(WorldConfig.from_dict(spec.world_config).sensor_range)
     except ValueError as err:
         raise RecordingError(f"recording: the run's world_config: {err}") from None
 
@@ -174,7 +173,10 @@ class Recorder:
     # -- the observer protocol ------------------------------------------------------------
 
     def begin(self, specs, world_spec, brain) -> None:
-        """Open the recording, send the blueprint and the world's static geometry."""
+        """Open the recording, send the blueprint and the world's static geometry.
+
+        specs: the batch's RunSpec (antnav.runs.spec); world_spec: its antnav.world.WorldSpec.
+        """
         if self._stream is not None:
             raise RecordingError(f"recording {self.target}: begin() called twice")
         if self.run_index >= len(specs):
@@ -268,8 +270,7 @@ class Recorder:
         self.flush()
         with self._failures("finish"):
             counts = {k: int(v) for k, v in result.counts.items()}
-            if counts:
-                self._stream.send_property("summary", rr.AnyValues(**counts))
+            self._stream.send_property("summary", rr.AnyValues(**counts))
             self._stream.flush(timeout_sec=120.0)
             self._stream.disconnect()
         self._stream = None
@@ -277,7 +278,7 @@ class Recorder:
             raise RecordingError(f"recording {self.path} was not written (no file after closing)")
         seen = {_COUNT_KEYS[k]: v for k, v in self._counts.items()}
         for key, value in seen.items():
-            if key in result.counts and int(result.counts[key]) != value:
+            if int(result.counts[key]) != value:
                 raise RecordingError(
                     f"recording {self.target}: it saw {value} {key} but the run reports "
                     f"{result.counts[key]}"
@@ -433,11 +434,8 @@ class Recorder:
 
     def _spec_values(self) -> dict:
         spec = self._spec
-        values = {
-            key: getattr(spec, key)
-            for key in ("world", "system", "drive", "seed", "start", "iterations")
-            if hasattr(spec, key)
-        }
+        keys = ("world", "system", "drive", "seed", "start", "iterations")
+        values = {key: getattr(spec, key) for key in keys}
         values["record_every"] = self.every
         return {k: (v if isinstance(v, (int, float, str)) else str(v)) for k, v in values.items()}
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from antnav.brain import make_brain
 
@@ -49,6 +50,7 @@ def schedule(rng):
     return idx
 
 
+@pytest.mark.slow  # about a minute: CI runs it, `pytest -m "not slow"` skips it
 def test_150000_iterations_stay_finite_and_bounded():
     rng = np.random.default_rng(2006)
     free, touch = pools(rng)

@@ -1,64 +1,61 @@
-"""Stand-ins shaped exactly as the world, brain and runs contracts say (docs/ARCHITECTURE.md).
+"""A scripted batch for the Recorder, without MuJoCo: a robot driving a known path in a
+square world, with known events and a brain snapshot of known values.
 
-They let the Recorder be tested without MuJoCo: a robot driving a known path
-in a square world, with known events and a brain snapshot of known values.
+The data the recorder is handed are the real classes (RunSpec, RunResult, WorldSpec,
+WorldObject, Event, BrainSnapshot); only the simulation and the brain are scripted stand-ins
+(FakeSim, FakeBrain), shaped as docs/ARCHITECTURE.md says.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from antnav.brain import ROW_BARS, ROW_SCALARS, BrainSnapshot
-from antnav.world import Event
+from antnav.runs.spec import RunResult, RunSpec, count_events
+from antnav.world import Event, WorldObject, WorldSpec
 
 N_SENSORS = 67
 Q, L = 22, 12
 
 
-@dataclass(frozen=True)
-class FakeObject:
-    name: str
-    cls: str
-    footprint: np.ndarray
-    rgba: tuple
-
-
 def square(cx, cy, half):
-    return np.array(
-        [
-            [cx - half, cy - half],
-            [cx + half, cy - half],
-            [cx + half, cy + half],
-            [cx - half, cy + half],
-        ]
+    """A closed square footprint (first point repeated last, as WorldObject says), u."""
+    corners = [(cx - half, cy - half), (cx + half, cy - half), (cx + half, cy + half)]
+    return np.array([*corners, (cx - half, cy + half), (cx - half, cy - half)])
+
+
+WALL = np.array([[-20, 19.5], [20, 19.5], [20, 20], [-20, 20], [-20, 19.5]])
+BLUE, YELLOW = (0.0, 0.0, 1.0, 1.0), (1.0, 1.0, 0.0, 1.0)
+
+
+def fake_world() -> WorldSpec:
+    """A 40 u square world: a north wall, a block and two targets."""
+    return WorldSpec(
+        name="fake",
+        path=Path("fake.xml"),
+        starts=[(0.0, 0.0, 0.0)] * 3,
+        objects=[
+            WorldObject("wall_north", "repulsive", WALL, BLUE),
+            WorldObject("block", "repulsive", square(5.0, 5.0, 1.0), BLUE),
+            WorldObject("target_a", "attractive", square(-10.0, 10.0, 1.0), YELLOW),
+            WorldObject("target_b", "attractive", square(10.0, -10.0, 1.0), YELLOW),
+        ],
+        bounds=(-20.0, 20.0, -20.0, 20.0),
     )
 
 
-WALL = np.array([[-20, 19.5], [20, 19.5], [20, 20], [-20, 20]])
+def run_spec(seed=0, iterations=100, world_config=None) -> RunSpec:
+    """A System 2 run of the fake world."""
+    return RunSpec("fake", "system2", "kinematic", seed, 0, iterations, {}, world_config or {})
 
 
-@dataclass
-class FakeWorldSpec:
-    name: str = "fake"
-    path: Path = Path("fake.xml")
-    starts: list = field(default_factory=lambda: [(0.0, 0.0, 0.0)] * 3)
-    bounds: tuple = (-20.0, 20.0, -20.0, 20.0)
-    objects: list = field(
-        default_factory=lambda: [
-            FakeObject(
-                "wall_north",
-                "repulsive",
-                np.array([[-20, 19.5], [20, 19.5], [20, 20], [-20, 20]]),
-                (0, 0, 1, 1),
-            ),
-            FakeObject("block", "repulsive", square(5.0, 5.0, 1.0), (0, 0, 1, 1)),
-            FakeObject("target_a", "attractive", square(-10.0, 10.0, 1.0), (1, 1, 0, 1)),
-            FakeObject("target_b", "attractive", square(10.0, -10.0, 1.0), (1, 1, 0, 1)),
-        ]
-    )
+def run_result(spec: RunSpec, events=()) -> RunResult:
+    """What run_batch would return for ``spec`` with these events (poses not recorded)."""
+    events = list(events)
+    poses = np.zeros((spec.iterations + 1, 3))
+    return RunResult(spec, events, poses, count_events(events), wall_seconds=1.0, config={})
 
 
 class FakeSim:
@@ -127,24 +124,6 @@ class FakeBrain:
         )
 
 
-@dataclass
-class FakeResult:
-    spec: object
-    counts: dict
-    events: list
-
-
-@dataclass(frozen=True)
-class FakeSpec:
-    world: str = "fake"
-    system: str = "system2"
-    drive: str = "kinematic"
-    seed: int = 0
-    start: int = 0
-    iterations: int = 100
-    overrides: dict = field(default_factory=dict)
-
-
 def scripted_events(n, b):
     """Run b's events at iteration n: a collision every 7th iteration, a capture every 30th
     (run 1 has none), a monotony event at 50."""
@@ -173,12 +152,12 @@ def obs_of(batch):
 
 def drive(recorder, iterations=100, batch=2, on_brain=None):
     """Step a fake batch through the observer protocol as run_batch does; the results."""
-    specs = [FakeSpec(seed=b, iterations=iterations) for b in range(batch)]
+    specs = [run_spec(seed=b, iterations=iterations) for b in range(batch)]
     sims = [FakeSim(x0=float(b)) for b in range(batch)]
     brain = FakeBrain(batch)
     if on_brain is not None:
         on_brain(brain)
-    world = FakeWorldSpec()
+    world = fake_world()
     recorder.begin(specs, world, brain)
     all_events = [[] for _ in range(batch)]
     for n in range(iterations):
@@ -194,12 +173,6 @@ def drive(recorder, iterations=100, batch=2, on_brain=None):
         recorder.iteration(n, sims, obs, np.full(batch, 1.5), brain, new)
         for sim in sims:
             sim.iteration += 1
-    keys = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
-    results = []
-    for b in range(batch):
-        counts = dict.fromkeys(keys.values(), 0)
-        for e in all_events[b]:
-            counts[keys[e.kind]] += 1
-        results.append(FakeResult(specs[b], counts, all_events[b]))
+    results = [run_result(spec, events) for spec, events in zip(specs, all_events, strict=True)]
     recorder.end(results)
     return results

@@ -12,8 +12,9 @@ import rerun as rr
 
 from antnav.recording import Recorder, RecordingError
 from antnav.recording.sinks import grpc_address
+from antnav.world import Event
 
-from .fakes import FakeBrain, FakeSim, FakeSpec, FakeWorldSpec, drive, obs_of
+from .fakes import FakeBrain, FakeSim, drive, fake_world, obs_of, run_result, run_spec
 
 
 def test_a_path_under_a_file_fails_the_check_naming_it(tmp_path):
@@ -51,7 +52,7 @@ def test_a_write_failure_mid_run_raises_from_the_iteration(tmp_path, monkeypatch
     path = tmp_path / "run.rrd"
     recorder = Recorder(path=path, flush_every=8)
     sims, brain = [FakeSim()], FakeBrain(1)
-    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    recorder.begin([run_spec()], fake_world(), brain)
 
     def full_disk(*args, **kwargs):
         raise RuntimeError("Failed to write: No space left on device (os error 28)")
@@ -66,10 +67,10 @@ def test_a_recording_gone_before_the_end_is_an_error(tmp_path):
     path = tmp_path / "run.rrd"
     recorder = Recorder(path=path)
     sims, brain = [FakeSim()], FakeBrain(1)
-    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    recorder.begin([run_spec()], fake_world(), brain)
     recorder.iteration(0, sims, obs_of(1), np.zeros(1), brain, [[]])
     path.unlink()  # e.g. a cleanup job removed the run directory's file
-    result = type("R", (), {"counts": {"collisions": 0, "captures": 0, "monotonies": 0}})()
+    result = run_result(run_spec())
     with pytest.raises(RecordingError, match="was not written"):
         recorder.end([result])
 
@@ -77,9 +78,10 @@ def test_a_recording_gone_before_the_end_is_an_error(tmp_path):
 def test_counts_that_disagree_with_the_run_are_an_error(tmp_path):
     recorder = Recorder(path=tmp_path / "run.rrd")
     sims, brain = [FakeSim()], FakeBrain(1)
-    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    recorder.begin([run_spec()], fake_world(), brain)
     recorder.iteration(0, sims, obs_of(1), np.zeros(1), brain, [[]])
-    result = type("R", (), {"counts": {"collisions": 3, "captures": 0, "monotonies": 0}})()
+    wall = Event(0, "collision", 0.0, 0.0, "wall_north")
+    result = run_result(run_spec(), [wall] * 3)  # a run with 3 collisions the recorder never saw
     with pytest.raises(RecordingError, match="saw 0 collisions but the run reports 3"):
         recorder.end([result])
 

@@ -11,7 +11,7 @@ from antnav.recording import Recorder, RecordingError, palette
 from antnav.recording import entities as ent
 from antnav.recording.readback import read_recording
 
-from .fakes import FakeBrain, FakeSim, FakeSpec, FakeWorldSpec, drive, obs_of
+from .fakes import FakeBrain, FakeSim, drive, fake_world, obs_of, run_result, run_spec
 
 
 def _read(path):
@@ -137,7 +137,7 @@ def test_a_crash_leaves_a_readable_file_up_to_the_last_flush(tmp_path):
     path = tmp_path / "run.rrd"
     recorder = Recorder(path=path, flush_every=16)
     sims, brain = [FakeSim()], FakeBrain(1)
-    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    recorder.begin([run_spec()], fake_world(), brain)
     for n in range(50):
         recorder.iteration(n, sims, obs_of(1), np.zeros(1), brain, [[]])
         sims[0].iteration += 1
@@ -203,7 +203,7 @@ def test_buffers_are_also_sent_after_flush_seconds(tmp_path, monkeypatch):
     path = tmp_path / "run.rrd"
     recorder = Recorder(path=path, flush_every=1000, flush_seconds=2.0)
     sims, brain = [FakeSim()], FakeBrain(1)
-    recorder.begin([FakeSpec()], FakeWorldSpec(), brain)
+    recorder.begin([run_spec()], fake_world(), brain)
     for n in range(30):
         clock[0] = 0.1 * n  # 0.1 s per iteration: a send every 2 s, i.e. every 20 iterations
         recorder.iteration(n, sims, obs_of(1), np.zeros(1), brain, [[]])
@@ -215,16 +215,13 @@ def test_buffers_are_also_sent_after_flush_seconds(tmp_path, monkeypatch):
 
 
 def test_rays_that_hit_nothing_reach_the_runs_sensor_range(tmp_path):
-    import dataclasses
-
     path = tmp_path / "run.rrd"
     recorder = Recorder(path=path)
     sims, brain = [FakeSim()], FakeBrain(1)
-    spec = dataclasses.replace(FakeSpec(), iterations=1)
-    object.__setattr__(spec, "world_config", {"sensor_range": 5.0})  # a suite's [world] override
-    recorder.begin([spec], FakeWorldSpec(), brain)
+    spec = run_spec(iterations=1, world_config={"sensor_range": 5.0})  # a suite's override
+    recorder.begin([spec], fake_world(), brain)
     recorder.iteration(0, sims, obs_of(1), np.zeros(1), brain, [[]])
-    recorder.end([type("R", (), {"counts": {}})()])
+    recorder.end([run_result(spec)])
     strips = _read(path)[ent.RAYS].columns["LineStrips2D:strips"][0]
     start, end = np.array(strips[0])
     assert np.linalg.norm(end - start) == pytest.approx(5.0, abs=1e-5)  # nothing seen: R long

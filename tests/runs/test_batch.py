@@ -12,17 +12,32 @@ import antnav.world
 from antnav.runs import RunSpec, run_batch
 from antnav.world import load_world
 
-N = 120
+#: Long enough for collisions, captures and, with λ(0) lowered to 100 quiet iterations,
+#: monotony events in every run; and for runs 0 and 1 (same start, seeds 0 and 3) to part
+#: (System 2's runs of the empty world do at iteration 954), so a mix-up shows.
+N = 1200
+LAMBDA0 = 100.0
 
 
-def spec(seed, start, system="system1", iterations=N, **overrides):
+def spec(seed, start, system="system2", iterations=N, **overrides):
     return RunSpec("empty", system, "kinematic", seed, start, iterations, overrides)
 
 
 @pytest.fixture(scope="module")
 def batch():
-    specs = [spec(5, 0), spec(6, 1), spec(7, 2)]
+    specs = [spec(0, 0, lambda0=LAMBDA0), spec(3, 0, lambda0=LAMBDA0), spec(7, 2, lambda0=LAMBDA0)]
     return specs, run_batch(specs)
+
+
+def test_the_batch_holds_every_kind_of_event_and_runs_that_differ(batch):
+    # The comparisons below are only worth something if the runs have events of every kind
+    # and cannot be mistaken for one another.
+    _, results = batch
+    for result in results:
+        assert result.counts["collisions"] >= 3 and result.counts["monotonies"] >= 1
+    assert sum(r.counts["captures"] for r in results) >= 3
+    assert not np.array_equal(results[0].poses, results[1].poses)
+    assert results[0].events != results[1].events
 
 
 def same_run(a, b):
@@ -69,7 +84,8 @@ def test_counts_are_the_events_by_kind(batch):
         iterations = [e.iteration for e in result.events]
         assert iterations == sorted(iterations) and all(0 <= n < N for n in iterations)
         assert result.error is None and result.batch_size == 3
-        assert result.config["brain"]["proud_neurons"] is True  # system1's full config is kept
+        assert result.config["brain"]["proud_neurons"] is True  # system2's full config is kept
+        assert result.config["brain"]["lambda0"] == LAMBDA0
         assert result.config["world"]["speed"] == 0.28
 
 
@@ -137,19 +153,19 @@ def test_a_failing_run_ends_alone(batch, monkeypatch):
 
     def build(world_spec, drive, start, config):
         sim = Failing(world_spec, drive=drive, start=start, config=config)
-        sim._failing = start == 1
+        sim._failing = start == 2
         return sim
 
     monkeypatch.setattr(antnav.world, "Simulation", build)
     out = run_batch(specs)
-    assert "motor on fire" in out[1].error and "iteration 50" in out[1].error
+    assert "motor on fire" in out[2].error and "iteration 50" in out[2].error
     same_run(out[0], results[0])
-    same_run(out[2], results[2])
+    same_run(out[1], results[1])
 
 
 def test_specs_of_a_batch_must_match():
     with pytest.raises(ValueError, match="differs from spec 0"):
-        run_batch([spec(1, 0), spec(2, 0, system="system2")])
+        run_batch([spec(1, 0), spec(2, 0, system="system1")])
     with pytest.raises(ValueError, match="no run specs"):
         run_batch([])
 
@@ -165,9 +181,12 @@ def test_bad_spec_values_are_named():
 
 def test_a_batch_larger_than_any_internal_chunk_equals_its_runs_alone():
     # Table I steps batches of 15: B must not matter, whatever B is (11: prime, > 8).
-    specs = [spec(seed, seed % 3, system="system2", iterations=40) for seed in range(11)]
+    specs = [spec(seed, seed % 3, iterations=400, lambda0=LAMBDA0) for seed in range(11)]
     results = run_batch(specs)
     assert all(r.error is None for r in results), results[0].error
+    for b in (0, 7, 8, 10):  # the runs compared have collisions and a monotony event...
+        assert results[b].counts["collisions"] and results[b].counts["monotonies"]
+    assert results[7].counts["captures"] and results[8].counts["captures"]  # ...and captures
     for b in (0, 7, 8, 10):
         (alone,) = run_batch([specs[b]])
         same_run(results[b], alone)

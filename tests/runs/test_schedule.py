@@ -29,6 +29,12 @@ iterations = {iterations}
 seed = 11
 batch_size = {batch_size}
 
+# λ(0) lowered from 2300 to 100 quiet iterations: monotony events within a short run.
+[overrides.system1]
+lambda0 = 100.0
+[overrides.system2]
+lambda0 = 100.0
+
 [reference]
 source = "made up"
 [reference.system1]
@@ -37,7 +43,11 @@ captures = 1
 """
 
 
-def tiny(tmp_path, iterations=80, batch_size=3, name="tiny.toml"):
+#: Long enough for every run to collide and have a monotony event, and for captures.
+ITERATIONS = 1200
+
+
+def tiny(tmp_path, iterations=ITERATIONS, batch_size=3, name="tiny.toml"):
     path = tmp_path / name
     path.write_text(TINY.format(iterations=iterations, batch_size=batch_size))
     return path
@@ -79,7 +89,17 @@ def test_suite_writes_every_run(serial):
     assert json.loads((out / "suite.json").read_text())["seeds"] == [11, 12, 13]
     assert (out / "empty" / "world.json").is_file()
     session = json.loads((out / "sessions.jsonl").read_text().splitlines()[-1])
-    assert session["runs_finished"] == 6 and session["robot_iterations"] == 6 * 80
+    assert session["runs_finished"] == 6 and session["robot_iterations"] == 6 * ITERATIONS
+
+
+def test_the_runs_compared_hold_every_kind_of_event(serial):
+    # What the comparisons of files below are worth: runs with collisions, captures and
+    # monotony events, not quiet starts.
+    out, _ = serial
+    runs = sorted(out.glob("empty/*/run_*"))
+    counts = [read_summary(run) for run in runs]
+    assert all(c["collisions"] >= 3 and c["monotonies"] >= 1 for c in counts), counts
+    assert sum(c["captures"] for c in counts) >= 3, counts
 
 
 def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
@@ -96,7 +116,9 @@ def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     with pytest.raises(SuiteStateError, match="--resume"):
         run_suite(load_suite(tiny(tmp_path)), out, workers=1)
     with pytest.raises(SuiteStateError, match=r"different suite.*iterations"):
-        run_suite(load_suite(tiny(tmp_path, iterations=81)), out, workers=1, resume=True)
+        run_suite(
+            load_suite(tiny(tmp_path, iterations=ITERATIONS + 1)), out, workers=1, resume=True
+        )
     again = run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
     assert again.finished == 0 and again.skipped == 6
 
