@@ -1,6 +1,6 @@
-"""Brain step cost per robot-iteration, System 2, on one core (issue 3).
+"""Brain step cost per robot-iteration, System 2, on one core.
 
-Prints µs per robot-iteration at B = 1 and B = 32 against the issue's targets (60 µs and
+Prints µs per robot-iteration at B = 1 and B = 32 against the project's targets (60 µs and
 8 µs), with two baselines measured in the same run: the same 32 robots stepped as 32
 single-run brains (what batching saves) and the cost of one trivial numpy call (the unit
 that dominates at B = 1). Timings are CPU time of this process (others' load on a shared

@@ -11,8 +11,8 @@ programs on a shared machine only ever slow a run down):
 - the two MuJoCo calls the kinematic step is built on (``mj_multiRay`` for 67 rays,
   ``mj_collision``), for the record.
 
-Prints iterations per second and the ratio step time / mj_forward time. Targets (issue 2):
-kinematic ≥ 30 000 it/s and ≤ 2.5× the bare mj_forward time.
+Prints iterations per second and the ratio step time / mj_forward time. The project's
+targets: kinematic ≥ 30 000 it/s and ≤ 2.5× the bare mj_forward time.
 
     python bench/bench_world.py                  # 20 000 iterations, 3 repeats, all worlds
     python bench/bench_world.py --iterations 5000 --repeat 5 --world risky

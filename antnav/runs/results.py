@@ -26,7 +26,7 @@ TRAJECTORY = "trajectory.npz"
 ERROR = "error.txt"
 EVENT_COLUMNS = ("iteration", "kind", "x", "y", "object")
 
-#: Keys every summary.json holds (the issue's list, and what the report reads).
+#: Keys every summary.json holds (what the report reads).
 SUMMARY_KEYS = (
     "world",
     "system",

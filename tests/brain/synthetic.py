@@ -1,4 +1,4 @@
-"""Synthetic sensor input for the brain's tests: no world, only arrays (issue 3)."""
+"""Synthetic sensor input for the brain's tests: no world, only arrays."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""B runs in lockstep give bit for bit what B single runs give (issue 3)."""
+"""B runs in lockstep give bit for bit what B single runs give."""
 
 from __future__ import annotations
 
