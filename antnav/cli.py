@@ -23,7 +23,14 @@ DEMO_SEED = 1
 
 
 class UsageError(Exception):
-    """Bad input from the command line; the message names the flag and value."""
+    """Bad input from the command line; the message names the flag and value.
+
+    ``key``: the flag, config key or path at fault, when there is one.
+    """
+
+    def __init__(self, message: str, key: str | None = None):
+        self.key = key
+        super().__init__(message)
 
 
 class RunFailed(Exception):
@@ -49,14 +56,16 @@ def parse_set(items: list[str], flag: str = "--set") -> dict:
 
 def _run_spec(args, overrides, world_config):
     from antnav.runs import RunSpec
-    from antnav.runs.suite import check_overrides, check_world_config
+    from antnav.runs.suite import validate_overrides, validate_world_config
 
-    problem = check_overrides(args.system, overrides)
-    if problem is not None:
-        raise UsageError(f"--set {problem}")
-    problem = check_world_config(world_config)
-    if problem is not None:
-        raise UsageError(f"--world-set {problem}")
+    try:
+        validate_overrides(args.system, overrides)
+    except ValueError as error:
+        raise UsageError(f"--set {error.key}: {error}", key=error.key) from None
+    try:
+        validate_world_config(world_config)
+    except ValueError as error:
+        raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
     world = args.world
     if world.endswith(".xml") or "/" in world:
         world = str(Path(world).resolve())

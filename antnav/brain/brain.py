@@ -10,7 +10,7 @@ Learning and the monotony module run only on the iterations where their events h
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
@@ -118,13 +118,17 @@ class Brain:
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
         if not isinstance(config, BrainConfig):
-            raise ConfigError(f"config must be a BrainConfig, got {type(config).__name__}")
-        seeds = list(seeds)
+            raise ConfigError(
+                f"config must be a BrainConfig, got {type(config).__name__}", key="config"
+            )
+        seeds = _seed_list(seeds)
         if not seeds:
-            raise ConfigError("seeds: need at least one seed (one per run)")
+            raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
         for i, s in enumerate(seeds):
             if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
-                raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer")
+                raise ConfigError(
+                    f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds"
+                )
         self.config = config
         self.seeds = tuple(int(s) for s in seeds)
         self.batch = b = len(seeds)
@@ -380,6 +384,9 @@ class Brain:
                     f"observation needs the key {key!r} (a mapping with {OBSERVATION_KEYS}), "
                     f"got {type(observation).__name__}"
                 ) from None
+            if np.iscomplexobj(a):
+                # numpy would drop the imaginary part with only a warning.
+                raise ObservationError(f"observation[{key!r}] is complex, expected real numbers")
             shape = a.shape if isinstance(a, np.ndarray) else np.shape(a)
             if shape != self._shape and not (self.batch == 1 and shape == (N_SENSORS,)):
                 want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
@@ -571,6 +578,17 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return view
 
 
+def _seed_list(seeds) -> list:
+    """``seeds`` as a list, or ConfigError when it is not a sequence of seeds (MODEL R10)."""
+    if isinstance(seeds, str | bytes) or not isinstance(seeds, Iterable):
+        raise ConfigError(
+            f"seeds = {seeds!r}: must be a sequence of non-negative integers, one per run "
+            f"(e.g. seeds=[{seeds!r}] for one run)",
+            key="seeds",
+        )
+    return list(seeds)
+
+
 def make_brain(
     system: str = "system2",
     batch: int | None = None,
@@ -582,11 +600,14 @@ def make_brain(
     batch: B (default: len(seeds), or 1); seeds: one int per run (default 0 … B−1);
     overrides: :class:`BrainConfig` field names; an unknown name raises ConfigError.
     """
+    if batch is not None and (isinstance(batch, bool) or not isinstance(batch, int) or batch < 1):
+        raise ConfigError(f"batch = {batch!r}: must be a positive integer", key="batch")
     if seeds is None:
-        b = 1 if batch is None else batch
-        if isinstance(b, bool) or not isinstance(b, int) or b < 1:
-            raise ConfigError(f"batch = {batch!r}: must be a positive integer")
-        seeds = list(range(b))
-    elif batch is not None and batch != len(seeds):
-        raise ConfigError(f"batch = {batch!r} but {len(seeds)} seeds given; need one per run")
+        seeds = list(range(1 if batch is None else batch))
+    else:
+        seeds = _seed_list(seeds)
+        if batch is not None and batch != len(seeds):
+            raise ConfigError(
+                f"batch = {batch!r} but {len(seeds)} seeds given; need one per run", key="batch"
+            )
     return Brain(preset(system, **overrides), seeds)

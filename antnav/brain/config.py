@@ -10,13 +10,27 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from typing import Any
 
 __all__ = ["PRESETS", "BrainConfig", "ConfigError", "preset"]
 
 
 class ConfigError(ValueError):
-    """A brain configuration value or key is invalid; the message names the field."""
+    """A brain configuration value or key is invalid; the message names the field.
+
+    ``key``: the offending field (or argument) name, None when no single key is at fault.
+    """
+
+    def __init__(self, message: str, key: str | None = None):
+        self.key = key
+        super().__init__(message)
+
+
+#: The actuator's Gaussian G divides by 2σ² (MODEL R18): σ must keep 2σ² a normal,
+#: finite float, or the kernel is 0/0 (σ → 0) or overflows (σ → ∞).
+_WIDTH_MIN = math.sqrt(sys.float_info.min / 2.0)
+_WIDTH_MAX = math.sqrt(sys.float_info.max / 2.0)
 
 
 def _f(default, tag: str, lo=None, hi=None, lo_open=False, meaning: str = ""):
@@ -155,11 +169,19 @@ class BrainConfig:
             if getattr(self, low) > getattr(self, high):
                 raise ConfigError(
                     f"BrainConfig.{low} = {getattr(self, low)!r} exceeds "
-                    f"BrainConfig.{high} = {getattr(self, high)!r}; bounds are reversed"
+                    f"BrainConfig.{high} = {getattr(self, high)!r}; bounds are reversed",
+                    key=low,
                 )
         if self.gamma > 1.0:
             # u_j <= γ keeps the PI output a product of two values in [0, 1].
-            raise ConfigError(f"BrainConfig.gamma = {self.gamma!r}: must be <= 1")
+            raise ConfigError(f"BrainConfig.gamma = {self.gamma!r}: must be <= 1", key="gamma")
+        if not _WIDTH_MIN <= self.actuator_width <= _WIDTH_MAX:
+            raise ConfigError(
+                f"BrainConfig.actuator_width = {self.actuator_width!r}: must be in "
+                f"[{_WIDTH_MIN:.3g}, {_WIDTH_MAX:.3g}] degrees, so that 2σ² neither underflows "
+                "to 0 nor overflows",
+                key="actuator_width",
+            )
 
     def to_dict(self) -> dict[str, Any]:
         """Every field by name, as plain Python values (for summary.json)."""
@@ -180,7 +202,8 @@ class BrainConfig:
         unknown = sorted(set(overrides) - known)
         if unknown:
             raise ConfigError(
-                f"unknown BrainConfig field(s) {unknown}; known fields: {sorted(known)}"
+                f"unknown BrainConfig field(s) {unknown}; known fields: {sorted(known)}",
+                key=unknown[0],
             )
         return dataclasses.replace(self, **overrides)
 
@@ -191,27 +214,27 @@ def _checked(fld: dataclasses.Field, value: Any) -> Any:
     meta = fld.metadata
     if fld.type in ("bool", bool):
         if not isinstance(value, bool):
-            raise ConfigError(f"{name} = {value!r}: must be true or false")
+            raise ConfigError(f"{name} = {value!r}: must be true or false", key=fld.name)
         return value
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ConfigError(f"{name} = {value!r}: must be a number")
+        raise ConfigError(f"{name} = {value!r}: must be a number", key=fld.name)
     if fld.type in ("int", int):
         if isinstance(value, float):
             if not value.is_integer():
-                raise ConfigError(f"{name} = {value!r}: must be an integer")
+                raise ConfigError(f"{name} = {value!r}: must be an integer", key=fld.name)
             value = int(value)
     else:
         value = float(value)
         if not math.isfinite(value):
-            raise ConfigError(f"{name} = {value!r}: must be finite")
+            raise ConfigError(f"{name} = {value!r}: must be finite", key=fld.name)
     lo, hi = meta.get("lo"), meta.get("hi")
     if lo is not None:
         if meta.get("lo_open") and not value > lo:
-            raise ConfigError(f"{name} = {value!r}: must be > {lo}")
+            raise ConfigError(f"{name} = {value!r}: must be > {lo}", key=fld.name)
         if value < lo:
-            raise ConfigError(f"{name} = {value!r}: must be >= {lo}")
+            raise ConfigError(f"{name} = {value!r}: must be >= {lo}", key=fld.name)
     if hi is not None and value > hi:
-        raise ConfigError(f"{name} = {value!r}: must be <= {hi}")
+        raise ConfigError(f"{name} = {value!r}: must be <= {hi}", key=fld.name)
     return value
 
 
@@ -236,5 +259,7 @@ PRESETS: dict[str, BrainConfig] = {
 def preset(system: str, **overrides: Any) -> BrainConfig:
     """The preset ``system`` ('system0' | 'system1' | 'system2') with ``overrides`` (MODEL §8)."""
     if system not in PRESETS:
-        raise ConfigError(f"unknown system {system!r}; known systems: {sorted(PRESETS)}")
+        raise ConfigError(
+            f"unknown system {system!r}; known systems: {sorted(PRESETS)}", key="system"
+        )
     return PRESETS[system].replace(**overrides)

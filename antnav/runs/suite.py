@@ -215,41 +215,60 @@ def _check_world(path: Path, key: str, world: str) -> int:
     return len(spec.starts)
 
 
-def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
-    """None when ``overrides`` are valid brain config for ``system``; else the offending key
-    and problem as "key: problem"."""
+def validate_overrides(system: str, overrides: dict[str, Any]) -> None:
+    """Raise :class:`antnav.brain.ConfigError` (its ``key`` the offending field) unless
+    ``overrides`` are valid brain config for ``system``."""
     import dataclasses
 
-    from antnav.brain import BrainConfig, preset
+    from antnav.brain import BrainConfig, ConfigError, preset
 
     known = {f.name for f in dataclasses.fields(BrainConfig)}
     for key in overrides:
         if key not in known:
-            return f"{key}: unknown brain config key (known: {', '.join(sorted(known))})"
+            raise ConfigError(
+                f"unknown brain config key (known: {', '.join(sorted(known))})", key=key
+            )
     try:
         preset(system, **overrides)
-    except Exception as error:  # the brain's own validation names the value
-        bad = next((k for k in overrides if k in str(error)), None)
-        return f"{bad or 'overrides'}: {error}"
-    return None
+    except ConfigError as error:
+        if error.key is None:
+            raise ConfigError(str(error), key="overrides") from None
+        raise
 
 
-def check_world_config(values: dict[str, Any]) -> str | None:
-    """None when ``values`` are valid world config overrides; else "key: problem"."""
+def validate_world_config(values: dict[str, Any]) -> None:
+    """Raise :class:`antnav.world.config.WorldConfigError` (its ``key`` the offending field)
+    unless ``values`` are valid world config overrides."""
     import dataclasses
 
     from antnav.world import WorldConfig
+    from antnav.world.config import WorldConfigError
 
     known = {f.name for f in dataclasses.fields(WorldConfig)}
     for key in values:
         if key not in known:
-            return f"{key}: unknown world config key (known: {', '.join(sorted(known))})"
+            raise WorldConfigError(
+                key, f"unknown world config key (known: {', '.join(sorted(known))})"
+            )
+    WorldConfig.from_dict(values)
+
+
+def _problem(check, *args) -> str | None:
     try:
-        WorldConfig.from_dict(values)
-    except Exception as error:  # the world's own validation names the value
-        bad = next((k for k in values if k in str(error)), None)
-        return f"{bad or 'world_config'}: {error}"
+        check(*args)
+    except ValueError as error:
+        return f"{getattr(error, 'key', None) or 'config'}: {error}"
     return None
+
+
+def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_overrides` as None or "key: problem"."""
+    return _problem(validate_overrides, system, overrides)
+
+
+def check_world_config(values: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_world_config` as None or "key: problem"."""
+    return _problem(validate_world_config, values)
 
 
 def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = True) -> Suite:
@@ -351,21 +370,18 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if not isinstance(table, dict):
             raise SuiteError(path, f"overrides.{system}", f"expected a table, got {table!r}")
         if check_brain:
-            problem = check_overrides(system, table)
-            if problem is not None:
-                raise SuiteError(
-                    path,
-                    f"overrides.{system}.{problem.split(':', 1)[0]}",
-                    problem.split(":", 1)[1].strip(),
-                )
+            try:
+                validate_overrides(system, table)
+            except ValueError as error:
+                raise SuiteError(path, f"overrides.{system}.{error.key}", str(error)) from None
         overrides[system] = dict(table)
 
     world_config = dict(data.get("world_config", {}))
     if check_brain and world_config:
-        problem = check_world_config(world_config)
-        if problem is not None:
-            key, detail = problem.split(":", 1)
-            raise SuiteError(path, f"world_config.{key}", detail.strip())
+        try:
+            validate_world_config(world_config)
+        except ValueError as error:
+            raise SuiteError(path, f"world_config.{error.key}", str(error)) from None
 
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
 

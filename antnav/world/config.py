@@ -13,6 +13,45 @@ from typing import Any
 
 from antnav.world.scale import SECONDS_PER_ITERATION
 
+ROBOT_RADIUS_U = 1.0
+"""r, the robot disc's radius in u (MODEL R2; models/robot.xml has 0.1 m at MODEL R1's scale)."""
+
+MAX_SPEED_U = 2.0 * ROBOT_RADIUS_U
+"""Largest kinematic move v in u per iteration: the robot's diameter 2r (MODEL R6).
+
+The kinematic drive checks only the disc at the end of a move (and lists every object within
+v + 2·contact_margin of the start). For v <= 2r the segment the centre travels lies inside the
+union of the start and end discs, so if the centre's path crossed an object, the end disc would
+overlap it (the start disc does not): no move can pass through a wall, however thin. For
+v > 2r the middle of the path is covered by neither disc and a wall thinner than v − 2r can be
+jumped, so such speeds are refused. What the end check can miss for v <= 2r is a corner
+grazing the sides of the swept path, at most r − √(r² − v²/4) deep (0.0098 u at v = 0.28 u).
+"""
+
+
+class WorldConfigError(ValueError):
+    """A world config value or key is invalid; ``key`` names the field (MODEL §10)."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(message)
+
+
+def _check_type(name: str, kind, value) -> None:
+    """Refuse a value of the wrong type (a bool is not a number, a string is not a float)."""
+    if kind in ("int", int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise WorldConfigError(name, f"world config: {name} must be an integer, got {value!r}")
+    elif isinstance(value, bool) or not isinstance(value, int | float):
+        raise WorldConfigError(name, f"world config: {name} must be a real number, got {value!r}")
+
+
+def _positive(name: str, value) -> None:
+    if not (math.isfinite(value) and value > 0):
+        raise WorldConfigError(
+            name, f"world config: {name} must be a positive number, got {value!r}"
+        )
+
 
 @dataclasses.dataclass(frozen=True)
 class WorldConfig:
@@ -56,37 +95,48 @@ class WorldConfig:
     """Seed of the sensor noise generator, separate from the run's seed (MODEL R10)."""
 
     def __post_init__(self) -> None:
-        def positive(name: str) -> None:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"world config: {name} must be a positive number, got {value!r}")
-
+        for fld in dataclasses.fields(self):
+            _check_type(fld.name, fld.type, getattr(self, fld.name))
         for name in ("speed", "max_turn_deg", "sensor_range", "contact_margin", "stop_short"):
-            positive(name)
-        positive("physics_timestep")
+            _positive(name, getattr(self, name))
+        _positive("physics_timestep", self.physics_timestep)
+        if self.speed > MAX_SPEED_U:
+            raise WorldConfigError(
+                "speed",
+                f"world config: speed ({self.speed} u per iteration) must be at most the "
+                f"robot's diameter {MAX_SPEED_U} u: a longer kinematic move could jump over a "
+                "wall, since only the end of a move is checked for overlap (MODEL R6)",
+            )
         if self.stop_short >= self.contact_margin:
-            raise ValueError(
+            raise WorldConfigError(
+                "stop_short",
                 f"world config: stop_short ({self.stop_short} u) must be smaller than "
-                f"contact_margin ({self.contact_margin} u), or a blocked move is never sensed"
+                f"contact_margin ({self.contact_margin} u), or a blocked move is never sensed",
             )
         ratio = SECONDS_PER_ITERATION / self.physics_timestep
         if abs(ratio - round(ratio)) > 1e-9:
-            raise ValueError(
+            raise WorldConfigError(
+                "physics_timestep",
                 f"world config: physics_timestep ({self.physics_timestep} s) must divide the "
-                f"iteration ({SECONDS_PER_ITERATION} s) into a whole number of steps"
+                f"iteration ({SECONDS_PER_ITERATION} s) into a whole number of steps",
             )
-        if not isinstance(self.single_target_return, int) or self.single_target_return < 1:
-            raise ValueError(
+        if self.single_target_return < 1:
+            raise WorldConfigError(
+                "single_target_return",
                 "world config: single_target_return must be a positive integer, "
-                f"got {self.single_target_return!r}"
+                f"got {self.single_target_return!r}",
             )
         if not (math.isfinite(self.proximity_noise) and self.proximity_noise >= 0):
-            raise ValueError(
-                f"world config: proximity_noise must be ≥ 0, got {self.proximity_noise!r}"
+            raise WorldConfigError(
+                "proximity_noise",
+                f"world config: proximity_noise must be ≥ 0, got {self.proximity_noise!r}",
             )
-        if not isinstance(self.noise_seed, int):
-            raise ValueError(
-                f"world config: noise_seed must be an integer, got {self.noise_seed!r}"
+        if not 0 <= self.noise_seed < 2**63:
+            # numpy's generators take seeds >= 0 only; refused here, not at the first sense.
+            raise WorldConfigError(
+                "noise_seed",
+                f"world config: noise_seed must be an integer in [0, 2**63), "
+                f"got {self.noise_seed!r}",
             )
 
     @property
@@ -101,9 +151,10 @@ class WorldConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
-            raise ValueError(
+            raise WorldConfigError(
+                unknown[0],
                 f"world config: unknown key(s) {', '.join(map(repr, unknown))}; "
-                f"known keys: {', '.join(sorted(known))}"
+                f"known keys: {', '.join(sorted(known))}",
             )
         return cls(**values)
 

@@ -10,8 +10,10 @@
 from __future__ import annotations
 
 import math
+import numbers
 
 import mujoco
+import numpy as np
 
 from antnav.world.scale import SECONDS_PER_ITERATION, metres
 
@@ -20,11 +22,16 @@ _TOLERANCE_M = 1e-9
 
 
 def clip_turn(delta_deg, max_turn_deg: float) -> float:
-    """δ in degrees clipped to [−max, +max] (MODEL P §1); NaN or ±inf raise ValueError."""
-    try:
-        value = float(delta_deg)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"turn δ must be a number of degrees, got {delta_deg!r}") from error
+    """δ in degrees clipped to [−max, +max] (MODEL P §1).
+
+    δ must be a real number: a bool, a complex number or a string raises ValueError (float()
+    would read True as 1° and drop an imaginary part), as do NaN and ±inf.
+    """
+    kind = type(delta_deg)
+    if kind is not float and kind is not np.float64:  # the common cases, checked first
+        if isinstance(delta_deg, bool | np.bool_) or not isinstance(delta_deg, numbers.Real):
+            raise ValueError(f"turn δ must be a real number of degrees, got {delta_deg!r}")
+    value = float(delta_deg)
     if -max_turn_deg <= value <= max_turn_deg:  # NaN fails this test too
         return value
     if not math.isfinite(value):

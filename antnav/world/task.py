@@ -145,7 +145,11 @@ class NavigationTask(composer.Task):
         self._observe()
 
     def before_step(self, physics, action, random_state):
-        values = np.asarray(action, dtype=np.float64).reshape(-1)
+        values = np.asarray(action)
+        if values.dtype.kind not in "fiu":
+            # float64 casting would read True as 1° and drop an imaginary part silently.
+            raise ValueError(f"action must be a real δ (degrees), got {action!r}")
+        values = values.astype(np.float64).reshape(-1)
         if values.shape != (1,):
             raise ValueError(f"action must be one float δ (degrees), got shape {values.shape}")
         self.sim.act(values[0])
