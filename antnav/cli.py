@@ -66,6 +66,7 @@ def _run_spec(args, overrides, world_config):
         validate_world_config(world_config)
     except ValueError as error:
         raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
+    _check_run_memory(args.system, overrides, args.iterations)
     world = args.world
     if world.endswith(".xml") or "/" in world:
         world = str(Path(world).resolve())
@@ -91,6 +92,32 @@ def _run_spec(args, overrides, world_config):
         world_config=world_config,
     )
     return spec, world_spec
+
+
+def _check_run_memory(system: str, overrides: dict, iterations: int) -> None:
+    """UsageError with the estimate when one run of these sizes cannot fit in memory here."""
+    from antnav.brain import preset
+    from antnav.runs import budget
+
+    n_neurons = preset(system, **overrides).n_neurons
+    needed = budget.batch_bytes(1, iterations, n_neurons)
+    # Blame the larger of the two parts: the poses (iterations) or the brain (neurons).
+    poses = needed - budget.run_bytes(0, n_neurons)
+    key = "--iterations" if poses >= needed - poses else "--set n_neurons"
+    try:
+        budget.check_fits(key, needed, f"a run of {iterations} iterations, {n_neurons} neurons")
+    except budget.TooBig as error:
+        raise UsageError(f"{key}: {error}", key=key) from None
+
+
+def _out_dir(text, default: Path) -> Path:
+    """The checked output folder: ``--out`` if given (even ''), else ``default``."""
+    from antnav.runs.outdir import OutputDirError, check_out_dir
+
+    try:
+        return check_out_dir(default if text is None else text)
+    except OutputDirError as error:
+        raise UsageError(str(error), key="--out") from None
 
 
 def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
@@ -137,11 +164,8 @@ def cmd_run(args) -> int:
     spec, world_spec = _run_spec(
         args, parse_set(args.set, "--set"), parse_set(args.world_set, "--world-set")
     )
-    out_dir = (
-        Path(args.out)
-        if args.out
-        else Path("logs") / (f"run-{world_spec.name}-{spec.system}-seed{spec.seed}")
-    )
+    default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
+    out_dir = _out_dir(args.out, default)
     from antnav.recording.cli import recorder_from_args
 
     recorder = recorder_from_args(args, out_dir)
@@ -156,7 +180,8 @@ def cmd_demo(args) -> int:
 
     world_spec = load_world("empty")
     spec = RunSpec("empty", "system2", "kinematic", args.seed, 0, args.iterations, {})
-    out_dir = Path(args.out)
+    _check_run_memory("system2", {}, args.iterations)
+    out_dir = _out_dir(args.out, Path("logs/demo"))
     print(
         f"antnav demo: System 2 learns in the empty world, {spec.iterations} iterations "
         f"(seed {spec.seed}); writing {out_dir}/ ...",
@@ -168,24 +193,46 @@ def cmd_demo(args) -> int:
 
 
 def cmd_suite(args) -> int:
+    from antnav.runs.backends import check_backend
+    from antnav.runs.outdir import FolderLocked, folder_lock
     from antnav.runs.schedule import SuiteStateError, run_suite
     from antnav.runs.suite import load_suite
 
     suite = load_suite(args.file)  # SuiteError -> exit 2 before anything is written
-    out_dir = Path(args.out) if args.out else Path("logs") / suite.name
+    if args.address is not None and args.backend != "ray":
+        raise UsageError(
+            f"--address {args.address}: joins a Ray cluster, so it needs --backend ray "
+            f"(the {args.backend} backend would ignore it)",
+            key="--address",
+        )
+    if args.address is not None and args.workers is not None:
+        raise UsageError(
+            f"--workers {args.workers}: sizes a local Ray instance; a cluster joined with "
+            "--address uses its own CPUs",
+            key="--workers",
+        )
+    check_backend(args.backend)
+    out_dir = _out_dir(args.out, Path("logs") / suite.name)
     started = time.perf_counter()
     try:
-        outcome = run_suite(
-            suite,
-            out_dir,
-            workers=args.workers,
-            backend=args.backend,
-            address=args.address,
-            resume=args.resume,
-            show_progress=None if not args.no_progress else False,
-        )
-    except SuiteStateError as error:
+        with folder_lock(out_dir):
+            outcome = run_suite(
+                suite,
+                out_dir,
+                workers=args.workers,
+                backend=args.backend,
+                address=args.address,
+                resume=args.resume,
+                show_progress=None if not args.no_progress else False,
+                locked=True,
+            )
+            return _suite_summary(args, suite, out_dir, outcome, started)
+    except (SuiteStateError, FolderLocked) as error:
         raise UsageError(str(error)) from None
+
+
+def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
+    """Print the suite's outcome and write its report (under the folder's lock)."""
     wall = time.perf_counter() - started
     rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
     print(

@@ -15,6 +15,7 @@ interrupted suite (Ctrl-C, kill -9) loses only the batches that were running, an
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
 import time
@@ -26,6 +27,7 @@ from tqdm import tqdm
 from antnav.runs import backends
 from antnav.runs.figures import world_drawing
 from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
+from antnav.runs.outdir import folder_lock
 from antnav.runs.results import atomic_write_text, is_done, write_run
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
@@ -103,16 +105,25 @@ def run_suite(
     address: str | None = None,
     resume: bool = False,
     show_progress: bool | None = None,
+    locked: bool = False,
 ) -> SuiteOutcome:
     """Run every run of ``suite`` that is not done yet, writing each as its batch ends.
 
     workers: processes (local) or CPUs of a local Ray instance; default the cores here.
     show_progress: a tqdm bar on stderr (runs done, time left); None shows it on a TTY.
+    locked: the caller already holds ``out_dir``'s lock (:func:`antnav.runs.outdir.folder_lock`);
+    else it is taken here, and a folder another suite is running in raises FolderLocked.
     A failing run is recorded in failures.txt with its error; the others go on.
     """
     backends.check_backend(backend)
     out_dir = Path(out_dir)
     workers = workers or backends.default_workers()
+    lock = contextlib.nullcontext() if locked else folder_lock(out_dir)
+    with lock:
+        return _run_suite(suite, out_dir, workers, backend, address, resume, show_progress)
+
+
+def _run_suite(suite, out_dir, workers, backend, address, resume, show_progress) -> SuiteOutcome:
     prepare_out_dir(suite, out_dir, resume)
     planned = suite.planned_runs()
     pending = [run for run in planned if not is_done(out_dir / run.relpath)]

@@ -48,6 +48,7 @@ from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
+DEFAULT_NEURONS = 12  # BrainConfig.n_neurons, l (MODEL P)
 
 _TOP_KEYS = {
     "name": str,
@@ -271,6 +272,48 @@ def check_world_config(values: dict[str, Any]) -> str | None:
     return _problem(validate_world_config, values)
 
 
+def _check_name(path: Path, name: str) -> None:
+    """The name becomes the default output directory logs/NAME: one plain path component."""
+    if (
+        not name
+        or name in (".", "..")
+        or name.startswith(".")
+        or any(c in name for c in "/\\")
+        or not name.isprintable()
+    ):
+        raise SuiteError(
+            path,
+            "name",
+            f"must be a plain folder name (no '/', '\\', leading '.' or control characters), "
+            f"got {name!r}",
+        )
+
+
+def _check_memory(path, runs, iterations, n_worlds, neurons: dict, batch: int) -> None:
+    """SuiteError naming the size at fault when the suite cannot fit in memory here."""
+    from antnav.runs import budget
+
+    planned = runs * n_worlds * len(neurons)
+    for system, n_neurons in neurons.items():
+        if isinstance(n_neurons, bool) or not isinstance(n_neurons, int):
+            continue  # the brain's validation names it
+        needed = budget.suite_bytes(planned, batch, 1, iterations, n_neurons)
+        # Blame the size that contributes most.
+        parts = {
+            "runs": planned * budget.PLANNED_RUN_BYTES,
+            "iterations": batch * 2 * (iterations + 1) * budget.POSE_BYTES,
+            f"overrides.{system}.n_neurons": budget.run_bytes(0, n_neurons) * batch,
+        }
+        key = max(parts, key=parts.get)
+        what = f"runs = {runs}, iterations = {iterations}" + (
+            f", n_neurons = {n_neurons}" if n_neurons != DEFAULT_NEURONS else ""
+        )
+        try:
+            budget.check_fits(key, needed, f"the suite ({what})")
+        except budget.TooBig as error:
+            raise SuiteError(path, key, str(error)) from None
+
+
 def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = True) -> Suite:
     """Read and validate a suite file; raises :class:`SuiteError` (file and key named).
 
@@ -279,9 +322,13 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
     except OSError as error:
         raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        raise SuiteError(
+            path, "(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})"
+        ) from None
     except tomllib.TOMLDecodeError as error:
         raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
 
@@ -298,6 +345,10 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if data[key] <= 0:
             raise SuiteError(path, key, f"must be > 0, got {data[key]}")
     runs, iterations = data["runs"], data["iterations"]
+    # Before anything is built from them (a seed per run): sizes no machine can hold.
+    _check_memory(path, runs, iterations, 1, {"": 12}, 1)
+    if "name" in data:
+        _check_name(path, data["name"])
 
     world_entries = data["world"] if isinstance(data["world"], list) else [data["world"]]
     if not world_entries:
@@ -384,6 +435,10 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
             raise SuiteError(path, f"world_config.{error.key}", str(error)) from None
 
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
+    neurons = {
+        system: overrides.get(system, {}).get("n_neurons", DEFAULT_NEURONS) for system in systems
+    }
+    _check_memory(path, runs, iterations, len(worlds), neurons, min(batch_size, runs))
 
     return Suite(
         path=path,
