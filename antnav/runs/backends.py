@@ -8,10 +8,13 @@ Results never depend on the backend: a run's numbers depend only on its spec.
 
 from __future__ import annotations
 
-import concurrent.futures as cf
+import collections
+import contextlib
 import multiprocessing
+import multiprocessing.connection
 import os
-import queue as queue_module
+import signal
+import sys
 import traceback
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -73,19 +76,48 @@ def default_workers() -> int:
 
 # Local worker processes ---------------------------------------------------------------
 
-_progress_queue = None
+#: How many times a batch whose worker process died is run again on a fresh worker.
+RETRIES = 1
 
 
-def _init_local_worker(progress_queue) -> None:
-    global _progress_queue
-    _progress_queue = progress_queue
+def _worker_main(conn, parent_pid: int) -> None:
+    """A local worker: runs the batches sent on ``conn`` until told to stop (None).
+
+    Messages back: ("start", batch_id, pid), ("progress", batch_id, done), ("done", outcome).
+    The worker ends with its parent (antnav.runs.lifeline), and when the pipe breaks.
+    """
+    from antnav.runs.lifeline import die_with_parent
+
+    die_with_parent(parent_pid)
+    try:
+        while True:
+            task = conn.recv()
+            if task is None:
+                return
+            conn.send(("start", task.batch_id, os.getpid()))
+            outcome = execute_batch(
+                task, lambda done, b=task.batch_id: conn.send(("progress", b, done))
+            )
+            conn.send(("done", outcome))
+    except (EOFError, OSError):  # the driver is gone
+        return
 
 
-def _local_task(task: BatchTask) -> BatchOutcome:
-    def progress(done: int) -> None:
-        _progress_queue.put((task.batch_id, done))
+@dataclass
+class _Worker:
+    process: multiprocessing.process.BaseProcess
+    conn: multiprocessing.connection.Connection
+    task: BatchTask | None = None
 
-    return execute_batch(task, progress)
+
+def _death(process) -> str:
+    code = process.exitcode
+    if code is not None and code < 0:
+        try:
+            return f"killed by {signal.Signals(-code).name}"
+        except ValueError:
+            return f"killed by signal {-code}"
+    return f"exit code {code}"
 
 
 def run_serial(
@@ -98,12 +130,20 @@ def run_serial(
 
 
 def run_local(
-    tasks: Sequence[BatchTask], workers: int, on_progress: Callable[[int, int], None]
+    tasks: Sequence[BatchTask],
+    workers: int,
+    on_progress: Callable[[int, int], None],
+    on_start: Callable[[int, int], None] | None = None,
 ) -> Iterator[BatchOutcome]:
     """Run batches on ``workers`` local processes; yields outcomes as batches finish.
 
-    on_progress(batch_id, iterations_done) is called from this (the driver's) thread.
-    With one worker the batches run in this process (:func:`run_serial`).
+    on_progress(batch_id, iterations_done) and on_start(batch_id, worker_pid) are called
+    from this (the driver's) thread. With one worker the batches run in this process
+    (:func:`run_serial`). Each worker holds one batch at a time: when a worker process
+    dies (killed, out of memory), only the batch it held is affected. It is run again on a
+    fresh worker, :data:`RETRIES` time(s); a batch whose workers keep dying is reported
+    failed, naming how they died. The other batches go on. Workers end when this process
+    does, even by SIGKILL (antnav.runs.lifeline).
     """
     if not tasks:
         return
@@ -111,45 +151,99 @@ def run_local(
         yield from run_serial(tasks, on_progress)
         return
     context = multiprocessing.get_context(START_METHOD)
-    progress_queue = context.Queue()
-    executor = cf.ProcessPoolExecutor(
-        max_workers=max(1, min(workers, len(tasks))),
-        mp_context=context,
-        initializer=_init_local_worker,
-        initargs=(progress_queue,),
-    )
+    waiting = collections.deque(tasks)
+    tries: dict[int, int] = collections.Counter()
+    pool: list[_Worker] = []
+    size = max(1, min(workers, len(tasks)))
+    spawns_left = size + (RETRIES + 1) * len(tasks)  # no endless respawning
+
+    def spawn() -> None:
+        nonlocal spawns_left
+        spawns_left -= 1
+        here, there = context.Pipe(duplex=True)
+        process = context.Process(
+            target=_worker_main, args=(there, os.getpid()), name="antnav-worker", daemon=True
+        )
+        process.start()
+        there.close()
+        pool.append(_Worker(process, here))
+
     completed = False
     try:
-        futures = {executor.submit(_local_task, task): task for task in tasks}
-        pending = set(futures)
-        while pending:
-            done, pending = cf.wait(pending, timeout=_POLL_SECONDS, return_when=cf.FIRST_COMPLETED)
-            _drain(progress_queue, on_progress)
-            for future in done:
-                task = futures[future]
+        for _ in range(size):
+            spawn()
+        while waiting or any(w.task is not None for w in pool):
+            for worker in pool:
+                if worker.task is None and waiting:
+                    task = waiting.popleft()
+                    tries[task.batch_id] += 1
+                    worker.task = task
+                    try:
+                        worker.conn.send(task)
+                    except OSError:  # died idle: found dead below, the task goes back
+                        pass
+            handles = [w.conn for w in pool] + [w.process.sentinel for w in pool]
+            multiprocessing.connection.wait(handles, timeout=_POLL_SECONDS)
+            for worker in list(pool):
+                alive = True
                 try:
-                    yield future.result()
-                except Exception:  # the worker process died (killed, out of memory, ...)
-                    yield BatchOutcome(task.batch_id, None, traceback.format_exc(limit=2).strip())
-        _drain(progress_queue, on_progress)
+                    while worker.conn.poll():
+                        message = worker.conn.recv()
+                        if message[0] == "progress":
+                            on_progress(message[1], message[2])
+                        elif message[0] == "start":
+                            if on_start is not None:
+                                on_start(message[1], message[2])
+                        else:
+                            worker.task = None
+                            yield message[1]
+                except (EOFError, OSError):
+                    alive = False
+                if alive and worker.process.is_alive():
+                    continue
+                # The worker died: it may still have sent its last messages (read above).
+                pool.remove(worker)
+                worker.process.join()
+                worker.conn.close()
+                task = worker.task
+                if task is not None:
+                    if tries[task.batch_id] <= RETRIES:
+                        print(
+                            f"antnav: the worker running batch {task.batch_id} died "
+                            f"({_death(worker.process)}); running it again on a fresh worker",
+                            file=sys.stderr,
+                        )
+                        waiting.appendleft(task)
+                    else:
+                        yield BatchOutcome(
+                            task.batch_id,
+                            None,
+                            f"the worker process running this batch died "
+                            f"({_death(worker.process)}), {tries[task.batch_id]} times",
+                        )
+                busy = sum(w.task is not None for w in pool)
+                if len(pool) < min(size, busy + len(waiting)) and spawns_left > 0:
+                    spawn()
+            if waiting and not pool:
+                # Workers cannot be started at all: fail what is left, once.
+                while waiting:
+                    task = waiting.popleft()
+                    yield BatchOutcome(task.batch_id, None, "no worker process could start")
         completed = True
     finally:
-        if not completed:
-            # Interrupted (Ctrl-C, or the consumer stopped): don't wait for running batches.
-            # ProcessPoolExecutor has no public terminate before Python 3.14.
-            for process in list(getattr(executor, "_processes", {}).values()):
-                process.terminate()
-        executor.shutdown(wait=completed, cancel_futures=True)
-        progress_queue.close()
-
-
-def _drain(progress_queue, on_progress) -> None:
-    while True:
-        try:
-            batch_id, done = progress_queue.get_nowait()
-        except queue_module.Empty:
-            return
-        on_progress(batch_id, done)
+        for worker in pool:
+            if completed:
+                with contextlib.suppress(OSError):
+                    worker.conn.send(None)
+            else:
+                # Interrupted (Ctrl-C, or the consumer stopped): don't wait for running batches.
+                worker.process.terminate()
+        for worker in pool:
+            worker.process.join(timeout=10)
+            if worker.process.is_alive():
+                worker.process.kill()
+                worker.process.join()
+            worker.conn.close()
 
 
 # Ray ----------------------------------------------------------------------------------
@@ -198,19 +292,27 @@ def run_ray(
             f"--backend ray needs Ray: pip install 'antnav[ray]' ({error})"
         ) from None
     started_here = not ray.is_initialized()
+    guard = None
     if started_here:
         if address is None:
-            ray.init(
-                num_cpus=max(1, workers),
-                include_dashboard=False,
-                logging_level="warning",
-                log_to_driver=False,
-            )
+            guard = _RayGuard()
+            try:
+                ray.init(
+                    num_cpus=max(1, workers),
+                    include_dashboard=False,
+                    logging_level="warning",
+                    log_to_driver=False,
+                    _temp_dir=guard.temp_dir,
+                )
+            except BaseException:
+                guard.close()
+                raise
         else:
             ray.init(address=address, logging_level="warning", log_to_driver=False)
     try:
         progress_queue = Queue(actor_options={"num_cpus": 0})
-        remote = ray.remote(num_cpus=1, max_retries=0)(_ray_task)
+        # A batch whose worker dies is retried once (RETRIES), as on the local backend.
+        remote = ray.remote(num_cpus=1, max_retries=RETRIES)(_ray_task)
         refs = {remote.remote(task, progress_queue): task for task in tasks}
         pending = list(refs)
 
@@ -235,3 +337,56 @@ def run_ray(
     finally:
         if started_here:
             ray.shutdown()
+        if guard is not None:
+            guard.close()
+
+
+class _RayGuard:
+    """A local Ray instance's temporary folder and guardian (antnav.runs.guardian).
+
+    Every process Ray starts inherits a token in its environment; the guardian kills
+    them all and removes the folder when this process ends, even by SIGKILL. The folder
+    is short (Ray's socket paths must stay under 108 characters), under TMPDIR.
+    """
+
+    def __init__(self):
+        import secrets
+        import subprocess
+        import sys
+        import tempfile
+
+        from antnav.runs.guardian import TOKEN_VARIABLE
+
+        self.temp_dir = tempfile.mkdtemp(prefix="antnav-ray-")
+        self.token = secrets.token_hex(8)
+        self._variable = TOKEN_VARIABLE
+        self._process = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "antnav.runs.guardian",
+                self.token,
+                str(os.getpid()),
+                self.temp_dir,
+            ],
+            stdin=subprocess.PIPE,
+            start_new_session=True,  # a Ctrl-C to the suite's group must not stop it first
+            close_fds=True,
+        )
+        self._previous = {name: os.environ.get(name) for name in (TOKEN_VARIABLE, "RAY_TMPDIR")}
+        os.environ[TOKEN_VARIABLE] = self.token
+        os.environ["RAY_TMPDIR"] = self.temp_dir  # where Ray puts files outside the session
+
+    def close(self) -> None:
+        """Restore the environment, let the guardian sweep, and wait for it (≤ 60 s)."""
+        for name, value in self._previous.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+        with contextlib.suppress(OSError):
+            self._process.stdin.close()
+        try:
+            self._process.wait(timeout=60)
+        except Exception:
+            self._process.kill()

@@ -1,0 +1,75 @@
+"""The guardian of a local Ray instance: it goes when the suite that started it goes.
+
+``ray.init()`` starts a head node (GCS, raylet, agents, workers) as processes that outlive
+a driver killed with SIGKILL, and some ignore SIGTERM. Before it starts Ray, the driver
+marks the environment every Ray process inherits with a token, and starts this guardian
+with a pipe on its stdin. When the pipe closes (the driver ended, however it ended), the
+guardian kills every process whose environment holds the token and removes Ray's temporary
+folder (its session files), then exits. Run as ``python -m antnav.runs.guardian TOKEN
+DRIVER_PID TEMP_DIR``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import sys
+import time
+
+#: The environment variable holding the token (its value is random per suite session).
+TOKEN_VARIABLE = "ANTNAV_RAY_GUARD"
+#: How long the guardian keeps sweeping for processes carrying the token (s).
+SWEEP_SECONDS = 20.0
+
+
+def marked_processes(token: str, exclude: set[int]) -> list[int]:
+    """Pids of the processes (of this user) whose initial environment holds ``token``."""
+    needle = f"{TOKEN_VARIABLE}={token}".encode()
+    found = []
+    for name in os.listdir("/proc"):
+        if not name.isdigit() or int(name) in exclude:
+            continue
+        try:
+            with open(f"/proc/{name}/environ", "rb") as environ:
+                if needle in environ.read().split(b"\0"):
+                    found.append(int(name))
+        except OSError:  # gone, or not ours
+            continue
+    return found
+
+
+def sweep(token: str, exclude: set[int], seconds: float = SWEEP_SECONDS) -> int:
+    """SIGKILL every marked process until none is left (or ``seconds`` pass); returns how
+    many were killed. Processes may still be spawning while it runs, hence the repeats."""
+    killed: set[int] = set()
+    quiet = 0
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and quiet < 3:
+        pids = marked_processes(token, exclude)
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+                killed.add(pid)
+            except OSError:
+                pass
+        quiet = 0 if pids else quiet + 1
+        time.sleep(0.2)
+    return len(killed)
+
+
+def main(argv: list[str]) -> int:
+    """Wait for stdin to close, then sweep and remove the temporary folder."""
+    token, driver, temp_dir = argv[0], int(argv[1]), argv[2]
+    # Terminal signals to the driver's group must not end the guardian before its sweep.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)
+    while sys.stdin.buffer.read(65536):
+        pass
+    sweep(token, {os.getpid(), driver})
+    shutil.rmtree(temp_dir, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
