@@ -11,7 +11,7 @@ from pathlib import Path
 
 from antnav.argtypes import whole_number
 from antnav.recording.recorder import DEFAULT_CONNECT_URL, Recorder
-from antnav.recording.viewer import RUN_RECORDING_NAME, open_viewer
+from antnav.recording.viewer import DEFAULT_BIND, RUN_RECORDING_NAME, open_viewer
 
 #: Sentinel for ``--record`` given without a file: record to ``DIR/run.rrd``.
 _BESIDE_RESULTS = ""
@@ -78,7 +78,22 @@ def recorder_from_args(args: argparse.Namespace, run_dir: Path) -> Recorder | No
 
 
 def _view_main(args: argparse.Namespace) -> int:
-    return open_viewer(Path(args.target), web=args.web)
+    if args.bind is not None and not args.web:
+        from antnav.recording.errors import RecordingError
+
+        raise RecordingError(f"--bind {args.bind}: only the web viewer (--web) listens")
+    if args.bind is not None:
+        import ipaddress
+
+        try:
+            ipaddress.ip_address(args.bind)
+        except ValueError:
+            from antnav.recording.errors import RecordingError
+
+            raise RecordingError(
+                f"--bind {args.bind!r}: not an IP address (e.g. 127.0.0.1, 0.0.0.0, ::)"
+            ) from None
+    return open_viewer(Path(args.target), web=args.web, bind=args.bind or DEFAULT_BIND)
 
 
 def add_view_command(subparsers) -> argparse.ArgumentParser:
@@ -93,5 +108,12 @@ def add_view_command(subparsers) -> argparse.ArgumentParser:
     )
     parser.add_argument("target", metavar="DIR|FILE.rrd", help="a recording or a run directory")
     parser.add_argument("--web", action="store_true", help="serve the web viewer instead")
+    parser.add_argument(
+        "--bind",
+        default=None,
+        metavar="ADDR",
+        help=f"with --web: the address to listen on (default {DEFAULT_BIND}, this machine "
+        "only; 0.0.0.0 shares the recording with the whole network)",
+    )
     parser.set_defaults(func=_view_main)
     return parser

@@ -51,17 +51,51 @@ def has_display(environ: dict[str, str] | None = None) -> bool:
     return bool(env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"))
 
 
-def viewer_command(path: Path, web: bool, executable: str) -> list[str]:
-    """The command line that opens ``path`` in the native viewer, or serves the web viewer."""
-    return [executable, "--web-viewer", str(path)] if web else [executable, str(path)]
+#: Where the web viewer listens unless asked otherwise: this machine only, so nobody else on
+#: the network can read a user's run.
+DEFAULT_BIND = "127.0.0.1"
+#: rerun's default ports: the web viewer over HTTP, and the recording's data over gRPC.
+WEB_PORT, DATA_PORT = 9090, 9876
 
 
-def open_viewer(target: Path, web: bool = False) -> int:
+def viewer_command(path: Path, web: bool, executable: str, bind: str = DEFAULT_BIND) -> list[str]:
+    """The command line that opens ``path`` in the native viewer, or serves the web viewer
+    (HTTP on WEB_PORT, data on DATA_PORT) on the address ``bind`` only."""
+    if not web:
+        return [executable, str(path)]
+    return [
+        executable,
+        "--web-viewer",
+        "--bind",
+        bind,
+        "--web-viewer-port",
+        str(WEB_PORT),
+        "--port",
+        str(DATA_PORT),
+        str(path),
+    ]
+
+
+def listening_note(bind: str) -> str:
+    """Where the web viewer listens, said before it starts."""
+    host = f"[{bind}]" if ":" in bind else bind
+    shown = "localhost" if bind in ("127.0.0.1", "::1") else host
+    note = (
+        f"antnav view: serving the web viewer on http://{shown}:{WEB_PORT} (recording data on "
+        f"{host}:{DATA_PORT})"
+    )
+    if bind in ("127.0.0.1", "::1", "localhost"):
+        return note + "; only this machine can open it (--bind 0.0.0.0 to share it)"
+    return note + f"; anyone who can reach {bind} can open it"
+
+
+def open_viewer(target: Path, web: bool = False, bind: str = DEFAULT_BIND) -> int:
     """Open the rerun viewer on a recording and wait for it; returns the exit code.
 
     ``target`` is a ``.rrd`` file or a run directory holding ``run.rrd``. The native
     viewer needs a display; ``web=True`` serves the web viewer over HTTP instead
-    (``rerun --web-viewer``; open the printed address in a browser). Without a
+    (``rerun --web-viewer``) on ``bind`` only (default 127.0.0.1, this machine), and says
+    where it listens; open that address in a browser. Without a
     recording, a viewer, or a display, prints why on stderr and returns non-zero
     (2: no recording, 3: no viewer or no display). The viewer runs with rerun's
     analytics off.
@@ -87,7 +121,9 @@ def open_viewer(target: Path, web: bool = False) -> int:
             file=sys.stderr,
         )
         return 3
-    command = viewer_command(path, web, executable)
+    command = viewer_command(path, web, executable, bind)
+    if web:
+        print(listening_note(bind), file=sys.stderr, flush=True)
     try:
         return subprocess.call(command, env=analytics_off_env())
     except OSError as err:
