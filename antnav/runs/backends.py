@@ -352,7 +352,6 @@ class _RayGuard:
     def __init__(self):
         import secrets
         import subprocess
-        import sys
         import tempfile
 
         from antnav.runs.guardian import TOKEN_VARIABLE

@@ -1,0 +1,230 @@
+"""Dead workers and a dead driver (issue 14).
+
+A worker killed with SIGKILL costs only the batch it held, which is run again on a fresh
+worker; a driver killed with SIGKILL takes every process of its suite with it (workers,
+multiprocessing's resource tracker, a local Ray instance). The runs are short so the
+tests stay fast; the kills are placed by the workers' own messages (a batch has started,
+a batch has made progress), not by timing, so they hold on a loaded machine.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from antnav.runs import backends
+from antnav.runs.backends import BatchTask, run_local, run_serial
+from antnav.runs.spec import RunSpec
+from antnav.runs.suite import load_suite
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _tasks(n=4, iterations=600):
+    specs = [
+        RunSpec("empty", "system1", "kinematic", seed, seed % 3, iterations) for seed in range(n)
+    ]
+    return [BatchTask(k, (spec,)) for k, spec in enumerate(specs)]
+
+
+class Killer:
+    """on_start / on_progress hooks that SIGKILL the worker holding ``batch`` mid-batch.
+
+    ``times``: how many of that batch's workers to kill (each on its first progress report,
+    i.e. after about 1/200 of the batch, so it is certainly mid-batch).
+    """
+
+    def __init__(self, batch: int, times: int = 1):
+        self.batch, self.times = batch, times
+        self.starts: dict[int, list[int]] = {}
+        self.killed: list[int] = []
+
+    def on_start(self, batch_id: int, pid: int) -> None:
+        self.starts.setdefault(batch_id, []).append(pid)
+
+    def on_progress(self, batch_id: int, done: int) -> None:
+        pids = self.starts.get(batch_id, [])
+        if batch_id == self.batch and len(self.killed) < self.times and pids[-1] not in self.killed:
+            os.kill(pids[-1], signal.SIGKILL)
+            self.killed.append(pids[-1])
+
+
+def _same(a, b) -> bool:
+    return (
+        a.counts == b.counts
+        and np.array_equal(a.poses, b.poses, equal_nan=True)
+        and a.events == b.events
+    )
+
+
+def test_a_dead_worker_costs_only_its_batch_which_is_run_again():
+    tasks = _tasks()
+    killer = Killer(batch=1)
+    outcomes = {o.batch_id: o for o in run_local(tasks, 2, killer.on_progress, killer.on_start)}
+    reference = {o.batch_id: o for o in run_serial(tasks, lambda b, d: None)}
+
+    assert sorted(outcomes) == [0, 1, 2, 3]
+    assert all(o.error is None for o in outcomes.values())
+    assert len(killer.killed) == 1
+    # Only batch 1 ran twice, on two different processes; every other batch once.
+    assert len(killer.starts[1]) == 2 and killer.starts[1][0] != killer.starts[1][1]
+    assert all(len(killer.starts[b]) == 1 for b in (0, 2, 3))
+    for b in reference:
+        assert _same(outcomes[b].results[0], reference[b].results[0]), b
+
+
+def test_a_batch_whose_workers_keep_dying_is_reported_failed_and_the_rest_go_on():
+    tasks = _tasks(n=3, iterations=400)
+    killer = Killer(batch=0, times=2)
+    outcomes = {o.batch_id: o for o in run_local(tasks, 2, killer.on_progress, killer.on_start)}
+    assert len(killer.starts[0]) == 2
+    assert outcomes[0].results is None
+    assert "died (killed by SIGKILL), 2 times" in outcomes[0].error
+    assert outcomes[1].error is None and outcomes[2].error is None
+
+
+def test_a_suite_with_a_killed_worker_equals_an_undisturbed_one(tmp_path, monkeypatch):
+    from antnav.runs.schedule import run_suite
+
+    path = tmp_path / "s.toml"
+    path.write_text(
+        'name = "k"\nworld = "empty"\nsystems = ["system1"]\nruns = 4\niterations = 500\n'
+        "batch_size = 1\n"
+    )
+    suite = load_suite(path)
+    quiet = run_suite(suite, tmp_path / "quiet", workers=1)  # in this process: no workers
+
+    killer = Killer(batch=2)
+    real = backends.run_local
+
+    def run_local_with_a_kill(tasks, workers, on_progress):
+        def progress(batch_id, done):
+            killer.on_progress(batch_id, done)
+            on_progress(batch_id, done)
+
+        return real(tasks, workers, progress, killer.on_start)
+
+    monkeypatch.setattr(backends, "run_local", run_local_with_a_kill)
+    killed = run_suite(suite, tmp_path / "killed", workers=2)
+
+    assert killer.killed and killed.ok and quiet.ok
+    assert killed.finished == quiet.finished == 4
+    for run in suite.planned_runs():
+        for name in ("events.csv", "trajectory.npz"):
+            a = (tmp_path / "quiet" / run.relpath / name).read_bytes()
+            b = (tmp_path / "killed" / run.relpath / name).read_bytes()
+            assert a == b, (run.relpath, name)
+
+
+# --- the driver killed -----------------------------------------------------------------
+
+
+def _session_processes(sid: int) -> set[int]:
+    """Live (non-zombie) processes of session ``sid``."""
+    found = set()
+    for name in os.listdir("/proc"):
+        if not name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{name}/stat") as stat:
+                fields = stat.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if fields[0] != "Z" and int(fields[3]) == sid:
+            found.add(int(name))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as stat:
+            return stat.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _kill_driver_and_watch(tmp_path, backend: str, expected: int, env_extra=None):
+    suite = tmp_path / "long.toml"
+    # Long enough that nothing finishes before the kill (a few minutes of work).
+    suite.write_text(
+        'name = "long"\nworld = "empty"\nsystems = ["system1"]\nruns = 4\n'
+        "iterations = 200000\nbatch_size = 1\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT), **(env_extra or {}))
+    driver = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "antnav.cli",
+            "suite",
+            str(suite),
+            "--out",
+            str(tmp_path / "out"),
+            "--workers",
+            "2",
+            "--backend",
+            backend,
+            "--no-progress",
+        ],
+        env=env,
+        start_new_session=True,  # the suite's processes are its session: found by sid
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.monotonic() + 120
+        procs = set()
+        while time.monotonic() < deadline:
+            procs = _session_processes(driver.pid)
+            if len(procs) >= expected:
+                break
+            time.sleep(0.3)
+        assert len(procs) >= expected, f"the suite did not start its processes: {procs}"
+        time.sleep(2.0)  # let them get to work (the workers import MuJoCo, start batches)
+        procs = _session_processes(driver.pid)
+    finally:
+        driver.kill()
+        driver.wait()
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        left = {p for p in procs if _alive(p)} | _session_processes(driver.pid)
+        if not left:
+            break
+        time.sleep(0.3)
+    return procs, left
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_killing_the_driver_ends_its_workers_and_resource_tracker(tmp_path):
+    # driver + resource tracker + 2 workers
+    procs, left = _kill_driver_and_watch(tmp_path, "local", expected=4)
+    assert len(procs) >= 4
+    assert not left, f"survived the driver: {left}"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_killing_the_driver_ends_its_local_ray_instance_and_removes_its_files(tmp_path):
+    pytest.importorskip("ray")
+    # Ray's socket paths must stay short: its temp folder goes under a short TMPDIR.
+    temp = Path(tempfile.mkdtemp(prefix="an-", dir="/tmp"))
+    try:
+        # driver, GCS, raylet, agents, 2 workers at least
+        _procs, left = _kill_driver_and_watch(
+            tmp_path, "ray", expected=6, env_extra={"TMPDIR": str(temp)}
+        )
+        assert not left, f"survived the driver: {left}"
+        deadline = time.monotonic() + 30
+        while any(temp.iterdir()) and time.monotonic() < deadline:
+            time.sleep(0.3)  # the guardian removes Ray's folder after its sweep
+        assert not any(temp.iterdir()), list(temp.rglob("*"))[:5]
+    finally:
+        shutil.rmtree(temp, ignore_errors=True)
