@@ -193,3 +193,42 @@ def test_dynamic_robot_pressed_against_a_wall_turns_away(shipped_worlds):
     assert math.degrees(turned) > 180.0  # kinematic: 450°
     assert not sim.sense()["contact_repulsive"].any()
     assert sim.warnings() == {}
+
+
+def _thin_wall(centre_u: float) -> str:
+    """A wall 0.02 u thick across the robot's path, its centre at x = ``centre_u``."""
+    return (
+        f'<geom name="thin" class="repulsive" pos="{centre_u / 10} 0 0.05" '
+        'size="0.001 1.5 0.05"/>' + TARGET
+    )
+
+
+@pytest.mark.parametrize("offset", np.linspace(0.0, 2.0, 9))
+def test_the_fastest_allowed_move_cannot_pass_a_thin_wall(make_world, offset):
+    """v = 2r (MAX_SPEED_U) wherever the wall falls in a move: the centre's path lies in the
+    start and end discs, so the end disc overlaps any wall it would cross (MODEL R6)."""
+    from antnav.world.config import MAX_SPEED_U
+
+    centre = 3.0 + offset  # the wall's near face is 2.99 + offset u ahead of the centre
+    sim = Simulation(
+        make_world(_thin_wall(centre), starts=STARTS), config=WorldConfig(speed=MAX_SPEED_U)
+    )
+    for _ in range(6):
+        sim.sense()
+        sim.act(0.0)
+        assert sim.pose[0] + 1.0 <= centre - 0.01, "the disc crossed the wall's near face"
+    assert sim.pose[0] == pytest.approx(centre - 0.01 - 1.0 - 0.01, abs=1e-6)
+
+
+def test_a_move_longer_than_the_diameter_would_jump_a_thin_wall(make_world):
+    """Why speeds above 2r are refused: with the check at the end of the move only, a 2.6 u
+    move from 0.5 u before a 0.02 u wall ends with the whole disc beyond it."""
+    from antnav.world.scale import metres
+
+    with pytest.raises(ValueError, match="speed"):
+        WorldConfig(speed=2.6)
+    sim = Simulation(make_world(_thin_wall(1.51), starts=STARTS), config=WorldConfig(speed=2.0))
+    sim._kinematic.step_m = metres(2.6)  # what validation refuses, forced on the drive
+    sim.sense()
+    sim.act(0.0)
+    assert sim.pose[0] - 1.0 > 1.52  # the disc's back is past the wall's far face: tunnelled
