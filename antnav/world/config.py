@@ -73,7 +73,7 @@ class WorldConfig:
     """
 
     speed: float = 0.28
-    """v: distance moved per iteration, in u (MODEL P §1)."""
+    """v: distance moved per iteration, in u (MODEL P §1); at most MAX_SPEED_U = 2r (MODEL R6)."""
     max_turn_deg: float = 15.0
     """δ is clipped to [−max_turn_deg, +max_turn_deg] degrees (MODEL P §1)."""
     sensor_range: float = 8.0
