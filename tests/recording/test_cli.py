@@ -63,13 +63,18 @@ def test_an_unwritable_record_path_fails_before_the_run(tmp_path):
 def test_view_command_calls_the_viewer(tmp_path, monkeypatch):
     seen = []
     monkeypatch.setattr(
-        recording_cli, "open_viewer", lambda target, web: seen.append((target, web)) or 7
+        recording_cli,
+        "open_viewer",
+        lambda target, web, bind: seen.append((target, web, bind)) or 7,
     )
     parser = argparse.ArgumentParser(prog="antnav")
     add_view_command(parser.add_subparsers(dest="command"))
     args = parser.parse_args(["view", str(tmp_path), "--web"])
     assert args.func(args) == 7
-    assert seen == [(tmp_path, True)]
+    assert seen == [(tmp_path, True, "127.0.0.1")]  # this machine only, unless --bind
+    args = parser.parse_args(["view", str(tmp_path), "--web", "--bind", "::"])
+    assert args.func(args) == 7
+    assert seen[-1] == (tmp_path, True, "::")
 
 
 def test_antnav_run_record_writes_the_recording_beside_the_results(tmp_path, capsys):
