@@ -65,6 +65,7 @@ from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
+DEFAULT_NEURONS = 12  # BrainConfig.n_neurons, l (MODEL P)
 
 _TOP_KEYS = {
     "name": str,
@@ -287,41 +288,102 @@ def _world_params(path: Path, table: dict, labels: list[str]) -> tuple[dict, dic
     )
 
 
-def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
-    """None when ``overrides`` are valid brain config for ``system``; else the offending key
-    and problem as "key: problem"."""
+def validate_overrides(system: str, overrides: dict[str, Any]) -> None:
+    """Raise :class:`antnav.brain.ConfigError` (its ``key`` the offending field) unless
+    ``overrides`` are valid brain config for ``system``."""
     import dataclasses
 
-    from antnav.brain import BrainConfig, preset
+    from antnav.brain import BrainConfig, ConfigError, preset
 
     known = {f.name for f in dataclasses.fields(BrainConfig)}
     for key in overrides:
         if key not in known:
-            return f"{key}: unknown brain config key (known: {', '.join(sorted(known))})"
+            raise ConfigError(
+                f"unknown brain config key (known: {', '.join(sorted(known))})", key=key
+            )
     try:
         preset(system, **overrides)
-    except Exception as error:  # the brain's own validation names the value
-        bad = next((k for k in overrides if k in str(error)), None)
-        return f"{bad or 'overrides'}: {error}"
-    return None
+    except ConfigError as error:
+        if error.key is None:
+            raise ConfigError(str(error), key="overrides") from None
+        raise
 
 
-def check_world_config(values: dict[str, Any]) -> str | None:
-    """None when ``values`` are valid world config overrides; else "key: problem"."""
+def validate_world_config(values: dict[str, Any]) -> None:
+    """Raise :class:`antnav.world.config.WorldConfigError` (its ``key`` the offending field)
+    unless ``values`` are valid world config overrides."""
     import dataclasses
 
     from antnav.world import WorldConfig
+    from antnav.world.config import WorldConfigError
 
     known = {f.name for f in dataclasses.fields(WorldConfig)}
     for key in values:
         if key not in known:
-            return f"{key}: unknown world config key (known: {', '.join(sorted(known))})"
+            raise WorldConfigError(
+                key, f"unknown world config key (known: {', '.join(sorted(known))})"
+            )
+    WorldConfig.from_dict(values)
+
+
+def _problem(check, *args) -> str | None:
     try:
-        WorldConfig.from_dict(values)
-    except Exception as error:  # the world's own validation names the value
-        bad = next((k for k in values if k in str(error)), None)
-        return f"{bad or 'world_config'}: {error}"
+        check(*args)
+    except ValueError as error:
+        return f"{getattr(error, 'key', None) or 'config'}: {error}"
     return None
+
+
+def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_overrides` as None or "key: problem"."""
+    return _problem(validate_overrides, system, overrides)
+
+
+def check_world_config(values: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_world_config` as None or "key: problem"."""
+    return _problem(validate_world_config, values)
+
+
+def _check_name(path: Path, name: str) -> None:
+    """The name becomes the default output directory logs/NAME: one plain path component."""
+    if (
+        not name
+        or name in (".", "..")
+        or name.startswith(".")
+        or any(c in name for c in "/\\")
+        or not name.isprintable()
+    ):
+        raise SuiteError(
+            path,
+            "name",
+            f"must be a plain folder name (no '/', '\\', leading '.' or control characters), "
+            f"got {name!r}",
+        )
+
+
+def _check_memory(path, runs, iterations, n_worlds, neurons: dict, batch: int) -> None:
+    """SuiteError naming the size at fault when the suite cannot fit in memory here."""
+    from antnav.runs import budget
+
+    planned = runs * n_worlds * len(neurons)
+    for system, n_neurons in neurons.items():
+        if isinstance(n_neurons, bool) or not isinstance(n_neurons, int):
+            continue  # the brain's validation names it
+        needed = budget.suite_bytes(planned, batch, 1, iterations, n_neurons)
+        # Blame the size that contributes most.
+        parts = {
+            "runs": planned * budget.PLANNED_RUN_BYTES,
+            "iterations": batch * 2 * (iterations + 1) * budget.POSE_BYTES,
+            f"overrides.{system}.n_neurons": budget.run_bytes(0, n_neurons) * batch,
+        }
+        key = max(parts, key=parts.get)
+        what = f"runs = {runs}, iterations = {iterations}" + (
+            f", n_neurons = {n_neurons}" if n_neurons != DEFAULT_NEURONS else ""
+        )
+        try:
+            budget.check_fits(key, needed, f"the suite ({what})")
+        except budget.TooBig as error:
+            raise SuiteError(path, key, str(error)) from None
 
 
 def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = True) -> Suite:
@@ -332,9 +394,13 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
     except OSError as error:
         raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        raise SuiteError(
+            path, "(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})"
+        ) from None
     except tomllib.TOMLDecodeError as error:
         raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
 
@@ -351,6 +417,10 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if data[key] <= 0:
             raise SuiteError(path, key, f"must be > 0, got {data[key]}")
     runs, iterations = data["runs"], data["iterations"]
+    # Before anything is built from them (a seed per run): sizes no machine can hold.
+    _check_memory(path, runs, iterations, 1, {"": 12}, 1)
+    if "name" in data:
+        _check_name(path, data["name"])
 
     world_entries = data["world"] if isinstance(data["world"], list) else [data["world"]]
     if not world_entries:
@@ -431,24 +501,25 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if not isinstance(table, dict):
             raise SuiteError(path, f"overrides.{system}", f"expected a table, got {table!r}")
         if check_brain:
-            problem = check_overrides(system, table)
-            if problem is not None:
-                raise SuiteError(
-                    path,
-                    f"overrides.{system}.{problem.split(':', 1)[0]}",
-                    problem.split(":", 1)[1].strip(),
-                )
+            try:
+                validate_overrides(system, table)
+            except ValueError as error:
+                raise SuiteError(path, f"overrides.{system}.{error.key}", str(error)) from None
         overrides[system] = dict(table)
 
     world_config = dict(data.get("world_config", {}))
     if check_brain and world_config:
-        problem = check_world_config(world_config)
-        if problem is not None:
-            key, detail = problem.split(":", 1)
-            raise SuiteError(path, f"world_config.{key}", detail.strip())
+        try:
+            validate_world_config(world_config)
+        except ValueError as error:
+            raise SuiteError(path, f"world_config.{error.key}", str(error)) from None
 
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
     claims = _claims(path, data["claims"], labels, systems) if "claims" in data else None
+    neurons = {
+        system: overrides.get(system, {}).get("n_neurons", DEFAULT_NEURONS) for system in systems
+    }
+    _check_memory(path, runs, iterations, len(worlds), neurons, min(batch_size, runs))
 
     return Suite(
         path=path,
