@@ -259,7 +259,7 @@ def _checked(fld: dataclasses.Field, value: Any) -> Any:
     if "choices" in meta:
         if not isinstance(value, str) or value not in meta["choices"]:
             allowed = ", ".join(repr(c) for c in meta["choices"])
-            raise ConfigError(f"{name} = {value!r}: must be one of {allowed}")
+            raise ConfigError(f"{name} = {value!r}: must be one of {allowed}", key=fld.name)
         return value
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ConfigError(f"{name} = {value!r}: must be a number", key=fld.name)

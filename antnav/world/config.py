@@ -40,7 +40,10 @@ class WorldConfigError(ValueError):
 
 def _check_type(name: str, kind, value) -> None:
     """Refuse a value of the wrong type (a bool is not a number, a string is not a float)."""
-    if kind in ("int", int):
+    if kind in ("str", str):
+        if not isinstance(value, str):
+            raise WorldConfigError(name, f"world config: {name} must be a string, got {value!r}")
+    elif kind in ("int", int):
         if isinstance(value, bool) or not isinstance(value, int):
             raise WorldConfigError(name, f"world config: {name} must be an integer, got {value!r}")
     elif isinstance(value, bool) or not isinstance(value, int | float):
@@ -136,16 +139,18 @@ class WorldConfig:
                 f"got {self.single_target_return!r}",
             )
         if self.target_return not in RETURN_RULES:
-            raise ValueError(
+            raise WorldConfigError(
+                "target_return",
                 f"world config: target_return must be one of {', '.join(RETURN_RULES)}, "
-                f"got {self.target_return!r}"
+                f"got {self.target_return!r}",
             )
         after = self.target_return_after
         whole = isinstance(after, int) and not isinstance(after, bool)
         if not whole or not 0 <= after <= MAX_RETURN_AFTER:
-            raise ValueError(
+            raise WorldConfigError(
+                "target_return_after",
                 f"world config: target_return_after must be an integer in 0..{MAX_RETURN_AFTER} "
-                f"(iterations), got {after!r}"
+                f"(iterations), got {after!r}",
             )
         if not (math.isfinite(self.proximity_noise) and self.proximity_noise >= 0):
             raise WorldConfigError(
