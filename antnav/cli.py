@@ -248,10 +248,12 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
         f"backend {args.backend})"
     )
     if not args.no_report and outcome.finished + outcome.skipped > 0:
-        from antnav.runs.report import suite_report
+        from antnav.runs.report import report_many
 
-        files = suite_report(out_dir)
+        (files,) = report_many([out_dir])
         print(f"  report: {files.markdown}")
+        for path in files.claims:
+            print(f"  claims: {path}")
     print(f"  results: {out_dir}")
     if outcome.failures:
         print(

@@ -455,3 +455,19 @@ def test_report_exit_codes(tmp_path, capsys):
     (folder / "suite.json").write_text("{")
     assert main(["report", str(folder)]) == 2
     assert f"{folder / 'suite.json'}: cannot read" in capsys.readouterr().err
+
+
+def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
+    suite = tmp_path / "tiny.toml"
+    suite.write_text(
+        'world = "empty"\nsystems = ["system1", "system2"]\nruns = 2\niterations = 60\n'
+        'claims = ["C3"]\n'
+    )
+    out = tmp_path / "tiny"
+    assert main(["suite", str(suite), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert f"claims: {out / 'claims.md'}" in printed
+    with (out / "claims.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    # the suite names C3 only: every other claim is "not measured" by it
+    assert {r["claim"] for r in rows if r["verdict"] != "not measured"} == {"C3"}
