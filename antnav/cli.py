@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, view.
 
 Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world);
 130 interrupted.
@@ -218,6 +218,57 @@ def cmd_report(args) -> int:
     return EXIT_OK
 
 
+def _hours(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}")
+    return value
+
+
+def cmd_calibrate(args) -> int:
+    from antnav.studies import StudyError, load_study
+    from antnav.studies.engine import StudyStateError, run_study
+
+    try:
+        study = load_study(args.file)  # StudyError -> exit 2 before anything is written
+    except StudyError as error:
+        raise UsageError(str(error)) from None
+    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    try:
+        outcome = run_study(
+            study,
+            out_dir,
+            resume=args.resume,
+            trials=args.trials,
+            hours=args.hours,
+            storage=args.storage,
+            backend=args.backend,
+            workers=args.workers,
+            address=args.address,
+            show_progress=None if not args.no_progress else False,
+        )
+    except StudyStateError as error:
+        raise UsageError(str(error)) from None
+    rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
+    print(
+        f"study {study.name}: {outcome.trials_done}/{outcome.trials_budget} trials done "
+        f"({outcome.finished_here} this session, {outcome.confirmed_here} confirmed), "
+        f"runs computed {outcome.runs_computed}, reused {outcome.runs_reused}, failed "
+        f"{outcome.runs_failed}; {outcome.wall_seconds:.1f} s ({rate:.0f} robot-iterations/s)"
+    )
+    if outcome.stopped_by == "hours":
+        print(f"  stopped by --hours: continue with --resume --out {out_dir}")
+    if outcome.best is not None:
+        best = outcome.best
+        print(f"  best: trial {best['number']} ({best['stage']}), objective {best['value']:.6g}")
+        print(f"  values: {out_dir / 'best.toml'}")
+    print(f"  report: {out_dir / 'study.md'}")
+    return EXIT_OK if outcome.best is not None or outcome.trials_done == 0 else EXIT_FAILED
+
+
 _positive = whole_number(1)
 _non_negative = whole_number(0)
 
@@ -397,6 +448,63 @@ def build_parser() -> argparse.ArgumentParser:
         help="run index drawn as each system's example (default 0)",
     )
     rep.set_defaults(func=cmd_report)
+
+    cal = commands.add_parser(
+        "calibrate",
+        help="search the model's unknowns against the paper (a study file, tasks/studies/)",
+        description=(
+            "Run or continue a study: Optuna trials, each a set of suites run through the "
+            "usual backends, screened cheaply and the best confirmed at full size. Writes "
+            "journal.log (the Optuna storage), runs/ (every run once), trials/, study.md, "
+            "best.toml and figures/ in --out. A bad study file exits 2 before anything is "
+            "written. See docs/STUDIES.md."
+        ),
+    )
+    cal.add_argument("file", metavar="STUDY.toml", help="the study file")
+    cal.add_argument(
+        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    cal.add_argument(
+        "--trials",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="first-stage trials in all, over every session (default: the file's search.trials)",
+    )
+    cal.add_argument(
+        "--hours",
+        type=_hours,
+        default=None,
+        metavar="H",
+        help="ask no new trial after H hours of this session (resume later with --resume)",
+    )
+    cal.add_argument(
+        "--storage",
+        default=None,
+        metavar="URL",
+        help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
+    )
+    cal.add_argument(
+        "--backend",
+        default="local",
+        choices=("local", "ray"),
+        help="local processes (default) or Ray (pip install 'antnav[ray]')",
+    )
+    cal.add_argument(
+        "--address", default=None, metavar="ADDR", help="join this Ray cluster (with --backend ray)"
+    )
+    cal.add_argument(
+        "--workers",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="worker processes (default: the number of cores)",
+    )
+    cal.add_argument(
+        "--out", default=None, metavar="DIR", help="the study folder (default logs/STUDY_NAME)"
+    )
+    cal.add_argument("--no-progress", action="store_true", help="no progress bar")
+    cal.set_defaults(func=cmd_calibrate)
 
     add_view_command(commands)
     return parser

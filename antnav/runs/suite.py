@@ -265,7 +265,18 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
     except tomllib.TOMLDecodeError as error:
         raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
+    return suite_from_data(data, path, check_worlds=check_worlds, check_brain=check_brain)
 
+
+def suite_from_data(
+    data: dict, path: Path | str, check_worlds: bool = True, check_brain: bool = True
+) -> Suite:
+    """Validate a suite given as data (a suite file's parsed TOML); raises :class:`SuiteError`.
+
+    path: where the data comes from (named in errors; relative world paths resolve beside
+    it). A study's trials are suites made as data (:mod:`antnav.studies.trial_suites`).
+    """
+    path = Path(path)
     for key, value in data.items():
         if key not in _TOP_KEYS:
             raise SuiteError(path, key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")

@@ -1,0 +1,22 @@
+"""Studies: searches over the model's unknowns, each trial a set of suites (MODEL §11).
+
+One concept per module:
+
+- :mod:`~antnav.studies.study_file`: the study file (TOML), validated at the edge.
+- :mod:`~antnav.studies.space`: the parameters searched and their ranges.
+- :mod:`~antnav.studies.trial_suites`: a trial's values -> the suites it runs.
+- :mod:`~antnav.studies.run_cache`: a content-addressed store of runs, never recomputed.
+- :mod:`~antnav.studies.objective`: cells of the paper's tables and claim terms.
+- :mod:`~antnav.studies.engine`: Optuna ask/tell over fidelity stages, resume, budgets.
+- :mod:`~antnav.studies.outputs`: study.md, best.toml and the figures.
+- :mod:`~antnav.studies.toml_text`: writing the TOML files the engine makes.
+
+``antnav calibrate STUDY.toml`` (docs/STUDIES.md) runs one; the sensitivity study of
+issue 10 reuses the trial, cache and objective modules.
+"""
+
+from __future__ import annotations
+
+from antnav.studies.study_file import Study, StudyError, load_study
+
+__all__ = ["Study", "StudyError", "load_study"]

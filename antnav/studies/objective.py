@@ -1,0 +1,307 @@
+"""A study's objective: how far a trial's results are from the paper (MODEL §10).
+
+objective = Σ_cells w · ln((m + c) / (p + c))² + Σ_claims w · term
+
+- a cell is one number of the paper's tables: a suite's (world, system) mean of collisions,
+  captures or monotony events over its runs, m, against the paper's value p (Table I:
+  System 1 72, 47, 5). A stage with shorter runs than the paper's scales m by
+  paper_iterations / iterations (a screening approximation: counts grow about linearly once
+  learning settles; the confirmation stage runs the paper's length). c (``pseudo_count``,
+  default 0.5 events) keeps a mean of zero finite.
+- a claim term is a function of a trial's saved results, from the registry :data:`CLAIMS`
+  (``register_claim``), with its own options from the study file, ≥ 0, 0 at the claim.
+  The C1 cycle fraction (antnav/runs/cycles.py, issue 8) is one entry to add.
+
+Every term is ≥ 0, so a partial sum over the suites done is a lower bound of the whole:
+the engine prunes a trial whose partial sum already exceeds a bound (engine).
+Terms read only saved files (summary.json), never the process that ran them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from antnav.runs.results import read_summary
+from antnav.runs.spec import COUNTED_KINDS
+from antnav.runs.suite import Suite
+
+METRICS = tuple(COUNTED_KINDS.values())  # collisions, captures, monotonies
+DEFAULT_PSEUDO_COUNT = 0.5
+
+
+class TrialResults:
+    """A trial's saved runs in one stage: suite name -> (Suite, its output directory)."""
+
+    def __init__(self, suites: dict[str, tuple[Suite, Path]]):
+        self.suites = dict(suites)
+
+    def suite(self, name: str) -> Suite:
+        """The validated suite ``name`` of this trial."""
+        return self.suites[name][0]
+
+    def run_dirs(self, suite: str, world: str | None = None, system: str | None = None):
+        """Run directories of ``suite``, in run order, for one world label and system."""
+        spec, out = self.suites[suite]
+        return [
+            out / run.relpath
+            for run in spec.planned_runs()
+            if (world is None or run.world_label == world)
+            and (system is None or run.spec.system == system)
+        ]
+
+    def summaries(self, suite: str, world: str | None = None, system: str | None = None):
+        """The summary.json of each run (dicts), as :meth:`run_dirs`."""
+        return [read_summary(d) for d in self.run_dirs(suite, world, system)]
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One number of the paper's tables, fitted as w · ln((m + c)/(p + c))²."""
+
+    suite: str
+    system: str
+    metric: str
+    paper: float
+    weight: float = 1.0
+    world: str | None = None  # a world label; None: the suite's only world
+    paper_iterations: int | None = None  # the paper's run length (Table I: 150 000)
+
+    @property
+    def label(self) -> str:
+        world = f"{self.world}/" if self.world else ""
+        return f"{self.suite}:{world}{self.system}:{self.metric}"
+
+    def mean(self, results: TrialResults) -> float:
+        """m: the mean count over the cell's runs, scaled to the paper's run length."""
+        summaries = results.summaries(self.suite, self.world, self.system)
+        counts = np.array([s[self.metric] for s in summaries], dtype=np.float64)
+        iterations = results.suite(self.suite).iterations
+        scale = 1.0 if self.paper_iterations is None else self.paper_iterations / iterations
+        return float(counts.mean() * scale)
+
+    def term(self, results: TrialResults, pseudo_count: float) -> float:
+        """w · ln((m + c) / (p + c))², dimensionless, ≥ 0."""
+        m = self.mean(results)
+        return self.weight * math.log((m + pseudo_count) / (self.paper + pseudo_count)) ** 2
+
+
+@dataclass(frozen=True)
+class ClaimEntry:
+    """A registered claim term: ``function(results, suite, **options) -> float ≥ 0``."""
+
+    name: str
+    function: Callable[..., float]
+    options: dict[str, type | tuple]  # option name -> accepted type(s)
+    required: tuple[str, ...] = ()
+    doc: str = ""
+
+
+#: name -> ClaimEntry; add one with :func:`register_claim`.
+CLAIMS: dict[str, ClaimEntry] = {}
+
+
+def register_claim(name: str, options: dict | None = None, required: tuple[str, ...] = ()):
+    """Register ``function(results: TrialResults, suite: str, **options) -> float`` as the
+    claim term ``name`` (decorator). ``options``: name -> type(s) the study file may give."""
+
+    def decorate(function):
+        CLAIMS[name] = ClaimEntry(
+            name, function, dict(options or {}), tuple(required), (function.__doc__ or "").strip()
+        )
+        return function
+
+    return decorate
+
+
+@register_claim("synthetic_distance", options={"target": dict, "scale": dict}, required=("target",))
+def synthetic_distance(results: TrialResults, suite: str, target: dict, scale=None) -> float:
+    """Σ ((v - t) / s)² over ``target``'s keys, v read from each run's saved config
+    (brain, then world config); the engine's test objective, with a known optimum at
+    ``target`` (not a claim of the paper)."""
+    scale = scale or {}
+    total = 0.0
+    summaries = results.summaries(suite)
+    for key, goal in target.items():
+        values = []
+        for summary in summaries:
+            config = summary["config"]
+            where = config["brain"] if key in config["brain"] else config["world"]
+            values.append(float(where[key]))
+        total += ((float(np.mean(values)) - float(goal)) / float(scale.get(key, 1.0))) ** 2
+    return total
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A claim term of the objective: a registry entry applied to one suite, weighted."""
+
+    name: str
+    suite: str
+    weight: float = 1.0
+    options: dict = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        return f"{self.suite}:{self.name}"
+
+    def term(self, results: TrialResults) -> float:
+        """w · the entry's value (≥ 0)."""
+        value = float(CLAIMS[self.name].function(results, self.suite, **self.options))
+        if not (math.isfinite(value) and value >= 0):
+            raise ValueError(f"claim term {self.name}: got {value!r}, expected a number >= 0")
+        return self.weight * value
+
+
+@dataclass(frozen=True)
+class Objective:
+    """The weighted sum of cell and claim terms (minimised)."""
+
+    cells: tuple[Cell, ...]
+    claims: tuple[Claim, ...] = ()
+    pseudo_count: float = DEFAULT_PSEUDO_COUNT
+
+    def suites(self) -> set[str]:
+        """The suites the objective reads."""
+        return {c.suite for c in self.cells} | {c.suite for c in self.claims}
+
+    def terms(self, results: TrialResults, done: set[str] | None = None) -> dict[str, float]:
+        """label -> term, over the terms whose suite is in ``done`` (None: every term)."""
+        terms = {}
+        for cell in self.cells:
+            if done is None or cell.suite in done:
+                terms[cell.label] = cell.term(results, self.pseudo_count)
+        for claim in self.claims:
+            if done is None or claim.suite in done:
+                terms[claim.label] = claim.term(results)
+        return terms
+
+    def means(self, results: TrialResults) -> dict[str, float]:
+        """label -> m of every cell (what study.md sets beside the paper's values)."""
+        return {cell.label: cell.mean(results) for cell in self.cells}
+
+
+_CELL_KEYS = {
+    "suite": str,
+    "world": str,
+    "system": str,
+    "metric": str,
+    "paper": (int, float),
+    "weight": (int, float),
+    "paper_iterations": int,
+}
+
+
+def _check_type(value, expected) -> bool:
+    expected = expected if isinstance(expected, tuple) else (expected,)
+    if isinstance(value, bool):
+        return bool in expected
+    return isinstance(value, expected)
+
+
+def parse_objective(table: Any, suites: dict[str, dict], fail) -> Objective:
+    """The Objective from the study file's ``[objective]`` table; ``suites``: the study's
+    suite templates (name -> data), to check the suite, system and world each term names."""
+    from antnav.studies.trial_suites import world_labels
+
+    if not isinstance(table, dict):
+        fail("objective", f"expected a table, got {table!r}")
+    for key in table:
+        if key not in ("cells", "claims", "pseudo_count"):
+            fail(f"objective.{key}", "unknown key (known: cells, claims, pseudo_count)")
+    pseudo = table.get("pseudo_count", DEFAULT_PSEUDO_COUNT)
+    if not _check_type(pseudo, (int, float)) or not (math.isfinite(pseudo) and pseudo > 0):
+        fail("objective.pseudo_count", f"expected a number > 0, got {pseudo!r}")
+
+    def check_suite(where, name):
+        if name not in suites:
+            fail(f"{where}.suite", f"unknown suite {name!r}; the study's suites: {list(suites)}")
+
+    def check_weight(where, weight):
+        if not math.isfinite(weight) or weight <= 0:
+            fail(f"{where}.weight", f"must be a number > 0, got {weight!r}")
+
+    cells = []
+    entries = table.get("cells", [])
+    if not isinstance(entries, list):
+        fail("objective.cells", "expected an array of tables ([[objective.cells]])")
+    for j, entry in enumerate(entries):
+        where = f"objective.cells[{j}]"
+        if not isinstance(entry, dict):
+            fail(where, f"expected a table, got {entry!r}")
+        for key, value in entry.items():
+            if key not in _CELL_KEYS:
+                fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(_CELL_KEYS))})")
+            if not _check_type(value, _CELL_KEYS[key]):
+                fail(f"{where}.{key}", f"wrong type: {value!r}")
+        for key in ("suite", "system", "metric", "paper"):
+            if key not in entry:
+                fail(f"{where}.{key}", "missing (required)")
+        check_suite(where, entry["suite"])
+        template = suites[entry["suite"]]
+        if entry["system"] not in template.get("systems", []):
+            fail(f"{where}.system", f"{entry['system']!r} is not a system of that suite")
+        if entry["metric"] not in METRICS:
+            fail(f"{where}.metric", f"unknown metric {entry['metric']!r}; one of {METRICS}")
+        if not (math.isfinite(entry["paper"]) and entry["paper"] >= 0):
+            fail(f"{where}.paper", f"must be a count >= 0, got {entry['paper']!r}")
+        weight = entry.get("weight", 1.0)
+        check_weight(where, weight)
+        labels = world_labels(template, Path("."))
+        world = entry.get("world")
+        if world is not None and world not in labels:
+            fail(f"{where}.world", f"{world!r} is not a world of that suite ({labels})")
+        if world is None and len(labels) > 1:
+            fail(f"{where}.world", "missing: the suite has several worlds")
+        if entry.get("paper_iterations", 1) <= 0:
+            fail(f"{where}.paper_iterations", "must be > 0")
+        cells.append(
+            Cell(
+                suite=entry["suite"],
+                system=entry["system"],
+                metric=entry["metric"],
+                paper=float(entry["paper"]),
+                weight=float(weight),
+                world=world,
+                paper_iterations=entry.get("paper_iterations"),
+            )
+        )
+
+    claims = []
+    entries = table.get("claims", [])
+    if not isinstance(entries, list):
+        fail("objective.claims", "expected an array of tables ([[objective.claims]])")
+    for j, entry in enumerate(entries):
+        where = f"objective.claims[{j}]"
+        if not isinstance(entry, dict):
+            fail(where, f"expected a table, got {entry!r}")
+        name = entry.get("name")
+        if name not in CLAIMS:
+            fail(f"{where}.name", f"unknown claim term {name!r}; registered: {sorted(CLAIMS)}")
+        registered = CLAIMS[name]
+        if "suite" not in entry:
+            fail(f"{where}.suite", "missing (required)")
+        check_suite(where, entry["suite"])
+        weight = entry.get("weight", 1.0)
+        if not _check_type(weight, (int, float)):
+            fail(f"{where}.weight", f"expected a number, got {weight!r}")
+        check_weight(where, weight)
+        options = {k: v for k, v in entry.items() if k not in ("name", "suite", "weight")}
+        for key, value in options.items():
+            if key not in registered.options:
+                known = ", ".join(sorted(registered.options)) or "none"
+                fail(f"{where}.{key}", f"unknown option of {name} (known: {known})")
+            if not _check_type(value, registered.options[key]):
+                fail(f"{where}.{key}", f"wrong type: {value!r}")
+        for key in registered.required:
+            if key not in options:
+                fail(f"{where}.{key}", f"missing (required by {name})")
+        claims.append(Claim(name, entry["suite"], float(weight), options))
+    if not cells and not claims:
+        fail("objective", "names no cell and no claim term")
+    return Objective(tuple(cells), tuple(claims), float(pseudo))

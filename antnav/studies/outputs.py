@@ -1,0 +1,260 @@
+"""What a study leaves in its folder: study.md, best.toml and figures/ (from the storage and
+the saved runs, never by running anything).
+
+Figures are drawn by Optuna's matplotlib visualisation (objective history, parameter
+importance, slices) and saved through the figures' own canvas; this module never selects a
+matplotlib backend.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import warnings
+from pathlib import Path
+from typing import Any
+
+from antnav.runs.results import atomic_write_bytes, atomic_write_text
+from antnav.studies import toml_text
+from antnav.studies.study_file import Study
+from antnav.studies.trial_suites import world_labels
+
+STUDY_MD = "study.md"
+BEST_TOML = "best.toml"
+FIGURES = "figures"
+
+
+def best_tables(study: Study, params: dict[str, Any]) -> dict:
+    """The values of a trial as suite-file tables: [overrides.<system>], [world_config],
+    [world_params] (per world when the study's suites have several worlds)."""
+    systems, labels = [], []
+    for template in study.suites.values():
+        systems += [s for s in template.get("systems", []) if s not in systems]
+        labels += [w for w in world_labels(template, study.path) if w not in labels]
+    tables: dict[str, dict] = {}
+    for parameter in study.parameters:
+        value = params[parameter.label]
+        if parameter.target == "overrides":
+            for system in systems:
+                if parameter.applies_to(system=system):
+                    tables.setdefault("overrides", {}).setdefault(system, {})[parameter.key] = value
+        elif parameter.target == "world_config":
+            tables.setdefault("world_config", {})[parameter.key] = value
+        else:
+            chosen = [w for w in labels if parameter.applies_to(world=w)]
+            if len(labels) == 1:
+                tables.setdefault("world_params", {})[parameter.key] = value
+            for label in chosen if len(labels) > 1 else []:
+                tables.setdefault("world_params", {}).setdefault(label, {})[parameter.key] = value
+    return tables
+
+
+def write_outputs(engine) -> list[Path]:
+    """study.md, best.toml (when a trial completed) and the figures; returns the paths."""
+    study: Study = engine.study
+    out = engine.out_dir
+    stages = [engine.optuna_study(k) for k in range(len(study.stages))]
+    best = engine.best()
+    written = []
+    if best is not None:
+        header = (
+            f"Best values of study {study.name!r}: trial {best['number']}, stage "
+            f"{best['stage']!r}, objective {best['value']:.6g}.\n"
+            "Ready for a suite file's [overrides.<system>], [world_config], [world_params]."
+        )
+        tables = best_tables(study, best["params"])
+        atomic_write_text(out / BEST_TOML, toml_text.dumps(tables, header))
+        written.append(out / BEST_TOML)
+    importance = _importance(study, stages[0])
+    figures = _figures(study, stages[0], out / FIGURES)
+    sessions = _sessions(out / "sessions.jsonl")
+    text = _markdown(study, stages, best, importance, figures, sessions, engine.cache)
+    atomic_write_text(out / STUDY_MD, text)
+    written.append(out / STUDY_MD)
+    return written + figures
+
+
+def _evaluator():
+    """PED-ANOVA (Optuna's, numpy only; fANOVA would need scikit-learn): how much each
+    parameter's distribution differs between the best 10% of trials and all of them."""
+    from optuna.importance import PedAnovaImportanceEvaluator
+
+    return PedAnovaImportanceEvaluator()
+
+
+def _importance(study: Study, ostudy) -> dict[str, float] | str:
+    import optuna
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return optuna.importance.get_param_importances(ostudy, evaluator=_evaluator())
+    except Exception as error:  # too few finished trials, or a constant parameter
+        return f"not computed: {error}"
+
+
+def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
+    import matplotlib.pyplot as plt
+    import numpy as np
+    import optuna.visualization.matplotlib as vis
+    from optuna.trial import TrialState
+
+    complete = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        return []
+    plots = {
+        "history.png": lambda: vis.plot_optimization_history(ostudy),
+        "slice.png": lambda: vis.plot_slice(ostudy),
+    }
+    if len(complete) >= 2:
+        plots["importance.png"] = lambda: vis.plot_param_importances(ostudy, evaluator=_evaluator())
+    written = []
+    for name, plot in plots.items():
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                axes = plot()
+        except Exception:  # a figure Optuna cannot draw for this history is left out
+            continue
+        figure = np.atleast_1d(axes).flat[0].figure
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+        plt.close(figure)
+        atomic_write_bytes(folder / name, buffer.getvalue())
+        written.append(folder / name)
+    return written
+
+
+def _sessions(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}" if math.isfinite(value) else str(value)
+    return str(value)
+
+
+def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
+    from optuna.trial import TrialState
+
+    labels = [p.label for p in study.parameters]
+    lines = [f"# Study {study.name}", ""]
+    if study.description.strip():
+        lines += [study.description.strip(), ""]
+    sampler = study.search.sampler.upper() if study.search.sampler == "tpe" else "random"
+    lines += [
+        f"Sampler {sampler} (seed {study.seed}, {study.search.startup_trials} random start "
+        f"trials), {study.search.parallel} trials at a time; stages: "
+        + ", ".join(
+            f"{s.name} ({s.runs} runs x {s.iterations} iterations"
+            + (f", best {s.top}" if s.top else ", every trial")
+            + ")"
+            for s in study.stages
+        )
+        + ". Study file: `study.toml`; storage: `journal.log` unless --storage was given.",
+        "",
+        "## Fitted and held out",
+        "",
+        "Fitted (objective = Σ w · ln((ours + c) / (paper + c))² over cells"
+        + (" + claim terms" if study.objective.claims else "")
+        + f", c = {study.objective.pseudo_count}):",
+        "",
+        "| term | paper | weight |",
+        "|---|---|---|",
+    ]
+    for cell in study.objective.cells:
+        scale = f" (per {cell.paper_iterations} iterations)" if cell.paper_iterations else ""
+        lines.append(f"| {cell.label} | {_fmt(cell.paper)}{scale} | {_fmt(cell.weight)} |")
+    for claim in study.objective.claims:
+        lines.append(f"| {claim.label} {claim.options or ''} | claim term | {_fmt(claim.weight)} |")
+    lines += ["", "Held out (not in the objective):", ""]
+    lines += [f"- {h}" for h in study.held_out] or ["- nothing named"]
+    lines += ["", "## Parameters", "", "| parameter | sets | range |", "|---|---|---|"]
+    for p in study.parameters:
+        where = p.target + (f" {','.join(p.systems)}" if p.systems else "")
+        where += f" {','.join(p.worlds)}" if p.worlds else ""
+        lines.append(f"| {p.label} | {where}.{p.key} | {p.describe()} |")
+
+    lines += ["", "## Best", ""]
+    if best is None:
+        lines += ["No trial has completed yet."]
+    else:
+        lines += [
+            f"Trial {best['number']}, stage {best['stage']}: objective **{best['value']:.6g}**. "
+            "Values (also in `best.toml`):",
+            "",
+            "| parameter | value |",
+            "|---|---|",
+        ]
+        lines += [f"| {k} | {_fmt(v)} |" for k, v in best["params"].items()]
+        for stage, ostudy in zip(study.stages, stages, strict=True):
+            match = [
+                t
+                for t in ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+                if int(t.user_attrs.get("from_trial", t.number)) == best["number"]
+            ]
+            if not match:
+                continue
+            trial = match[0]
+            lines += [
+                "",
+                f"Stage {stage.name}, trial {best['number']}: ours against the paper",
+                "",
+                "| term | ours | paper | term value |",
+                "|---|---|---|---|",
+            ]
+            means, terms = trial.user_attrs.get("means", {}), trial.user_attrs.get("terms", {})
+            papers = {c.label: c.paper for c in study.objective.cells}
+            for label, term in terms.items():
+                ours = _fmt(means[label]) if label in means else ""
+                paper = _fmt(papers[label]) if label in papers else ""
+                lines.append(f"| {label} | {ours} | {paper} | {term:.4g} |")
+
+    lines += ["", "## Parameter importance", ""]
+    if isinstance(importance, dict):
+        lines += ["PED-ANOVA importance over the first stage's completed trials:", ""]
+        lines += ["| parameter | importance |", "|---|---|"]
+        lines += [f"| {k} | {v:.3f} |" for k, v in importance.items()]
+    else:
+        lines += [importance]
+
+    for stage, ostudy in zip(study.stages, stages, strict=True):
+        trials = ostudy.get_trials(deepcopy=False)
+        lines += ["", f"## Trials, stage {stage.name} ({len(trials)})", ""]
+        if not trials:
+            lines += ["None yet."]
+            continue
+        lines += ["| trial | state | objective | " + " | ".join(labels) + " |"]
+        lines += ["|---" * (3 + len(labels)) + "|"]
+        for t in sorted(trials, key=lambda t: int(t.user_attrs.get("from_trial", t.number))):
+            number = int(t.user_attrs.get("from_trial", t.number))
+            value = _fmt(t.value) if t.value is not None else ""
+            if t.state == TrialState.PRUNED and t.intermediate_values:
+                value = f"> {_fmt(max(t.intermediate_values.values()))}"
+            params = " | ".join(_fmt(t.params.get(label, "")) for label in labels)
+            lines.append(f"| {number} | {t.state.name.lower()} | {value} | {params} |")
+
+    wall = sum(s["wall_seconds"] for s in sessions)
+    finished = sum(s["trials_finished"] + s.get("trials_confirmed", 0) for s in sessions)
+    iterations = sum(s["robot_iterations"] for s in sessions)
+    computed = sum(s["runs_computed"] for s in sessions)
+    reused = sum(s["runs_reused"] for s in sessions)
+    cpu = cache.cpu_seconds()
+    lines += [
+        "",
+        "## Cost",
+        "",
+        f"- CPU time of every run in the cache: {cpu / 3600:.3f} CPU-hours ({cpu:.0f} s).",
+        f"- {len(sessions)} sessions, {wall / 3600:.3f} h of wall time; {finished} trials "
+        f"evaluated: {finished / max(wall, 1e-9) * 3600:.1f} trials/hour.",
+        f"- Runs computed {computed}, read back from the cache {reused}; "
+        f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
+    ]
+    if figures:
+        lines += ["", "## Figures", ""]
+        lines += [f"- [{p.name}](figures/{p.name})" for p in figures]
+    return "\n".join(lines) + "\n"

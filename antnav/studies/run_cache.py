@@ -1,0 +1,171 @@
+"""A content-addressed store of runs: a run already computed is read back, never recomputed.
+
+A run's key is the SHA-256 of its full RunSpec (world, system, drive, seed, start,
+iterations, overrides, world config, and whatever later fields the spec carries) together
+with the configuration those resolve to (every BrainConfig and WorldConfig field, defaults
+included), the antnav version, and the content of a user's MJCF world file. Two trials that
+ask for the same run share it; a resumed study finds every run that was written before a
+kill. Each entry is a run directory in the usual layout (summary.json written last,
+:mod:`antnav.runs.results`), at ``runs/<key[:2]>/<key>/`` in the study folder.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+from antnav import __version__
+from antnav.runs import backends
+from antnav.runs.results import is_done, read_summary, write_run
+from antnav.runs.spec import RunSpec
+from antnav.runs.suite import PlannedRun, plan_batches
+
+CACHE_DIR = "runs"
+KEY_FORMAT = 1  # bump when what a key covers changes
+
+
+def resolved_config(spec: RunSpec) -> dict:
+    """The full configuration ``spec`` runs with: every brain and world config field."""
+    from antnav.brain import preset
+    from antnav.world import WorldConfig
+
+    return {
+        "brain": preset(spec.system, **spec.overrides).to_dict(),
+        "world": WorldConfig.from_dict(spec.world_config).to_dict(),
+    }
+
+
+def run_key(spec: RunSpec) -> str:
+    """The cache key of ``spec`` (64 hex digits)."""
+    world_file = None
+    if spec.world.endswith(".xml") or "/" in spec.world:
+        world_file = hashlib.sha256(Path(spec.world).read_bytes()).hexdigest()
+    payload = {
+        "format": KEY_FORMAT,
+        "antnav": __version__,
+        "spec": spec.to_dict(),
+        "config": resolved_config(spec),
+        "world_file": world_file,
+    }
+    text = json.dumps(payload, sort_keys=True, separators=(",", ":"), default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+@dataclass
+class CacheCounts:
+    """Runs of this session: computed here, or read back from the cache."""
+
+    computed: int = 0
+    reused: int = 0
+    failed: int = 0
+    robot_iterations: int = 0  # iterations of the runs computed here
+    cpu_seconds: float = 0.0  # core time of the batches computed here (s)
+
+
+class RunCache:
+    """The runs of a study folder, by key."""
+
+    def __init__(self, root: Path):
+        self.root = Path(root) / CACHE_DIR
+        self.counts = CacheCounts()
+
+    def path(self, key: str) -> Path:
+        """Where run ``key`` is kept."""
+        return self.root / key[:2] / key
+
+    def has(self, key: str) -> bool:
+        """Whether run ``key`` is finished and saved."""
+        return is_done(self.path(key))
+
+    def ensure(
+        self,
+        specs: Iterable[RunSpec],
+        batch_size: int,
+        workers: int,
+        backend: str = "local",
+        address: str | None = None,
+        on_progress: Callable[[int, int], None] | None = None,
+    ) -> dict[str, str]:
+        """Make sure every spec's run is in the cache: compute the missing ones (each once,
+        in lockstep batches over the backend), read back the others.
+
+        Returns key -> error for the runs that failed (they are not cached, so a later call
+        tries them again). on_progress(robot_iterations_done, robot_iterations_total).
+        """
+        wanted: dict[str, RunSpec] = {}
+        for spec in specs:
+            wanted.setdefault(run_key(spec), spec)
+        missing = {key: spec for key, spec in wanted.items() if not self.has(key)}
+        self.counts.reused += len(wanted) - len(missing)
+        if not missing:
+            return {}
+        planned = [
+            PlannedRun(spec=spec, world_label=spec.world, index=0, relpath=key)
+            for key, spec in missing.items()
+        ]
+        batches = plan_batches(planned, batch_size, workers)
+        tasks = [
+            backends.BatchTask(batch_id=k, specs=tuple(run.spec for run in batch))
+            for k, batch in enumerate(batches)
+        ]
+        total = sum(run.spec.iterations for run in planned)
+        done = dict.fromkeys(range(len(batches)), 0)
+
+        def progress(batch_id: int, iterations: int) -> None:
+            done[batch_id] = iterations * len(batches[batch_id])
+            if on_progress is not None:
+                on_progress(sum(done.values()), total)
+
+        if backend == "local":
+            stream = backends.run_local(tasks, workers, progress)
+        else:
+            stream = backends.run_ray(tasks, workers, progress, address=address)
+        failures = {}
+        for outcome in stream:
+            batch = batches[outcome.batch_id]
+            if outcome.results is None:
+                for run in batch:
+                    failures[run.relpath] = outcome.error or "unknown error"
+                continue
+            for run, result in zip(batch, outcome.results, strict=True):
+                if result.error is not None:
+                    failures[run.relpath] = result.error
+                    continue
+                write_run(self.path(run.relpath), result, {"cache_key": run.relpath})
+                self.counts.computed += 1
+                self.counts.robot_iterations += result.spec.iterations
+            if outcome.results:
+                self.counts.cpu_seconds += outcome.results[0].wall_seconds
+        self.counts.failed += len(failures)
+        return failures
+
+    def link(self, key: str, run_dir: Path) -> None:
+        """Make ``run_dir`` (a suite layout's run_NNN) show cached run ``key``: a relative
+        symbolic link, so the study folder can be moved or committed whole."""
+        run_dir = Path(run_dir)
+        run_dir.parent.mkdir(parents=True, exist_ok=True)
+        target = os.path.relpath(self.path(key), run_dir.parent)
+        if run_dir.is_symlink() and os.readlink(run_dir) == target:
+            return
+        if run_dir.is_symlink() or run_dir.exists():
+            run_dir.unlink()
+        tmp = run_dir.with_name(f".{run_dir.name}.{os.getpid()}.link")
+        tmp.unlink(missing_ok=True)
+        os.symlink(target, tmp)
+        os.replace(tmp, run_dir)  # atomic: a reader sees the old link or the new one
+
+    def cpu_seconds(self) -> float:
+        """Core time of every cached run (s): each run's share of its batch's wall time."""
+        total = 0.0
+        for summary_path in self.root.glob("*/*/summary.json"):
+            summary = read_summary(summary_path.parent)
+            total += summary["wall_seconds"] / max(1, summary.get("batch_size", 1))
+        return total
+
+    def robot_iterations(self) -> int:
+        """Iterations of every cached run."""
+        return sum(read_summary(p.parent)["iterations"] for p in self.root.glob("*/*/summary.json"))

@@ -1,0 +1,345 @@
+"""Study files (``tasks/studies/*.toml``): what a study searches, runs and fits, validated once.
+
+Every problem is one :class:`StudyError` naming the file and the key, before anything runs
+or is written. Keys::
+
+    name = "table1_fit"              # optional, default: the file's stem
+    description = "..."
+    seed = 1                         # the sampler's seed (TPE, fixed by default)
+    held_out = ["Table I System 2", "Table II"]   # what the fit does not see (study.md)
+
+    [search]
+    trials = 60                      # trials of the first stage (--trials overrides)
+    parallel = 2                     # trials asked together (keeps the workers busy)
+    sampler = "tpe"                  # or "random"
+    startup_trials = 10              # TPE's random start
+    prune_factor = 3.0               # optional: prune a trial whose partial objective
+                                     # exceeds this x the best finished one
+    batch_size = 16                  # runs per lockstep batch
+
+    [parameters.eta_r]               # one table per searched value (antnav.studies.space)
+    target = "overrides"             # overrides | world_config | world_params
+    systems = ["system1"]            # optional (overrides)
+    low = 0.2
+    high = 2.0
+    log = true                       # optional; type = "int" for integers;
+                                     # choices = [...] for a categorical value
+
+    [suites.table1]                  # a trial's suites: suite-file keys but runs and
+    world = "empty"                  # iterations (set by the stages)
+    systems = ["system1"]
+
+    [stages.screen]                  # the first stage runs every trial
+    runs = 6
+    iterations = 20000
+    [stages.screen.suites.cycles]    # optional, per suite: runs, iterations, seed
+    runs = 10
+    [stages.confirm]                 # later stages run the `top` best of the one before
+    runs = 30
+    iterations = 150000
+    top = 3
+
+    [[objective.cells]]              # antnav.studies.objective
+    suite = "table1"
+    system = "system1"
+    metric = "collisions"
+    paper = 72
+    paper_iterations = 150000
+    [[objective.claims]]
+    name = "..."                     # a registered claim term, with its options
+    suite = "cycles"
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from antnav.runs.suite import SuiteError
+from antnav.studies.objective import Objective, parse_objective
+from antnav.studies.space import Parameter, parse_parameter
+from antnav.studies.trial_suites import ENGINE_KEYS, Stage, applies, build_suite, suite_data
+
+SAMPLERS = ("tpe", "random")
+DEFAULT_SEED = 1
+
+_TOP_KEYS = {
+    "name": str,
+    "description": str,
+    "seed": int,
+    "held_out": list,
+    "search": dict,
+    "parameters": dict,
+    "suites": dict,
+    "stages": dict,
+    "objective": dict,
+}
+_REQUIRED = ("parameters", "suites", "stages", "objective")
+_SEARCH_KEYS = {
+    "trials": int,
+    "parallel": int,
+    "sampler": str,
+    "startup_trials": int,
+    "prune_factor": (int, float),
+    "batch_size": int,
+}
+_STAGE_KEYS = {"runs": int, "iterations": int, "top": int, "seed": int, "suites": dict}
+_STAGE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
+
+
+class StudyError(ValueError):
+    """A study file is invalid; the message names the file and the key."""
+
+    def __init__(self, path: Path | str, key: str, problem: str):
+        self.path = Path(path)
+        self.key = key
+        self.problem = problem
+        super().__init__(f"{path}: {key}: {problem}")
+
+
+@dataclass(frozen=True)
+class Search:
+    """How the first stage searches (``[search]``)."""
+
+    trials: int = 20
+    parallel: int = 2
+    sampler: str = "tpe"
+    startup_trials: int = 10
+    prune_factor: float | None = None
+    batch_size: int = 16
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated study file (see the module docstring for the keys)."""
+
+    path: Path
+    name: str
+    description: str
+    seed: int
+    search: Search
+    parameters: tuple[Parameter, ...]
+    suites: dict  # suite name -> template (suite-file data without runs / iterations)
+    stages: tuple[Stage, ...]
+    objective: Objective
+    held_out: tuple[str, ...]
+    data: dict  # the file's parsed TOML (study.json; compared on --resume)
+
+    def suite_data(self, stage: Stage, values: dict[str, Any]) -> dict[str, dict]:
+        """suite name -> suite data of a trial with ``values`` in ``stage``, in file order."""
+        return {
+            name: suite_data(name, template, stage, self.parameters, values, self.path)
+            for name, template in self.suites.items()
+        }
+
+    def comparable(self) -> dict:
+        """What must not change for a study to be resumed (not the budget, nor the words)."""
+        data = {k: v for k, v in self.data.items() if k not in ("description", "held_out")}
+        search = {k: v for k, v in data.get("search", {}).items() if k != "trials"}
+        return {**data, "search": search}
+
+
+def _is_type(value, expected) -> bool:
+    expected = expected if isinstance(expected, tuple) else (expected,)
+    if isinstance(value, bool):
+        return bool in expected
+    return isinstance(value, expected)
+
+
+def _typed_table(path, where: str, table: dict, keys: dict) -> None:
+    def fail(key, problem):
+        raise StudyError(path, key, problem)
+
+    for key, value in table.items():
+        if key not in keys:
+            fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(keys))})")
+        if not _is_type(value, keys[key]):
+            fail(f"{where}.{key}", f"wrong type: {value!r}")
+
+
+def load_study(path: Path | str, check: bool = True) -> Study:
+    """Read and validate a study file; raises :class:`StudyError` (file and key named).
+
+    check: also validate, as suites, a trial at each end of every parameter's range in every
+    suite (worlds loaded, brains built), so that a value the model rejects fails here.
+    """
+    path = Path(path)
+
+    def fail(key, problem):
+        raise StudyError(path, key, problem)
+
+    try:
+        data = tomllib.loads(path.read_text())
+    except OSError as error:
+        fail("(file)", f"cannot read: {error.strerror or error}")
+    except tomllib.TOMLDecodeError as error:
+        fail("(syntax)", f"not valid TOML: {error}")
+    for key, value in data.items():
+        if key not in _TOP_KEYS:
+            fail(key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
+        if not _is_type(value, _TOP_KEYS[key]):
+            fail(key, f"wrong type: {value!r}")
+    for key in _REQUIRED:
+        if key not in data:
+            fail(key, "missing (required)")
+    seed = data.get("seed", DEFAULT_SEED)
+    if seed < 0:
+        fail("seed", f"must be >= 0, got {seed}")
+    held_out = data.get("held_out", [])
+    if not all(isinstance(h, str) for h in held_out):
+        fail("held_out", "expected a list of strings")
+
+    search = _search(path, data.get("search", {}))
+
+    suites = {}
+    if not data["suites"]:
+        fail("suites", "names no suite")
+    for name, template in data["suites"].items():
+        if not isinstance(template, dict):
+            fail(f"suites.{name}", f"expected a table, got {template!r}")
+        for key in ENGINE_KEYS:
+            if key in template:
+                fail(f"suites.{name}.{key}", "set by the study (stages, trials), not here")
+        suites[name] = dict(template)
+
+    if not data["parameters"]:
+        fail("parameters", "names no parameter")
+    parameters = tuple(
+        parse_parameter(label, table, fail) for label, table in data["parameters"].items()
+    )
+    for parameter in parameters:
+        if not any(applies(parameter, t, path) for t in suites.values()):
+            fail(f"parameters.{parameter.label}", "sets no value in any suite of the study")
+    seen = {}
+    for parameter in parameters:
+        key = (parameter.target, parameter.key, parameter.systems, parameter.worlds)
+        if key in seen:
+            fail(f"parameters.{parameter.label}", f"sets what parameters.{seen[key]} sets")
+        seen[key] = parameter.label
+
+    stages = _stages(path, data["stages"], suites)
+    objective = parse_objective(data["objective"], suites, fail)
+
+    study = Study(
+        path=path,
+        name=data.get("name", path.stem),
+        description=data.get("description", ""),
+        seed=seed,
+        search=search,
+        parameters=parameters,
+        suites=suites,
+        stages=stages,
+        objective=objective,
+        held_out=tuple(held_out),
+        data=data,
+    )
+    _probe(study, check)
+    return study
+
+
+def _search(path, table: dict) -> Search:
+    _typed_table(path, "search", table, _SEARCH_KEYS)
+    search = Search(**{k: v for k, v in table.items()})
+    for key in ("trials", "parallel", "batch_size"):
+        if getattr(search, key) <= 0:
+            raise StudyError(path, f"search.{key}", f"must be > 0, got {getattr(search, key)}")
+    if search.startup_trials < 0:
+        raise StudyError(path, "search.startup_trials", "must be >= 0")
+    if search.sampler not in SAMPLERS:
+        problem = f"unknown sampler {search.sampler!r}; one of {SAMPLERS}"
+        raise StudyError(path, "search.sampler", problem)
+    factor = search.prune_factor
+    if factor is not None and not (math.isfinite(factor) and factor >= 1):
+        raise StudyError(path, "search.prune_factor", f"must be a number >= 1, got {factor!r}")
+    return search
+
+
+def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
+    stages = []
+    if not table:
+        raise StudyError(path, "stages", "names no stage")
+    for j, (name, entry) in enumerate(table.items()):
+        where = f"stages.{name}"
+        if not isinstance(entry, dict):
+            raise StudyError(path, where, f"expected a table, got {entry!r}")
+        _typed_table(path, where, entry, _STAGE_KEYS)
+        for key in ("runs", "iterations"):
+            if key not in entry:
+                raise StudyError(path, f"{where}.{key}", "missing (required)")
+            if entry[key] <= 0:
+                raise StudyError(path, f"{where}.{key}", f"must be > 0, got {entry[key]}")
+        if j == 0 and "top" in entry:
+            raise StudyError(path, f"{where}.top", "the first stage runs every trial; no top")
+        if j > 0 and entry.get("top", 0) <= 0:
+            raise StudyError(path, f"{where}.top", "a later stage needs top > 0 (best trials)")
+        if entry.get("seed", 0) < 0:
+            raise StudyError(path, f"{where}.seed", "must be >= 0")
+        own = {}
+        for suite, sizes in entry.get("suites", {}).items():
+            if suite not in suites:
+                raise StudyError(path, f"{where}.suites.{suite}", "not a suite of the study")
+            if not isinstance(sizes, dict):
+                raise StudyError(path, f"{where}.suites.{suite}", "expected a table")
+            _typed_table(path, f"{where}.suites.{suite}", sizes, _STAGE_SUITE_KEYS)
+            for key, value in sizes.items():
+                if value < (0 if key == "seed" else 1):
+                    raise StudyError(path, f"{where}.suites.{suite}.{key}", "out of range")
+            own[suite] = dict(sizes)
+        stages.append(
+            Stage(
+                name=name,
+                runs=entry["runs"],
+                iterations=entry["iterations"],
+                top=entry.get("top"),
+                seed=entry.get("seed"),
+                suites=own,
+            )
+        )
+    return tuple(stages)
+
+
+def _probe(study: Study, check: bool) -> None:
+    """Validate the suites of trials at the ends of every range, as suite files are.
+
+    A suite error is named as the study's key: the parameter whose value it came from when
+    the other ends pass, else the suite template's key.
+    """
+    base = {p.label: p.probe_values()[0] for p in study.parameters}
+    for stage in study.stages:
+        _check_suites(study, stage, base, None, check)
+    for parameter in study.parameters:
+        for value in parameter.probe_values()[1:]:
+            values = {**base, parameter.label: value}
+            _check_suites(study, study.stages[0], values, parameter, check)
+
+
+def _check_suites(study: Study, stage: Stage, values: dict, parameter, check: bool) -> None:
+    for name, data in study.suite_data(stage, values).items():
+        try:
+            build_suite(data, study.path, check=check)
+        except SuiteError as error:
+            key = error.key
+            head, last = key.split(".")[0], key.rsplit(".", 1)[-1]
+            own = next(
+                (
+                    p
+                    for p in study.parameters
+                    if head == p.target and (last == p.key or key == p.target)
+                ),
+                None,
+            )
+            if own is not None:
+                value = values[own.label]
+                raise StudyError(
+                    study.path,
+                    f"parameters.{own.label}",
+                    f"value {value!r} rejected in suite {name!r}: {key}: {error.problem}",
+                ) from None
+            if key in ("runs", "iterations", "seed"):
+                raise StudyError(
+                    study.path, f"stages.{stage.name}", f"suite {name!r}: {key}: {error.problem}"
+                ) from None
+            raise StudyError(study.path, f"suites.{name}.{key}", error.problem) from None
