@@ -95,6 +95,7 @@ def _importance(study: Study, ostudy) -> dict[str, float] | str:
 
 
 def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
+    import matplotlib
     import matplotlib.pyplot as plt
     import numpy as np
     import optuna.visualization.matplotlib as vis
@@ -111,16 +112,16 @@ def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
         plots["importance.png"] = lambda: vis.plot_param_importances(ostudy, evaluator=_evaluator())
     written = []
     for name, plot in plots.items():
+        buffer = io.BytesIO()
         try:
-            with warnings.catch_warnings():
+            # Optuna's plots set a style sheet (ggplot): rc_context puts rcParams back.
+            with warnings.catch_warnings(), matplotlib.rc_context():
                 warnings.simplefilter("ignore")
-                axes = plot()
+                figure = np.atleast_1d(plot()).flat[0].figure
+                figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+                plt.close(figure)
         except Exception:  # a figure Optuna cannot draw for this history is left out
             continue
-        figure = np.atleast_1d(axes).flat[0].figure
-        buffer = io.BytesIO()
-        figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-        plt.close(figure)
         atomic_write_bytes(folder / name, buffer.getvalue())
         written.append(folder / name)
     return written

@@ -1,9 +1,9 @@
 """A content-addressed store of runs: a run already computed is read back, never recomputed.
 
-A run's key is the SHA-256 of its full RunSpec (world, system, drive, seed, start,
-iterations, overrides, world config, and whatever later fields the spec carries) together
-with the configuration those resolve to (every BrainConfig and WorldConfig field, defaults
-included), the antnav version, and the content of a user's MJCF world file. Two trials that
+A run's key is the SHA-256 of its RunSpec (world, system, drive, seed, start, iterations,
+and whatever later fields the spec carries) with the configuration its overrides and world
+config resolve to (every BrainConfig and WorldConfig field, defaults included), the antnav
+version, and the content of a user's MJCF world file. Two trials that
 ask for the same run share it; a resumed study finds every run that was written before a
 kill. Each entry is a run directory in the usual layout (summary.json written last,
 :mod:`antnav.runs.results`), at ``runs/<key[:2]>/<key>/`` in the study folder.
@@ -44,10 +44,13 @@ def run_key(spec: RunSpec) -> str:
     world_file = None
     if spec.world.endswith(".xml") or "/" in spec.world:
         world_file = hashlib.sha256(Path(spec.world).read_bytes()).hexdigest()
+    # The raw overrides and world config are left out: what they resolve to is in
+    # "config", so an override that repeats a default names the same run.
+    described = {k: v for k, v in spec.to_dict().items() if k not in ("overrides", "world_config")}
     payload = {
         "format": KEY_FORMAT,
         "antnav": __version__,
-        "spec": spec.to_dict(),
+        "spec": described,
         "config": resolved_config(spec),
         "world_file": world_file,
     }

@@ -1,0 +1,234 @@
+"""The study engine end to end on tiny studies: it finds a known optimum, survives kill -9,
+reuses cached runs, prunes, confirms the best at the next stage's size."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+import optuna
+import pytest
+from optuna.trial import TrialState
+
+from antnav.runs.results import read_summary
+from antnav.studies import load_study
+from antnav.studies.engine import JOURNAL, StudyStateError, open_storage, run_study
+from tests.studies.conftest import synthetic_text
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def trials_of(out: Path, name: str) -> list[tuple]:
+    """(number, state, value, params) of every trial of study ``name`` in a study folder."""
+    study = optuna.load_study(study_name=name, storage=open_storage(out, None))
+    return [(t.number, t.state.name, t.value, t.params) for t in study.get_trials()]
+
+
+def run(path, out, **kwargs):
+    return run_study(load_study(path), out, workers=1, show_progress=False, **kwargs)
+
+
+def test_finds_the_known_optimum(write_study, tmp_path):
+    """TPE on the synthetic objective (optimum eta_r = 1.2, sensor_range = 6.5, read back
+    from the runs' saved configs) gets within 10% of each range of it, and beats its own
+    random start."""
+    path = write_study(synthetic_text(trials=40, startup=10, seed=7))
+    outcome = run(path, tmp_path / "out")
+    assert outcome.trials_done == 40 and outcome.best is not None
+    best = outcome.best["params"]
+    assert abs(best["eta_r"] - 1.2) < 0.19
+    assert abs(best["sensor_range"] - 6.5) < 0.8
+    values = [t[2] for t in trials_of(tmp_path / "out", "synthetic")]
+    assert min(values[10:]) < min(values[:10])
+    # The value is the objective of the runs' saved config, not of the suggestion alone.
+    trial_dir = tmp_path / "out" / "trials" / "screen" / f"{outcome.best['number']:04d}"
+    summary = read_summary(trial_dir / "probe" / "empty" / "system1" / "run_000")
+    assert summary["config"]["brain"]["eta_r"] == best["eta_r"]
+    assert summary["config"]["world"]["sensor_range"] == best["sensor_range"]
+    expected = ((best["eta_r"] - 1.2) / 0.19) ** 2 + ((best["sensor_range"] - 6.5) / 0.8) ** 2
+    assert outcome.best["value"] == pytest.approx(expected, rel=1e-12)
+
+
+def test_outputs(write_study, tmp_path):
+    path = write_study(synthetic_text(trials=6))
+    out = tmp_path / "out"
+    outcome = run(path, out)
+    best = tomllib.loads((out / "best.toml").read_text())
+    assert best == {
+        "overrides": {"system1": {"eta_r": outcome.best["params"]["eta_r"]}},
+        "world_config": {"sensor_range": outcome.best["params"]["sensor_range"]},
+    }
+    text = (out / "study.md").read_text()
+    for heading in ("## Fitted and held out", "## Best", "## Parameter importance", "## Cost"):
+        assert heading in text
+    assert "nothing: a test" in text and "trials/hour" in text and "robot-iterations/s" in text
+    assert (out / "figures" / "history.png").stat().st_size > 1000
+    # Each trial's suite is in the usual layout: `antnav report` reads it.
+    from antnav.runs.report import report
+
+    files = report(out / "trials" / "screen" / "0000" / "probe")
+    assert files.markdown.is_file()
+
+
+def test_cached_runs_are_reused(write_study, tmp_path):
+    """Categorical parameters with two values each: a trial whose values an earlier trial
+    had reads its runs back. 8 trials x 2 runs, d distinct configs -> 2 d runs computed."""
+    parameters = """
+[parameters.eta_r]
+target = "overrides"
+choices = [1.2, 0.8]
+
+[parameters.sensor_range]
+target = "world_config"
+choices = [5.0, 7.0]
+"""
+    text = synthetic_text(trials=8, runs=2, parameters=parameters)
+    path = write_study(text)
+    outcome = run(path, tmp_path / "out")
+    distinct = {tuple(sorted(t[3].items())) for t in trials_of(tmp_path / "out", "synthetic")}
+    assert outcome.runs_computed == 2 * len(distinct)
+    assert outcome.runs_reused == 2 * 8 - 2 * len(distinct)
+    assert len(distinct) < 8
+    # Again, with no new trial: nothing computed, nothing asked.
+    again = run(path, tmp_path / "out", resume=True)
+    assert (again.runs_computed, again.finished_here) == (0, 0)
+
+
+def test_confirmation_runs_the_best_at_its_size(write_study, tmp_path):
+    extra = "\n[stages.confirm]\nruns = 3\niterations = 25\ntop = 2\nseed = 100\n"
+    path = write_study(synthetic_text(trials=6, extra=extra))
+    out = tmp_path / "out"
+    outcome = run(path, out)
+    screen = trials_of(out, "synthetic")
+    top = sorted((t for t in screen if t[1] == "COMPLETE"), key=lambda t: (t[2], t[0]))[:2]
+    confirm = optuna.load_study(study_name="synthetic.confirm", storage=open_storage(out, None))
+    confirmed = confirm.get_trials()
+    assert sorted(t.user_attrs["from_trial"] for t in confirmed) == sorted(t[0] for t in top)
+    for t in confirmed:
+        run_dir = out / "trials" / "confirm" / f"{t.user_attrs['from_trial']:04d}" / "probe"
+        summaries = [read_summary(d) for d in sorted(run_dir.glob("empty/system1/run_*"))]
+        assert [(s["iterations"], s["seed"]) for s in summaries] == [
+            (25, 100),
+            (25, 101),
+            (25, 102),
+        ]
+    assert outcome.best["stage"] == "confirm"
+    assert outcome.best["value"] == min(t.value for t in confirmed)
+
+
+def test_pruning_skips_the_later_suites(write_study, tmp_path):
+    """A trial whose first suite's terms already exceed prune_factor x the best objective
+    of earlier waves is pruned and its second suite never runs."""
+    extra = (
+        '\n[suites.later]\nworld = "empty"\nsystems = ["system1"]\n'
+        '[[objective.cells]]\nsuite = "later"\nsystem = "system1"\nmetric = "collisions"\n'
+        "paper = 0\n"
+    )
+    path = write_study(synthetic_text(trials=12, search_extra="prune_factor = 1.5", extra=extra))
+    out = tmp_path / "out"
+    run(path, out)
+    trials = trials_of(out, "synthetic")
+    study = optuna.load_study(study_name="synthetic", storage=open_storage(out, None))
+    pruned = [t for t in study.get_trials() if t.state == TrialState.PRUNED]
+    assert pruned, "the synthetic distance varies enough for some trial to be pruned"
+    for t in pruned:
+        wave_start = t.number - t.number % 2
+        earlier = [v for n, s, v, _ in trials if s == "COMPLETE" and n < wave_start]
+        assert t.intermediate_values[0] > 1.5 * min(earlier)
+        assert not (out / "trials" / "screen" / f"{t.number:04d}" / "later").exists()
+
+
+def test_an_occupied_folder_needs_resume(write_study, tmp_path):
+    path = write_study(synthetic_text(trials=2))
+    run(path, tmp_path / "out")
+    with pytest.raises(StudyStateError, match="--resume"):
+        run(path, tmp_path / "out")
+    changed = write_study(synthetic_text(trials=2, seed=4), "changed.toml")
+    with pytest.raises(StudyStateError, match="different study"):
+        run(changed, tmp_path / "out", resume=True)
+
+
+def test_hours_stops_the_search_and_resume_finishes_it(write_study, tmp_path):
+    path = write_study(synthetic_text(trials=6))
+    out = tmp_path / "out"
+    first = run(path, out, hours=1e-9)
+    assert first.stopped_by == "hours" and first.trials_done < 6
+    second = run(path, out, resume=True)
+    assert second.stopped_by == "trials" and second.trials_done == 6
+    reference = tmp_path / "reference"
+    run(path, reference)
+    assert trials_of(out, "synthetic") == trials_of(reference, "synthetic")
+
+
+def _cli(*args, **kwargs):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.Popen(
+        [sys.executable, "-m", "antnav.cli", "calibrate", *map(str, args), "--workers", "1"],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        **kwargs,
+    )
+
+
+def _finished(out: Path) -> int:
+    """Trials told so far, from the journal (state changes to a finished state)."""
+    path = out / JOURNAL
+    if not path.exists():
+        return 0
+    count = 0
+    for line in path.read_text().splitlines():
+        try:
+            log = json.loads(line)
+        except ValueError:
+            continue
+        if log.get("op_code") == 6 and log.get("state") in (1, 2, 3):  # SET_TRIAL_STATE_VALUES
+            count += 1
+    return count
+
+
+def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
+    """kill -9 mid-study, then --resume: the same trials, values and best as an
+    uninterrupted study with the same seed, and no finished trial lost or redone."""
+    path = write_study(synthetic_text(trials=10, iterations=60, runs=2))
+    killed = tmp_path / "killed"
+    process = _cli(path, "--out", killed)
+    deadline = time.monotonic() + 120
+    while _finished(killed) < 4 and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert process.poll() is None, "the study ended before it could be killed"
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    before = [t for t in trials_of(killed, "synthetic") if t[1] != "RUNNING"]
+    assert 4 <= len(before) < 10
+    resumed = _cli(path, "--out", killed, "--resume")
+    _out, err = resumed.communicate(timeout=300)
+    assert resumed.returncode == 0, err
+    after = trials_of(killed, "synthetic")
+    assert len(after) == 10 and all(t[1] != "RUNNING" for t in after)
+    assert after[: len(before)] == before  # nothing finished before the kill changed
+
+    reference = tmp_path / "reference"
+    run(path, reference)
+    assert after == trials_of(reference, "synthetic")
+    best = tomllib.loads((killed / "best.toml").read_text())
+    assert best == tomllib.loads((reference / "best.toml").read_text())
+    sessions = [json.loads(x) for x in (killed / "sessions.jsonl").read_text().splitlines()]
+    assert sessions[-1]["runs_reused"] >= 0 and "runs_computed" in sessions[-1]
+
+
+def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
+    path = write_study(synthetic_text().replace("high = 12.0", "high = 2.0"))
+    process = _cli(path, "--out", tmp_path / "out")
+    _out, err = process.communicate(timeout=120)
+    assert process.returncode == 2
+    assert "parameters.sensor_range.high" in err and str(path) in err
+    assert not (tmp_path / "out").exists()

@@ -1,0 +1,162 @@
+"""Study files are validated once: a bad key or value is one StudyError naming the key."""
+
+from __future__ import annotations
+
+import itertools
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from antnav.studies import StudyError, load_study
+from tests.studies.conftest import synthetic_text
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_synthetic_study_loads(write_study):
+    study = load_study(write_study(synthetic_text()))
+    assert study.name == "synthetic"
+    assert [p.label for p in study.parameters] == ["eta_r", "sensor_range"]
+    eta_r = study.parameters[0]
+    assert (eta_r.target, eta_r.systems, eta_r.kind, eta_r.low, eta_r.high) == (
+        "overrides",
+        ("system1",),
+        "float",
+        0.1,
+        2.0,
+    )
+    assert study.search.trials == 8 and study.search.parallel == 2
+    assert [s.name for s in study.stages] == ["screen"]
+    assert study.objective.claims[0].options["target"] == {"eta_r": 1.2, "sensor_range": 6.5}
+
+
+def _edit(text: str, old: str, new: str) -> str:
+    assert old in text
+    return text.replace(old, new, 1)
+
+
+BASE = synthetic_text()
+CASES = [
+    # (what is wrong, the edit, the key named)
+    ("unknown top key", "bogus = 1\n" + BASE, "bogus"),
+    ("unknown search key", _edit(BASE, "parallel = 2", "paralel = 2"), "search.paralel"),
+    ("zero trials", _edit(BASE, "trials = 8", "trials = 0"), "search.trials"),
+    ("unknown sampler", _edit(BASE, "parallel = 2", 'sampler = "cmaes"'), "search.sampler"),
+    ("range reversed", _edit(BASE, "high = 2.0", "high = 0.05"), "parameters.eta_r.high"),
+    (
+        "unknown target",
+        _edit(BASE, 'target = "world_config"', 'target = "world"'),
+        "parameters.sensor_range.target",
+    ),
+    (
+        "log with low 0",
+        _edit(BASE, "low = 0.1\nhigh = 2.0", "low = 0.0\nhigh = 2.0\nlog = true"),
+        "parameters.eta_r.low",
+    ),
+    (
+        "unknown brain field",
+        _edit(BASE, "[parameters.eta_r]", "[parameters.eta_r]\nkey = 'eta_rr'"),
+        "parameters.eta_r",
+    ),
+    (
+        "value the brain rejects",
+        _edit(BASE, "low = 0.1\nhigh = 2.0", "low = -1.0\nhigh = 2.0"),
+        "parameters.eta_r",
+    ),
+    ("value the world rejects", _edit(BASE, "low = 4.0", "low = -4.0"), "parameters.sensor_range"),
+    (
+        "system not in a suite",
+        _edit(BASE, 'systems = ["system1"]\nlow', 'systems = ["system2"]\nlow'),
+        "parameters.eta_r",
+    ),
+    ("runs set in a suite", _edit(BASE, "seed = 5", "runs = 5"), "suites.probe.runs"),
+    ("unknown world", _edit(BASE, 'world = "empty"', 'world = "moon"'), "suites.probe.world"),
+    ("unknown suite key", _edit(BASE, "seed = 5", "sed = 5"), "suites.probe.sed"),
+    ("stage without iterations", _edit(BASE, "iterations = 10", ""), "stages.screen.iterations"),
+    (
+        "first stage with top",
+        _edit(BASE, "iterations = 10", "iterations = 10\ntop = 2"),
+        "stages.screen.top",
+    ),
+    (
+        "later stage without top",
+        BASE + "\n[stages.confirm]\nruns = 2\niterations = 20\n",
+        "stages.confirm.top",
+    ),
+    (
+        "unknown claim",
+        _edit(BASE, 'name = "synthetic_distance"', 'name = "c9"'),
+        "objective.claims[0].name",
+    ),
+    ("claim option unknown", _edit(BASE, "scale = {", "scales = {"), "objective.claims[0].scales"),
+    (
+        "cell of an unknown system",
+        BASE + '\n[[objective.cells]]\nsuite = "probe"\nsystem = "system2"\nmetric = "captures"\n'
+        "paper = 47\n",
+        "objective.cells[0].system",
+    ),
+    (
+        "cell of an unknown metric",
+        BASE + '\n[[objective.cells]]\nsuite = "probe"\nsystem = "system1"\nmetric = "hits"\n'
+        "paper = 47\n",
+        "objective.cells[0].metric",
+    ),
+    ("not TOML", BASE + "\n[[[\n", "(syntax)"),
+]
+
+
+@pytest.mark.parametrize(("what", "text", "key"), CASES, ids=[c[0] for c in CASES])
+def test_bad_study_names_the_key(write_study, what, text, key):
+    path = write_study(text)
+    with pytest.raises(StudyError) as caught:
+        load_study(path)
+    assert caught.value.key == key, str(caught.value)
+    assert str(path) in str(caught.value)
+
+
+def test_categorical_and_int_parameters(write_study):
+    extra = (
+        '\n[parameters.proud]\ntarget = "overrides"\nkey = "proud_from_learning_only"\n'
+        "choices = [true, false]\n"
+        '\n[parameters.lambda0]\ntarget = "overrides"\ntype = "int"\nlow = 1000\nhigh = 4000\n'
+        "step = 100\n"
+    )
+    study = load_study(write_study(synthetic_text(extra=extra)))
+    proud, lam = study.parameters[2], study.parameters[3]
+    assert (proud.kind, proud.choices, proud.key) == (
+        "categorical",
+        (True, False),
+        "proud_from_learning_only",
+    )
+    assert (lam.kind, lam.low, lam.high, lam.step) == ("int", 1000, 4000, 100)
+    bad = synthetic_text(extra=extra.replace("choices = [true, false]", "choices = [1, 2]"))
+    with pytest.raises(StudyError) as caught:
+        load_study(write_study(bad, "bad.toml"))
+    assert caught.value.key == "parameters.proud"
+
+
+STUDIES = sorted((ROOT / "tasks" / "studies").glob("*.toml"))
+
+
+def _merge_keys(path: Path) -> set[str]:
+    """The study-file keys that need the parallel branches (world families R25, the
+    R21-R24 switches): parameters marked with a `# needs: merge` comment line above."""
+    keys = set()
+    lines = path.read_text().splitlines()
+    for above, line in itertools.pairwise(lines):
+        if above.strip() == "# needs: merge" and line.startswith("[parameters."):
+            keys.add(line.strip()[1:-1])
+    return keys
+
+
+@pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
+def test_provided_study_files_validate(path):
+    """Every study file in tasks/studies validates; one that uses keys of the branches not
+    merged yet may fail, and then only on one of those keys."""
+    assert tomllib.loads(path.read_text())
+    needs_merge = _merge_keys(path)
+    try:
+        load_study(path)
+    except StudyError as error:
+        assert error.key in needs_merge, str(error)
