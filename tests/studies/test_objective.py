@@ -1,0 +1,99 @@
+"""Objective terms computed from saved summaries, against hand-computed values."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from antnav.runs.suite import suite_from_data
+from antnav.studies.objective import (
+    CLAIMS,
+    Cell,
+    Claim,
+    Objective,
+    TrialResults,
+    register_claim,
+)
+
+
+@pytest.fixture
+def results(tmp_path):
+    """A two-system suite of 2 runs x 100 iterations with hand-written summaries."""
+    data = {
+        "world": "empty",
+        "systems": ["system1", "system2"],
+        "runs": 2,
+        "iterations": 100,
+    }
+    suite = suite_from_data(data, tmp_path / "t.toml", check_worlds=False, check_brain=False)
+    counts = {
+        "system1": [(3, 10, 0), (5, 14, 1)],
+        "system2": [(8, 2, 0), (8, 4, 0)],
+    }
+    for run in suite.planned_runs():
+        c, p, m = counts[run.spec.system][run.index]
+        summary = {
+            "collisions": c,
+            "captures": p,
+            "monotonies": m,
+            "config": {"brain": {"eta_r": 0.5}, "world": {"sensor_range": 6.0}},
+        }
+        run_dir = tmp_path / "out" / run.relpath
+        run_dir.mkdir(parents=True)
+        (run_dir / "summary.json").write_text(json.dumps(summary))
+    return TrialResults({"t": (suite, tmp_path / "out")})
+
+
+def test_cell_term_is_the_squared_log_ratio(results):
+    # System 1 collisions: mean 4 over 100 iterations -> 8 per 200; paper 9; c = 0.5.
+    cell = Cell("t", "system1", "collisions", paper=9, weight=2.0, paper_iterations=200)
+    assert cell.mean(results) == 8.0
+    assert cell.term(results, 0.5) == pytest.approx(2.0 * math.log(8.5 / 9.5) ** 2, rel=1e-15)
+    # A mean equal to the paper's is a zero term; zero against zero too.
+    assert Cell("t", "system2", "collisions", paper=8).term(results, 0.5) == 0.0
+    assert Cell("t", "system2", "monotonies", paper=0).term(results, 0.5) == 0.0
+    # Ratio, not difference: twice and half the paper cost the same.
+    twice = Cell("t", "system1", "captures", paper=6).term(results, 0.0)  # 12 vs 6
+    half = Cell("t", "system1", "captures", paper=24).term(results, 0.0)  # 12 vs 24
+    assert twice == pytest.approx(half, rel=1e-12)
+
+
+def test_objective_sums_the_terms_of_the_suites_done(results):
+    @register_claim("test_constant", options={"value": float})
+    def constant(results, suite, value=1.0):
+        return value
+
+    try:
+        objective = Objective(
+            cells=(Cell("t", "system2", "captures", paper=3),),
+            claims=(Claim("test_constant", "t", 0.5, {"value": 4.0}),),
+            pseudo_count=0.5,
+        )
+        terms = objective.terms(results)
+        assert terms == {"t:system2:captures": 0.0, "t:test_constant": 2.0}
+        assert objective.terms(results, done=set()) == {}
+    finally:
+        del CLAIMS["test_constant"]
+
+
+def test_synthetic_distance_reads_the_saved_config(results):
+    claim = Claim(
+        "synthetic_distance",
+        "t",
+        1.0,
+        {"target": {"eta_r": 0.7, "sensor_range": 5.0}, "scale": {"eta_r": 0.1}},
+    )
+    assert claim.term(results) == pytest.approx(2.0**2 + 1.0**2, rel=1e-12)
+
+
+def test_a_negative_claim_value_is_an_error(results):
+    CLAIMS["test_negative"] = CLAIMS["synthetic_distance"].__class__(
+        "test_negative", lambda results, suite: -1.0, {}
+    )
+    try:
+        with pytest.raises(ValueError, match="test_negative"):
+            Claim("test_negative", "t").term(results)
+    finally:
+        del CLAIMS["test_negative"]

@@ -1,0 +1,59 @@
+"""The run cache: one key per distinct run, runs computed once, read back as computed."""
+
+from __future__ import annotations
+
+from antnav.runs import RunSpec, run_batch
+from antnav.runs.results import read_events, read_summary
+from antnav.studies.run_cache import RunCache, run_key
+
+
+def spec(**changes):
+    values = dict(
+        world="empty", system="system1", drive="kinematic", seed=4, start=1, iterations=40
+    )
+    values.update(changes)
+    return RunSpec(**values)
+
+
+def test_keys():
+    base = run_key(spec())
+    assert run_key(spec()) == base
+    for changed in (
+        spec(seed=5),
+        spec(start=2),
+        spec(iterations=41),
+        spec(system="system2"),
+        spec(overrides={"eta_r": 0.5}),
+        spec(world_config={"sensor_range": 7.0}),
+    ):
+        assert run_key(changed) != base
+    # An override that repeats a default is the same run (the resolved config is keyed).
+    assert run_key(spec(overrides={"eta_r": 0.8}, world_config={"sensor_range": 8.0})) == base
+
+
+def test_runs_are_computed_once_and_read_back(tmp_path):
+    cache = RunCache(tmp_path)
+    specs = [spec(seed=s) for s in (1, 2, 3)]
+    assert cache.ensure([*specs, specs[0]], batch_size=2, workers=1) == {}
+    assert (cache.counts.computed, cache.counts.reused) == (3, 0)
+    assert cache.ensure(specs, batch_size=2, workers=1) == {}
+    assert (cache.counts.computed, cache.counts.reused) == (3, 3)
+    assert cache.counts.robot_iterations == 3 * 40
+    # What is read back is what the run gives alone.
+    (alone,) = run_batch([specs[1]])
+    saved = cache.path(run_key(specs[1]))
+    summary = read_summary(saved)
+    assert {k: summary[k] for k in alone.counts} == alone.counts
+    assert list(read_events(saved / "events.csv").iteration) == [e.iteration for e in alone.events]
+
+
+def test_link_is_relative(tmp_path):
+    cache = RunCache(tmp_path / "study")
+    key = run_key(spec())
+    cache.ensure([spec()], batch_size=1, workers=1)
+    link = tmp_path / "study" / "trials" / "screen" / "0000" / "s" / "empty" / "system1" / "run_000"
+    cache.link(key, link)
+    cache.link(key, link)  # again: unchanged
+    moved = tmp_path / "moved"
+    (tmp_path / "study").rename(moved)
+    assert read_summary(moved / link.relative_to(tmp_path / "study"))["seed"] == 4
