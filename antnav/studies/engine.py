@@ -36,6 +36,7 @@ from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
 from antnav.studies.objective import TrialResults
+from antnav.studies.pool import StudyWorkers
 from antnav.studies.run_cache import RunCache, run_key
 from antnav.studies.study_file import Study
 from antnav.studies.trial_suites import Stage, build_suite
@@ -168,6 +169,7 @@ class Engine:
         self.address = address
         self.show_progress = show_progress
         self.cache = RunCache(self.out_dir)
+        self.pool = StudyWorkers(backend, self.workers, address)
         self.storage = open_storage(self.out_dir, storage)
         self._bar = None
         self._bar_base = 0.0
@@ -223,12 +225,7 @@ class Engine:
                 self._advance(count * (j + done / max(total, 1)) / len(names))
 
             failures = self.cache.ensure(
-                specs,
-                self.study.search.batch_size,
-                self.workers,
-                self.backend,
-                self.address,
-                on_progress=progress,
+                specs, self.study.search.batch_size, self.pool, on_progress=progress
             )
             for work in live:
                 out = self._write_suite_dir(work, name)
@@ -471,10 +468,11 @@ def run_study(
     deadline = None if hours is None else started + hours * 3600.0
     session = time.strftime("%Y%m%dT%H%M%S")
     try:
-        engine.search(budget, deadline, outcome)
-        if outcome.stopped_by == "trials":
-            for index in range(1, len(study.stages)):
-                engine.confirm(index, outcome)
+        with engine.pool:
+            engine.search(budget, deadline, outcome)
+            if outcome.stopped_by == "trials":
+                for index in range(1, len(study.stages)):
+                    engine.confirm(index, outcome)
     finally:
         counts = engine.cache.counts
         outcome.runs_computed = counts.computed

@@ -23,6 +23,7 @@ from antnav.runs import backends
 from antnav.runs.results import is_done, read_summary, write_run
 from antnav.runs.spec import RunSpec
 from antnav.runs.suite import PlannedRun, plan_batches
+from antnav.studies.pool import StudyWorkers
 
 CACHE_DIR = "runs"
 KEY_FORMAT = 1  # bump when what a key covers changes
@@ -88,13 +89,11 @@ class RunCache:
         self,
         specs: Iterable[RunSpec],
         batch_size: int,
-        workers: int,
-        backend: str = "local",
-        address: str | None = None,
+        pool: StudyWorkers,
         on_progress: Callable[[int, int], None] | None = None,
     ) -> dict[str, str]:
         """Make sure every spec's run is in the cache: compute the missing ones (each once,
-        in lockstep batches over the backend), read back the others.
+        in lockstep batches over the study's workers ``pool``), read back the others.
 
         Returns key -> error for the runs that failed (they are not cached, so a later call
         tries them again). on_progress(robot_iterations_done, robot_iterations_total).
@@ -110,7 +109,7 @@ class RunCache:
             PlannedRun(spec=spec, world_label=spec.world, index=0, relpath=key)
             for key, spec in missing.items()
         ]
-        batches = plan_batches(planned, batch_size, workers)
+        batches = plan_batches(planned, batch_size, pool.workers)
         tasks = [
             backends.BatchTask(batch_id=k, specs=tuple(run.spec for run in batch))
             for k, batch in enumerate(batches)
@@ -119,16 +118,14 @@ class RunCache:
         done = dict.fromkeys(range(len(batches)), 0)
 
         def progress(batch_id: int, iterations: int) -> None:
+            if batch_id not in done:  # a late message of an earlier call's batch
+                return
             done[batch_id] = iterations * len(batches[batch_id])
             if on_progress is not None:
                 on_progress(sum(done.values()), total)
 
-        if backend == "local":
-            stream = backends.run_local(tasks, workers, progress)
-        else:
-            stream = backends.run_ray(tasks, workers, progress, address=address)
         failures = {}
-        for outcome in stream:
+        for outcome in pool.run(tasks, progress):
             batch = batches[outcome.batch_id]
             if outcome.results is None:
                 for run in batch:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from antnav.runs import RunSpec, run_batch
 from antnav.runs.results import read_events, read_summary
+from antnav.studies.pool import StudyWorkers
 from antnav.studies.run_cache import RunCache, run_key
 
 
@@ -34,9 +35,9 @@ def test_keys():
 def test_runs_are_computed_once_and_read_back(tmp_path):
     cache = RunCache(tmp_path)
     specs = [spec(seed=s) for s in (1, 2, 3)]
-    assert cache.ensure([*specs, specs[0]], batch_size=2, workers=1) == {}
+    assert cache.ensure([*specs, specs[0]], batch_size=2, pool=StudyWorkers("local", 1)) == {}
     assert (cache.counts.computed, cache.counts.reused) == (3, 0)
-    assert cache.ensure(specs, batch_size=2, workers=1) == {}
+    assert cache.ensure(specs, batch_size=2, pool=StudyWorkers("local", 1)) == {}
     assert (cache.counts.computed, cache.counts.reused) == (3, 3)
     assert cache.counts.robot_iterations == 3 * 40
     # What is read back is what the run gives alone.
@@ -50,10 +51,27 @@ def test_runs_are_computed_once_and_read_back(tmp_path):
 def test_link_is_relative(tmp_path):
     cache = RunCache(tmp_path / "study")
     key = run_key(spec())
-    cache.ensure([spec()], batch_size=1, workers=1)
+    cache.ensure([spec()], batch_size=1, pool=StudyWorkers("local", 1))
     link = tmp_path / "study" / "trials" / "screen" / "0000" / "s" / "empty" / "system1" / "run_000"
     cache.link(key, link)
     cache.link(key, link)  # again: unchanged
     moved = tmp_path / "moved"
     (tmp_path / "study").rename(moved)
     assert read_summary(moved / link.relative_to(tmp_path / "study"))["seed"] == 4
+
+
+def test_a_kept_pool_gives_the_serial_results(tmp_path):
+    """Two calls on one pool of two worker processes: the runs are those of one process."""
+    serial, pooled = RunCache(tmp_path / "serial"), RunCache(tmp_path / "pooled")
+    first = [spec(seed=s) for s in (1, 2, 3)]
+    second = [spec(seed=s, overrides={"eta_r": 0.3}) for s in (1, 2)]
+    serial.ensure(first + second, batch_size=2, pool=StudyWorkers("local", 1))
+    with StudyWorkers("local", 2) as pool:
+        assert pooled.ensure(first, batch_size=2, pool=pool) == {}
+        assert pooled.ensure(second, batch_size=2, pool=pool) == {}
+    assert pooled.counts.computed == 5
+    for one in first + second:
+        key = run_key(one)
+        a = (serial.path(key) / "events.csv").read_bytes()
+        b = (pooled.path(key) / "events.csv").read_bytes()
+        assert a == b

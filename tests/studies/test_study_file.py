@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 import tomllib
 from pathlib import Path
 
@@ -140,13 +139,16 @@ STUDIES = sorted((ROOT / "tasks" / "studies").glob("*.toml"))
 
 
 def _merge_keys(path: Path) -> set[str]:
-    """The study-file keys that need the parallel branches (world families R25, the
-    R21-R24 switches): parameters marked with a `# needs: merge` comment line above."""
-    keys = set()
-    lines = path.read_text().splitlines()
-    for above, line in itertools.pairwise(lines):
-        if above.strip() == "# needs: merge" and line.startswith("[parameters."):
-            keys.add(line.strip()[1:-1])
+    """The study-file keys that need the parallel branches (world families R25, the R21-R24
+    switches, the C1 cycle detector), listed in the file's "# needs merge:" comment."""
+    keys, listing = set(), False
+    for line in path.read_text().splitlines():
+        if line.startswith("# needs merge:"):
+            listing, line = True, line.removeprefix("# needs merge:")
+        elif not line.startswith("#   "):
+            listing = False
+        if listing:
+            keys |= {k.strip() for k in line.lstrip("#").split(",") if k.strip()}
     return keys
 
 
