@@ -65,15 +65,17 @@ class StudyOutcome:
     runs_reused: int = 0
     runs_failed: int = 0
     robot_iterations: int = 0
-    cpu_seconds: float = 0.0
+    cpu_seconds: float = 0.0  # CPU time of this process and its reaped workers (s)
+    worker_seconds: float = 0.0  # wall time of the batches computed, summed (s)
     wall_seconds: float = 0.0
     stopped_by: str = "trials"  # "trials" | "hours"
     best: dict | None = None  # {"stage", "number", "value", "params"}
 
 
 @dataclass
-class _Work:
-    """One trial being evaluated in one stage."""
+class TrialEvaluation:
+    """One trial (a set of parameter values) evaluated in one stage: its suites, where its
+    results are, its objective terms (label -> value) and cell means, or why it stopped."""
 
     number: int
     values: dict[str, Any]
@@ -170,9 +172,17 @@ class Engine:
         self.show_progress = show_progress
         self.cache = RunCache(self.out_dir)
         self.pool = StudyWorkers(backend, self.workers, address)
-        self.storage = open_storage(self.out_dir, storage)
+        self._storage_url = storage
+        self._storage = None
         self._bar = None
         self._bar_base = 0.0
+
+    @property
+    def storage(self):
+        """The Optuna storage, opened on first use (the journal needs the study folder)."""
+        if self._storage is None:
+            self._storage = open_storage(self.out_dir, self._storage_url)
+        return self._storage
 
     def optuna_study(self, stage_index: int):
         """The Optuna study of a stage (created on first use)."""
@@ -187,14 +197,27 @@ class Engine:
 
     # --- one trial's suites ----------------------------------------------------------------
 
-    def _work(self, stage_index: int, number: int, values: dict) -> _Work:
+    def evaluate(
+        self, points: list[dict], stage_index: int = 0, folder: str = "samples"
+    ) -> list[TrialEvaluation]:
+        """Evaluate value sets (parameter label -> value) outside any Optuna study, all
+        together over the workers, with the run cache; no pruning. Results go to
+        ``folder/<stage>/NNNN/`` in the study folder (point NNNN of ``points``). For engines
+        that choose their own points (the sensitivity study of issue 10)."""
+        works = [self._work(stage_index, k, p, folder) for k, p in enumerate(points)]
+        self._evaluate(works, stage_index, None)
+        return works
+
+    def _work(
+        self, stage_index: int, number: int, values: dict, folder: str = TRIALS_DIR
+    ) -> TrialEvaluation:
         stage = self.study.stages[stage_index]
-        trial_dir = self.out_dir / TRIALS_DIR / stage.name / f"{number:04d}"
+        trial_dir = self.out_dir / folder / stage.name / f"{number:04d}"
         data = self.study.suite_data(stage, values)
         suites = {name: build_suite(d, self.study.path, check=False) for name, d in data.items()}
-        return _Work(number, dict(values), trial_dir, suites, data)
+        return TrialEvaluation(number, dict(values), trial_dir, suites, data)
 
-    def _write_suite_dir(self, work: _Work, name: str) -> Path:
+    def _write_suite_dir(self, work: TrialEvaluation, name: str) -> Path:
         """The suite's folder in the usual layout (suite.toml, suite.json, world.json)."""
         from antnav.runs.figures import world_drawing
         from antnav.runs.layout import SUITE_JSON, SUITE_TOML, WORLD_JSON
@@ -210,7 +233,9 @@ class Engine:
             atomic_write_text(out / label / WORLD_JSON, drawing)
         return out
 
-    def _evaluate(self, works: list[_Work], stage_index: int, bound: float | None) -> None:
+    def _evaluate(
+        self, works: list[TrialEvaluation], stage_index: int, bound: float | None
+    ) -> None:
         """Run the works' suites one suite at a time (all works together), scoring after each
         and pruning (first stage) the works whose partial objective exceeds ``bound``."""
         names = list(self.study.suites)
@@ -358,7 +383,7 @@ class Engine:
             best = min(complete, key=lambda t: (t.value, t.number))
             self._bar.set_postfix_str(f"best {best.value:.4g} (trial {best.number})")
 
-    def _tell(self, ostudy, work: _Work) -> None:
+    def _tell(self, ostudy, work: TrialEvaluation) -> None:
         from optuna.trial import TrialState
 
         trial = work.trial
@@ -465,6 +490,7 @@ def run_study(
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)
     started = time.monotonic()
+    cpu_started = _cpu_seconds()
     deadline = None if hours is None else started + hours * 3600.0
     session = time.strftime("%Y%m%dT%H%M%S")
     try:
@@ -479,8 +505,9 @@ def run_study(
         outcome.runs_reused = counts.reused
         outcome.runs_failed = counts.failed
         outcome.robot_iterations = counts.robot_iterations
-        outcome.cpu_seconds = counts.cpu_seconds
+        outcome.worker_seconds = counts.worker_seconds
         outcome.wall_seconds = time.monotonic() - started
+        outcome.cpu_seconds = _cpu_seconds() - cpu_started
         _log_session(out_dir, session, backend, engine.workers, outcome)
     outcome.best = engine.best()
     if write_outputs:
@@ -488,6 +515,16 @@ def run_study(
 
         write(engine)
     return outcome
+
+
+def _cpu_seconds() -> float:
+    """CPU time (user + system, s) of this process and of the children it has reaped: the
+    local workers, once the study's pool is closed."""
+    import resource
+
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
@@ -503,6 +540,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_failed": outcome.runs_failed,
         "robot_iterations": outcome.robot_iterations,
         "cpu_seconds": round(outcome.cpu_seconds, 3),
+        "worker_seconds": round(outcome.worker_seconds, 3),
         "stopped_by": outcome.stopped_by,
     }
     path = out_dir / SESSIONS

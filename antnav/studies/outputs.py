@@ -203,7 +203,8 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
             trial = match[0]
             lines += [
                 "",
-                f"Stage {stage.name}, trial {best['number']}: ours against the paper",
+                f"Stage {stage.name}, trial {best['number']}: ours against the paper (ours "
+                "scaled to the paper's run length where the cell gives it)",
                 "",
                 "| term | ours | paper | term value |",
                 "|---|---|---|---|",
@@ -244,12 +245,16 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
     iterations = sum(s["robot_iterations"] for s in sessions)
     computed = sum(s["runs_computed"] for s in sessions)
     reused = sum(s["runs_reused"] for s in sessions)
-    cpu = cache.cpu_seconds()
+    cpu = sum(s.get("cpu_seconds", 0.0) for s in sessions)
+    worker = cache.worker_seconds()
     lines += [
         "",
         "## Cost",
         "",
-        f"- CPU time of every run in the cache: {cpu / 3600:.3f} CPU-hours ({cpu:.0f} s).",
+        f"- CPU time spent (this process and its workers, all sessions): {cpu / 3600:.3f} "
+        f"CPU-hours ({cpu:.0f} s).",
+        f"- Worker time of every run in the cache (batch wall time, its CPU time on idle "
+        f"cores): {worker / 3600:.3f} h ({worker:.0f} s).",
         f"- {len(sessions)} sessions, {wall / 3600:.3f} h of wall time; {finished} trials "
         f"evaluated: {finished / max(wall, 1e-9) * 3600:.1f} trials/hour.",
         f"- Runs computed {computed}, read back from the cache {reused}; "

@@ -67,7 +67,7 @@ class CacheCounts:
     reused: int = 0
     failed: int = 0
     robot_iterations: int = 0  # iterations of the runs computed here
-    cpu_seconds: float = 0.0  # core time of the batches computed here (s)
+    worker_seconds: float = 0.0  # wall time of the batches computed here, summed (s)
 
 
 class RunCache:
@@ -139,7 +139,7 @@ class RunCache:
                 self.counts.computed += 1
                 self.counts.robot_iterations += result.spec.iterations
             if outcome.results:
-                self.counts.cpu_seconds += outcome.results[0].wall_seconds
+                self.counts.worker_seconds += outcome.results[0].wall_seconds
         self.counts.failed += len(failures)
         return failures
 
@@ -158,8 +158,9 @@ class RunCache:
         os.symlink(target, tmp)
         os.replace(tmp, run_dir)  # atomic: a reader sees the old link or the new one
 
-    def cpu_seconds(self) -> float:
-        """Core time of every cached run (s): each run's share of its batch's wall time."""
+    def worker_seconds(self) -> float:
+        """Worker time of every cached run (s): each run's share of its batch's wall time
+        (its CPU time on an idle machine; more when the cores are shared)."""
         total = 0.0
         for summary_path in self.root.glob("*/*/summary.json"):
             summary = read_summary(summary_path.parent)

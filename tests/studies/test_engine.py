@@ -232,3 +232,32 @@ def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
     assert process.returncode == 2
     assert "parameters.sensor_range.high" in err and str(path) in err
     assert not (tmp_path / "out").exists()
+
+
+def test_evaluate_points_without_a_search(write_study, tmp_path):
+    """Points chosen by another engine (issue 10's sensitivity study) are evaluated with the
+    same suites, cache and objective; a repeated point reads its runs back."""
+    from antnav.studies.engine import Engine
+
+    study = load_study(write_study(synthetic_text(runs=2)))
+    engine = Engine(study, tmp_path / "out", workers=1, show_progress=False)
+    points = [{"eta_r": 1.2, "sensor_range": 6.5}, {"eta_r": 0.2, "sensor_range": 6.5}]
+    with engine.pool:
+        first = engine.evaluate(points)
+        again = engine.evaluate(points[:1])
+    assert [w.value for w in first] == [0.0, pytest.approx((1.0 / 0.19) ** 2, rel=1e-12)]
+    assert again[0].value == 0.0
+    assert (engine.cache.counts.computed, engine.cache.counts.reused) == (4, 2)
+    assert (tmp_path / "out" / "samples" / "screen" / "0001" / "probe" / "suite.toml").is_file()
+
+
+def test_rdb_storage_gives_the_same_study(write_study, tmp_path):
+    """--storage URL (here SQLite) instead of the journal: the same trials."""
+    path = write_study(synthetic_text(trials=4))
+    url = f"sqlite:///{tmp_path / 'study.db'}"
+    run(path, tmp_path / "rdb", storage=url)
+    assert not (tmp_path / "rdb" / JOURNAL).exists()
+    run(path, tmp_path / "journal")
+    study = optuna.load_study(study_name="synthetic", storage=url)
+    got = [(t.number, t.state.name, t.value, t.params) for t in study.get_trials()]
+    assert got == trials_of(tmp_path / "journal", "synthetic")
