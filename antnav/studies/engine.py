@@ -176,6 +176,8 @@ class Engine:
         self._storage = None
         self._bar = None
         self._bar_base = 0.0
+        self._bar_desc = ""
+        self._deadline = None
 
     @property
     def storage(self):
@@ -285,7 +287,8 @@ class Engine:
 
     def _advance(self, trials: float) -> None:
         if self._bar is not None:
-            self._bar.n = min(self._bar.total, self._bar_base + trials)
+            # Never backwards (a pruned trial leaves the wave's later suites).
+            self._bar.n = max(self._bar.n, min(self._bar.total, self._bar_base + trials))
             self._bar.refresh()
 
     def _open_bar(self, total: int, initial: int, desc: str):
@@ -299,8 +302,9 @@ class Engine:
             unit="trial",
             disable=not show,
             file=sys.stderr,
-            bar_format="{desc}: {n:.1f}/{total} trials |{bar}| [{elapsed}<{remaining}] {postfix}",
+            bar_format="{desc}: {n:.1f}/{total} trials |{bar}| [{elapsed}<{remaining}]",
         )
+        self._bar_desc = desc
         self._bar_base = float(initial)
 
     # --- the stages ------------------------------------------------------------------------
@@ -309,6 +313,7 @@ class Engine:
         """The first stage: waves of asked trials until ``budget`` trials or the deadline."""
         from optuna.trial import Trial, TrialState
 
+        self._deadline = deadline
         ostudy = self.optuna_study(0)
         parallel = self.study.search.parallel
         finished_states = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
@@ -379,9 +384,16 @@ class Engine:
         from optuna.trial import TrialState
 
         complete = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-        if self._bar is not None and complete:
+        if self._bar is None:
+            return
+        desc = self._bar_desc
+        if complete:
             best = min(complete, key=lambda t: (t.value, t.number))
-            self._bar.set_postfix_str(f"best {best.value:.4g} (trial {best.number})")
+            desc += f" (best {best.value:.4g}, trial {best.number})"
+        if self._deadline is not None:
+            left = max(0.0, self._deadline - time.monotonic()) / 3600.0
+            desc += f" [--hours: {left:.2f} h left]"
+        self._bar.set_description_str(desc)
 
     def _tell(self, ostudy, work: TrialEvaluation) -> None:
         from optuna.trial import TrialState
