@@ -230,8 +230,11 @@ class Engine:
         header = f"Suite {name!r} of trial {work.number} of study {self.study.name!r}."
         atomic_write_text(out / SUITE_TOML, toml_text.dumps(work.data[name], header))
         atomic_write_text(out / SUITE_JSON, json.dumps(suite.to_dict(), indent=2) + "\n")
+        # A family world (MODEL R25) is drawn with the trial's own geometry.
+        params = getattr(suite, "world_params", {})
         for world, label in zip(suite.worlds, suite.world_labels, strict=True):
-            drawing = json.dumps(world_drawing(load_world(world)), indent=1) + "\n"
+            built = load_world(world, params[label]) if params.get(label) else load_world(world)
+            drawing = json.dumps(world_drawing(built), indent=1) + "\n"
             atomic_write_text(out / label / WORLD_JSON, drawing)
         return out
 
