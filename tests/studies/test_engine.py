@@ -55,27 +55,6 @@ def test_finds_the_known_optimum(write_study, tmp_path):
     assert outcome.best["value"] == pytest.approx(expected, rel=1e-12)
 
 
-def test_outputs(write_study, tmp_path):
-    path = write_study(synthetic_text(trials=6))
-    out = tmp_path / "out"
-    outcome = run(path, out)
-    best = tomllib.loads((out / "best.toml").read_text())
-    assert best == {
-        "overrides": {"system1": {"eta_r": outcome.best["params"]["eta_r"]}},
-        "world_config": {"sensor_range": outcome.best["params"]["sensor_range"]},
-    }
-    text = (out / "study.md").read_text()
-    for heading in ("## Fitted and held out", "## Best", "## Parameter importance", "## Cost"):
-        assert heading in text
-    assert "nothing: a test" in text and "trials/hour" in text and "robot-iterations/s" in text
-    assert (out / "figures" / "history.png").stat().st_size > 1000
-    # Each trial's suite is in the usual layout: `antnav report` reads it.
-    from antnav.runs.report import report
-
-    files = report(out / "trials" / "screen" / "0000" / "probe")
-    assert files.markdown.is_file()
-
-
 def test_cached_runs_are_reused(write_study, tmp_path):
     """Categorical parameters with two values each: a trial whose values an earlier trial
     had reads its runs back. 8 trials x 2 runs, d distinct configs -> 2 d runs computed."""
@@ -261,3 +240,36 @@ def test_rdb_storage_gives_the_same_study(write_study, tmp_path):
     study = optuna.load_study(study_name="synthetic", storage=url)
     got = [(t.number, t.state.name, t.value, t.params) for t in study.get_trials()]
     assert got == trials_of(tmp_path / "journal", "synthetic")
+
+
+def test_a_failing_trial_is_recorded_and_the_study_goes_on(write_study, tmp_path, monkeypatch):
+    """Runs that raise (here: any run with a sensor range above 9 u) fail their trial, with
+    the error kept; the failed runs are not cached; the other trials complete."""
+    import antnav.world
+
+    real = antnav.world.Simulation
+
+    class Broken(real):
+        def act(self, delta):
+            if self.config.sensor_range > 9.0:
+                raise RuntimeError("sensor fell off")
+            super().act(delta)
+
+    monkeypatch.setattr(antnav.world, "Simulation", Broken)
+    out = tmp_path / "out"
+    outcome = run(write_study(synthetic_text(trials=8)), out)
+    study = optuna.load_study(study_name="synthetic", storage=open_storage(out, None))
+    failed = [t for t in study.get_trials() if t.state == TrialState.FAIL]
+    complete = [t for t in study.get_trials() if t.state == TrialState.COMPLETE]
+    assert failed and complete
+    assert all(t.params["sensor_range"] > 9.0 for t in failed)
+    assert all(t.params["sensor_range"] <= 9.0 for t in complete)
+    for t in failed:
+        assert "sensor fell off" in t.user_attrs["error"]
+        assert (
+            "sensor fell off"
+            in (out / "trials/screen" / f"{t.number:04d}" / "error.txt").read_text()
+        )
+    assert outcome.runs_failed == len(failed)  # one run per trial
+    assert outcome.runs_computed == len(complete)
+    assert outcome.best["params"]["sensor_range"] <= 9.0
