@@ -91,7 +91,8 @@ class TrialEvaluation:
 
     @property
     def value(self) -> float:
-        return float(sum(self.terms.values()))
+        """The objective (the sum of the terms); NaN when a run failed."""
+        return math.nan if self.error is not None else float(sum(self.terms.values()))
 
 
 def stage_study_name(study: Study, stage_index: int) -> str:

@@ -12,6 +12,7 @@ import concurrent.futures as cf
 import multiprocessing
 import traceback
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures.process import BrokenProcessPool
 
 from antnav.runs import backends
 
@@ -55,7 +56,7 @@ class StudyWorkers:
         executor = self._pool()
         futures = {executor.submit(backends._local_task, task): task for task in tasks}
         pending = set(futures)
-        completed = False
+        completed = broken = False
         try:
             while pending:
                 done, pending = cf.wait(
@@ -65,13 +66,15 @@ class StudyWorkers:
                 for future in done:
                     try:
                         yield future.result()
-                    except Exception:  # the worker process died (killed, out of memory, ...)
-                        error = traceback.format_exc(limit=2).strip()
-                        yield backends.BatchOutcome(futures[future].batch_id, None, error)
+                    except Exception as error:  # a worker died (killed, out of memory, ...)
+                        broken = broken or isinstance(error, BrokenProcessPool)
+                        text = traceback.format_exc(limit=2).strip()
+                        yield backends.BatchOutcome(futures[future].batch_id, None, text)
             backends._drain(self._queue, on_progress)
             completed = True
         finally:
-            if not completed:
+            if not completed or broken:
+                # A broken pool runs nothing more: the next call starts a new one.
                 self.close(completed=False)
 
     def _pool(self):
