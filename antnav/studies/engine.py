@@ -501,6 +501,8 @@ def run_study(
     out_dir = Path(out_dir)
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
+    if storage is not None:
+        _check_storage(storage)
     prepare_study_dir(study, out_dir, resume)
     engine = Engine(study, out_dir, storage, backend, workers, address, show_progress)
     budget = trials if trials is not None else study.search.trials
@@ -531,6 +533,16 @@ def run_study(
 
         write(engine)
     return outcome
+
+
+def _check_storage(url: str) -> None:
+    """Raise StudyStateError, before anything is written, when ``url`` is no usable RDB."""
+    from optuna.storages import RDBStorage
+
+    try:
+        RDBStorage(url)
+    except Exception as error:  # a bad URL, a missing driver, a database that refuses
+        raise StudyStateError(f"--storage {url!r}: cannot open: {error}") from None
 
 
 def _cpu_seconds() -> float:

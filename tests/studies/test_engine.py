@@ -169,7 +169,9 @@ def _finished(out: Path) -> int:
             log = json.loads(line)
         except ValueError:
             continue
-        if log.get("op_code") == 6 and log.get("state") in (1, 2, 3):  # SET_TRIAL_STATE_VALUES
+        finished = (TrialState.COMPLETE.value, TrialState.PRUNED.value, TrialState.FAIL.value)
+        # op_code 6: Optuna's journal operation SET_TRIAL_STATE_VALUES
+        if log.get("op_code") == 6 and log.get("state") in finished:
             count += 1
     return count
 
@@ -273,3 +275,10 @@ def test_a_failing_trial_is_recorded_and_the_study_goes_on(write_study, tmp_path
     assert outcome.runs_failed == len(failed)  # one run per trial
     assert outcome.runs_computed == len(complete)
     assert outcome.best["params"]["sensor_range"] <= 9.0
+
+
+def test_a_bad_storage_url_writes_nothing(write_study, tmp_path):
+    path = write_study(synthetic_text(trials=2))
+    with pytest.raises(StudyStateError, match="--storage"):
+        run(path, tmp_path / "out", storage="nosuchdb://x")
+    assert not (tmp_path / "out").exists()
