@@ -282,3 +282,11 @@ def test_a_bad_storage_url_writes_nothing(write_study, tmp_path):
     with pytest.raises(StudyStateError, match="--storage"):
         run(path, tmp_path / "out", storage="nosuchdb://x")
     assert not (tmp_path / "out").exists()
+
+
+def test_ray_backend_gives_the_local_study(write_study, tmp_path):
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'antnav[ray]')")
+    path = write_study(synthetic_text(trials=4, runs=2))
+    run_study(load_study(path), tmp_path / "ray", backend="ray", workers=2, show_progress=False)
+    run(path, tmp_path / "local")
+    assert trials_of(tmp_path / "ray", "synthetic") == trials_of(tmp_path / "local", "synthetic")
