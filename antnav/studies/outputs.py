@@ -99,6 +99,7 @@ def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
     import matplotlib.pyplot as plt
     import numpy as np
     import optuna.visualization.matplotlib as vis
+    from matplotlib.ticker import NullFormatter
     from optuna.trial import TrialState
 
     complete = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
@@ -117,7 +118,13 @@ def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
             # Optuna's plots set a style sheet (ggplot): rc_context puts rcParams back.
             with warnings.catch_warnings(), matplotlib.rc_context():
                 warnings.simplefilter("ignore")
-                figure = np.atleast_1d(plot()).flat[0].figure
+                axes = np.atleast_1d(plot())
+                figure = axes.flat[0].figure
+                if axes.size > 1:  # one panel per parameter
+                    figure.set_size_inches(max(6.4, 3.4 * axes.size), 4.8)
+                for ax in axes.flat:  # log axes: labels at decades only, so they never overlap
+                    if ax.get_xscale() == "log":
+                        ax.xaxis.set_minor_formatter(NullFormatter())
                 figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
                 plt.close(figure)
         except Exception:  # a figure Optuna cannot draw for this history is left out
