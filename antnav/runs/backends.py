@@ -150,100 +150,141 @@ def run_local(
     if workers <= 1:
         yield from run_serial(tasks, on_progress)
         return
-    context = multiprocessing.get_context(START_METHOD)
-    waiting = collections.deque(tasks)
-    tries: dict[int, int] = collections.Counter()
-    pool: list[_Worker] = []
-    size = max(1, min(workers, len(tasks)))
-    spawns_left = size + (RETRIES + 1) * len(tasks)  # no endless respawning
+    with LocalWorkers(workers) as pool:
+        yield from pool.run(tasks, on_progress, on_start)
 
-    def spawn() -> None:
-        nonlocal spawns_left
-        spawns_left -= 1
-        here, there = context.Pipe(duplex=True)
-        process = context.Process(
+
+class LocalWorkers:
+    """Local worker processes kept between calls of :meth:`run` (a context manager).
+
+    A suite uses them for one call (:func:`run_local`); a study keeps them for all its
+    trials, so the workers' start-up (spawn, imports, MuJoCo) is paid once.
+    """
+
+    def __init__(self, workers: int):
+        self.workers = max(1, workers)
+        self._context = multiprocessing.get_context(START_METHOD)
+        self._pool: list[_Worker] = []
+
+    def __enter__(self) -> LocalWorkers:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def _spawn(self) -> None:
+        here, there = self._context.Pipe(duplex=True)
+        process = self._context.Process(
             target=_worker_main, args=(there, os.getpid()), name="antnav-worker", daemon=True
         )
         process.start()
         there.close()
-        pool.append(_Worker(process, here))
+        self._pool.append(_Worker(process, here))
 
-    completed = False
-    try:
-        for _ in range(size):
-            spawn()
-        while waiting or any(w.task is not None for w in pool):
-            for worker in pool:
-                if worker.task is None and waiting:
-                    task = waiting.popleft()
-                    tries[task.batch_id] += 1
-                    worker.task = task
+    def run(
+        self,
+        tasks: Sequence[BatchTask],
+        on_progress: Callable[[int, int], None],
+        on_start: Callable[[int, int], None] | None = None,
+    ) -> Iterator[BatchOutcome]:
+        """Run ``tasks`` on the workers (see :func:`run_local`); yields outcomes as they end.
+
+        Interrupted (Ctrl-C, or the consumer stops iterating), the running batches are not
+        waited for: their workers are terminated and the next call starts fresh ones.
+        """
+        if not tasks:
+            return
+        pool = self._pool
+        waiting = collections.deque(tasks)
+        tries: dict[int, int] = collections.Counter()
+        size = max(1, min(self.workers, len(tasks)))
+        spawns_left = size + (RETRIES + 1) * len(tasks)  # no endless respawning
+        completed = False
+        try:
+            while len(pool) < size:
+                self._spawn()
+                spawns_left -= 1
+            while waiting or any(w.task is not None for w in pool):
+                for worker in pool:
+                    if worker.task is None and waiting:
+                        task = waiting.popleft()
+                        tries[task.batch_id] += 1
+                        worker.task = task
+                        try:
+                            worker.conn.send(task)
+                        except OSError:  # died idle: found dead below, the task goes back
+                            pass
+                handles = [w.conn for w in pool] + [w.process.sentinel for w in pool]
+                multiprocessing.connection.wait(handles, timeout=_POLL_SECONDS)
+                for worker in list(pool):
+                    alive = True
                     try:
-                        worker.conn.send(task)
-                    except OSError:  # died idle: found dead below, the task goes back
-                        pass
-            handles = [w.conn for w in pool] + [w.process.sentinel for w in pool]
-            multiprocessing.connection.wait(handles, timeout=_POLL_SECONDS)
-            for worker in list(pool):
-                alive = True
-                try:
-                    while worker.conn.poll():
-                        message = worker.conn.recv()
-                        if message[0] == "progress":
-                            on_progress(message[1], message[2])
-                        elif message[0] == "start":
-                            if on_start is not None:
-                                on_start(message[1], message[2])
+                        while worker.conn.poll():
+                            message = worker.conn.recv()
+                            if message[0] == "progress":
+                                on_progress(message[1], message[2])
+                            elif message[0] == "start":
+                                if on_start is not None:
+                                    on_start(message[1], message[2])
+                            else:
+                                worker.task = None
+                                yield message[1]
+                    except (EOFError, OSError):
+                        alive = False
+                    if alive and worker.process.is_alive():
+                        continue
+                    # The worker died: it may still have sent its last messages (read above).
+                    pool.remove(worker)
+                    worker.process.join()
+                    worker.conn.close()
+                    task = worker.task
+                    if task is not None:
+                        if tries[task.batch_id] <= RETRIES:
+                            print(
+                                f"antnav: the worker running batch {task.batch_id} died "
+                                f"({_death(worker.process)}); running it again on a fresh "
+                                "worker",
+                                file=sys.stderr,
+                            )
+                            waiting.appendleft(task)
                         else:
-                            worker.task = None
-                            yield message[1]
-                except (EOFError, OSError):
-                    alive = False
-                if alive and worker.process.is_alive():
-                    continue
-                # The worker died: it may still have sent its last messages (read above).
-                pool.remove(worker)
-                worker.process.join()
-                worker.conn.close()
-                task = worker.task
-                if task is not None:
-                    if tries[task.batch_id] <= RETRIES:
-                        print(
-                            f"antnav: the worker running batch {task.batch_id} died "
-                            f"({_death(worker.process)}); running it again on a fresh worker",
-                            file=sys.stderr,
-                        )
-                        waiting.appendleft(task)
-                    else:
-                        yield BatchOutcome(
-                            task.batch_id,
-                            None,
-                            f"the worker process running this batch died "
-                            f"({_death(worker.process)}), {tries[task.batch_id]} times",
-                        )
-                busy = sum(w.task is not None for w in pool)
-                if len(pool) < min(size, busy + len(waiting)) and spawns_left > 0:
-                    spawn()
-            if waiting and not pool:
-                # Workers cannot be started at all: fail what is left, once.
-                while waiting:
-                    task = waiting.popleft()
-                    yield BatchOutcome(task.batch_id, None, "no worker process could start")
-        completed = True
-    finally:
-        for worker in pool:
-            if completed:
-                with contextlib.suppress(OSError):
-                    worker.conn.send(None)
-            else:
-                # Interrupted (Ctrl-C, or the consumer stopped): don't wait for running batches.
-                worker.process.terminate()
-        for worker in pool:
+                            yield BatchOutcome(
+                                task.batch_id,
+                                None,
+                                f"the worker process running this batch died "
+                                f"({_death(worker.process)}), {tries[task.batch_id]} times",
+                            )
+                    busy = sum(w.task is not None for w in pool)
+                    if len(pool) < min(size, busy + len(waiting)) and spawns_left > 0:
+                        self._spawn()
+                        spawns_left -= 1
+                if waiting and not pool:
+                    # Workers cannot be started at all: fail what is left, once.
+                    while waiting:
+                        task = waiting.popleft()
+                        yield BatchOutcome(task.batch_id, None, "no worker process could start")
+            completed = True
+        finally:
+            if not completed:
+                for worker in pool:
+                    worker.process.terminate()
+                self._stop()
+
+    def close(self) -> None:
+        """Ask the idle workers to stop and wait for them (≤ 10 s each, then kill)."""
+        for worker in self._pool:
+            with contextlib.suppress(OSError):
+                worker.conn.send(None)
+        self._stop()
+
+    def _stop(self) -> None:
+        for worker in self._pool:
             worker.process.join(timeout=10)
             if worker.process.is_alive():
                 worker.process.kill()
                 worker.process.join()
             worker.conn.close()
+        self._pool.clear()
 
 
 # Ray ----------------------------------------------------------------------------------
@@ -291,52 +332,69 @@ def run_ray(
         raise RayUnavailable(
             f"--backend ray needs Ray: pip install 'antnav[ray]' ({error})"
         ) from None
-    started_here = not ray.is_initialized()
-    guard = None
-    if started_here:
-        if address is None:
-            guard = _RayGuard()
+    with ray_instance(workers, address):
+        yield from _run_ray_tasks(ray, Queue, Empty, tasks, on_progress)
+
+
+def _run_ray_tasks(ray, Queue, Empty, tasks, on_progress) -> Iterator[BatchOutcome]:
+    """The batches as Ray tasks on the initialised instance; outcomes as they finish."""
+    progress_queue = Queue(actor_options={"num_cpus": 0})
+    # A batch whose worker dies is retried once (RETRIES), as on the local backend.
+    remote = ray.remote(num_cpus=1, max_retries=RETRIES)(_ray_task)
+    refs = {remote.remote(task, progress_queue): task for task in tasks}
+    pending = list(refs)
+
+    def drain():
+        while True:
             try:
-                ray.init(
-                    num_cpus=max(1, workers),
-                    include_dashboard=False,
-                    logging_level="warning",
-                    log_to_driver=False,
-                    _temp_dir=guard.temp_dir,
-                )
-            except BaseException:
-                guard.close()
-                raise
-        else:
-            ray.init(address=address, logging_level="warning", log_to_driver=False)
-    try:
-        progress_queue = Queue(actor_options={"num_cpus": 0})
-        # A batch whose worker dies is retried once (RETRIES), as on the local backend.
-        remote = ray.remote(num_cpus=1, max_retries=RETRIES)(_ray_task)
-        refs = {remote.remote(task, progress_queue): task for task in tasks}
-        pending = list(refs)
+                batch_id, done = progress_queue.get_nowait()
+            except Empty:
+                return
+            on_progress(batch_id, done)
 
-        def drain():
-            while True:
-                try:
-                    batch_id, done = progress_queue.get_nowait()
-                except Empty:
-                    return
-                on_progress(batch_id, done)
-
-        while pending:
-            ready, pending = ray.wait(pending, num_returns=1, timeout=_POLL_SECONDS)
-            drain()
-            for ref in ready:
-                task = refs[ref]
-                try:
-                    yield ray.get(ref)
-                except Exception:  # the task's worker died
-                    yield BatchOutcome(task.batch_id, None, traceback.format_exc(limit=2).strip())
+    while pending:
+        ready, pending = ray.wait(pending, num_returns=1, timeout=_POLL_SECONDS)
         drain()
+        for ref in ready:
+            task = refs[ref]
+            try:
+                yield ray.get(ref)
+            except Exception:  # the task's worker died
+                yield BatchOutcome(task.batch_id, None, traceback.format_exc(limit=2).strip())
+    drain()
+
+
+@contextlib.contextmanager
+def ray_instance(workers: int, address: str | None = None):
+    """Ray, initialised for the ``with`` block: joined at ``address``, or a local instance of
+    ``workers`` CPUs (no dashboard) whose files and processes go with it (:class:`_RayGuard`).
+    Nothing is done when Ray is already initialised (the caller owns that instance).
+    """
+    import ray
+
+    if ray.is_initialized():
+        yield
+        return
+    guard = None
+    if address is None:
+        guard = _RayGuard()
+        try:
+            ray.init(
+                num_cpus=max(1, workers),
+                include_dashboard=False,
+                logging_level="warning",
+                log_to_driver=False,
+                _temp_dir=guard.temp_dir,
+            )
+        except BaseException:
+            guard.close()
+            raise
+    else:
+        ray.init(address=address, logging_level="warning", log_to_driver=False)
+    try:
+        yield
     finally:
-        if started_here:
-            ray.shutdown()
+        ray.shutdown()
         if guard is not None:
             guard.close()
 
