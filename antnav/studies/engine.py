@@ -222,7 +222,7 @@ class Engine:
 
     def _write_suite_dir(self, work: TrialEvaluation, name: str) -> Path:
         """The suite's folder in the usual layout (suite.toml, suite.json, world.json)."""
-        from antnav.runs.figures import world_drawing
+        from antnav.runs.drawing import world_drawing
         from antnav.runs.layout import SUITE_JSON, SUITE_TOML, WORLD_JSON
         from antnav.world import load_world
 
