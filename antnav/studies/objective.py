@@ -137,6 +137,24 @@ def synthetic_distance(results: TrialResults, suite: str, target: dict, scale=No
     return total
 
 
+@register_claim("c1_cycles", options={"target": (int, float), "window": int})
+def c1_cycles(results: TrialResults, suite: str, target=1.0, window=1000) -> float:
+    """(target − the fraction of System 0's runs that end in a cycle)², runs shorter than
+    the window left out (claim C1, paper §II; :func:`antnav.runs.cycles.find_cycle` with its
+    documented tolerances)."""
+    from antnav.runs.cycles import find_cycle
+    from antnav.runs.results import EVENTS, read_events, read_poses
+
+    found = [
+        find_cycle(read_poses(d), read_events(d / EVENTS), window=window)
+        for d in results.run_dirs(suite, system="system0")
+    ]
+    found = [c for c in found if c.reason != "too short"]
+    if not found:
+        raise ValueError(f"c1_cycles: no run of {suite!r} is as long as the window {window}")
+    return (float(target) - sum(c.cyclic for c in found) / len(found)) ** 2
+
+
 @dataclass(frozen=True)
 class Claim:
     """A claim term of the objective: a registry entry applied to one suite, weighted."""

@@ -97,3 +97,38 @@ def test_a_negative_claim_value_is_an_error(results):
             Claim("test_negative", "t").term(results)
     finally:
         del CLAIMS["test_negative"]
+
+
+def test_c1_cycles_is_the_squared_shortfall_of_the_cycle_fraction(tmp_path):
+    """Of four System 0 runs, the first three end on a square loop of period 40 (no contact in
+    the final window), the last one walks at random: 3/4 cyclic, term (1 − 3/4)² = 1/16."""
+    import numpy as np
+
+    from antnav.runs.results import EVENTS, TRAJECTORY
+
+    data = {"world": "empty", "systems": ["system0"], "runs": 4, "iterations": 1200}
+    suite = suite_from_data(data, tmp_path / "c.toml", check_worlds=False, check_brain=False)
+    side = np.linspace(0, 4, 10, endpoint=False)
+    square = np.concatenate(
+        [
+            np.column_stack([side, np.zeros(10), np.zeros(10)]),
+            np.column_stack([np.full(10, 4.0), side, np.full(10, np.pi / 2)]),
+            np.column_stack([4.0 - side, np.full(10, 4.0), np.full(10, np.pi)]),
+            np.column_stack([np.zeros(10), 4.0 - side, np.full(10, -np.pi / 2)]),
+        ]
+    )  # one period: 40 poses
+    walk = np.column_stack(
+        [np.cumsum(np.random.default_rng(0).normal(0, 0.3, (1201, 2)), axis=0), np.zeros(1201)]
+    )
+    for run in suite.planned_runs():
+        poses = np.tile(square, (31, 1))[:1201] if run.index < 3 else walk
+        run_dir = tmp_path / "out" / run.relpath
+        run_dir.mkdir(parents=True)
+        np.savez(run_dir / TRAJECTORY, poses=poses)
+        # a collision long before the final window does not matter
+        (run_dir / EVENTS).write_text("iteration,kind,x,y,object\n5,collision,0.0,0.0,wall\n")
+    results = TrialResults({"cycles": (suite, tmp_path / "out")})
+    assert Claim("c1_cycles", "cycles").term(results) == pytest.approx(1 / 16)
+    assert Claim("c1_cycles", "cycles", 1.0, {"target": 0.75}).term(results) == 0.0
+    with pytest.raises(ValueError, match="as long as the window"):
+        Claim("c1_cycles", "cycles", 1.0, {"window": 5000}).term(results)

@@ -138,27 +138,8 @@ def test_categorical_and_int_parameters(write_study):
 STUDIES = sorted((ROOT / "tasks" / "studies").glob("*.toml"))
 
 
-def _merge_keys(path: Path) -> set[str]:
-    """The study-file keys that need the parallel branches (world families R25, the R21-R24
-    switches, the C1 cycle detector), listed in the file's "# needs merge:" comment."""
-    keys, listing = set(), False
-    for line in path.read_text().splitlines():
-        if line.startswith("# needs merge:"):
-            listing, line = True, line.removeprefix("# needs merge:")
-        elif not line.startswith("#   "):
-            listing = False
-        if listing:
-            keys |= {k.strip() for k in line.lstrip("#").split(",") if k.strip()}
-    return keys
-
-
 @pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
 def test_provided_study_files_validate(path):
-    """Every study file in tasks/studies validates; one that uses keys of the branches not
-    merged yet may fail, and then only on one of those keys."""
+    """Every study file in tasks/studies validates."""
     assert tomllib.loads(path.read_text())
-    needs_merge = _merge_keys(path)
-    try:
-        load_study(path)
-    except StudyError as error:
-        assert error.key in needs_merge, str(error)
+    load_study(path)
