@@ -1,4 +1,4 @@
-"""The robot as a dm-control composer Entity, built from ``models/robot.xml`` (MODEL R2).
+"""The robot as a dm-control composer Entity, built from ``antnav/models/robot.xml`` (MODEL R2).
 
 A disc of radius r = 1 u (0.1 m at the scale of MODEL R1) on two driven wheels and a rear
 caster. The 67 sensor positions are bearings on the rim (antnav.world.sensors), not geoms.
@@ -6,12 +6,28 @@ caster. The 67 sensor positions are bearings on the rim (antnav.world.sensors), 
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
 from dm_control import composer, mjcf
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
-"""The repository's MJCF models (the package is installed editable)."""
+
+def _models_dir() -> Path:
+    """The package's MJCF models as a directory on disk (package data, ``antnav/models``).
+
+    MuJoCo reads files by path, so the package must be installed as files (a wheel or an
+    editable install), not imported from a zip archive.
+    """
+    models = resources.files("antnav") / "models"
+    if not isinstance(models, Path):
+        raise RuntimeError(
+            f"antnav's models ({models}) are not files on disk; install antnav unzipped"
+        )
+    return models
+
+
+MODELS_DIR = _models_dir()
+"""The package's MJCF models: ``robot.xml`` and ``worlds/*.xml`` (package data)."""
 
 ROBOT_XML = MODELS_DIR / "robot.xml"
 
@@ -29,7 +45,7 @@ ROBOT_GEOM_GROUP = 3
 class Robot(composer.Entity):
     """The paper's wheeled robot (MODEL R2) as a composer Entity.
 
-    Its MJCF is ``models/robot.xml``; once attached to a world its elements are prefixed
+    Its MJCF is ``antnav/models/robot.xml``; once attached to a world its elements are prefixed
     ``robot/``. The attachment frame carries a free joint (``Arena.add_free_entity``).
     """
 

@@ -1,7 +1,7 @@
 """The one place where the paper's units meet MuJoCo's SI units (MODEL R1).
 
 The paper measures lengths in abstract distance units (u) and time in iterations. MuJoCo
-works in metres and seconds. The MJCF files in ``models/`` are written in metres at this
+works in metres and seconds. The MJCF files in ``antnav/models/`` are written in metres at this
 scale, so changing it means rescaling those files too.
 """
 

@@ -1,6 +1,6 @@
 """Worlds: an MJCF file chosen by name or path, validated once, described for drawing (MODEL R9).
 
-World-file conventions (``models/worlds/*.xml`` and a user's own file):
+World-file conventions (``antnav/models/worlds/*.xml`` and a user's own file):
 
 - lengths in metres at the scale of MODEL R1 (1 u = 0.1 m);
 - each geom's object class (MODEL R5) comes from its default class: the geom's ``class``, else
@@ -75,12 +75,12 @@ class WorldSpec:
 
 
 def known_worlds() -> list[str]:
-    """Names of the worlds shipped in ``models/worlds``."""
+    """Names of the worlds shipped in ``antnav/models/worlds``."""
     return sorted(p.stem for p in WORLDS_DIR.glob("*.xml"))
 
 
 def resolve_world(world: str | Path) -> Path:
-    """The MJCF file of ``world``: a name in ``models/worlds`` or a path (MODEL R9)."""
+    """The MJCF file of ``world``: a name in ``antnav/models/worlds`` or a path (MODEL R9)."""
     text = str(world)
     is_path = isinstance(world, Path) or "/" in text or text.endswith(".xml")
     if is_path:
@@ -277,7 +277,7 @@ def outline(points_m: np.ndarray) -> np.ndarray:
 
 
 def load_world(world: str | Path) -> WorldSpec:
-    """Load and validate a world by name (``models/worlds/<name>.xml``) or path (MODEL R9).
+    """Load and validate a world by name (``antnav/models/worlds/<name>.xml``) or path (MODEL R9).
 
     Raises :class:`WorldError` (a ``ValueError``) naming the file and the problem: unknown
     name, missing file, MJCF that does not parse or compile, no targets, no repulsive
