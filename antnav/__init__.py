@@ -9,24 +9,45 @@ under MuJoCo physics. Two layers that never mix:
 
 ``antnav.runs`` (runs, suites, reports) and ``antnav.recording`` (rerun) sit on
 top of both.
+
+The entry points, each the real function (``help(antnav.make_env)`` shows its manual):
+
+- ``antnav.make_env(world, drive, iterations, seed, start, config, **overrides)``: the
+  reward-free dm-control environment (:func:`antnav.world.task.make_env`).
+- ``antnav.make_brain(system, batch, seeds, **overrides)``: B runs of the brain in lockstep
+  (:func:`antnav.brain.brain.make_brain`).
+
+They are imported on first use, so ``import antnav`` loads neither MuJoCo nor the brain.
 """
 
 from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "make_brain", "make_env"]
 
+# name -> module defining it; imported on first access (PEP 562), so the attribute is the
+# real function, with its own signature and docstring.
+_LAZY = {
+    "make_env": "antnav.world.task",
+    "make_brain": "antnav.brain.brain",
+}
 
-def make_env(*args, **kwargs):
-    """Build the reward-free dm-control environment; see :func:`antnav.world.task.make_env`."""
-    from antnav.world.task import make_env as _make_env
-
-    return _make_env(*args, **kwargs)
+if TYPE_CHECKING:
+    from antnav.brain.brain import make_brain
+    from antnav.world.task import make_env
 
 
-def make_brain(*args, **kwargs):
-    """Build a batched brain; see :func:`antnav.brain.make_brain`."""
-    from antnav.brain import make_brain as _make_brain
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value  # later look-ups skip this hook
+        return value
+    raise AttributeError(f"module 'antnav' has no attribute {name!r}")
 
-    return _make_brain(*args, **kwargs)
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_LAZY})

@@ -577,10 +577,50 @@ def make_brain(
     seeds: Sequence[int] | None = None,
     **overrides,
 ) -> Brain:
-    """Build B runs of ``system`` ('system0' | 'system1' | 'system2') (MODEL §8).
+    """Build B runs of the paper's neural navigation system, stepped in lockstep (MODEL §8).
 
-    batch: B (default: len(seeds), or 1); seeds: one int per run (default 0 … B−1);
-    overrides: :class:`BrainConfig` field names; an unknown name raises ConfigError.
+    numpy only: the brain sees sensor arrays, never MuJoCo (MODEL §2–8).
+
+    Arguments:
+        system: ``"system0"`` (the earlier baseline: plain winner-take-all, fixed β, no
+            monotony), ``"system1"`` (proud neurons, degree of activity, β dynamics, the
+            monotony module) or ``"system2"`` (System 1 plus adaptive φ and Θ).
+        batch: B, the number of runs (default: ``len(seeds)``, or 1).
+        seeds: one non-negative int per run; seed s draws that run's initial weights
+            (MODEL R10), so a run's result does not depend on B or on its place in the
+            batch. Default 0 … B−1.
+        **overrides: :class:`~antnav.brain.config.BrainConfig` fields (e.g. ``phi_hat=0.3``,
+            ``lambda0=40``); an unknown name or a value out of bounds raises ``ConfigError``
+            naming the field.
+
+    Returns:
+        A :class:`Brain`. ``brain.step(observation)`` runs one iteration (MODEL §9 step 3)
+        and returns δ, shape (B,) float64, in degrees (positive turns left), within
+        [−15, 15] with the default ``innate_delta`` (the world clips to it anyway). The
+        observation is a mapping with the keys ``proximity``, ``colour``,
+        ``contact_repulsive`` and ``contact_attractive`` (:data:`OBSERVATION_KEYS`), each
+        (B, 67) (or (67,) when B = 1) with values in [0, 1], the contacts 0 or 1: exactly
+        what :func:`antnav.make_env`'s observations hold (other keys are ignored). Bad
+        shapes or values raise ``ObservationError``. ``brain.monotony_event`` (B,) bool
+        tells which runs had a monotony event this step; ``brain.snapshot()`` copies the
+        whole state (weights, β, φ, Θ, ...).
+
+    Example:
+        >>> import numpy as np
+        >>> import antnav
+        >>> brain = antnav.make_brain("system2", seeds=[1, 2])
+        >>> nothing = np.zeros((2, 67))
+        >>> observation = dict.fromkeys(antnav.brain.OBSERVATION_KEYS, nothing)
+        >>> brain.step(observation).shape
+        (2,)
+
+        With the world (one run):
+
+        >>> env = antnav.make_env("empty", iterations=20)
+        >>> brain = antnav.make_brain("system2", seeds=[1])
+        >>> timestep = env.reset()
+        >>> while not timestep.last():
+        ...     timestep = env.step(brain.step(timestep.observation))
     """
     if seeds is None:
         b = 1 if batch is None else batch

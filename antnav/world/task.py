@@ -182,11 +182,71 @@ def make_env(
     config: WorldConfig | None = None,
     **overrides,
 ) -> composer.Environment:
-    """The reward-free dm-control environment (a ``composer.Environment``) of one world.
+    """The reward-free dm-control environment of one world: the robot senses, turns, moves.
 
-    ``seed`` seeds composer's ``np.random.RandomState``; the world itself draws nothing
-    (MODEL R10). ``overrides`` are :class:`WorldConfig` fields (e.g. ``sensor_range=6``).
-    Composer environments cannot be pickled: build one inside each worker.
+    One step is one iteration of the paper (MODEL §9): the action δ turns the robot, it
+    moves v = 0.28 u (MODEL P §1; drive ``kinematic`` places it, ``dynamic`` drives its
+    wheels through MuJoCo, MODEL R6), then it senses and the step's collision and capture
+    events are found (MODEL R7, R8). Lengths are in the paper's units u (1 u = 0.1 m,
+    MODEL R1), angles of actions in degrees, headings in radians.
+
+    Arguments:
+        world: a shipped world's name (``"empty"``, ``"risky"``, ``"rich"``), the path of a
+            user's MJCF world file, or a loaded :class:`~antnav.world.worlds.WorldSpec`
+            (MODEL R9).
+        drive: ``"kinematic"`` (the paper's robot) or ``"dynamic"`` (MODEL R6).
+        iterations: steps per episode; the episode ends after them (a time limit, the
+            discount stays 1).
+        seed: seeds composer's ``np.random.RandomState``; the world itself draws nothing
+            (MODEL R10), so every seed gives the same trajectory for the same actions.
+        start: index of the world's start pose, 0, 1 or 2 (MODEL R9).
+        config: world parameters (:class:`~antnav.world.config.WorldConfig`), defaults if
+            None.
+        **overrides: :class:`~antnav.world.config.WorldConfig` fields, e.g.
+            ``sensor_range=6.0``; an unknown name raises ``ValueError`` naming it.
+
+    Returns:
+        A ``dm_control.composer.Environment`` (the ``dm_env`` interface: ``reset()``,
+        ``step(action)``, ``observation_spec()``, ``action_spec()``). Its task is
+        ``env.task`` (:class:`NavigationTask`); ``env.task.events`` lists the last step's
+        :class:`~antnav.world.events.Event` s. Reward 0 and discount 1 at every step: the
+        world reports facts, not rewards. Composer environments cannot be pickled: build
+        one inside each worker.
+
+    Action: one float δ in degrees (positive turns left), bounded [−15, 15]
+    (``max_turn_deg``); values outside are clipped (MODEL P §1), NaN or ±inf raise
+    ``ValueError``.
+
+    Observation (a dict of float64 arrays, one entry per key):
+
+    ======================  =====  ============  ==============================================
+    key                     shape  range         meaning, units
+    ======================  =====  ============  ==============================================
+    ``proximity``           (67,)  [0, 1]        p_i = max(0, 1 − d_i/R), d_i the distance
+                                                 from the rim in u, R = 8 u (MODEL R3)
+    ``colour``              (67,)  0, [0.2, 1]   c_i = 0.2 + 0.8·hue of what ray i sees, 0 when
+                                                 nothing is within R (MODEL R4)
+    ``contact_repulsive``   (67,)  {0, 1}        1 where a repulsive object touches position i
+                                                 (MODEL R5)
+    ``contact_attractive``  (67,)  {0, 1}        1 where a target touches position i (R5)
+    ``pose``                (3,)   bounds, ±π    x u, y u, heading rad counter-clockwise from
+                                                 +x; for logging, not for the brain
+    ``collisions``          ()     0, 1          collision events this step (MODEL R7)
+    ``captures``            ()     0, 1, ...     capture events this step (MODEL R7)
+    ======================  =====  ============  ==============================================
+
+    Sensor position i (0…66) sits on the rim at bearing −90° + i·180°/66 from the heading,
+    positive to the left (MODEL R3): i = 0 on the right, 33 straight ahead, 66 on the left.
+
+    Example:
+        >>> import antnav
+        >>> env = antnav.make_env("risky", drive="kinematic", iterations=50, seed=0)
+        >>> timestep = env.reset()
+        >>> timestep.observation["proximity"].shape
+        (67,)
+        >>> timestep = env.step([5.0])  # turn 5° left, then move 0.28 u
+        >>> float(timestep.reward), env.task.sim.iteration
+        (0.0, 1)
     """
     if overrides:
         base = (config or WorldConfig()).to_dict()
