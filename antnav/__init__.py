@@ -16,6 +16,8 @@ The entry points, each the real function (``help(antnav.make_env)`` shows its ma
   reward-free dm-control environment (:func:`antnav.world.task.make_env`).
 - ``antnav.make_brain(system, batch, seeds, **overrides)``: B runs of the brain in lockstep
   (:func:`antnav.brain.brain.make_brain`).
+- ``antnav.make_gym_env(...)``: the same world as a Gymnasium environment, also registered
+  as ``antnav/Navigation-v0`` (:func:`antnav.world.gym_env.make_gym_env`; the ``gym`` extra).
 
 They are imported on first use, so ``import antnav`` loads neither MuJoCo nor the brain.
 """
@@ -27,17 +29,19 @@ from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__", "make_brain", "make_env"]
+__all__ = ["__version__", "make_brain", "make_env", "make_gym_env"]
 
 # name -> module defining it; imported on first access (PEP 562), so the attribute is the
 # real function, with its own signature and docstring.
 _LAZY = {
     "make_env": "antnav.world.task",
     "make_brain": "antnav.brain.brain",
+    "make_gym_env": "antnav.world.gym_env",
 }
 
 if TYPE_CHECKING:
     from antnav.brain.brain import make_brain
+    from antnav.world.gym_env import make_gym_env
     from antnav.world.task import make_env
 
 

@@ -25,7 +25,7 @@ def test_entry_points_are_the_real_functions_with_their_signatures():
     assert list(inspect.signature(antnav.make_brain).parameters) == [
         "system", "batch", "seeds", "overrides",
     ]  # fmt: skip
-    assert {"make_env", "make_brain"} <= set(dir(antnav))
+    assert {"make_env", "make_brain", "make_gym_env"} <= set(dir(antnav))
 
 
 @pytest.mark.parametrize("name", ["make_env", "make_brain"])
@@ -35,7 +35,7 @@ def test_help_shows_a_manual_with_units_returns_and_an_example(name):
         assert section in doc, section
 
 
-@pytest.mark.parametrize("name", ["make_env", "make_brain"])
+@pytest.mark.parametrize("name", ["make_env", "make_brain", "make_gym_env"])
 def test_the_manuals_examples_run(name):
     function = getattr(antnav, name)
     (test,) = doctest.DocTestFinder().find(function, name, globs={})

@@ -1,0 +1,226 @@
+"""The world as a Gymnasium environment, ``antnav/Navigation-v0`` (MODEL §1, §9; issue 13).
+
+A thin wrapper of :func:`antnav.world.task.make_env`: the same options, the same
+trajectory for the same actions (the dm-control environment does every step), with
+Gymnasium's spaces and five-tuple. Importing this module registers the id, so
+``gymnasium.make("antnav.world.gym_env:antnav/Navigation-v0", world="risky")`` works
+without importing anything first. Needs the ``gym`` extra (``pip install 'antnav[gym]'``).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import numpy as np
+
+try:
+    import gymnasium
+    from gymnasium import spaces
+except ImportError as error:  # an optional extra
+    raise ImportError(
+        "antnav's Gymnasium environment needs Gymnasium: pip install 'antnav[gym]'"
+    ) from error
+
+from antnav.world.config import WorldConfig
+from antnav.world.sensors import N_SENSORS
+from antnav.world.simulation import OBSERVATION_KEYS
+from antnav.world.task import make_env
+from antnav.world.worlds import WorldSpec
+
+ENV_ID = "antnav/Navigation-v0"
+
+
+class NavigationEnv(gymnasium.Env):
+    """The paper's robot in one world, reward-free, one step per iteration (MODEL §1, §9).
+
+    ## Description
+
+    A wheeled robot (a 1 u disc, MODEL R2) with 67 distance, colour and contact sensors on
+    the front half of its rim. Each step is one iteration of Antonelo et al. (2006): the
+    action δ turns the robot, it moves v = 0.28 u (drive ``kinematic``: placed, the paper's
+    robot; ``dynamic``: its wheels driven through MuJoCo, MODEL R6), then it senses, and
+    the step's collision and capture events are found (MODEL R7, R8). Lengths are in the
+    paper's units u (1 u = 0.1 m, MODEL R1).
+
+    ## Action Space
+
+    ``Box(-15.0, 15.0, (1,), float64)``: δ, the turn in degrees of this iteration, positive
+    to the left (MODEL P §1). Values outside are clipped; NaN or ±inf raise ``ValueError``.
+
+    | index | action            | min | max | unit    |
+    |-------|-------------------|-----|-----|---------|
+    | 0     | turn δ, left > 0  | −15 | 15  | degrees |
+
+    ## Observation Space
+
+    ``Dict`` of float64 ``Box`` es. Sensor position i (0…66) sits at bearing
+    −90° + i·180°/66 from the heading (i = 0 right, 33 ahead, 66 left; MODEL R3).
+
+    | key                  | shape | min  | max  | unit, meaning                                 |
+    |----------------------|-------|------|------|-----------------------------------------------|
+    | `proximity`          | (67,) | 0    | 1    | p_i = max(0, 1 − d_i/R), d_i in u, R = 8 u    |
+    | `colour`             | (67,) | 0    | 1    | 0.2 + 0.8·hue seen by ray i, 0 if none (R4)   |
+    | `contact_repulsive`  | (67,) | 0    | 1    | 1 where a wall/obstacle touches i (R5)        |
+    | `contact_attractive` | (67,) | 0    | 1    | 1 where a target touches i (R5)               |
+    | `pose`               | (3,)  | −inf | inf  | x u, y u (unbounded), heading rad in [−π, π] |
+    | `collisions`         | ()    | 0    | 1    | collision onsets this step (MODEL R7)         |
+    | `captures`           | ()    | 0    | n    | captures this step, n = the world's targets   |
+
+    ``pose`` is bounded in its heading only (x, y: a user's world need not be walled in).
+
+    The brain (``antnav.make_brain``) reads the first four; ``pose`` is for logging.
+
+    ## Rewards
+
+    Always 0.0: the world reports facts, not rewards (MODEL R7). The step's events are
+    ``info["events"]`` (a list of :class:`~antnav.world.events.Event`: kind
+    ``"collision"`` or ``"capture"``, iteration, x u, y u, object), and also counted in
+    the ``collisions`` and ``captures`` observations.
+
+    ## Starting State
+
+    The world's start pose ``start`` (0, 1 or 2; MODEL R9), targets restored. The world
+    draws nothing (MODEL R10): ``reset(seed=...)`` seeds only ``self.np_random``, and every
+    episode starts the same.
+
+    ## Episode End
+
+    Never terminated; truncated after ``iterations`` steps (a time limit).
+
+    ## Arguments
+
+    The same as :func:`antnav.make_env`:
+
+    | name           | default       | meaning                                          |
+    |----------------|---------------|--------------------------------------------------|
+    | `world`        | `"empty"`     | a world name, an MJCF path or a `WorldSpec` (R9) |
+    | `drive`        | `"kinematic"` | `"kinematic"` or `"dynamic"` (MODEL R6)          |
+    | `iterations`   | 1000          | steps per episode                                |
+    | `seed`         | 0             | seeds the dm-control environment (draws nothing) |
+    | `start`        | 0             | start pose index (MODEL R9)                      |
+    | `config`       | None          | a `WorldConfig` (defaults if None)               |
+    | `**overrides`  |               | `WorldConfig` fields, e.g. `sensor_range=6.0`    |
+
+    ```python
+    import gymnasium
+    import antnav
+
+    env = antnav.make_gym_env("risky", iterations=500)
+    # or: gymnasium.make("antnav.world.gym_env:antnav/Navigation-v0", world="risky")
+    observation, info = env.reset(seed=0)
+    observation, reward, terminated, truncated, info = env.step(np.array([5.0]))
+    ```
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+
+    def __init__(
+        self,
+        world: str | WorldSpec = "empty",
+        drive: str = "kinematic",
+        iterations: int = 1000,
+        seed: int = 0,
+        start: int = 0,
+        config: WorldConfig | None = None,
+        **overrides: Any,
+    ):
+        self._env = make_env(
+            world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
+            **overrides,
+        )  # fmt: skip
+        limit = self._env.task.config.max_turn_deg
+        self.action_space = spaces.Box(-limit, limit, shape=(1,), dtype=np.float64)
+        sensor = spaces.Box(0.0, 1.0, shape=(N_SENSORS,), dtype=np.float64)
+        # At most one collision per step (the onset of a contact episode, MODEL R7) and at
+        # most one capture per target.
+        n_targets = len(self._env.task.spec.target_names)
+        collisions = spaces.Box(0.0, 1.0, shape=(), dtype=np.float64)
+        captures = spaces.Box(0.0, float(n_targets), shape=(), dtype=np.float64)
+        pose = spaces.Box(
+            np.array([-np.inf, -np.inf, -math.pi]),
+            np.array([np.inf, np.inf, math.pi]),
+            dtype=np.float64,
+        )
+        self.observation_space = spaces.Dict(
+            {
+                **{key: sensor for key in OBSERVATION_KEYS},
+                "pose": pose,
+                "collisions": collisions,
+                "captures": captures,
+            }
+        )
+
+    @property
+    def task(self):
+        """The dm-control task (:class:`~antnav.world.task.NavigationTask`)."""
+        return self._env.task
+
+    @property
+    def dm_env(self):
+        """The wrapped dm-control ``composer.Environment``."""
+        return self._env
+
+    def _observation(self, timestep) -> dict[str, np.ndarray]:
+        # Copies: the dm-control buffers are reused by the next step.
+        return {
+            key: np.array(value, dtype=np.float64) for key, value in timestep.observation.items()
+        }
+
+    def _info(self) -> dict[str, Any]:
+        return {"events": list(self.task.events), "iteration": self.task.sim.iteration}
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """Start an episode at the world's start pose; returns (observation, info)."""
+        super().reset(seed=seed)
+        timestep = self._env.reset()
+        return self._observation(timestep), self._info()
+
+    def step(self, action):
+        """One iteration: turn by δ = action[0] degrees, move, sense (MODEL §9).
+
+        Returns (observation, 0.0, False, truncated, info), truncated after ``iterations``.
+        """
+        timestep = self._env.step(np.asarray(action, dtype=np.float64).reshape(-1))
+        return self._observation(timestep), 0.0, False, bool(timestep.last()), self._info()
+
+    def close(self) -> None:
+        self._env.close()
+
+
+def make_gym_env(
+    world: str | WorldSpec = "empty",
+    drive: str = "kinematic",
+    iterations: int = 1000,
+    seed: int = 0,
+    start: int = 0,
+    config: WorldConfig | None = None,
+    **overrides: Any,
+) -> NavigationEnv:
+    """The world as a Gymnasium environment; the options of :func:`antnav.make_env`.
+
+    Returns a :class:`NavigationEnv` (its docstring has the observation and action
+    spaces). It is not wrapped (no ``OrderEnforcing`` or checker); use
+    ``gymnasium.make("antnav.world.gym_env:antnav/Navigation-v0", ...)`` for the
+    registered, wrapped one.
+
+    Example:
+        >>> import numpy as np
+        >>> import antnav
+        >>> env = antnav.make_gym_env("risky", iterations=3)
+        >>> observation, info = env.reset(seed=0)
+        >>> observation["proximity"].shape, env.action_space.shape
+        ((67,), (1,))
+        >>> for _ in range(3):
+        ...     observation, reward, terminated, truncated, info = env.step(np.array([5.0]))
+        >>> reward, terminated, truncated, info["iteration"]
+        (0.0, False, True, 3)
+    """
+    return NavigationEnv(
+        world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
+        **overrides,
+    )  # fmt: skip
+
+
+if ENV_ID not in gymnasium.registry:
+    gymnasium.register(id=ENV_ID, entry_point="antnav.world.gym_env:NavigationEnv")

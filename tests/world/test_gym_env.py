@@ -1,0 +1,95 @@
+"""The Gymnasium environment: Gymnasium's checker, the registered id, the same trajectory."""
+
+from __future__ import annotations
+
+import inspect
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import antnav
+from antnav.world.gym_env import ENV_ID, NavigationEnv
+from antnav.world.task import make_env
+
+# Advice the checker gives to every env of this shape: δ in degrees is the paper's action
+# and x, y are unbounded on purpose (see NavigationEnv's docstring).
+ADVICE = ("symmetric and normalized space", "infinity")
+
+
+@pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
+def test_passes_gymnasiums_env_checker(drive):
+    env = antnav.make_gym_env("risky", drive=drive, iterations=30)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        check_env(env, skip_render_check=True)
+    other = [str(w.message) for w in caught if not any(a in str(w.message) for a in ADVICE)]
+    assert other == []
+
+
+def test_has_the_options_of_make_env():
+    gym_params = inspect.signature(antnav.make_gym_env).parameters
+    assert list(gym_params) == list(inspect.signature(make_env).parameters)
+    env = antnav.make_gym_env("empty", iterations=2, sensor_range=30.0, start=1)
+    assert env.task.config.sensor_range == 30.0
+    with pytest.raises(ValueError, match="sensor_rnage"):
+        antnav.make_gym_env("empty", sensor_rnage=3.0)
+
+
+def test_same_trajectory_as_the_dm_control_environment_bit_for_bit():
+    actions = np.random.default_rng(7).uniform(-20, 20, size=(120, 1))  # some get clipped
+    gym_env = antnav.make_gym_env("risky", drive="dynamic", iterations=120, start=2)
+    dm_env = make_env("risky", drive="dynamic", iterations=120, start=2)
+    observation, _ = gym_env.reset(seed=3)
+    timestep = dm_env.reset()
+    for action in actions:
+        for key, value in timestep.observation.items():
+            assert np.array_equal(observation[key], value), key
+        observation, *_ = gym_env.step(action)
+        timestep = dm_env.step(action)
+
+
+def test_observations_stay_in_their_space_and_count_the_events():
+    env = antnav.make_gym_env("rich", iterations=400)
+    env.action_space.seed(0)
+    observation, info = env.reset(seed=0)
+    n_targets = len(env.task.spec.target_names)
+    assert env.observation_space["captures"].high == n_targets == 4
+    kinds = []
+    for _ in range(400):
+        assert env.observation_space.contains(observation)
+        observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        step_kinds = [e.kind for e in info["events"]]
+        assert observation["collisions"] == step_kinds.count("collision")
+        assert observation["captures"] == step_kinds.count("capture")
+        kinds += step_kinds
+        assert reward == 0.0 and not terminated
+    assert truncated and info["iteration"] == 400
+    assert "collision" in kinds  # random turning in a cluttered world hits something
+
+
+def test_registered_id_makes_the_wrapped_env_with_its_options():
+    assert ENV_ID == "antnav/Navigation-v0" and ENV_ID in gymnasium.registry
+    env = gymnasium.make(ENV_ID, world="empty", iterations=4, start=1)
+    assert isinstance(env.unwrapped, NavigationEnv)
+    observation, _ = env.reset(seed=0)
+    np.testing.assert_allclose(observation["pose"][:2], [-12.0, -12.0])  # start 1, MODEL R9
+    truncated = [env.step(np.array([0.0]))[3] for _ in range(4)]
+    assert truncated == [False, False, False, True]
+
+
+def test_the_module_import_form_registers_the_id():
+    env = gymnasium.make(f"antnav.world.gym_env:{ENV_ID}", iterations=2)
+    assert env.spec.id == ENV_ID
+
+
+def test_without_gymnasium_the_error_names_the_extra():
+    import subprocess
+    import sys
+
+    code = "import sys; sys.modules['gymnasium'] = None; import antnav; antnav.make_gym_env"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "pip install 'antnav[gym]'" in out.stderr
