@@ -134,10 +134,14 @@ def cmd_run(args) -> int:
         else Path("logs") / (f"run-{world_spec.name}-{spec.system}-seed{spec.seed}")
     )
     from antnav.recording.cli import recorder_from_args
+    from antnav.runs.video import run_video, video_path_from_args
 
     recorder = recorder_from_args(args, out_dir)
+    video = video_path_from_args(args, out_dir)  # checked before the run
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     _print_run(summary, out_dir)
+    if video is not None:
+        print(f"  {run_video(out_dir, video, every=args.video_every)}")
     return EXIT_OK
 
 
@@ -215,6 +219,11 @@ def cmd_report(args) -> int:
         print(f"  {path}")
     if files.missing:
         print(f"  ({len(files.missing)} planned runs have no results yet)")
+    if args.video:
+        from antnav.runs.video import example_run_videos
+
+        for path in example_run_videos(Path(args.dir), args.example_run, args.video_every):
+            print(f"  {path}")
     return EXIT_OK
 
 
@@ -225,6 +234,7 @@ _non_negative = whole_number(0)
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
     from antnav.recording.cli import add_record_arguments, add_view_command
+    from antnav.runs.video import add_video_arguments
 
     parser = argparse.ArgumentParser(
         prog="antnav",
@@ -334,6 +344,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="output directory (default logs/run-WORLD-SYSTEM-seedS)",
     )
     add_record_arguments(run)
+    add_video_arguments(run)
     run.set_defaults(func=cmd_run)
 
     suite = commands.add_parser(
@@ -396,6 +407,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="K",
         help="run index drawn as each system's example (default 0)",
     )
+    add_video_arguments(rep, report=True)
     rep.set_defaults(func=cmd_report)
 
     add_view_command(commands)
@@ -409,10 +421,11 @@ def main(argv: list[str] | None = None) -> int:
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
     from antnav.runs.suite import SuiteError
+    from antnav.runs.video import VideoError
 
     try:
         return args.func(args)
-    except (UsageError, SuiteError, RecordingError, RayUnavailable) as error:
+    except (UsageError, SuiteError, RecordingError, RayUnavailable, VideoError) as error:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except RunFailed as error:

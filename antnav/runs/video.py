@@ -1,0 +1,215 @@
+"""Videos of runs: a saved trajectory replayed through MuJoCo's offscreen renderer, to MP4.
+
+``antnav run ... --video [FILE.mp4]`` and ``antnav report DIR --video`` both replay a run's
+saved files (``trajectory.npz``, ``events.csv``, ``summary.json``); nothing is re-run, so
+a video is the run's own trajectory, bit for bit. Every frame is the world from above
+beside a camera following the robot (:class:`antnav.world.render.SceneCamera`), one frame
+every N iterations. The targets' states (MODEL R8) are rebuilt from the capture events.
+Encoded with the ffmpeg shipped by ``imageio-ffmpeg`` (H.264, yuv420p), in the ``video``
+extra.
+
+Under the dynamic drive the frames show the saved planar pose (x, y, heading), which is
+the dynamic robot's whole pose: it is held upright (docs/MODEL.md, "Dynamic robot
+upright"); its wheel angles are not saved and are drawn at rest.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+import numpy as np
+
+from antnav.argtypes import whole_number
+from antnav.runs.layout import SUITE_JSON, run_dir_of
+from antnav.runs.results import EventTable, read_events, read_poses, read_summary
+
+VIDEO_NAME = "video.mp4"
+"""A run's video, beside its results, unless ``--video FILE`` names another."""
+DEFAULT_EVERY = 10
+"""One frame every this many iterations (1 s of simulated time, MODEL R1)."""
+FPS = 30
+"""Frames per second of the MP4: 30 frames of 10 iterations are 30 s of simulated time."""
+
+_BESIDE_RESULTS = ""
+
+
+class VideoError(ValueError):
+    """A video that cannot be made; the message names the file or the flag."""
+
+
+def consumed_targets(
+    frames: np.ndarray, events: EventTable, target_names: list[str], single_return: int
+) -> np.ndarray:
+    """Per frame iteration, the index of the consumed target, −1 for none (MODEL R8).
+
+    Pose row n is sensed at iteration n; a capture found at iteration i consumes its target
+    after that sensing, so the target is gone from frame i + 1 on, until the next capture
+    brings it back (or, with a single target, until ``single_return`` iterations later).
+    """
+    captures = events.of_kind("capture")
+    at = events.iteration[captures]
+    names = events.object[captures]
+    index = {name: k for k, name in enumerate(target_names)}
+    unknown = sorted(set(names) - set(index))
+    if unknown:
+        raise VideoError(f"captured targets {unknown} are not in the world {target_names}")
+    # The last capture strictly before each frame's iteration.
+    last = np.searchsorted(at, frames, side="left") - 1
+    consumed = np.full(len(frames), -1, dtype=np.int64)
+    has = last >= 0
+    consumed[has] = [index[n] for n in names[last[has]]]
+    if len(target_names) == 1:
+        back = np.zeros(len(frames), dtype=bool)
+        back[has] = frames[has] - at[last[has]] >= single_return
+        consumed[back] = -1
+    return consumed
+
+
+def write_mp4(path: Path, frames, fps: int = FPS) -> int:
+    """Encode ``frames`` (an iterable of equal (H, W, 3) uint8 arrays) to ``path``; returns
+    the number of frames. Written to a temporary name beside it and renamed when complete,
+    so an existing file is replaced only by a whole video."""
+    import imageio_ffmpeg
+
+    path = Path(path)
+    partial = path.with_name(f".{path.stem}.partial{path.suffix}")
+    writer = None
+    count = 0
+    try:
+        for frame in frames:
+            if writer is None:
+                height, width = frame.shape[:2]
+                writer = imageio_ffmpeg.write_frames(
+                    str(partial),
+                    (width, height),
+                    fps=fps,
+                    codec="libx264",
+                    pix_fmt_out="yuv420p",
+                    macro_block_size=2,
+                    ffmpeg_log_level="error",
+                )
+                writer.send(None)
+            writer.send(np.ascontiguousarray(frame))
+            count += 1
+        if writer is None:
+            raise VideoError(f"{path}: no frames to write")
+        writer.close()
+        writer = None
+        os.replace(partial, path)
+    finally:
+        if writer is not None:
+            writer.close()
+        partial.unlink(missing_ok=True)
+    return count
+
+
+def run_video(run_dir: Path, path: Path | None = None, every: int = DEFAULT_EVERY) -> Path:
+    """Render a run's saved trajectory to ``path`` (default ``run_dir/video.mp4``).
+
+    One frame per ``every`` iterations, from pose row 0 (frames = ⌈(iterations + 1) /
+    every⌉), each the top view beside the following view. Returns the path.
+    """
+    from antnav.world import load_world
+    from antnav.world.config import WorldConfig
+    from antnav.world.render import SceneCamera
+
+    run_dir = Path(run_dir)
+    path = Path(path) if path is not None else run_dir / VIDEO_NAME
+    try:
+        summary = read_summary(run_dir)
+        poses = read_poses(run_dir)
+        events = read_events(run_dir / "events.csv")
+    except (OSError, ValueError, KeyError) as error:
+        raise VideoError(f"{run_dir}: cannot read the run's saved files: {error}") from None
+    config = WorldConfig.from_dict(summary.get("config", {}).get("world", {}))
+    spec = load_world(summary["world"])
+    frames = np.arange(0, len(poses), every)
+    consumed = consumed_targets(frames, events, spec.target_names, config.single_target_return)
+    camera = SceneCamera(spec, config)
+    try:
+        write_mp4(path, (camera.frame(poses[n], c) for n, c in zip(frames, consumed, strict=True)))
+    finally:
+        camera.close()
+    return path
+
+
+def example_run_videos(directory: Path, example_run: int = 0, every: int = DEFAULT_EVERY):
+    """Videos of a run's directory (``DIR/video.mp4``) or of a suite's example run of each
+    system and world (``DIR/figures/WORLD_SYSTEM_runK_video.mp4``); returns their paths."""
+    import json
+
+    directory = Path(directory)
+    if not (directory / SUITE_JSON).is_file():
+        return [run_video(directory, every=every)]
+    suite = json.loads((directory / SUITE_JSON).read_text())
+    paths = []
+    for label in suite["world_labels"]:
+        for system in suite["systems"]:
+            run_dir = run_dir_of(directory, label, system, example_run)
+            if not (run_dir / "trajectory.npz").is_file():
+                continue
+            stem = f"{label}_{system}_run{example_run:03d}"
+            (directory / "figures").mkdir(exist_ok=True)
+            paths.append(run_video(run_dir, directory / "figures" / f"{stem}_video.mp4", every))
+    return paths
+
+
+# --- command line: antnav run --video, antnav report --video ------------------------------
+
+
+def add_video_arguments(parser: argparse.ArgumentParser, report: bool = False) -> None:
+    """``--video [FILE.mp4]`` (``antnav run``) or ``--video`` (``antnav report``), and
+    ``--video-every N``."""
+    group = parser.add_argument_group("video (MuJoCo offscreen, MP4)")
+    if report:
+        group.add_argument(
+            "--video",
+            action="store_true",
+            help="also render the example run's saved trajectory to MP4 (no re-run): "
+            f"a run's DIR/{VIDEO_NAME}, a suite's figures/WORLD_SYSTEM_runK_video.mp4",
+        )
+    else:
+        group.add_argument(
+            "--video",
+            nargs="?",
+            const=_BESIDE_RESULTS,
+            default=None,
+            metavar="FILE.mp4",
+            help=f"render the run to MP4, the world from above beside a camera following the "
+            f"robot (default: DIR/{VIDEO_NAME})",
+        )
+    group.add_argument(
+        "--video-every",
+        type=whole_number(1),
+        default=DEFAULT_EVERY,
+        metavar="N",
+        help=f"one video frame every N iterations (default {DEFAULT_EVERY}; {FPS} frames/s)",
+    )
+
+
+def video_path_from_args(args: argparse.Namespace, run_dir: Path) -> Path | None:
+    """The MP4 that ``antnav run``'s ``--video`` asks for, or None; checked before the run
+    (a ``.mp4`` name in an existing, writable folder), so a bad path fails first."""
+    video = getattr(args, "video", None)
+    every = getattr(args, "video_every", DEFAULT_EVERY)
+    if video is None:
+        if every != DEFAULT_EVERY:
+            raise VideoError(f"--video-every {every} needs --video (no video is being made)")
+        return None
+    path = Path(run_dir) / VIDEO_NAME if video == _BESIDE_RESULTS else Path(video)
+    if path.suffix.lower() != ".mp4":
+        raise VideoError(f"--video {video}: the file must end in .mp4")
+    folder = path.parent
+    if video != _BESIDE_RESULTS and not folder.is_dir():
+        raise VideoError(f"--video {video}: folder {folder} does not exist")
+    if path.is_dir():
+        raise VideoError(f"--video {video}: {path} is a directory")
+    if folder.is_dir() and not os.access(folder, os.W_OK):
+        raise VideoError(f"--video {video}: folder {folder} is not writable")
+    try:
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        raise VideoError("--video needs imageio-ffmpeg: pip install 'antnav[video]'") from None
+    return path

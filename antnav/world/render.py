@@ -1,0 +1,127 @@
+"""Pictures of the world with MuJoCo's offscreen renderer: a top view and a following view.
+
+Headless: the world layer sets ``MUJOCO_GL=egl`` unless the user chose otherwise; on a
+machine without a GPU, EGL runs on Mesa's software rasteriser (Debian packages ``libegl1``,
+``libegl-mesa0``, ``libgl1-mesa-dri``). ``MUJOCO_GL=osmesa`` works too where OSMesa is
+installed.
+
+A :class:`SceneCamera` places the robot and the targets' states (MODEL R8) into the
+world's model and renders two views side by side: the whole world from above, and a
+camera behind the robot, looking along its heading. It replays poses; it never steps the
+physics, so a run's saved trajectory can be rendered after the fact.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import mujoco
+import numpy as np
+
+from antnav.world.config import WorldConfig
+from antnav.world.drive import place_robot
+from antnav.world.events import HIDDEN_DEPTH_M
+from antnav.world.robot import ROBOT_GEOM_GROUP
+from antnav.world.scale import metres
+from antnav.world.simulation import Simulation
+from antnav.world.worlds import WorldSpec
+
+VIEW_SIZE = (400, 400)
+"""(width, height) in pixels of each of the two views."""
+FOLLOW_DISTANCE_M = 1.6
+"""The following camera sits this far from the robot's centre, behind it."""
+FOLLOW_ELEVATION_DEG = -35.0
+"""and looks down at the robot at this angle."""
+TOP_MARGIN = 1.08
+"""The top view shows the world's bounds and this fraction more."""
+HEADLIGHT_AMBIENT = (0.35, 0.35, 0.35)
+HEADLIGHT_DIFFUSE = (0.6, 0.6, 0.6)
+"""The camera's own light, brighter than MuJoCo's default so the following view is lit."""
+
+
+class SceneCamera:
+    """Renders the robot at a given pose in ``spec`` from above and from behind.
+
+    Args:
+        spec: the world (:func:`antnav.world.load_world`).
+        config: world parameters (only the geometry matters here).
+        size: (width, height) in pixels of each view; the frame is (height, 2·width, 3).
+    """
+
+    def __init__(
+        self,
+        spec: WorldSpec,
+        config: WorldConfig | None = None,
+        size: tuple[int, int] = VIEW_SIZE,
+    ):
+        width, height = size
+        if width < 16 or height < 16 or width % 2 or height % 2:
+            raise ValueError(f"view size must be even and at least 16 pixels, got {size}")
+        # The kinematic model: a free joint, so any replayed pose can be placed exactly.
+        self._sim = Simulation(spec, "kinematic", 0, config)
+        # A copy: assembly caches compiled models and shares them with runs.
+        model = copy.copy(self._sim.model)
+        model.vis.global_.offwidth = max(width, model.vis.global_.offwidth)
+        model.vis.global_.offheight = max(height, model.vis.global_.offheight)
+        model.vis.headlight.ambient[:] = HEADLIGHT_AMBIENT
+        model.vis.headlight.diffuse[:] = HEADLIGHT_DIFFUSE
+        self.model = model
+        self.data = mujoco.MjData(model)
+        self.spec = spec
+        self.size = (width, height)
+        self._renderer = mujoco.Renderer(model, height=height, width=width)
+        # Shadows and reflections cost ~8x the frame time on a software rasteriser.
+        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+        self._option = mujoco.MjvOption()
+        self._option.geomgroup[ROBOT_GEOM_GROUP] = 1  # the robot's geoms (MODEL R3's mask)
+        self._option.sitegroup[ROBOT_GEOM_GROUP] = 1  # its heading mark
+        index = self._sim.index
+        self._index = index
+        self._home = np.array(self.data.mocap_pos[index.target_mocap], dtype=float)
+        self.top = self._top_camera(spec.bounds, width / height)
+        self.follow = mujoco.MjvCamera()
+        self.follow.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.follow.distance = FOLLOW_DISTANCE_M
+        self.follow.elevation = FOLLOW_ELEVATION_DEG
+
+    @staticmethod
+    def _top_camera(bounds, aspect: float) -> mujoco.MjvCamera:
+        xmin, xmax, ymin, ymax = (metres(b) for b in bounds)
+        camera = mujoco.MjvCamera()
+        camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+        camera.lookat[:] = (0.5 * (xmin + xmax), 0.5 * (ymin + ymax), 0.0)
+        camera.elevation = -90.0
+        camera.azimuth = 90.0  # +y up in the picture, +x to the right
+        half_fov = math.radians(45.0) / 2  # MuJoCo's default vertical field of view
+        half_extent = 0.5 * max(ymax - ymin, (xmax - xmin) / aspect)
+        camera.distance = TOP_MARGIN * half_extent / math.tan(half_fov)
+        return camera
+
+    def place(self, pose_u: np.ndarray, consumed: int = -1) -> None:
+        """Put the robot at ``pose_u`` (x u, y u, heading rad); target ``consumed`` (an
+        index into ``spec.target_names``, −1 for none) is out of the world (MODEL R8)."""
+        x_u, y_u, heading = (float(v) for v in pose_u)
+        place_robot(self.model, self.data, self._index, metres(x_u), metres(y_u), heading)
+        mocap = self._index.target_mocap
+        self.data.mocap_pos[mocap] = self._home
+        if consumed >= 0:
+            self.data.mocap_pos[mocap[consumed], 2] -= HIDDEN_DEPTH_M
+        mujoco.mj_kinematics(self.model, self.data)
+        self.follow.lookat[:] = (metres(x_u), metres(y_u), 0.05)
+        self.follow.azimuth = math.degrees(heading)
+
+    def view(self, camera: mujoco.MjvCamera) -> np.ndarray:
+        """One view, (height, width, 3) uint8, of the placed scene."""
+        self._renderer.update_scene(self.data, camera=camera, scene_option=self._option)
+        return self._renderer.render()
+
+    def frame(self, pose_u: np.ndarray, consumed: int = -1) -> np.ndarray:
+        """The top view and the following view side by side, (height, 2·width, 3) uint8."""
+        self.place(pose_u, consumed)
+        return np.concatenate([self.view(self.top), self.view(self.follow)], axis=1)
+
+    def close(self) -> None:
+        """Free the renderer's OpenGL context."""
+        self._renderer.close()

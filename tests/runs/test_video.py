@@ -1,0 +1,127 @@
+"""Videos: a run's saved trajectory replayed to MP4, checked by decoding the file."""
+
+from __future__ import annotations
+
+import math
+
+import imageio_ffmpeg
+import numpy as np
+import pytest
+
+from antnav.brain import make_brain
+from antnav.cli import main
+from antnav.runs.results import EventTable
+from antnav.runs.video import consumed_targets, run_video
+from antnav.world import Simulation, load_world
+
+VIEW = (400, 400)  # antnav.world.render.VIEW_SIZE, two of them side by side
+
+
+def decode(path):
+    """(frame count, (width, height)) of an MP4, by decoding every frame."""
+    frames = imageio_ffmpeg.read_frames(str(path))
+    meta = next(frames)
+    width, height = meta["size"]
+    count = 0
+    for raw in frames:
+        assert len(raw) == width * height * 3
+        count += 1
+    return count, (width, height)
+
+
+def table(rows):
+    cols = list(zip(*rows, strict=True)) if rows else [(), (), (), (), ()]
+    return EventTable(
+        iteration=np.array(cols[0], dtype=np.int64),
+        kind=np.array(cols[1], dtype=str),
+        x=np.array(cols[2], dtype=float),
+        y=np.array(cols[3], dtype=float),
+        object=np.array(cols[4], dtype=str),
+    )
+
+
+def test_consumed_targets_follow_the_world_event_book():
+    # Independent of the replay rule: the Simulation's own mocap states after each sense().
+    spec = load_world("rich")
+    sim = Simulation(spec)
+    brain = make_brain("system2", seeds=[1])
+    hidden_after, rows = [], []
+    for _ in range(500):
+        obs = sim.sense()
+        rows += [(e.iteration, e.kind, e.x, e.y, e.object) for e in sim.events]
+        z = sim.data.mocap_pos[sim.index.target_mocap, 2]
+        hidden = np.flatnonzero(z < -1.0)  # moved below the floor (MODEL R8)
+        hidden_after.append(int(hidden[0]) if len(hidden) else -1)
+        sim.act(float(brain.step(obs)[0]))
+    events = table(rows)
+    assert (events.kind == "capture").sum() >= 2  # the check needs target changes
+    frames = np.arange(1, 501)  # what sense(n) leaves is what frame n + 1 shows
+    replayed = consumed_targets(frames, events, spec.target_names, 500)
+    assert replayed.tolist() == hidden_after
+
+
+def test_a_lone_target_comes_back_after_single_return_iterations():
+    events = table([(10, "capture", 0.0, 0.0, "t"), (12, "collision", 0.0, 0.0, "wall")])
+    frames = np.arange(8, 18)
+    consumed = consumed_targets(frames, events, ["t"], single_return=5)
+    # captured at 10 (still seen in frame 10), gone for 11..14, back at 15 = 10 + 5
+    assert consumed.tolist() == [-1, -1, -1, 0, 0, 0, 0, -1, -1, -1]
+
+
+def test_run_video_has_one_frame_per_n_iterations(tmp_path, capsys):
+    out = tmp_path / "run"
+    args = ["run", "--world", "empty", "--iterations", "60", "--seed", "1", "--out", out]
+    assert main([*map(str, args), "--video", "--video-every", "7"]) == 0
+    path = out / "video.mp4"
+    assert str(path) in capsys.readouterr().out
+    assert decode(path) == (math.ceil(61 / 7), (2 * VIEW[0], VIEW[1]))  # pose rows 0…60
+    # antnav report DIR --video replays the same saved trajectory, into DIR/video.mp4
+    path.unlink()
+    assert main(["report", str(out), "--video", "--video-every", "20"]) == 0
+    assert decode(path) == (4, (2 * VIEW[0], VIEW[1]))  # rows 0, 20, 40, 60
+    assert not list(out.glob(".*partial*"))
+
+
+def test_video_to_a_named_file(tmp_path):
+    path = tmp_path / "clip.mp4"
+    args = ["run", "--iterations", "9", "--seed", "2", "--out", str(tmp_path / "r")]
+    assert main([*args, "--video", str(path), "--video-every", "1"]) == 0
+    assert decode(path) == (10, (2 * VIEW[0], VIEW[1]))
+    assert not (tmp_path / "r" / "video.mp4").exists()
+
+
+@pytest.mark.parametrize(
+    ("flags", "message"),
+    [
+        (["--video", "clip.avi"], ".mp4"),
+        (["--video", "no/such/folder/clip.mp4"], "does not exist"),
+        (["--video-every", "3"], "needs --video"),
+        (["--video", "--video-every", "0"], "--video-every"),
+    ],
+)
+def test_bad_video_flags_exit_2_before_running(tmp_path, capsys, flags, message):
+    out = tmp_path / "r"
+    args = ["run", "--iterations", "5", "--seed", "1", "--out", str(out)]
+    try:
+        code = main([*args, *flags])
+    except SystemExit as error:  # argparse's own errors
+        code = error.code
+    assert code == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()  # nothing was run or written
+
+
+def test_suite_report_video_is_of_the_example_run(tmp_path):
+    out = tmp_path / "suite"
+    suite = tmp_path / "s.toml"
+    suite.write_text('world = "empty"\nsystems = ["system1"]\nruns = 2\niterations = 30\n')
+    assert main(["suite", str(suite), "--out", str(out), "--no-progress", "--no-report"]) == 0
+    assert main(["report", str(out), "--video", "--example-run", "1", "--video-every", "10"]) == 0
+    assert decode(out / "figures" / "empty_system1_run001_video.mp4")[0] == 4
+
+
+def test_a_run_directory_with_unreadable_files_is_a_clear_error(tmp_path):
+    from antnav.runs.video import VideoError
+
+    with pytest.raises(VideoError, match="cannot read"):
+        run_video(tmp_path)
