@@ -6,6 +6,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from antnav.recording import entities as ent
+from antnav.recording import palette
 
 
 def world_bounds(bounds: tuple[float, float, float, float], margin: float = 1.0):
@@ -24,7 +25,9 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
     """Three columns on the ``iteration`` timeline.
 
     Left, the world from above: the current state (objects, targets greyed while
-    consumed, robot, rays) over the whole path so far and every event's mark.
+    consumed, robot, rays); the 3D scene (geoms, targets, the robot at its body's pose);
+    the whole path so far and every event's mark. The world's views have the light
+    background of the paper's figures (its black trajectory, yellow targets).
     Middle, time series: cumulative collisions, captures and monotony events;
     β, φ, Θ; λ and the monotony count; the learning flags; and the event log.
     Right, the network per column k: PI and CI winners and outputs, RR and AR
@@ -41,6 +44,14 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
         origin="/",
         contents=[f"{ent.WORLD}/**", f"- {ent.TRAJECTORY}", f"- {ent.EVENT_MARKS}/**"],
         visual_bounds=visual_bounds,
+        background=palette.BACKGROUND,
+    )
+    # The 3D scene now: the world's geoms, the targets, the robot at its body's pose.
+    scene = rrb.Spatial3DView(
+        name="World in 3D",
+        origin="/",
+        contents=[f"+ {ent.WORLD3D}/**"],
+        background=palette.BACKGROUND,
     )
     path = rrb.Spatial2DView(
         name="Path and events so far",
@@ -53,6 +64,7 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
         ],
         visual_bounds=visual_bounds,
         time_ranges=history,
+        background=palette.BACKGROUND,
     )
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="Events (cumulative)", origin=ent.EVENT_COUNTS),
@@ -81,7 +93,7 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
     network = rrb.Vertical(rrb.Grid(*bars, grid_columns=2), weights, row_shares=[3, 1])
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Vertical(now, path),
+            rrb.Vertical(now, scene, path),
             series,
             network,
             column_shares=[3, 2, 2],

@@ -53,8 +53,9 @@ class SampleBuffer:
 
     Per row: the iteration, the pose (3,), δ, and run b's brain values written by
     ``brain.write_row`` (``n_scalars`` values, ``n_bars`` × q bars, in the brain's
-    ROW_SCALARS / ROW_BARS order). The hot path: a handful of row copies, no Python
-    objects kept.
+    ROW_SCALARS / ROW_BARS order), and optionally the robot body's 3D pose ``body``
+    (7,): position m, quaternion w x y z. The hot path: a handful of row copies, no
+    Python objects kept.
     """
 
     def __init__(self, capacity: int, n_scalars: int, n_bars: int, q: int) -> None:
@@ -65,13 +66,19 @@ class SampleBuffer:
         self.delta = np.empty(capacity)
         self.scalars = np.empty((capacity, n_scalars))
         self.bars = np.empty((capacity, n_bars, q), dtype=np.float32)
+        self.body = np.zeros((capacity, 7))
 
-    def append(self, n: int, pose, delta: float, brain, b: int) -> None:
+    def append(self, n: int, pose, delta: float, brain, b: int, body_data=None, body=0) -> None:
+        """Copy one row; with ``body_data`` (an MjData), body ``body``'s pose too."""
         i = self.size
         self.times[i] = n
         self.pose[i] = pose
         self.delta[i] = delta
         brain.write_row(b, self.scalars[i], self.bars[i])
+        if body_data is not None:
+            row = self.body[i]
+            row[:3] = body_data.xpos[body]
+            row[3:] = body_data.xquat[body]
         self.size = i + 1
 
     @property
@@ -79,7 +86,10 @@ class SampleBuffer:
         return self.size >= self.capacity
 
     def drain(self):
-        """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it."""
+        """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it.
+
+        Read ``body[:size]`` before draining for the body poses.
+        """
         k, self.size = self.size, 0
         return (
             self.times[:k].copy(),

@@ -19,6 +19,12 @@ EVENT_MARKS = "world/events"  # world/events/<kind>: a mark where each event hap
 
 EVENT_LOG = "events"  # text entries, one per event
 
+#: The 3D scene (antnav/recording/scene3d.py): metres scaled to u, z up, no mirroring.
+WORLD3D = "world3d"
+GEOMS3D = "world3d/geoms"  # one static shape per world geom: world3d/geoms/<name>
+TARGETS3D = "world3d/targets"  # the targets' boxes, recoloured when consumed or back
+ROBOT3D = "world3d/robot"  # the chassis frame at the body's pose; its geoms below it
+
 SERIES = "series"
 #: Each time-series entity holds several series (one Scalars column of width k, sent
 #: at once), named in this order; a view per entity.
@@ -71,3 +77,9 @@ def obstacle_entity(name: str) -> str:
     """Entity of one repulsive object's outline; ``name`` is made path-safe."""
     safe = "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in name) or "unnamed"
     return f"{OBSTACLES}/{safe}"
+
+
+def shape_entity(parent: str, name: str) -> str:
+    """Entity of one geom's 3D shape under ``parent``; ``name`` is made path-safe."""
+    safe = "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in name) or "unnamed"
+    return f"{parent}/{safe}"

@@ -5,19 +5,22 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.colors import hsv_to_rgb
 
-REPULSIVE = (70, 110, 230)  # walls and obstacles: blue, as in the paper's figures
-ATTRACTIVE = (240, 200, 30)  # active targets: yellow
-CONSUMED = (150, 150, 150)  # targets consumed until another capture (MODEL R8): grey
-ROBOT = (230, 90, 60)
-TRAJECTORY = (230, 90, 60, 110)
-NOTHING_SEEN = (90, 90, 90)  # a ray with no hit within range
+from antnav import colour_key as key
 
-#: Marks and text-log colours of the three event kinds (MODEL R7, §6).
-EVENT_COLOURS = {
-    "collision": (220, 40, 40),
-    "capture": (40, 180, 70),
-    "monotony": (190, 70, 210),
-}
+# The paper's key, the same as the figures' (antnav/colour_key.py).
+REPULSIVE = key.REPULSIVE  # walls and obstacles: blue
+ATTRACTIVE = key.ATTRACTIVE  # active targets: yellow
+CONSUMED = key.CONSUMED  # targets consumed until another capture (MODEL R8): grey
+ROBOT = key.ROBOT  # green
+TRAJECTORY = key.TRAJECTORY  # black
+NOTHING_SEEN = (90, 90, 90)  # a ray with no hit within range
+BACKGROUND = key.BACKGROUND  # of the world's views
+
+#: Marks and text-log colours of the three event kinds (MODEL R7, §6): collisions green,
+#: captures red, as the paper marks them.
+EVENT_COLOURS = dict(key.EVENT_MARKS)
+#: Cumulative counts: collisions blue, captures yellow (the paper's learning evolution).
+COUNT_COLOURS = dict(key.EVENT_CURVES)
 
 OBJECT_CLASS_COLOURS = {"repulsive": REPULSIVE, "attractive": ATTRACTIVE}
 

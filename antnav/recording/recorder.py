@@ -31,6 +31,7 @@ from antnav.recording.scene import (
     ray_segments,
     sensor_bearings,
 )
+from antnav.recording.scene3d import body_pose_columns, log_static_3d
 from antnav.recording.sinks import (
     DEFAULT_CONNECT_URL,
     check_path,
@@ -65,6 +66,20 @@ def _run_sensor_range(spec) -> float:
         raise RecordingError(f"recording: the run's world_config: {err}") from None
 
 
+def _is_mjcf_world(world_spec) -> bool:
+    from antnav.world import WorldSpec
+
+    return isinstance(world_spec, WorldSpec)
+
+
+def _shape_source(world_spec, spec):
+    """A Simulation of the recorded run's world, whose model the 3D scene is read from."""
+    from antnav.world import Simulation, WorldConfig
+
+    overrides = getattr(spec, "world_config", None) or {}
+    return Simulation(world_spec, config=WorldConfig.from_dict(overrides))
+
+
 def _positive_int(name: str, value) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
         raise RecordingError(f"Recorder {name} must be a whole number >= 1, got {value!r}")
@@ -94,6 +109,10 @@ class Recorder:
     sensor_range: R in u, the length of a ray that hits nothing (MODEL R3); by
         default the recorded run's own (its spec's ``world_config``, else
         WorldConfig's default).
+    scene_3d: also record the 3D scene (the world's geoms, the targets, the robot's
+        geoms at its body's actual pose; antnav/recording/scene3d.py).
+        By default, whenever the world is a loaded MJCF world (a ``WorldSpec``); the
+        sims must then be Simulations (their ``data`` and ``index``).
 
     Raises RecordingError (naming the file, address or value) on bad arguments,
     from ``check()`` when the file cannot be written or no viewer listens, and
@@ -115,6 +134,7 @@ class Recorder:
         flush_seconds: float = 2.0,
         robot_radius: float = ROBOT_RADIUS,
         sensor_range: float | None = None,
+        scene_3d: bool | None = None,
     ) -> None:
         if path is None and connect is None:
             raise RecordingError("Recorder needs a path to write or a viewer to connect to")
@@ -145,6 +165,7 @@ class Recorder:
         self.flush_seconds = float(flush_seconds)
         self.robot_radius = float(robot_radius)
         self.sensor_range = None if sensor_range is None else float(sensor_range)
+        self.scene_3d = scene_3d
         if connect is not None:
             grpc_address(connect)
         self._stream: rr.RecordingStream | None = None
@@ -185,6 +206,7 @@ class Recorder:
         self._spec = specs[self.run_index]
         self._batch = len(specs)
         self._ray_range = self.sensor_range or _run_sensor_range(self._spec)
+        self._scene_3d = _is_mjcf_world(world_spec) if self.scene_3d is None else self.scene_3d
         self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
         self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
         self._bearings = None
@@ -200,6 +222,8 @@ class Recorder:
             stream.send_recording_name(self.recording_name)
             stream.send_property("run", rr.AnyValues(**self._spec_values()))
             log_static(stream, world_spec, self.robot_radius, _BRAIN_SERIES)
+            if self._scene_3d:
+                log_static_3d(stream, _shape_source(world_spec, self._spec))
             stream.flush(timeout_sec=30.0)
 
     def iteration(self, n, sims, obs, deltas, brain, events) -> None:
@@ -223,7 +247,10 @@ class Recorder:
             return
         sim = sims[b]
         pose = sim.pose
-        self._samples.append(n, pose, deltas[b], brain, b)
+        if self._scene_3d:
+            self._samples.append(n, pose, deltas[b], brain, b, sim.data, sim.index.chassis_body)
+        else:
+            self._samples.append(n, pose, deltas[b], brain, b)
         if n % self.ray_every == 0:
             self._ray_rows.append(
                 n,
@@ -318,9 +345,12 @@ class Recorder:
         )
 
     def _send_samples(self) -> None:
+        body = self._samples.body[: self._samples.size].copy()
         times, pose, delta, scalars, bars = self._samples.drain()
         if not len(times):
             return
+        if self._scene_3d:
+            self._send(ent.ROBOT3D, times, body_pose_columns(body[:, :3], body[:, 3:]))
         xy = pose[:, :2]
         self._send(ent.ROBOT, times, rr.Points2D.columns(positions=xy))
         vectors = self.robot_radius * np.stack([np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
@@ -367,6 +397,14 @@ class Recorder:
                 strips=self._target_strips * k, colors=colours.reshape(-1, 3)
             ).partition([len(self._targets)] * k),
         )
+        if self._scene_3d:
+            self._send(
+                ent.TARGETS3D,
+                times,
+                rr.Boxes3D.columns(colors=colours.reshape(-1, 3)).partition(
+                    [len(self._targets)] * k
+                ),
+            )
 
     def _send_rays(self) -> None:
         times, columns = self._ray_rows.drain()

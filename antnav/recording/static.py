@@ -49,7 +49,7 @@ def log_static(stream: rr.RecordingStream, world_spec, robot_radius: float, brai
     stream.log(
         ent.EVENT_COUNTS,
         rr.SeriesLines(
-            colors=[palette.EVENT_COLOURS[k] for k in ent.COUNT_SERIES],
+            colors=[palette.COUNT_COLOURS[k] for k in ent.COUNT_SERIES],
             names=[ent.SERIES_NAMES[k] for k in ent.COUNT_SERIES],
         ),
         static=True,

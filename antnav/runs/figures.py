@@ -20,15 +20,17 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
+from antnav import colour_key as key
 from antnav.runs.results import EventTable, atomic_write_bytes
 from antnav.runs.statistics import mean_band
 
-REPULSIVE = "tab:blue"
-ATTRACTIVE = "gold"
-TRAJECTORY = "black"
-COLLISION = "green"
-CAPTURE = "red"
-MONOTONY = "0.45"
+# The paper's key, shared with the recordings (antnav/colour_key.py).
+REPULSIVE = key.mpl(key.REPULSIVE)
+ATTRACTIVE = key.mpl(key.ATTRACTIVE)
+TRAJECTORY = key.mpl(key.TRAJECTORY)
+COLLISION = key.mpl(key.COLLISION)
+CAPTURE = key.mpl(key.CAPTURE)
+MONOTONY = key.mpl(key.MONOTONY)
 #: Colours of systems in the per-suite curves (the metric's colour is the paper's key).
 SYSTEM_STYLES = {"system0": ":", "system1": "--", "system2": "-"}
 
