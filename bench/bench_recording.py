@@ -1,17 +1,21 @@
 """Cost of recording a run: wall time without recording, with --record, with --record-every 10.
 
 The same run (world, system, seed) is stepped by ``run_batch`` in each configuration in
-one process, in turn, ``--repeat`` times, and the least disturbed (minimum) time of each
-is kept; each includes the Recorder's begin and end (the final flush and closing the
-file). Prints wall and CPU time, ratios against the unrecorded run measured in the same
-session, the file sizes, and a check that each file holds one sample per recorded
-iteration and ends at the run's collision count. Two reference lines time observers
+one process. One round runs every configuration once, back to back, in an order that
+alternates between rounds (so slow drift of the machine's load falls on all of them); the
+overhead of a configuration is its time divided by the unrecorded run's time *of the same
+round*, and the figure reported is the median of those paired ratios over ``--repeat``
+rounds (with their range), which a busy shared machine disturbs much less than a ratio of
+single times. Each time includes the Recorder's begin and end (the final flush and closing
+the file). Prints wall and CPU time (medians), the paired ratios, the file sizes, and a
+check that each file holds one sample per recorded iteration and ends at the run's
+collision count. Two reference lines time observers
 that only read the brain and the pose: with ``brain.write_row`` (what the Recorder does,
 the part of the cost that is not the recording layer's) and with a full
 ``brain.snapshot()`` every iteration (what it did before). Files go to logs/bench-recording/.
 
-    python bench/bench_recording.py                 # 20 000 iterations, empty world
-    python bench/bench_recording.py --iterations 5000 --repeat 5
+    python bench/bench_recording.py                 # 20 000 iterations, empty world, 7 rounds
+    python bench/bench_recording.py --iterations 5000 --repeat 9
 """
 
 from __future__ import annotations
@@ -83,7 +87,7 @@ def main() -> None:
     parser.add_argument("--world", default="empty")
     parser.add_argument("--system", default="system2")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--repeat", type=int, default=5, help="rounds of the runs (min is kept)")
+    parser.add_argument("--repeat", type=int, default=7, help="paired rounds (median is kept)")
     parser.add_argument("--out", default="logs/bench-recording", help="where the files go")
     args = parser.parse_args()
 
@@ -92,26 +96,28 @@ def main() -> None:
     spec = RunSpec(args.world, args.system, "kinematic", args.seed, 0, args.iterations, {})
     print(
         f"bench_recording: {args.system} in {args.world}, seed {args.seed}, "
-        f"{args.iterations} iterations, {args.repeat} round(s)"
+        f"{args.iterations} iterations, {args.repeat} paired round(s)"
     )
     walls: dict[str, list[float]] = {label: [] for label, _ in CONFIGS}
     cpus: dict[str, list[float]] = {label: [] for label, _ in CONFIGS}
     results = {}
-    for _ in range(args.repeat):
-        for label, every in CONFIGS:
+    for round_ in range(args.repeat):
+        order = CONFIGS if round_ % 2 == 0 else CONFIGS[::-1]
+        for label, every in order:
             path = out / f"every{every}.rrd"
             wall, cpu, result = timed_run(spec, every, path)
             walls[label].append(wall)
             cpus[label].append(cpu)
             results[label] = result
-    # The least disturbed round of each configuration is the best estimate of its cost.
-    base, base_cpu = min(walls["no recording"]), min(cpus["no recording"])
+    base_walls = np.array(walls["no recording"])
+    base_cpus = np.array(cpus["no recording"])
     print(
-        f"{'configuration':<24} {'wall s':>8} {'ratio':>7} {'overhead':>9} "
+        f"{'configuration':<24} {'wall s':>8} {'ratio':>7} {'range':>13} "
         f"{'cpu s':>7} {'ratio':>7} {'file':>9}  check"
     )
     for label, every in CONFIGS:
-        wall, cpu = min(walls[label]), min(cpus[label])
+        ratios = np.array(walls[label]) / base_walls  # paired: the same round's baseline
+        cpu_ratios = np.array(cpus[label]) / base_cpus
         size, check = "-", ""
         if every is not None and every > 0:
             path = out / f"every{every}.rrd"
@@ -126,8 +132,9 @@ def main() -> None:
                 f"{collisions:.0f} (run: {reported})"
             )
         print(
-            f"{label:<24} {wall:8.2f} {wall / base:7.3f} {100 * (wall / base - 1):8.1f}% "
-            f"{cpu:7.2f} {cpu / base_cpu:7.3f} {size:>9}  {check}"
+            f"{label:<24} {np.median(walls[label]):8.2f} {np.median(ratios):7.3f} "
+            f"{f'{ratios.min():.2f}-{ratios.max():.2f}':>13} "
+            f"{np.median(cpus[label]):7.2f} {np.median(cpu_ratios):7.3f} {size:>9}  {check}"
         )
     spread = {k: f"{min(v):.2f}-{max(v):.2f}" for k, v in walls.items()}
     print(f"wall time range over the rounds: {spread}")

@@ -425,24 +425,20 @@ class Brain:
         if self._last is None:
             raise RuntimeError("Brain.write_row: no step yet")
         win, y1, y2, onset, event = self._last
-        bars[0] = win[_PI, b]
-        bars[1] = y1[_PI, b]
-        bars[2] = win[_CI, b]
-        bars[3] = y1[_CI, b]
-        bars[4] = y2[_PI, b]
-        bars[5] = y2[_CI, b]
+        # Rows 0-3 interleave PI and CI (winner, output): two strided copies, not four.
+        bars[0:4:2] = win[:, b]  # pi_winner, ci_winner
+        bars[1:4:2] = y1[:, b]  # pi_output, ci_output
+        bars[4:6] = y2[:, b]  # rr_output, ar_output
         bars[6] = self._e[b]
-        count = self._monotony_count()[b]
-        scalars[:] = (
-            self._beta[_PI, b, 0],
-            self._phi[b],
-            self._theta[b],
-            self._clock.lam[b],
-            count,
-            event[b],
-            onset[b, _REP],
-            onset[b, _ATT],
-        )
+        # Item by item: a tuple of numpy scalars converted at once costs more.
+        scalars[0] = self._beta[_PI, b, 0]
+        scalars[1] = self._phi[b]
+        scalars[2] = self._theta[b]
+        scalars[3] = self._clock.lam[b]
+        scalars[4] = self._monotony_count()[b]
+        scalars[5] = event[b]
+        scalars[6] = onset[b, _REP]
+        scalars[7] = onset[b, _ATT]
 
     def snapshot(self) -> BrainSnapshot:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
