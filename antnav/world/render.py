@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 
 import mujoco
 import numpy as np
@@ -70,10 +71,13 @@ class SceneCamera:
         self.data = mujoco.MjData(model)
         self.spec = spec
         self.size = (width, height)
-        self._renderer = mujoco.Renderer(model, height=height, width=width)
-        # Shadows and reflections cost ~8x the frame time on a software rasteriser.
-        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
-        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+        self._gl = _gl_context_class()(width, height)
+        self._gl.make_current()
+        self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
+        self._scene = mujoco.MjvScene(model, maxgeom=10_000)
+        self._rect = mujoco.MjrRect(0, 0, width, height)
+        self._pixels = np.empty((height, width, 3), dtype=np.uint8)
         self._option = mujoco.MjvOption()
         self._option.geomgroup[ROBOT_GEOM_GROUP] = 1  # the robot's geoms (MODEL R3's mask)
         self._option.sitegroup[ROBOT_GEOM_GROUP] = 1  # its heading mark
@@ -113,9 +117,20 @@ class SceneCamera:
         self.follow.azimuth = math.degrees(heading)
 
     def view(self, camera: mujoco.MjvCamera) -> np.ndarray:
-        """One view, (height, width, 3) uint8, of the placed scene."""
-        self._renderer.update_scene(self.data, camera=camera, scene_option=self._option)
-        return self._renderer.render()
+        """One view, (height, width, 3) uint8 (a new array), of the placed scene."""
+        if self._context is None:
+            raise RuntimeError("SceneCamera.view after close()")
+        scene = self._scene
+        mujoco.mjv_updateScene(
+            self.model, self.data, self._option, None, camera, mujoco.mjtCatBit.mjCAT_ALL, scene
+        )
+        # Shadows and reflections cost ~8x the frame time on a software rasteriser.
+        scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+        scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+        self._gl.make_current()
+        mujoco.mjr_render(self._rect, scene, self._context)
+        mujoco.mjr_readPixels(self._pixels, None, self._rect, self._context)
+        return np.flipud(self._pixels).copy()  # OpenGL's rows run bottom-up
 
     def frame(self, pose_u: np.ndarray, consumed: int = -1) -> np.ndarray:
         """The top view and the following view side by side, (height, 2·width, 3) uint8."""
@@ -123,5 +138,32 @@ class SceneCamera:
         return np.concatenate([self.view(self.top), self.view(self.follow)], axis=1)
 
     def close(self) -> None:
-        """Free the renderer's OpenGL context."""
-        self._renderer.close()
+        """Free the OpenGL context (the camera cannot render after)."""
+        if self._context is not None:
+            self._gl.make_current()
+            self._context.free()
+            self._context = None
+            self._gl.free()
+
+
+def _gl_context_class():
+    """The OpenGL context class of ``MUJOCO_GL`` (egl unless the user chose osmesa or glfw).
+
+    Chosen here rather than by ``mujoco.Renderer``, which fixes its backend when ``mujoco``
+    is first imported: a program that imported ``mujoco`` before antnav set
+    ``MUJOCO_GL=egl`` would otherwise try a window system (glfw) and fail headless.
+    """
+    backend = os.environ.get("MUJOCO_GL", "egl").strip().lower()
+    try:
+        if backend == "osmesa":
+            from mujoco.osmesa import GLContext
+        elif backend in ("glfw", "glx"):
+            from mujoco.glfw import GLContext
+        else:
+            from mujoco.egl import GLContext
+    except ImportError as error:
+        raise RuntimeError(
+            f"MuJoCo's offscreen renderer (MUJOCO_GL={backend}) is not available: {error}. "
+            "Headless Linux: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri"
+        ) from error
+    return GLContext
