@@ -100,6 +100,7 @@ class NavigationEnv(gymnasium.Env):
     | `seed`         | 0             | seeds the dm-control environment (draws nothing) |
     | `start`        | 0             | start pose index (MODEL R9)                      |
     | `config`       | None          | a `WorldConfig` (defaults if None)               |
+    | `render_mode`  | None          | `"rgb_array"`: `render()` gives the two views    |
     | `**overrides`  |               | `WorldConfig` fields, e.g. `sensor_range=6.0`    |
 
     ```python
@@ -113,7 +114,7 @@ class NavigationEnv(gymnasium.Env):
     ```
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(
         self,
@@ -123,8 +124,13 @@ class NavigationEnv(gymnasium.Env):
         seed: int = 0,
         start: int = 0,
         config: WorldConfig | None = None,
+        render_mode: str | None = None,
         **overrides: Any,
     ):
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        self.render_mode = render_mode
+        self._camera = None
         self._env = make_env(
             world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
             **overrides,
@@ -184,8 +190,27 @@ class NavigationEnv(gymnasium.Env):
         timestep = self._env.step(np.asarray(action, dtype=np.float64).reshape(-1))
         return self._observation(timestep), 0.0, False, bool(timestep.last()), self._info()
 
+    def render(self):
+        """With ``render_mode="rgb_array"``: the world from above beside a camera following
+        the robot, (400, 800, 3) uint8 (:class:`antnav.world.render.SceneCamera`)."""
+        if self.render_mode is None:
+            return None
+        from antnav.world.render import SceneCamera
+
+        task = self.task
+        if self._camera is None:
+            self._camera = SceneCamera(task.spec, task.config)
+        inactive = np.flatnonzero(~task.sim.target_active)
+        return self._camera.frame(task.sim.pose, int(inactive[0]) if len(inactive) else -1)
+
     def close(self) -> None:
-        self._env.close()
+        """Free the renderer and the physics; calling it again does nothing."""
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+        if self._env is not None:  # composer cannot close twice
+            self._env.close()
+            self._env = None
 
 
 def make_gym_env(
@@ -195,9 +220,11 @@ def make_gym_env(
     seed: int = 0,
     start: int = 0,
     config: WorldConfig | None = None,
+    render_mode: str | None = None,
     **overrides: Any,
 ) -> NavigationEnv:
-    """The world as a Gymnasium environment; the options of :func:`antnav.make_env`.
+    """The world as a Gymnasium environment; the options of :func:`antnav.make_env`, and
+    Gymnasium's ``render_mode`` (None or ``"rgb_array"``).
 
     Returns a :class:`NavigationEnv` (its docstring has the observation and action
     spaces). It is not wrapped (no ``OrderEnforcing`` or checker); use
@@ -218,8 +245,8 @@ def make_gym_env(
     """
     return NavigationEnv(
         world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
-        **overrides,
-    )  # fmt: skip
+        render_mode=render_mode, **overrides,
+)  # fmt: skip
 
 
 if ENV_ID not in gymnasium.registry:

@@ -21,17 +21,19 @@ ADVICE = ("symmetric and normalized space", "infinity")
 
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_passes_gymnasiums_env_checker(drive):
-    env = antnav.make_gym_env("risky", drive=drive, iterations=30)
+    # Through the registry, so the checker also tries the render modes (it needs a spec).
+    env = gymnasium.make(ENV_ID, world="risky", drive=drive, iterations=30)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        check_env(env, skip_render_check=True)
+        check_env(env.unwrapped)  # render check included
     other = [str(w.message) for w in caught if not any(a in str(w.message) for a in ADVICE)]
     assert other == []
 
 
 def test_has_the_options_of_make_env():
-    gym_params = inspect.signature(antnav.make_gym_env).parameters
-    assert list(gym_params) == list(inspect.signature(make_env).parameters)
+    gym_params = list(inspect.signature(antnav.make_gym_env).parameters)
+    dm_params = list(inspect.signature(make_env).parameters)
+    assert gym_params == [*dm_params[:-1], "render_mode", dm_params[-1]]  # and Gymnasium's
     env = antnav.make_gym_env("empty", iterations=2, sensor_range=30.0, start=1)
     assert env.task.config.sensor_range == 30.0
     with pytest.raises(ValueError, match="sensor_rnage"):
@@ -93,3 +95,16 @@ def test_without_gymnasium_the_error_names_the_extra():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode != 0
     assert "pip install 'antnav[gym]'" in out.stderr
+
+
+def test_rgb_array_render_shows_the_robot_where_it_is():
+    env = antnav.make_gym_env("empty", iterations=5, render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (400, 800, 3) and frame.dtype == np.uint8
+    r, g, b = (int(v) for v in frame[200, 200])  # start 0: (0, 0), the world's centre
+    assert g > r + 40 and g > b + 40  # the robot's green disc
+    env.close()
+    assert antnav.make_gym_env("empty", iterations=5).render() is None
+    with pytest.raises(ValueError, match="render_mode"):
+        antnav.make_gym_env("empty", render_mode="human")
