@@ -174,10 +174,14 @@ def cmd_run(args) -> int:
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     out_dir = _out_dir(args.out, default)
     from antnav.recording.cli import recorder_from_args
+    from antnav.runs.video import run_video, video_path_from_args
 
     recorder = recorder_from_args(args, out_dir)
+    video = video_path_from_args(args, out_dir)  # checked before the run
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     _print_run(summary, out_dir)
+    if video is not None:
+        print(f"  {run_video(out_dir, video, every=args.video_every)}")
     return EXIT_OK
 
 
@@ -292,6 +296,12 @@ def cmd_report(args) -> int:
     for files in results:
         for path in files.claims:
             print(f"claims: {path}")
+    if args.video:
+        from antnav.runs.video import example_run_videos
+
+        for directory in args.dir:
+            for path in example_run_videos(Path(directory), args.example_run, args.video_every):
+                print(f"video: {path}")
     if skipped:
         print(f"{len(skipped)} runs skipped, their files are unusable:", file=sys.stderr)
         for entry in skipped:
@@ -358,6 +368,7 @@ _non_negative = whole_number(0)
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
     from antnav.recording.cli import add_record_arguments, add_view_command
+    from antnav.runs.video import add_video_arguments
 
     parser = argparse.ArgumentParser(
         prog="antnav",
@@ -475,6 +486,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="output directory (default logs/run-WORLD-SYSTEM-seedS)",
     )
     add_record_arguments(run)
+    add_video_arguments(run)
     run.set_defaults(func=cmd_run)
 
     suite = commands.add_parser(
@@ -550,6 +562,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="write everything here instead of into the directories: claims.md and "
         "claims.csv in OUT, the report of directory D in OUT/<D's name>/",
     )
+    add_video_arguments(rep, report=True)
     rep.set_defaults(func=cmd_report)
 
     cal = commands.add_parser(
@@ -620,10 +633,11 @@ def main(argv: list[str] | None = None) -> int:
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
     from antnav.runs.suite import SuiteError
+    from antnav.runs.video import VideoError
 
     try:
         return args.func(args)
-    except (UsageError, SuiteError, RecordingError, RayUnavailable) as error:
+    except (UsageError, SuiteError, RecordingError, RayUnavailable, VideoError) as error:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except RunFailed as error:

@@ -1,6 +1,6 @@
 """Worlds: an MJCF file chosen by name or path, validated once, described for drawing (MODEL R9).
 
-World-file conventions (``models/worlds/*.xml`` and a user's own file):
+World-file conventions (``antnav/models/worlds/*.xml`` and a user's own file):
 
 - lengths in metres at the scale of MODEL R1 (1 u = 0.1 m);
 - each geom's object class (MODEL R5) comes from its default class: the geom's ``class``, else
@@ -83,12 +83,12 @@ class WorldSpec:
 
 
 def known_worlds() -> list[str]:
-    """Names of the worlds shipped in ``models/worlds``."""
+    """Names of the worlds shipped in ``antnav/models/worlds``."""
     return sorted(p.stem for p in WORLDS_DIR.glob("*.xml"))
 
 
 def resolve_world(world: str | Path) -> Path:
-    """The MJCF file of ``world``: a name in ``models/worlds`` or a path (MODEL R9)."""
+    """The MJCF file of ``world``: a name in ``antnav/models/worlds`` or a path (MODEL R9)."""
     text = str(world)
     is_path = isinstance(world, Path) or "/" in text or text.endswith(".xml")
     if is_path:
@@ -294,7 +294,7 @@ def load_world(world: str | Path, params: Mapping[str, Any] | None = None) -> Wo
 
     ``empty`` and ``risky`` are families built in code from their parameters, ``params``
     overriding the defaults (antnav.world.families; a bad one is a :class:`WorldParamError`,
-    a WorldError naming the key); any other name is ``models/worlds/<name>.xml``, and a path
+    a WorldError naming the key); any other name is ``antnav/models/worlds/<name>.xml``, and a path
     is a user's MJCF file; those take no parameters.
 
     Raises :class:`WorldError` (a ``ValueError``) naming the file and the problem: unknown
