@@ -172,12 +172,19 @@ def cmd_run(args) -> int:
         parse_set(args.world_param, "--world-param"),
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
-    out_dir = _out_dir(args.out, default)
     from antnav.recording.cli import recorder_from_args
     from antnav.runs.video import run_video, video_path_from_args
 
+    # The video's flags are checked before the output folder is made, so a bad one leaves
+    # nothing behind.
+    video = video_path_from_args(args, Path(default if args.out is None else args.out))
+    if video is not None and spec.world_config.get("target_return", "capture") != "capture":
+        raise UsageError(
+            "--video: a video replays only the default target return rule (capture), not "
+            f"--world-set target_return={spec.world_config['target_return']}"
+        )
+    out_dir = _out_dir(args.out, default)
     recorder = recorder_from_args(args, out_dir)
-    video = video_path_from_args(args, out_dir)  # checked before the run
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     _print_run(summary, out_dir)
     if video is not None:

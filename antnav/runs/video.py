@@ -124,7 +124,14 @@ def run_video(run_dir: Path, path: Path | None = None, every: int = DEFAULT_EVER
     except (OSError, ValueError, KeyError) as error:
         raise VideoError(f"{run_dir}: cannot read the run's saved files: {error}") from None
     config = WorldConfig.from_dict(summary.get("config", {}).get("world", {}))
-    spec = load_world(summary["world"])
+    if config.target_return != "capture":
+        # The replay rebuilds one consumed target at a time, the R8 rule; the other rules
+        # can hold several consumed targets at once (MODEL R25).
+        raise VideoError(
+            f"{run_dir}: a video replays only the default target return rule (capture), this "
+            f"run used target_return = {config.target_return!r}"
+        )
+    spec = load_world(summary["world"], summary.get("world_params") or None)
     frames = np.arange(0, len(poses), every)
     consumed = consumed_targets(frames, events, spec.target_names, config.single_target_return)
     camera = SceneCamera(spec, config)

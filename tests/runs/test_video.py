@@ -125,3 +125,20 @@ def test_a_run_directory_with_unreadable_files_is_a_clear_error(tmp_path):
 
     with pytest.raises(VideoError, match="cannot read"):
         run_video(tmp_path)
+
+
+def test_a_family_world_is_replayed_with_its_own_geometry(tmp_path):
+    """A run in a larger empty world (MODEL R25): the replay loads the run's own world
+    parameters, so every capture the run saved is a capture of that world's targets."""
+    out = tmp_path / "big"
+    args = ["run", "--iterations", "30", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--world-param", "arena_side=60", "--video", "--video-every", "10"]) == 0
+    assert decode(out / "video.mp4") == (4, (2 * VIEW[0], VIEW[1]))
+
+
+def test_another_target_return_rule_is_refused_before_the_run(tmp_path, capsys):
+    out = tmp_path / "r"
+    args = ["run", "--iterations", "30", "--seed", "1", "--out", str(out), "--video"]
+    assert main([*args, "--world-set", "target_return=iterations"]) == 2
+    assert "target_return" in capsys.readouterr().err
+    assert not out.exists()
