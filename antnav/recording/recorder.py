@@ -66,9 +66,15 @@ def _run_sensor_range(spec) -> float:
 
 
 def _is_mjcf_world(world_spec) -> bool:
+    """Whether the world's MuJoCo model can be built, which the 3D scene is drawn from: a
+    family world (MODEL R25) or a world file that exists."""
     from antnav.world import WorldSpec
 
-    return isinstance(world_spec, WorldSpec)
+    if not isinstance(world_spec, WorldSpec):
+        return False
+    return world_spec.params is not None or (
+        world_spec.path is not None and Path(world_spec.path).is_file()
+    )
 
 
 def _shape_source(world_spec, spec):
@@ -110,8 +116,8 @@ class Recorder:
         WorldConfig's default).
     scene_3d: also record the 3D scene (the world's geoms, the targets, the robot's
         geoms at its body's actual pose; antnav/recording/scene3d.py).
-        By default, whenever the world is a loaded MJCF world (a ``WorldSpec``); the
-        sims must then be Simulations (their ``data`` and ``index``).
+        By default, whenever the world's model can be built (a family world, or a world
+        file that exists); the sims must then be Simulations (their ``data`` and ``index``).
 
     Raises RecordingError (naming the file, address or value) on bad arguments,
     from ``check()`` when the file cannot be written or no viewer listens, and
