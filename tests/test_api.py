@@ -20,7 +20,7 @@ def test_entry_points_are_the_real_functions_with_their_signatures():
     assert antnav.make_env is make_env
     assert antnav.make_brain is make_brain
     assert list(inspect.signature(antnav.make_env).parameters) == [
-        "world", "drive", "iterations", "seed", "start", "config", "overrides",
+        "world", "drive", "iterations", "seed", "start", "config", "world_params", "overrides",
     ]  # fmt: skip
     assert list(inspect.signature(antnav.make_brain).parameters) == [
         "system", "batch", "seeds", "overrides",

@@ -100,6 +100,7 @@ class NavigationEnv(gymnasium.Env):
     | `seed`         | 0             | seeds the dm-control environment (draws nothing) |
     | `start`        | 0             | start pose index (MODEL R9)                      |
     | `config`       | None          | a `WorldConfig` (defaults if None)               |
+    | `world_params` | None          | a family world's parameters (MODEL R25)          |
     | `render_mode`  | None          | `"rgb_array"`: `render()` gives the two views    |
     | `**overrides`  |               | `WorldConfig` fields, e.g. `sensor_range=6.0`    |
 
@@ -124,6 +125,7 @@ class NavigationEnv(gymnasium.Env):
         seed: int = 0,
         start: int = 0,
         config: WorldConfig | None = None,
+        world_params: dict | None = None,
         render_mode: str | None = None,
         **overrides: Any,
     ):
@@ -133,7 +135,7 @@ class NavigationEnv(gymnasium.Env):
         self._camera = None
         self._env = make_env(
             world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
-            **overrides,
+            world_params=world_params, **overrides,
         )  # fmt: skip
         limit = self._env.task.config.max_turn_deg
         self.action_space = spaces.Box(-limit, limit, shape=(1,), dtype=np.float64)
@@ -220,6 +222,7 @@ def make_gym_env(
     seed: int = 0,
     start: int = 0,
     config: WorldConfig | None = None,
+    world_params: dict | None = None,
     render_mode: str | None = None,
     **overrides: Any,
 ) -> NavigationEnv:
@@ -245,7 +248,7 @@ def make_gym_env(
     """
     return NavigationEnv(
         world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
-        render_mode=render_mode, **overrides,
+        world_params=world_params, render_mode=render_mode, **overrides,
 )  # fmt: skip
 
 

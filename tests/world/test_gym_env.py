@@ -108,3 +108,10 @@ def test_rgb_array_render_shows_the_robot_where_it_is():
     assert antnav.make_gym_env("empty", iterations=5).render() is None
     with pytest.raises(ValueError, match="render_mode"):
         antnav.make_gym_env("empty", render_mode="human")
+
+
+def test_a_family_worlds_parameters_reach_the_gym_env():
+    env = antnav.make_gym_env("empty", iterations=5, world_params={"arena_side": 60.0})
+    env.reset(seed=0)
+    assert env.task.spec.params.arena_side == 60.0
+    assert env.task.spec.bounds[1] >= 30.0  # the east wall's inner face is at L / 2 = 30 u
