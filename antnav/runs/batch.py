@@ -67,7 +67,10 @@ def run_batch(
             )
     world_config = WorldConfig.from_dict(first.world_config)
     sims = [
-        Simulation(world_spec, drive=spec.drive, start=spec.start, config=world_config)
+        # physics conditions hook (MODEL R26): seed= gives each run its own noise
+        Simulation(
+            world_spec, drive=spec.drive, start=spec.start, config=world_config, seed=spec.seed
+        )
         for spec in specs
     ]
     B, N = len(specs), first.iterations

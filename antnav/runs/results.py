@@ -88,6 +88,12 @@ def summary_dict(result: RunResult, extra: dict | None = None) -> dict:
         "config": result.config,
         "antnav_version": __version__,
     }
+    world = (result.config or {}).get("world")
+    if world and "noise_seed" in world:
+        from antnav.world.conditions import run_noise_seed
+
+        # The seed the run's noise drew from (MODEL R10, R26): the one Simulation(seed=) used.
+        summary["noise_seed_used"] = run_noise_seed(world["noise_seed"], spec.seed)
     summary.update(extra or {})
     return summary
 

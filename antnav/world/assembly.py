@@ -31,6 +31,7 @@ import mujoco
 import numpy as np
 from dm_control import composer
 
+from antnav.world.conditions import apply_to_robot
 from antnav.world.config import WorldConfig
 from antnav.world.families import FamilyParams
 from antnav.world.robot import (
@@ -118,6 +119,7 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
 
     arena = WorldArena(root)
     robot = Robot()
+    apply_to_robot(robot.mjcf_model, config, dynamic)  # physics conditions hook (MODEL R26)
     for geom in robot.mjcf_model.find_all("geom"):
         if geom is robot.disc:
             _set(geom, ROBOT_GEOM_GROUP, 0, REPULSIVE_BIT | ATTRACTIVE_BIT, 0.0, 0.0)

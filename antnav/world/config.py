@@ -11,6 +11,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
+from antnav.world.conditions import check_condition
 from antnav.world.events import MAX_RETURN_AFTER, RETURN_RULES
 from antnav.world.scale import SECONDS_PER_ITERATION
 
@@ -32,7 +33,12 @@ class WorldConfig:
     ``target_return``             capture    when a consumed target returns               R25
     ``target_return_after``       500        N of the "iterations" / "first" rules        R25
     ``proximity_noise``           0.0        σ of Gaussian noise on proximities           R10
-    ``noise_seed``                0          seed of that noise (not the run's seed)      R10
+    ``noise_seed``                0          seed of the run's noise, with its seed       R10
+    ``colour_misread``            0.0        P(a seen colour code is another class's)     R26
+    ``wheel_friction``            1.0        μ of the wheels (dynamic)                    R26
+    ``robot_mass``                0.4        chassis mass, kg (dynamic)                   R26
+    ``wheel_noise``               0.0        σ of each wheel speed's relative error       R26
+    ``dead_sensor``               −1         a position reading 0 (−1: none)              R26
     ============================  =========  ===========================================  =====
     """
 
@@ -62,7 +68,21 @@ class WorldConfig:
     """σ of zero-mean Gaussian noise added to the proximities of rays that hit something, then
     clipped to [0, 1]; 0 turns noise off (MODEL R10)."""
     noise_seed: int = 0
-    """Seed of the sensor noise generator, separate from the run's seed (MODEL R10)."""
+    """Seed of the sensor and actuation noise. A suite's run draws from
+    ``conditions.run_noise_seed(noise_seed, run seed)`` (recorded in its summary.json), so
+    runs get independent noise; a Simulation made without a seed uses it as is (MODEL R10)."""
+    colour_misread: float = 0.0
+    """Probability, 0 … 1, that a ray seeing an object reports another class's colour code
+    instead (MODEL R26)."""
+    wheel_friction: float = 1.0
+    """μ, sliding friction of the wheels on the floor, 0.05 … 3; dynamic drive (MODEL R26)."""
+    robot_mass: float = 0.4
+    """Chassis mass in kg, 0.1 … 4, inertia scaled with it; dynamic drive (MODEL R26)."""
+    wheel_noise: float = 0.0
+    """σ, 0 … 0.5, of the relative error ε of each wheel's speed per iteration, ω(1 + ε);
+    kinematic drive: the turn error those wheel speeds cause (MODEL R26)."""
+    dead_sensor: int = -1
+    """A sensor position 0 … 66 whose proximity, colour and contact read 0; −1 none (MODEL R26)."""
 
     def __post_init__(self) -> None:
         def positive(name: str) -> None:
@@ -105,10 +125,13 @@ class WorldConfig:
             raise ValueError(
                 f"world config: proximity_noise must be ≥ 0, got {self.proximity_noise!r}"
             )
-        if not isinstance(self.noise_seed, int):
+        if not isinstance(self.noise_seed, int) or self.noise_seed < 0:
             raise ValueError(
-                f"world config: noise_seed must be an integer, got {self.noise_seed!r}"
+                f"world config: noise_seed must be an integer ≥ 0, got {self.noise_seed!r}"
             )
+        for name in ("colour_misread", "wheel_friction", "robot_mass", "wheel_noise"):
+            check_condition(name, getattr(self, name))
+        check_condition("dead_sensor", self.dead_sensor)
 
     @property
     def substeps(self) -> int:

@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from antnav.world.assembly import ModelIndex, build_model, candidate_gap, index_model
+from antnav.world.conditions import for_simulation, run_noise_seed
 from antnav.world.config import WorldConfig
 from antnav.world.drive import (
     DynamicDrive,
@@ -40,6 +41,8 @@ class Simulation:
         drive: ``"kinematic"`` (default, the paper's robot) or ``"dynamic"`` (MODEL R6).
         start: index into ``spec.starts`` (MODEL R9).
         config: world parameters (:class:`WorldConfig`); defaults are the spec's.
+        seed: the run's seed; with it the noise of the conditions is the run's own
+            (``conditions.run_noise_seed``, MODEL R10, R26); without it ``noise_seed``.
 
     Determinism (MODEL R10): no randomness but the optional sensor noise, which has its own
     seed; the same commands give the same trajectory bit for bit.
@@ -51,12 +54,13 @@ class Simulation:
         drive: str = "kinematic",
         start: int = 0,
         config: WorldConfig | None = None,
+        seed: int | None = None,
     ):
         _check_drive(drive)
         config = config or WorldConfig()
         model, index = build_model(spec.source, drive, config)
         data = mujoco.MjData(model)
-        self._bind(spec, model, data, index, drive, start, config, integrate=True)
+        self._bind(spec, model, data, index, drive, start, config, integrate=True, seed=seed)
 
     @classmethod
     def bound_to(
@@ -76,10 +80,12 @@ class Simulation:
         _check_drive(drive)
         config = config or WorldConfig()
         self = cls.__new__(cls)
-        self._bind(spec, model, data, index_model(model, spec.source), drive, start, config, False)
+        self._bind(
+            spec, model, data, index_model(model, spec.source), drive, start, config, False, None
+        )
         return self
 
-    def _bind(self, spec, model, data, index: ModelIndex, drive, start, config, integrate):
+    def _bind(self, spec, model, data, index: ModelIndex, drive, start, config, integrate, seed):
         if not isinstance(start, (int, np.integer)) or not 0 <= start < len(spec.starts):
             raise ValueError(
                 f"start must be an index into the {len(spec.starts)} start poses of world "
@@ -93,9 +99,13 @@ class Simulation:
         self.start = int(start)
         self.config = config
         self._integrate = integrate
+        # --- physics conditions hook 1/4 (MODEL R26): the run's noise seed and conditions ---
+        self.noise_seed = run_noise_seed(config.noise_seed, seed)
+        self._conditions = for_simulation(config, index, drive, self.noise_seed)
+        # --- end hook 1/4 ---
         noise = None
         if config.proximity_noise > 0:
-            noise = (config.proximity_noise, np.random.default_rng(config.noise_seed))
+            noise = (config.proximity_noise, np.random.default_rng(self.noise_seed))
         self.sensors = Sensors(index, config.sensor_range, config.contact_margin, noise)
         self._book = EventBook(
             data,
@@ -151,6 +161,10 @@ class Simulation:
             z = data.site_xpos[index.sensor_site, 2]
         sensors.cast(model, data, x, y, z, heading)
         sensors.touch(data, x, y, heading)
+        # --- physics conditions hook 2/4 (MODEL R26): misreadings, dead position ---
+        if self._conditions is not None:
+            self._conditions.sensed(sensors)
+        # --- end hook 2/4 ---
         if sensors.repulsive_object >= 0 or sensors.touched_targets:
             self.events = self._book.update(
                 self.iteration,
@@ -185,6 +199,10 @@ class Simulation:
         it would overlap. Dynamic: δ and v become wheel speeds and MuJoCo integrates.
         """
         delta = clip_turn(delta_deg, self._max_turn)
+        # --- physics conditions hook 3/4 (MODEL R26): kinematic wheel-speed noise ---
+        if self._conditions is not None:
+            delta = self._conditions.turn(delta)
+        # --- end hook 3/4 ---
         if self._kinematic is not None:
             if not self._sensed:
                 # The list of nearby objects must be the current pose's.
@@ -198,6 +216,10 @@ class Simulation:
             )
         else:
             self._dynamic.command(delta)
+            # --- physics conditions hook 4/4 (MODEL R26): dynamic wheel-speed noise ---
+            if self._conditions is not None:
+                self._conditions.wheels(self.data)
+            # --- end hook 4/4 ---
             if self._integrate:
                 self._dynamic.integrate()
         self.iteration += 1
