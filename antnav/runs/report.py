@@ -395,7 +395,8 @@ def report_many(
     directories: list[Path], out: Path | None = None, example_run: int = 0
 ) -> list[ReportFiles]:
     """The report of each directory (a suite's or a run's) and the paper's claims over all
-    the suites among them (claims.md, claims.csv; MODEL §10, docs/CLAIMS.md).
+    the suites among them (claims.md, claims.csv; MODEL §10, docs/CLAIMS.md); when the
+    suites span several drives or world configs, also physics.md / physics.csv (MODEL R26).
 
     Without ``out``: each report goes into its directory and the claims into the first
     suite's. With ``out``: nothing is written into the directories; directory D's report
@@ -404,6 +405,7 @@ def report_many(
     """
     from antnav.runs.claims import compute_claims
     from antnav.runs.claims_table import write_claims
+    from antnav.runs.physics import wants_physics_table, write_physics
 
     directories = [Path(d) for d in directories]
     if not directories:
@@ -441,7 +443,9 @@ def report_many(
     suites = [d for d in collected if d is not None]
     if suites:
         claims_dir = out if out is not None else suites[0].path
-        results[collected.index(suites[0])].claims = write_claims(
-            compute_claims(suites), suites, claims_dir
-        )
+        written = write_claims(compute_claims(suites), suites, claims_dir)
+        if wants_physics_table(suites):
+            # suites of several drives / conditions: the physics-validation table (R26)
+            written += write_physics(suites, claims_dir)
+        results[collected.index(suites[0])].claims = written
     return results

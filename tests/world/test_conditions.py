@@ -273,12 +273,12 @@ def test_bad_condition_values_name_the_key(values, problem):
         WorldConfig.from_dict(values)
 
 
-CONDITIONS = [
-    {"proximity_noise": 0.1},
+CONDITIONS = [  # the strong strengths of tasks/physics/
+    {"proximity_noise": 0.15},
     {"colour_misread": 0.2},
-    {"wheel_friction": 0.2},
+    {"wheel_friction": 0.15},
     {"robot_mass": 1.6},
-    {"wheel_noise": 0.2},
+    {"wheel_noise": 0.15},
     {"dead_sensor": 33},
     {"physics_timestep": 0.0025},
 ]

@@ -1,0 +1,431 @@
+"""The physics-validation table: the claims under each drive and condition (MODEL R26).
+
+Suites that differ only by drive and world config (``[world_config]``: the conditions of
+antnav.world.conditions, the physics time step) are the rows' *conditions*. For each
+condition, the claims of its suites are computed as in claims.md (antnav.runs.claims) and
+the *key measure* of each claim becomes one cell: its verdict with the statistic, CI and run
+count. Then every condition is compared with its *baseline*, paired per claim:
+
+- the dynamic drive with no other change against the kinematic drive (the two drives);
+- any other condition against the same drive with no change (so the half time step against
+  the default step: time-step convergence).
+
+Runs are paired by system, seed and start (MODEL R10): the same run under two conditions.
+The rules are in docs/CLAIMS.md ("Physics validation").
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+from antnav.runs import verdicts
+from antnav.runs.claims import (
+    MIN_TAIL,
+    ClaimRow,
+    after_last_monotony,
+    levels_off,
+    suite_claim_rows,
+)
+from antnav.runs.collect import RunData, SuiteData
+from antnav.runs.cycles import find_cycle
+from antnav.runs.paper_claims import LEVEL_OFF_ITERATION
+from antnav.runs.results import atomic_write_text
+
+PHYSICS_MD, PHYSICS_CSV = "physics.md", "physics.csv"
+NAN = math.nan
+#: Verdicts of the paired comparison with the baseline.
+AGREES, DIFFERS, UNTESTED = "agrees", "differs", "not tested"
+
+
+@dataclass(frozen=True)
+class Column:
+    """A claim's key measure: the claim, which claims.py row it is, a short title."""
+
+    claim: str
+    title: str
+    systems: str
+    measure_starts: str
+
+
+#: The key measure of each claim (one column each), in claims.md's words.
+COLUMNS = (
+    Column("C1", "C1 cycle (S0)", "system0", "fraction of runs ending in a cycle"),
+    Column("C2", "C2 collisions stop (S1)", "system1", "fraction of runs whose collisions stop"),
+    Column("C2", "C2 collisions stop (S2)", "system2", "fraction of runs whose collisions stop"),
+    Column("C3", "C3 collisions S1/S2", "system1 / system2", "collisions: ratio"),
+    Column("C3", "C3 captures S1/S2", "system1 / system2", "captures: ratio"),
+    Column("C4", "C4 collisions S1/S2", "system1 / system2", "collisions: ratio"),
+    Column("C4", "C4 captures S1/S2", "system1 / system2", "captures: ratio"),
+    Column("C5", "C5 S2 − S1 levels off", "system2 − system1", "difference of the fractions"),
+)
+
+
+@dataclass(frozen=True)
+class Condition:
+    """A drive with world-config changes (and any brain or geometry overrides, kept apart)."""
+
+    drive: str
+    changes: tuple  # sorted (key, value) of the world config
+    other: str  # repr of overrides and world_params ("" when none)
+
+    @property
+    def label(self) -> str:
+        parts = [self.drive] + [f"{k}={v!r}" for k, v in self.changes]
+        return ", ".join(parts) + (f" ({self.other})" if self.other else "")
+
+    @property
+    def baseline(self) -> Condition | None:
+        """What this condition is compared with (None: the kinematic drive, the reference)."""
+        if self.changes:
+            return Condition(self.drive, (), self.other)
+        if self.drive == "dynamic":
+            return Condition("kinematic", (), self.other)
+        return None
+
+
+def condition_of(suite: SuiteData) -> Condition:
+    """The condition of a suite, from its suite.json."""
+    s = suite.suite
+    changes = tuple(sorted((k, v) for k, v in (s.get("world_config") or {}).items()))
+    other = []
+    for key in ("overrides", "world_params"):
+        if s.get(key):
+            other.append(f"{key} {s[key]!r}")
+    return Condition(str(s.get("drive", "kinematic")), changes, "; ".join(other))
+
+
+def conditions(suites: list[SuiteData]) -> dict[Condition, list[SuiteData]]:
+    """The suites grouped by condition, in order of first appearance."""
+    grouped: dict[Condition, list[SuiteData]] = {}
+    for suite in suites:
+        grouped.setdefault(condition_of(suite), []).append(suite)
+    return grouped
+
+
+def wants_physics_table(suites: list[SuiteData]) -> bool:
+    """True when the suites span more than one condition: the report then writes physics.md."""
+    return len(conditions(suites)) > 1
+
+
+# -- cells ---------------------------------------------------------------------------------
+
+
+def _matches(row: ClaimRow, column: Column) -> bool:
+    return (
+        row.claim == column.claim
+        and row.systems == column.systems
+        and row.measure.startswith(column.measure_starts)
+    )
+
+
+def key_rows(group: list[SuiteData]) -> dict[str, ClaimRow]:
+    """Column title → the key claims row of one condition (first suite measuring it)."""
+    found: dict[str, ClaimRow] = {}
+    for suite in group:
+        for world, ids in suite.claims.items():
+            for claim in ids:
+                for row in suite_claim_rows(suite, claim, world):
+                    for column in COLUMNS:
+                        if column.title not in found and _matches(row, column):
+                            found[column.title] = row
+    return found
+
+
+def cell_text(row: ClaimRow | None) -> str:
+    """'verdict: statistic [CI], n' of a key row ('–' when no suite measures it)."""
+    if row is None:
+        return "–"
+    if not math.isfinite(row.statistic):
+        return f"{row.verdict} (n {row.n})"
+    ci = ""
+    if math.isfinite(row.ci_low) and math.isfinite(row.ci_high):
+        ci = f" [{row.ci_low:.3g}, {row.ci_high:.3g}]"
+    return f"{row.verdict}: {row.statistic:.3g}{ci}, n {row.n}"
+
+
+# -- paired comparison with the baseline ---------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """A condition against its baseline on one claim's key measure, paired by run."""
+
+    condition: str
+    baseline: str
+    column: str
+    n: int
+    statistic: float
+    baseline_statistic: float
+    test: str
+    p: float | None
+    verdict: str
+
+
+def _by_run(suites: list[SuiteData], system: str) -> dict[tuple, RunData]:
+    runs = {}
+    for suite in suites:
+        for (world, sys), found in suite.runs.items():
+            if sys == system:
+                for r in found:
+                    runs.setdefault((world, suite.suite["iterations"], r.seed, r.start), r)
+    return runs
+
+
+def _paired(a_suites, b_suites, system):
+    a, b = _by_run(a_suites, system), _by_run(b_suites, system)
+    keys = sorted(set(a) & set(b), key=lambda k: (k[0], k[2], k[3]))
+    return [(a[k], b[k]) for k in keys]
+
+
+def _mcnemar(x: list[bool], y: list[bool]) -> float:
+    only_x = sum(a and not b for a, b in zip(x, y, strict=True))
+    only_y = sum(b and not a for a, b in zip(x, y, strict=True))
+    if only_x + only_y == 0:
+        return NAN
+    return float(stats.binomtest(only_x, only_x + only_y).pvalue)
+
+
+def _signed_rank(x, y) -> float:
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if len(x) < 2 or np.all(x == y):
+        return NAN
+    return float(stats.wilcoxon(x, y).pvalue)
+
+
+def _binary_comparison(pairs_, measure) -> tuple[int, float, float, str, float]:
+    """(n, fraction under A, under B, test, p) of a per-run yes/no measure (None: skip)."""
+    values = [(measure(a), measure(b)) for a, b in pairs_]
+    values = [(x, y) for x, y in values if x is not None and y is not None]
+    if not values:
+        return 0, NAN, NAN, "", NAN
+    x, y = [v[0] for v in values], [v[1] for v in values]
+    return len(values), float(np.mean(x)), float(np.mean(y)), "exact McNemar", _mcnemar(x, y)
+
+
+def _cycle(run: RunData):
+    found = find_cycle(run.poses(), run.events)
+    return None if found.reason == "too short" else bool(found.cyclic)
+
+
+def _stops(run: RunData):
+    after = after_last_monotony(run, MIN_TAIL)
+    return None if after is None else after.collisions_after == 0
+
+
+def _ratio_comparison(a_suites, b_suites, metric):
+    """Per seed, q = log((S1 + 1) / (S2 + 1)) of ``metric``; Wilcoxon of q under A vs B."""
+    s1 = _paired(a_suites, b_suites, "system1")
+    s2 = {(a.seed, a.start, a.world): (a, b) for a, b in _paired(a_suites, b_suites, "system2")}
+    qa, qb, ra, rb = [], [], [[], []], [[], []]
+    for a1, b1 in s1:
+        key = (a1.seed, a1.start, a1.world)
+        if key not in s2:
+            continue
+        a2, b2 = s2[key]
+        ca = (a1.counts[metric], a2.counts[metric])
+        cb = (b1.counts[metric], b2.counts[metric])
+        qa.append(math.log((ca[0] + 1) / (ca[1] + 1)))
+        qb.append(math.log((cb[0] + 1) / (cb[1] + 1)))
+        for k in (0, 1):
+            ra[k].append(ca[k])
+            rb[k].append(cb[k])
+    if not qa:
+        return 0, NAN, NAN, "", NAN
+
+    def ratio(r):
+        return float(np.mean(r[0]) / np.mean(r[1])) if np.mean(r[1]) > 0 else NAN
+
+    test = "Wilcoxon signed-rank of log((S1+1)/(S2+1)) per seed"
+    return len(qa), ratio(ra), ratio(rb), test, _signed_rank(qa, qb)
+
+
+def _levels_comparison(a_suites, b_suites):
+    """Per seed, levels_off(S2) − levels_off(S1) under A vs B (Wilcoxon signed-rank)."""
+
+    def per_seed(suites):
+        s2, s1 = _by_run(suites, "system2"), _by_run(suites, "system1")
+        return {
+            k: float(levels_off(s2[k], LEVEL_OFF_ITERATION)) - levels_off(s1[k])
+            for k in s2
+            if k in s1 and k[1] > LEVEL_OFF_ITERATION
+        }
+
+    a, b = per_seed(a_suites), per_seed(b_suites)
+    keys = sorted(set(a) & set(b))
+    if not keys:
+        return 0, NAN, NAN, "", NAN
+    x, y = [a[k] for k in keys], [b[k] for k in keys]
+    return (
+        len(keys),
+        float(np.mean(x)),
+        float(np.mean(y)),
+        "Wilcoxon signed-rank",
+        _signed_rank(x, y),
+    )
+
+
+def compare(a_suites, b_suites, column: Column):
+    """(n, statistic under A, under B, test, p) of one column, A against B, paired by run."""
+    if column.claim == "C1":
+        return _binary_comparison(_paired(a_suites, b_suites, "system0"), _cycle)
+    if column.claim == "C2":
+        return _binary_comparison(_paired(a_suites, b_suites, column.systems), _stops)
+    if column.claim in ("C3", "C4"):
+        metric = column.title.split()[1]
+        return _ratio_comparison(a_suites, b_suites, metric)
+    return _levels_comparison(a_suites, b_suites)
+
+
+def _measures(suites: list[SuiteData], column: Column) -> bool:
+    return any(column.claim in ids for s in suites for ids in s.claims.values())
+
+
+def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
+    """Every condition whose baseline is among the suites, against it, per measured column."""
+    out = []
+    for condition, group in grouped.items():
+        base = condition.baseline
+        if base is None or base not in grouped:
+            continue
+        for column in COLUMNS:
+            if not (_measures(group, column) and _measures(grouped[base], column)):
+                continue
+            n, stat_a, stat_b, test, p = compare(group, grouped[base], column)
+            if n < 2 or not math.isfinite(p):
+                # identical paired values (p undefined) agree; too few pairs say nothing
+                verdict = UNTESTED if n < 2 else AGREES
+            else:
+                verdict = DIFFERS if p < verdicts.ALPHA else AGREES
+            out.append(
+                Comparison(
+                    condition.label,
+                    base.label,
+                    column.title,
+                    n,
+                    stat_a,
+                    stat_b,
+                    test,
+                    None if not math.isfinite(p) else p,
+                    verdict,
+                )
+            )
+    return out
+
+
+# -- files ---------------------------------------------------------------------------------
+
+
+def _g(value: float) -> str:
+    return "–" if value is None or not math.isfinite(value) else f"{value:.3g}"
+
+
+def physics_markdown(grouped: dict[Condition, list[SuiteData]]) -> tuple[str, list[list]]:
+    """physics.md and the rows of physics.csv."""
+    cells = {c: key_rows(g) for c, g in grouped.items()}
+    used = [col for col in COLUMNS if any(col.title in found for found in cells.values())]
+    lines = [
+        "# Physics validation: the claims under each drive and condition",
+        "",
+        "Cells: verdict: key statistic [95% CI], n (runs or seed-matched pairs); rules in "
+        "docs/CLAIMS.md (Physics validation). Rows: suites that differ only by drive and "
+        "world config.",
+        "",
+        "| condition | suites | runs | " + " | ".join(c.title for c in used) + " |",
+        "|---" * (3 + len(used)) + "|",
+    ]
+    csv_rows = []
+    for condition, group in grouped.items():
+        found = cells[condition]
+        runs = sum(len(v) for s in group for v in s.runs.values())
+        names = ", ".join(s.name for s in group)
+        texts = [cell_text(found.get(c.title)) for c in used]
+        lines.append(f"| {condition.label} | {names} | {runs} | " + " | ".join(texts) + " |")
+        for c in used:
+            row = found.get(c.title)
+            csv_rows.append(
+                [
+                    "claim",
+                    condition.label,
+                    c.title,
+                    "",
+                    row.n if row else 0,
+                    row.statistic if row else NAN,
+                    row.ci_low if row else NAN,
+                    row.ci_high if row else NAN,
+                    "",
+                    "",
+                    row.verdict if row else "not measured",
+                ]
+            )
+    compared = comparisons(grouped)
+    lines += [
+        "",
+        "## Each condition against its baseline (paired by system, seed and start)",
+        "",
+        "Baseline: the kinematic drive for the dynamic drive; the same drive without the "
+        f"change for every other condition. *differs*: p < {verdicts.ALPHA}; *agrees*: not "
+        "significantly different (not a proof of equality).",
+        "",
+        "| condition | baseline | measure | n | condition's | baseline's | test | p | result |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for c in compared:
+        p = "–" if c.p is None else f"{c.p:.3g}"
+        lines.append(
+            f"| {c.condition} | {c.baseline} | {c.column} | {c.n} | {_g(c.statistic)} | "
+            f"{_g(c.baseline_statistic)} | {c.test} | {p} | {c.verdict} |"
+        )
+        csv_rows.append(
+            [
+                "paired",
+                c.condition,
+                c.column,
+                c.baseline,
+                c.n,
+                c.statistic,
+                NAN,
+                NAN,
+                c.baseline_statistic,
+                "" if c.p is None else c.p,
+                c.verdict,
+            ]
+        )
+    if not compared:
+        lines.append("| – | – | no condition has its baseline among the suites | | | | | | |")
+    return "\n".join(lines) + "\n", csv_rows
+
+
+CSV_HEADER = (
+    "kind",
+    "condition",
+    "measure",
+    "baseline",
+    "n",
+    "statistic",
+    "ci_low",
+    "ci_high",
+    "baseline_statistic",
+    "p",
+    "verdict",
+)
+
+
+def write_physics(suites: list[SuiteData], out_dir: Path) -> list[Path]:
+    """Write physics.md and physics.csv into ``out_dir``; returns their paths."""
+    text, rows = physics_markdown(conditions(suites))
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(CSV_HEADER)
+    for row in rows:
+        writer.writerow(["" if isinstance(v, float) and math.isnan(v) else v for v in row])
+    md, table = Path(out_dir) / PHYSICS_MD, Path(out_dir) / PHYSICS_CSV
+    atomic_write_text(md, text)
+    atomic_write_text(table, buffer.getvalue())
+    return [md, table]

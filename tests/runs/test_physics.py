@@ -1,0 +1,158 @@
+"""The physics-validation table (MODEL R26) on hand-made suites with known answers."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from antnav.runs import physics
+from antnav.runs.suite import load_suite
+
+from .test_claims import in_memory, run
+
+TASKS = Path(__file__).resolve().parents[2] / "tasks"
+
+
+def suite_of(runs, name, drive="kinematic", world_config=None, claims=("C3",), iterations=100):
+    data = in_memory(runs, name=name, iterations=iterations)
+    data.suite["drive"] = drive
+    data.suite["world_config"] = dict(world_config or {})
+    return dataclasses.replace(data, claims={"empty": list(claims)})
+
+
+def c3_runs(s1_collisions, s2_collisions, seeds=range(1, 9)):
+    runs = []
+    for seed in seeds:
+        runs.append(run("system1", seed, collisions=range(s1_collisions), captures=range(5)))
+        runs.append(run("system2", seed, collisions=range(s2_collisions), captures=range(5)))
+    return runs
+
+
+def test_conditions_are_drive_and_world_config_and_baselines_follow_the_rule():
+    kin = suite_of(c3_runs(6, 2), "k")
+    dyn = suite_of(c3_runs(6, 2), "d", drive="dynamic")
+    half = suite_of(c3_runs(6, 2), "h", drive="dynamic", world_config={"physics_timestep": 0.0025})
+    grouped = physics.conditions([kin, dyn, half])
+    labels = [c.label for c in grouped]
+    assert labels == ["kinematic", "dynamic", "dynamic, physics_timestep=0.0025"]
+    baselines = [None if c.baseline is None else c.baseline.label for c in grouped]
+    assert baselines == [None, "kinematic", "dynamic"]
+    assert physics.wants_physics_table([kin, dyn]) and not physics.wants_physics_table([kin])
+
+
+def test_c3_same_runs_agree_and_a_reversed_ratio_differs():
+    kin = suite_of(c3_runs(6, 2), "k")
+    same = suite_of(c3_runs(6, 2), "d", drive="dynamic")
+    [c] = [
+        c for c in physics.comparisons(physics.conditions([kin, same])) if "collisions" in c.column
+    ]
+    assert c.verdict == physics.AGREES and c.p is None and c.n == 8
+    assert c.statistic == c.baseline_statistic == pytest.approx(3.0)
+    flipped = suite_of(c3_runs(2, 6), "d", drive="dynamic")
+    [c] = [
+        c
+        for c in physics.comparisons(physics.conditions([kin, flipped]))
+        if "collisions" in c.column
+    ]
+    # 8 pairs, every log-ratio difference the same sign: exact two-sided p = 2 / 2^8
+    assert c.p == pytest.approx(2 / 2**8) and c.verdict == physics.DIFFERS
+    assert c.statistic == pytest.approx(1 / 3) and c.baseline_statistic == pytest.approx(3.0)
+    captures = [
+        c for c in physics.comparisons(physics.conditions([kin, flipped])) if "captures" in c.column
+    ]
+    assert captures[0].verdict == physics.AGREES  # equal captures everywhere
+
+
+def c2_runs(stop: bool, seeds=range(1, 11)):
+    """System 1 and 2 runs of 20 000 iterations with a monotony event at 100; collisions
+    after it when not ``stop``."""
+    runs = []
+    for system in ("system1", "system2"):
+        for seed in seeds:
+            after = () if stop else (5000, 9000)
+            runs.append(
+                run(system, seed, iterations=20000, collisions=(50, *after), monotonies=(100,))
+            )
+    return runs
+
+
+def test_c2_mcnemar_on_runs_whose_collisions_stop():
+    base = suite_of(c2_runs(stop=True), "b", claims=("C2",), iterations=20000)
+    worse = suite_of(
+        c2_runs(stop=False), "w", "kinematic", {"proximity_noise": 0.1}, ("C2",), 20000
+    )
+    compared = physics.comparisons(physics.conditions([base, worse]))
+    assert [c.column for c in compared] == ["C2 collisions stop (S1)", "C2 collisions stop (S2)"]
+    for c in compared:
+        # 10 discordant pairs, all one way: exact McNemar p = 2 · 0.5^10
+        assert c.n == 10 and c.statistic == 0.0 and c.baseline_statistic == 1.0
+        assert c.p == pytest.approx(2 * 0.5**10) and c.verdict == physics.DIFFERS
+
+
+def test_unpaired_runs_are_not_tested():
+    kin = suite_of(c3_runs(6, 2, seeds=range(1, 5)), "k")
+    dyn = suite_of(c3_runs(6, 2, seeds=range(10, 14)), "d", drive="dynamic")
+    compared = physics.comparisons(physics.conditions([kin, dyn]))
+    assert {c.verdict for c in compared} == {physics.UNTESTED} and all(c.n == 0 for c in compared)
+
+
+def test_physics_files_have_one_row_per_condition_and_the_cells(tmp_path):
+    kin = suite_of(c3_runs(6, 2), "k")
+    dyn = suite_of(c3_runs(2, 6), "d", drive="dynamic")
+    md, table = physics.write_physics([kin, dyn], tmp_path)
+    text = md.read_text()
+    lines = [line for line in text.splitlines() if line.startswith("| kinematic")]
+    assert len(lines) == 1 and "C3 collisions S1/S2" in text
+    assert "| dynamic | kinematic | C3 collisions S1/S2 | 8 | 0.333 | 3 |" in text
+    rows = table.read_text().splitlines()
+    assert rows[0].startswith("kind,condition,measure")
+    assert sum(r.startswith("paired,") for r in rows) == 2
+    assert sum(r.startswith("claim,") for r in rows) == 4  # 2 conditions x 2 columns
+
+
+def test_cell_text_gives_verdict_statistic_interval_and_n():
+    kin = suite_of(c3_runs(6, 2), "k")
+    row = physics.key_rows([kin])["C3 collisions S1/S2"]
+    text = physics.cell_text(row)
+    assert text.startswith(row.verdict + ": 3, n 8") or text.startswith(row.verdict + ": 3 [")
+    assert physics.cell_text(None) == "–"
+
+
+# -- the study's suite files -------------------------------------------------------------
+
+PLANNED_RATE = {"kinematic": 20000.0, "dynamic": 2800.0, "dynamic_half": 2200.0}
+
+
+def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
+    files = sorted((TASKS / "physics").glob("*.toml"))
+    assert len(files) == 30
+    suites = [load_suite(f) for f in files]
+    seconds = 0.0
+    kinds: dict[str, set] = {}
+    for suite in suites:
+        kind = "table1" if suite.name.startswith("physics_table1") else "cycles"
+        plan = tuple((r.spec.seed, r.spec.start, r.spec.system) for r in suite.planned_runs())
+        kinds.setdefault(kind, set()).add((plan, suite.iterations))
+        rate = PLANNED_RATE[suite.drive]
+        if suite.world_config.get("physics_timestep") == 0.0025:
+            rate = PLANNED_RATE["dynamic_half"]
+        seconds += len(suite.planned_runs()) * suite.iterations / rate
+    # every suite of a kind runs the same seeds, starts and lengths: paired by run
+    assert all(len(plans) == 1 for plans in kinds.values())
+    assert 3.0 * 3600 < seconds < 4.0 * 3600  # the header's 3.6 CPU-hours
+    conditions = {
+        physics.Condition(s.drive, tuple(sorted(s.world_config.items())), "") for s in suites
+    }
+    assert len(conditions) == 15
+
+
+def test_dynamic_suites_are_the_kinematic_ones_on_wheels():
+    for name in ("table2", "cycles"):
+        kin = load_suite(TASKS / f"{name}.toml", check_worlds=False, check_brain=False)
+        dyn = load_suite(TASKS / f"{name}_dynamic.toml", check_worlds=False, check_brain=False)
+        assert dyn.drive == "dynamic" and kin.drive == "kinematic"
+        same = [dataclasses.replace(r.spec, drive="dynamic") for r in kin.planned_runs()]
+        assert same == [r.spec for r in dyn.planned_runs()]
+        assert dyn.claims == kin.claims
