@@ -35,6 +35,7 @@ from antnav.runs.claims import (
 )
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.cycles import find_cycle
+from antnav.runs.drive_figure import write_drives_figure
 from antnav.runs.paper_claims import LEVEL_OFF_ITERATION
 from antnav.runs.results import atomic_write_text
 
@@ -417,9 +418,12 @@ CSV_HEADER = (
 )
 
 
-def write_physics(suites: list[SuiteData], out_dir: Path) -> list[Path]:
-    """Write physics.md and physics.csv into ``out_dir``; returns their paths."""
-    text, rows = physics_markdown(conditions(suites))
+def write_physics(suites: list[SuiteData], out_dir: Path, figure: bool = True) -> list[Path]:
+    """Write physics.md and physics.csv into ``out_dir`` and, when both drives are among the
+    suites, drives_trajectory.png (one run under both, antnav.runs.drive_figure); returns
+    the paths written."""
+    grouped = conditions(suites)
+    text, rows = physics_markdown(grouped)
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(CSV_HEADER)
@@ -428,4 +432,11 @@ def write_physics(suites: list[SuiteData], out_dir: Path) -> list[Path]:
     md, table = Path(out_dir) / PHYSICS_MD, Path(out_dir) / PHYSICS_CSV
     atomic_write_text(md, text)
     atomic_write_text(table, buffer.getvalue())
-    return [md, table]
+    written = [md, table]
+    for condition, group in grouped.items():
+        # the dynamic drive with no other change, and its kinematic baseline: one run overlaid
+        base = condition.baseline
+        if figure and condition.drive == "dynamic" and not condition.changes and base in grouped:
+            written += write_drives_figure(grouped[base], group, out_dir)
+            break
+    return written

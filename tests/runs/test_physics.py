@@ -101,7 +101,7 @@ def test_unpaired_runs_are_not_tested():
 def test_physics_files_have_one_row_per_condition_and_the_cells(tmp_path):
     kin = suite_of(c3_runs(6, 2), "k")
     dyn = suite_of(c3_runs(2, 6), "d", drive="dynamic")
-    md, table = physics.write_physics([kin, dyn], tmp_path)
+    md, table = physics.write_physics([kin, dyn], tmp_path, figure=False)
     text = md.read_text()
     lines = [line for line in text.splitlines() if line.startswith("| kinematic")]
     assert len(lines) == 1 and "C3 collisions S1/S2" in text
@@ -156,3 +156,57 @@ def test_dynamic_suites_are_the_kinematic_ones_on_wheels():
         same = [dataclasses.replace(r.spec, drive="dynamic") for r in kin.planned_runs()]
         assert same == [r.spec for r in dyn.planned_runs()]
         assert dyn.claims == kin.claims
+
+
+# -- end to end: antnav report over saved suites of both drives ---------------------------
+
+
+def write_drive_suite(out, drive, poses_of, runs=8, iterations=1200, collisions=(10, 100)):
+    """A System 0 suite (claim C1) of ``drive`` whose run i has poses_of(i) and collisions."""
+    from antnav.runs.layout import run_dir_of
+    from antnav.runs.results import write_run
+    from antnav.runs.spec import RunResult, RunSpec, count_events
+
+    from .synthetic import events_at, suite_json, write_suite
+
+    suite = suite_json(f"c_{drive}", "empty", ["system0"], runs, iterations, claims=["C1"])
+    suite["drive"] = drive
+    write_suite(out, suite, {})
+    for i in range(runs):
+        events = events_at(collisions=collisions)
+        spec = RunSpec("empty", "system0", drive, suite["seeds"][i], i % 3, iterations)
+        result = RunResult(spec, events, poses_of(i), count_events(events), 0.5, {}, 1)
+        write_run(run_dir_of(out, "empty", "system0", i), result, extra={"run_index": i})
+    return out
+
+
+def test_report_over_both_drives_writes_the_table_and_the_overlay(tmp_path):
+    from matplotlib.image import imread
+
+    from antnav.runs.report import report_many
+
+    from .synthetic import circle_poses, line_poses
+
+    kin = write_drive_suite(tmp_path / "kin", "kinematic", lambda i: circle_poses(1200, 40))
+    dyn = write_drive_suite(tmp_path / "dyn", "dynamic", lambda i: line_poses(1200))
+    [first, _] = report_many([kin, dyn], out=tmp_path / "out")
+    names = sorted(p.name for p in first.claims)
+    assert names == [
+        "claims.csv",
+        "claims.md",
+        "drives_trajectory.png",
+        "physics.csv",
+        "physics.md",
+    ]
+    text = (tmp_path / "out" / "physics.md").read_text()
+    # kinematic: all 8 runs cycle (circles, no contact in the last 1000 iterations); dynamic:
+    # none (a line); 8 discordant pairs: exact McNemar p = 2 / 2^8
+    assert (
+        "| dynamic | kinematic | C1 cycle (S0) | 8 | 0 | 1 | exact McNemar | 0.00781 | differs |"
+        in text
+    )
+    image = imread(tmp_path / "out" / "drives_trajectory.png")
+    assert image.shape[0] > 500 and image.shape[1] > 500
+    # one suite alone: no physics table
+    [alone] = report_many([kin], out=tmp_path / "alone")
+    assert sorted(p.name for p in alone.claims) == ["claims.csv", "claims.md"]
