@@ -455,3 +455,41 @@ def test_report_exit_codes(tmp_path, capsys):
     (folder / "suite.json").write_text("{")
     assert main(["report", str(folder)]) == 2
     assert f"{folder / 'suite.json'}: cannot read" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("setting", "problem"),
+    [
+        ("dead_sensor=99", "--world-set dead_sensor: world config: dead_sensor must be an integer"),
+        ("colour_misread=2", "--world-set colour_misread: world config: colour_misread must be"),
+        ("robot_mass=0", "--world-set robot_mass: world config: robot_mass must be a number"),
+    ],
+)
+def test_bad_physics_condition_exits_2_naming_the_key(tmp_path, capsys, setting, problem):
+    out = tmp_path / "x"
+    args = ["run", "--iterations", "5", "--seed", "1", "--world-set", setting, "--out", str(out)]
+    assert main(args) == 2
+    assert problem in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_bad_physics_condition_in_a_suite_exits_2(tmp_path, capsys):
+    suite = tmp_path / "bad.toml"
+    suite.write_text(
+        'name = "bad"\nworld = "empty"\nsystems = ["system0"]\nruns = 1\niterations = 10\n'
+        "[world_config]\nwheel_noise = 0.9\n"
+    )
+    out = tmp_path / "out"
+    assert main(["suite", str(suite), "--out", str(out)]) == 2
+    assert "world_config.wheel_noise: world config: wheel_noise must be" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_run_records_the_noise_seed_it_used(tmp_path):
+    from antnav.world.conditions import run_noise_seed
+
+    out = tmp_path / "noisy"
+    args = ["run", "--iterations", "5", "--seed", "4", "--out", str(out)]
+    assert main([*args, "--world-set", "proximity_noise=0.1"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["noise_seed_used"] == run_noise_seed(0, 4) != 0
