@@ -135,8 +135,8 @@ def test_a_failing_run_ends_alone(batch, monkeypatch):
                 raise RuntimeError("motor on fire")
             super().act(delta)
 
-    def build(world_spec, drive, start, config):
-        sim = Failing(world_spec, drive=drive, start=start, config=config)
+    def build(world_spec, drive, start, config, seed=None):
+        sim = Failing(world_spec, drive=drive, start=start, config=config, seed=seed)
         sim._failing = start == 1
         return sim
 

@@ -149,8 +149,9 @@ def test_failing_runs_are_reported_and_the_others_go_on(tmp_path, monkeypatch):
                 raise RuntimeError("wheel fell off")
             super().act(delta)
 
-    def build(world_spec, drive, start, config):
-        return (Broken if start == 1 else real)(world_spec, drive=drive, start=start, config=config)
+    def build(world_spec, drive, start, config, seed=None):
+        cls = Broken if start == 1 else real
+        return cls(world_spec, drive=drive, start=start, config=config, seed=seed)
 
     monkeypatch.setattr(antnav.world, "Simulation", build)
     out = tmp_path / "out"
