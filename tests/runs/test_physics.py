@@ -122,7 +122,7 @@ def test_cell_text_gives_verdict_statistic_interval_and_n():
 
 # -- the study's suite files -------------------------------------------------------------
 
-PLANNED_RATE = {"kinematic": 20000.0, "dynamic": 2800.0, "dynamic_half": 2200.0}
+PLANNED_RATE = {"kinematic": 20000.0, "dynamic": 2800.0, "dynamic_half": 2000.0}
 
 
 def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
