@@ -103,11 +103,17 @@ def condition_of(suite: SuiteData) -> Condition:
 
 
 def conditions(suites: list[SuiteData]) -> dict[Condition, list[SuiteData]]:
-    """The suites grouped by condition, in order of first appearance."""
+    """The suites grouped by condition: unchanged kinematic, unchanged dynamic, then the
+    other conditions by label."""
     grouped: dict[Condition, list[SuiteData]] = {}
     for suite in suites:
         grouped.setdefault(condition_of(suite), []).append(suite)
-    return grouped
+
+    def order(c: Condition):
+        # the references first: kinematic, then dynamic, then the conditions by label
+        return (bool(c.changes), c.drive != "kinematic", c.other, c.label)
+
+    return {c: grouped[c] for c in sorted(grouped, key=order)}
 
 
 def wants_physics_table(suites: list[SuiteData]) -> bool:

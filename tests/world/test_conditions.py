@@ -277,7 +277,8 @@ CONDITIONS = [  # the strong strengths of tasks/physics/
     {"proximity_noise": 0.15},
     {"colour_misread": 0.2},
     {"wheel_friction": 0.15},
-    {"robot_mass": 1.6},
+    {"robot_mass": 0.8},
+    {"robot_mass": 1.6},  # pinned at its first wall (MODEL R26), still healthy
     {"wheel_noise": 0.15},
     {"dead_sensor": 33},
     {"physics_timestep": 0.0025},
