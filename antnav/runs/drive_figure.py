@@ -73,7 +73,7 @@ def drives_figure(
 ) -> Path:
     """Write the overlay of one run (same seed and start) under both drives as a PNG."""
     shown = min(iterations, kin.iterations, dyn.iterations)
-    fig = Figure(figsize=(6.4, 6.4))
+    fig = Figure(figsize=(8.4, 6.4), layout="constrained")
     ax = fig.add_subplot()
     if world:
         draw_world(ax, world)
@@ -95,7 +95,7 @@ def drives_figure(
         "kinematic vs dynamic",
         fontsize=9,
     )
-    ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7)  # off the walls
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=120)
     atomic_write_bytes(Path(path), buffer.getvalue())

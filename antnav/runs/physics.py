@@ -43,6 +43,9 @@ PHYSICS_MD, PHYSICS_CSV = "physics.md", "physics.csv"
 NAN = math.nan
 #: Verdicts of the paired comparison with the baseline.
 AGREES, DIFFERS, UNTESTED = "agrees", "differs", "not tested"
+#: Fewer pairs than this cannot differ: the smallest two-sided p of the exact McNemar and
+#: signed-rank tests on n pairs is 2 / 2^n, which is ≥ ALPHA = 0.01 up to n = 7.
+MIN_PAIRS = 8
 
 
 @dataclass(frozen=True)
@@ -305,9 +308,10 @@ def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
             if not (_measures(group, column) and _measures(grouped[base], column)):
                 continue
             n, stat_a, stat_b, test, p = compare(group, grouped[base], column)
-            if n < 2 or not math.isfinite(p):
-                # identical paired values (p undefined) agree; too few pairs say nothing
-                verdict = UNTESTED if n < 2 else AGREES
+            if n < MIN_PAIRS:
+                verdict = UNTESTED
+            elif not math.isfinite(p):
+                verdict = AGREES  # every pair equal: no test applies, and none is needed
             else:
                 verdict = DIFFERS if p < verdicts.ALPHA else AGREES
             out.append(

@@ -210,3 +210,11 @@ def test_report_over_both_drives_writes_the_table_and_the_overlay(tmp_path):
     # one suite alone: no physics table
     [alone] = report_many([kin], out=tmp_path / "alone")
     assert sorted(p.name for p in alone.claims) == ["claims.csv", "claims.md"]
+
+
+def test_fewer_than_eight_pairs_are_not_tested_even_when_every_pair_differs():
+    kin = suite_of(c3_runs(6, 2, seeds=range(1, 8)), "k")
+    dyn = suite_of(c3_runs(2, 6, seeds=range(1, 8)), "d", drive="dynamic")
+    [c] = [c for c in physics.comparisons(physics.conditions([kin, dyn])) if "coll" in c.column]
+    # 7 pairs all one way: p = 2 / 2^7 = 0.0156, which can never be < 0.01
+    assert c.n == 7 and c.p == pytest.approx(2 / 2**7) and c.verdict == physics.UNTESTED
