@@ -311,8 +311,8 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(
         antnav.world,
         "Simulation",
-        lambda spec, drive, start, config: (Broken if start == 0 else real)(
-            spec, drive=drive, start=start, config=config
+        lambda spec, drive, start, config, seed=None: (Broken if start == 0 else real)(
+            spec, drive=drive, start=start, config=config, seed=seed
         ),
     )
     path = tmp_path / "s.toml"
