@@ -15,3 +15,11 @@ class WorldParamError(WorldError):
         self.key = key
         self.problem = problem
         super().__init__(f"{key}: {problem}")
+
+
+class WorldConfigError(ValueError):
+    """A world config value or key is invalid; ``key`` names the field (MODEL §10)."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(message)
