@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, calibrate, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view.
 
 Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world);
 130 interrupted.
@@ -351,6 +351,39 @@ def cmd_calibrate(args) -> int:
     return EXIT_OK if outcome.best is not None or outcome.trials_done == 0 else EXIT_FAILED
 
 
+def cmd_sensitivity(args) -> int:
+    from antnav.studies import StudyError
+    from antnav.studies.engine import StudyStateError
+    from antnav.studies.sensitivity import run_sensitivity
+    from antnav.studies.sensitivity_file import load_sensitivity
+
+    try:
+        study = load_sensitivity(args.file)  # StudyError -> exit 2 before anything is written
+    except StudyError as error:
+        raise UsageError(str(error)) from None
+    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    try:
+        outcome = run_sensitivity(
+            study,
+            out_dir,
+            resume=args.resume,
+            backend=args.backend,
+            workers=args.workers,
+            address=args.address,
+            show_progress=None if not args.no_progress else False,
+        )
+    except StudyStateError as error:
+        raise UsageError(str(error)) from None
+    total = len(outcome.design.units)
+    print(
+        f"sensitivity {study.name}: {len(outcome.records)}/{total} samples "
+        f"({outcome.evaluated_here} this session, {len(outcome.failed)} failed), runs computed "
+        f"{outcome.runs_computed}, reused {outcome.runs_reused}; {outcome.wall_seconds:.1f} s"
+    )
+    print(f"  report: {out_dir / 'sensitivity.md'}")
+    return EXIT_OK if len(outcome.failed) < total else EXIT_FAILED
+
+
 _positive = whole_number(1)
 _non_negative = whole_number(0)
 
@@ -608,6 +641,43 @@ def build_parser() -> argparse.ArgumentParser:
     )
     cal.add_argument("--no-progress", action="store_true", help="no progress bar")
     cal.set_defaults(func=cmd_calibrate)
+
+    sen = commands.add_parser(
+        "sensitivity",
+        help="global sensitivity of the claims to the constants (SALib: Morris, Sobol)",
+        description=(
+            "Run or continue a sensitivity study: a SALib design (Morris elementary effects, "
+            "or Sobol indices) over the constants' ranges, every sample a set of suites run "
+            "through the usual backends and run cache. Writes samples/, runs/, "
+            "sensitivity.md, sensitivity.csv, ranking.json and figures/ in --out. A bad "
+            "study file exits 2 before anything is written. See docs/STUDIES.md."
+        ),
+    )
+    sen.add_argument("file", metavar="STUDY.toml", help="the sensitivity study file")
+    sen.add_argument(
+        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    sen.add_argument(
+        "--backend",
+        default="local",
+        choices=("local", "ray"),
+        help="local processes (default) or Ray (pip install 'antnav[ray]')",
+    )
+    sen.add_argument(
+        "--address", default=None, metavar="ADDR", help="join this Ray cluster (with --backend ray)"
+    )
+    sen.add_argument(
+        "--workers",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="worker processes (default: the number of cores)",
+    )
+    sen.add_argument(
+        "--out", default=None, metavar="DIR", help="the study folder (default logs/STUDY_NAME)"
+    )
+    sen.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sen.set_defaults(func=cmd_sensitivity)
 
     add_view_command(commands)
     return parser

@@ -201,13 +201,23 @@ class Engine:
     # --- one trial's suites ----------------------------------------------------------------
 
     def evaluate(
-        self, points: list[dict], stage_index: int = 0, folder: str = "samples"
+        self,
+        points: list[dict],
+        stage_index: int = 0,
+        folder: str = "samples",
+        numbers: list[int] | None = None,
     ) -> list[TrialEvaluation]:
         """Evaluate value sets (parameter label -> value) outside any Optuna study, all
         together over the workers, with the run cache; no pruning. Results go to
-        ``folder/<stage>/NNNN/`` in the study folder (point NNNN of ``points``). For engines
-        that choose their own points (the sensitivity study of issue 10)."""
-        works = [self._work(stage_index, k, p, folder) for k, p in enumerate(points)]
+        ``folder/<stage>/NNNN/`` in the study folder (NNNN: the point's entry of ``numbers``,
+        default its index in ``points``). For engines that choose their own points (the
+        sensitivity study of issue 10, which evaluates its design a chunk at a time)."""
+        numbers = list(range(len(points))) if numbers is None else list(numbers)
+        if len(numbers) != len(points):
+            raise ValueError(f"numbers: {len(numbers)} given for {len(points)} points")
+        works = [
+            self._work(stage_index, k, p, folder) for k, p in zip(numbers, points, strict=True)
+        ]
         self._evaluate(works, stage_index, None)
         return works
 

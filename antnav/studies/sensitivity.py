@@ -1,0 +1,255 @@
+"""``antnav sensitivity``: global sensitivity of the claims to the paper's constants (issue 10).
+
+The paper says its constants "can vary over a wide range without degrading the system
+performance" (MODEL §10) and shows nothing. A sensitivity study varies the constants
+(:mod:`~antnav.studies.sensitivity_space`) over a SALib design
+(:mod:`~antnav.studies.sensitivity_design`), evaluates every sample's suites on the study
+engine (:class:`~antnav.studies.engine.Engine`: the same suites, run cache, backends), reads
+its metrics (:mod:`~antnav.studies.sensitivity_metrics`), and writes the indices and claim
+verdicts (:mod:`~antnav.studies.sensitivity_analysis`, :mod:`~antnav.studies.
+sensitivity_outputs`).
+
+Resume: samples are evaluated ``chunk`` at a time; each sample's values, metrics or error
+go to ``samples/sample/NNNN/sample.json``, written atomically once its chunk is done, and
+every run is in the run cache as soon as its batch ends. After a kill (even -9), ``--resume``
+reads back the samples already written and the runs already cached, and evaluates the rest:
+nothing is lost, and the analysis is that of an uninterrupted study.
+
+A sample that fails (its values make a config invalid, a run fails, a metric cannot be
+read) is recorded with its error, reported in sensitivity.md and left out of the analysis
+together with its whole group (a Morris trajectory, a Sobol block), never silently.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from antnav.runs import backends
+from antnav.runs.results import atomic_write_text
+from antnav.runs.suite import SuiteError, suite_from_data
+from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds
+from antnav.studies.objective import TrialResults
+from antnav.studies.sensitivity_design import Design, make_design
+from antnav.studies.sensitivity_file import SensitivityStudy
+
+STATE_JSON = "sensitivity.json"  # what must not change for --resume
+STUDY_TOML = "study.toml"
+SESSIONS = "sessions.jsonl"
+SAMPLES = "samples"
+SAMPLE_JSON = "sample.json"
+#: robot-iterations per CPU-second measured on this machine (docs/STUDIES.md, 2026-12-16).
+MEASURED_RATE = 18_800.0
+
+
+@dataclass
+class SensitivityOutcome:
+    """What a session of a sensitivity study did, and every sample's record."""
+
+    out_dir: Path
+    design: Design
+    records: dict[int, dict] = field(default_factory=dict)  # row -> sample.json
+    evaluated_here: int = 0
+    runs_computed: int = 0
+    runs_reused: int = 0
+    runs_failed: int = 0
+    robot_iterations: int = 0
+    cpu_seconds: float = 0.0
+    wall_seconds: float = 0.0
+
+    @property
+    def failed(self) -> set[int]:
+        return {r for r, rec in self.records.items() if rec.get("error") is not None}
+
+
+def sample_dir(out_dir: Path, row: int) -> Path:
+    return Path(out_dir) / SAMPLES / "sample" / f"{row:04d}"
+
+
+def planned_iterations(study: SensitivityStudy) -> int:
+    """Robot-iterations of one sample: Σ over suites of worlds × systems × runs × iterations."""
+    total = 0
+    for name, template in study.engine_study.suites.items():
+        runs, iterations, _seed = study.stage.size(name)
+        worlds = template.get("world", [])
+        count = len(worlds) if isinstance(worlds, list) else 1
+        total += count * len(template.get("systems", [])) * runs * iterations
+    return total
+
+
+def _prepare(study: SensitivityStudy, out_dir: Path, resume: bool) -> None:
+    state = {"name": study.name, "study": study.comparable}
+    path = out_dir / STATE_JSON
+    if path.exists():
+        if not resume:
+            raise StudyStateError(
+                f"{out_dir}: already holds a sensitivity study; pass --resume to continue it, "
+                "or choose another --out"
+            )
+        try:
+            stored = json.loads(path.read_text())
+        except ValueError as error:
+            raise StudyStateError(f"{path}: unreadable: {error}") from None
+        if stored != state:
+            raise StudyStateError(
+                f"{out_dir}: holds a different sensitivity study (its file or base changed); "
+                "resume needs the same study file"
+            )
+    elif any(out_dir.glob("*")) if out_dir.exists() else False:
+        raise StudyStateError(f"{out_dir}: not empty and not a sensitivity study folder")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out_dir / STUDY_TOML, study.path.read_text())
+    atomic_write_text(path, json.dumps(state, indent=2, sort_keys=True) + "\n")
+
+
+def _read_records(out_dir: Path, study: SensitivityStudy, design: Design) -> dict[int, dict]:
+    """The samples already evaluated (their sample.json), checked against the design."""
+    records = {}
+    for row in range(len(design.units)):
+        path = sample_dir(out_dir, row) / SAMPLE_JSON
+        if not path.exists():
+            continue
+        record = json.loads(path.read_text())
+        if record.get("values") != json.loads(json.dumps(study.values(design.units[row]))):
+            raise StudyStateError(f"{path}: holds other values than the design's sample {row}")
+        records[row] = record
+    return records
+
+
+def _invalid(study: SensitivityStudy, values: dict) -> str | None:
+    """Why a sample's values make a suite invalid (a BrainConfig bound), or None."""
+    for name, data in study.engine_study.suite_data(study.stage, values).items():
+        try:
+            suite_from_data(data, study.path, check_worlds=False, check_brain=True)
+        except SuiteError as error:
+            return f"invalid config in suite {name!r}: {error.key}: {error.problem}"
+    return None
+
+
+def _metrics(study: SensitivityStudy, work) -> dict[str, float]:
+    results = TrialResults({n: (work.suites[n], work.trial_dir / n) for n in work.suites})
+    return {name: metric.value(results) for name, metric in study.metrics.items()}
+
+
+def run_sensitivity(
+    study: SensitivityStudy,
+    out_dir: Path,
+    resume: bool = False,
+    backend: str = "local",
+    workers: int | None = None,
+    address: str | None = None,
+    show_progress: bool | None = None,
+    write_outputs: bool = True,
+    max_samples: int | None = None,
+) -> SensitivityOutcome:
+    """Run (or continue) ``study`` in ``out_dir`` and write its outputs.
+
+    max_samples: evaluate at most this many new samples in this session (tests; the
+    study can be resumed)."""
+    backends.check_backend(backend)
+    out_dir = Path(out_dir)
+    _prepare(study, out_dir, resume)
+    design = make_design(study.method, [c.name for c in study.constants], study.seed)
+    outcome = SensitivityOutcome(out_dir, design)
+    outcome.records = _read_records(out_dir, study, design)
+    engine = Engine(
+        study.engine_study,
+        out_dir,
+        backend=backend,
+        workers=workers,
+        address=address,
+        show_progress=False,
+    )
+    todo = [r for r in range(len(design.units)) if r not in outcome.records]
+    if max_samples is not None:
+        todo = todo[:max_samples]
+    started, cpu_started = time.monotonic(), _cpu_seconds()
+    session = time.strftime("%Y%m%dT%H%M%S")
+    from tqdm import tqdm
+
+    show = sys.stderr.isatty() if show_progress is None else show_progress
+    bar = tqdm(
+        total=len(design.units),
+        initial=len(outcome.records),
+        desc=study.name,
+        unit="sample",
+        disable=not show,
+        file=sys.stderr,
+    )
+    try:
+        with engine.pool:
+            for start in range(0, len(todo), study.chunk):
+                chunk = todo[start : start + study.chunk]
+                runnable = []
+                for row in chunk:
+                    values = study.values(design.units[row])
+                    problem = _invalid(study, values)
+                    record = {"row": row, "units": design.units[row].tolist(), "values": values}
+                    if problem is not None:
+                        _save(out_dir, {**record, "metrics": {}, "error": problem}, outcome)
+                    else:
+                        runnable.append((row, values, record))
+                works = engine.evaluate(
+                    [v for _r, v, _rec in runnable], numbers=[r for r, _v, _rec in runnable]
+                )
+                for (_row, _values, record), work in zip(runnable, works, strict=True):
+                    error, metrics = work.error, {}
+                    if error is None:
+                        try:
+                            metrics = _metrics(study, work)
+                        except (ValueError, KeyError, OSError) as problem:
+                            error = f"metric: {problem}"
+                    _save(out_dir, {**record, "metrics": metrics, "error": error}, outcome)
+                bar.update(len(chunk))
+    finally:
+        bar.close()
+        counts = engine.cache.counts
+        outcome.runs_computed = counts.computed
+        outcome.runs_reused = counts.reused
+        outcome.runs_failed = counts.failed
+        outcome.robot_iterations = counts.robot_iterations
+        outcome.wall_seconds = time.monotonic() - started
+        outcome.cpu_seconds = _cpu_seconds() - cpu_started
+        _log_session(out_dir, session, backend, engine.workers, outcome)
+    if write_outputs:
+        from antnav.studies.sensitivity_outputs import write_outputs as write
+
+        write(study, outcome)
+    return outcome
+
+
+def _save(out_dir: Path, record: dict, outcome: SensitivityOutcome) -> None:
+    row = record["row"]
+    path = sample_dir(out_dir, row) / SAMPLE_JSON
+    atomic_write_text(path, json.dumps(record, indent=1, sort_keys=True) + "\n")
+    outcome.records[row] = record
+    outcome.evaluated_here += 1
+
+
+def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
+    record = {
+        "session": session,
+        "backend": backend,
+        "workers": workers,
+        "samples_evaluated": outcome.evaluated_here,
+        "wall_seconds": round(outcome.wall_seconds, 3),
+        "cpu_seconds": round(outcome.cpu_seconds, 3),
+        "runs_computed": outcome.runs_computed,
+        "runs_reused": outcome.runs_reused,
+        "runs_failed": outcome.runs_failed,
+        "robot_iterations": outcome.robot_iterations,
+    }
+    path = out_dir / SESSIONS
+    previous = path.read_text() if path.exists() else ""
+    atomic_write_text(path, previous + json.dumps(record) + "\n")
+
+
+def sessions(out_dir: Path) -> list[dict]:
+    """Every session's record (sessions.jsonl)."""
+    path = Path(out_dir) / SESSIONS
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]

@@ -1,0 +1,75 @@
+"""The design of a sensitivity study (SALib): which samples, in which groups (issue 10).
+
+The design lives in unit coordinates (each constant's range mapped to [0, 1];
+:meth:`~antnav.studies.sensitivity_space.Constant.value` maps back, log or linear), so the
+Morris elementary effects are in the metric's units per the whole range of a constant.
+
+- Morris (Morris 1991; SALib ``sample.morris``): r trajectories of k + 1 samples on a grid
+  of p levels; consecutive samples of a trajectory differ in one constant.
+- Sobol (Saltelli 2010; SALib ``sample.sobol``, first and total order): N blocks of k + 2
+  samples A, AB_1 .. AB_k, B; AB_i is A with constant i taken from B.
+
+A *group* (trajectory, block) is the unit SALib's analysis needs whole: a group with a failed
+sample is dropped from the analysis, and said so. A *step* is a pair of samples that differ
+in one constant only (consecutive samples of a trajectory; A and AB_i of a block): the claim
+verdicts are compared along steps.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Design:
+    """units: (n, k) samples in [0, 1]; groups: the rows of each group; steps: (constant
+    index, row a, row b) pairs differing in that constant only."""
+
+    method: str
+    units: np.ndarray
+    groups: tuple[tuple[int, ...], ...]
+    steps: tuple[tuple[int, int, int], ...]
+
+    def group_of(self, row: int) -> int:
+        """The group holding ``row``."""
+        size = len(self.groups[0])
+        return row // size
+
+
+def problem(names) -> dict:
+    """SALib's problem dict over the unit cube."""
+    return {"num_vars": len(names), "names": list(names), "bounds": [[0.0, 1.0]] * len(names)}
+
+
+def make_design(method, names, seed: int) -> Design:
+    """The samples of ``method`` (a :class:`~antnav.studies.sensitivity_file.Method`) over
+    the constants ``names``, reproducible from ``seed``."""
+    k = len(names)
+    if method.name == "morris":
+        from SALib.sample import morris
+
+        units = morris.sample(
+            problem(names), method.trajectories, num_levels=method.levels, seed=seed
+        )
+        size = k + 1
+    else:
+        from SALib.sample import sobol
+
+        units = sobol.sample(problem(names), method.samples, calc_second_order=False, seed=seed)
+        size = k + 2
+    units = np.asarray(units, dtype=np.float64)
+    groups = tuple(tuple(range(g, g + size)) for g in range(0, len(units), size))
+    steps = []
+    for group in groups:
+        if method.name == "morris":
+            pairs = list(itertools.pairwise(group))
+        else:
+            pairs = [(group[0], group[1 + i]) for i in range(k)]
+        for a, b in pairs:
+            changed = np.flatnonzero(units[a] != units[b])
+            if len(changed) == 1:  # a step of Sobol's may change nothing (equal columns)
+                steps.append((int(changed[0]), a, b))
+    return Design(method.name, units, groups, tuple(steps))

@@ -1,0 +1,461 @@
+"""Sensitivity study files (``tasks/studies/sensitivity_*.toml``), validated once (issue 10).
+
+Every problem is one :class:`~antnav.studies.study_file.StudyError` naming the file and the
+key, before anything runs or is written. Keys::
+
+    name = "sensitivity_p"           # optional, default: the file's stem
+    description = "..."
+    seed = 1                         # the design's seed (SALib)
+    base = "defaults"                # or a calibration's best.toml (path beside this file):
+                                     # the constants' base values, its other values fixed
+    batch_size = 16                  # runs per lockstep batch
+    chunk = 8                        # samples evaluated together (and saved) at a time
+
+    [method]
+    name = "morris"                  # Morris elementary effects (default) or "sobol"
+    trajectories = 10                # Morris: r trajectories of k + 1 samples
+    levels = 4                       # Morris: grid levels p
+    samples = 64                     # Sobol: N base samples (N × (k + 2) evaluations)
+
+    [constants]
+    set = "P"                        # every P constant of MODEL §8 (sensitivity_space), or
+                                     # "none": only the [constants.<field>] tables
+    factors = [0.5, 2.0]             # range = base × factors, clipped to the field's bounds
+    log = true                       # scale of the default ranges
+    exclude = ["n_neurons"]          # leave these out
+    only = ["phi", "theta"]          # keep only these (e.g. a second stage)
+    top_of = "../../logs/sens_p"     # or: the `top` most influential of a finished study
+    top = 5
+    [constants.lambda_max]           # any BrainConfig number field: its own range
+    low = 4600.0
+    high = 16000.0
+    log = true
+
+    [suites.table1]                  # a sample's suites: suite-file keys but runs and
+    world = "empty"                  # iterations (set by [size]), name, seeds, record
+    systems = ["system1", "system2"]
+
+    [size]                           # every sample's runs
+    runs = 3
+    iterations = 80000
+    seed = 1001                      # common random numbers: run i has seed + i everywhere
+    [size.suites.cycles]             # optional, per suite: runs, iterations, seed
+    runs = 10
+    iterations = 3000
+
+    [metrics.t1_collisions_s1_minus_s2]   # antnav.studies.sensitivity_metrics
+    kind = "difference"
+    suite = "table1"
+    systems = ["system1", "system2"]
+    metric = "collisions"
+    paper_iterations = 150000
+
+    [claims.table1_direction]        # a claim verdict per sample: a rule on one metric
+    metric = "t1_collisions_s1_minus_s2"
+    holds = "< 0"
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from antnav.brain.config import BrainConfig
+from antnav.runs.suite import SuiteError
+from antnav.studies.objective import Objective
+from antnav.studies.sensitivity_metrics import ClaimRule, Metric, parse_claim, parse_metric
+from antnav.studies.sensitivity_space import (
+    P_CONSTANTS,
+    Constant,
+    base_values,
+    default_range,
+    field_bounds,
+    field_kind,
+)
+from antnav.studies.space import Parameter
+from antnav.studies.study_file import Search, Study, StudyError, _is_type, _typed_table
+from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
+
+METHODS = ("morris", "sobol")
+RANKING_JSON = "ranking.json"  # a finished study's constants, most influential first
+
+_TOP_KEYS = {
+    "name": str,
+    "description": str,
+    "seed": int,
+    "base": str,
+    "batch_size": int,
+    "chunk": int,
+    "method": dict,
+    "constants": dict,
+    "suites": dict,
+    "size": dict,
+    "metrics": dict,
+    "claims": dict,
+}
+_REQUIRED = ("suites", "size", "metrics")
+_METHOD_KEYS = {"name": str, "trajectories": int, "levels": int, "samples": int}
+_CONSTANTS_KEYS = {
+    "set": str,
+    "factors": list,
+    "log": bool,
+    "exclude": list,
+    "only": list,
+    "top_of": str,
+    "top": int,
+}
+_CONSTANT_KEYS = {"low": (int, float), "high": (int, float), "log": bool}
+_SIZE_KEYS = {"runs": int, "iterations": int, "seed": int, "suites": dict}
+_SIZE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
+
+
+@dataclass(frozen=True)
+class Method:
+    """The design and analysis: Morris (r trajectories, p levels) or Sobol (N samples)."""
+
+    name: str = "morris"
+    trajectories: int = 10
+    levels: int = 4
+    samples: int = 64
+
+
+@dataclass(frozen=True)
+class SensitivityStudy:
+    """A validated sensitivity study file (see the module docstring)."""
+
+    path: Path
+    name: str
+    description: str
+    seed: int
+    method: Method
+    constants: tuple[Constant, ...]
+    metrics: dict[str, Metric]
+    claims: dict[str, ClaimRule]
+    engine_study: Study  # the study engine's view: one stage, the constants as parameters
+    base_source: str  # "defaults" or the best.toml's path
+    chunk: int
+    data: dict
+    comparable: dict  # what must not change for --resume
+
+    @property
+    def stage(self) -> Stage:
+        return self.engine_study.stages[0]
+
+    def values(self, units) -> dict:
+        """constant -> value of one design row (unit coordinates in [0, 1])."""
+        return {c.name: c.value(u) for c, u in zip(self.constants, units, strict=True)}
+
+
+def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
+    """Read and validate a sensitivity study file; raises StudyError (file and key named).
+
+    check: also build the suites at the centre of the space (worlds loaded) and the brains
+    at each end of every range, so a value the model rejects fails here."""
+    path = Path(path)
+
+    def fail(key, problem):
+        raise StudyError(path, key, problem)
+
+    try:
+        data = tomllib.loads(path.read_text())
+    except OSError as error:
+        fail("(file)", f"cannot read: {error.strerror or error}")
+    except tomllib.TOMLDecodeError as error:
+        fail("(syntax)", f"not valid TOML: {error}")
+    for key, value in data.items():
+        if key not in _TOP_KEYS:
+            fail(key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
+        if not _is_type(value, _TOP_KEYS[key]):
+            fail(key, f"wrong type: {value!r}")
+    for key in _REQUIRED:
+        if key not in data:
+            fail(key, "missing (required)")
+    seed = data.get("seed", 1)
+    if seed < 0:
+        fail("seed", f"must be >= 0, got {seed}")
+    for key in ("batch_size", "chunk"):
+        if data.get(key, 1) <= 0:
+            fail(key, f"must be > 0, got {data[key]}")
+
+    method = _method(data.get("method", {}), fail)
+    base_source, best = _base(path, data.get("base", "defaults"), fail)
+
+    suites = {}
+    if not data["suites"]:
+        fail("suites", "names no suite")
+    for name, template in data["suites"].items():
+        if not isinstance(template, dict):
+            fail(f"suites.{name}", f"expected a table, got {template!r}")
+        for key in ENGINE_KEYS:
+            if key in template:
+                fail(f"suites.{name}.{key}", "set by the study ([size]), not here")
+        suites[name] = _with_base(dict(template), best)
+
+    bases = base_values(_best_overrides(best))
+    constants = _constants(path, data.get("constants", {}), bases, fail)
+    stage = _size(path, data["size"], suites, fail)
+
+    metrics = {}
+    if not data["metrics"]:
+        fail("metrics", "names no metric")
+    for name, table in data["metrics"].items():
+        metrics[name] = parse_metric(name, table, suites, fail)
+    claims = {
+        name: parse_claim(name, table, metrics, fail)
+        for name, table in data.get("claims", {}).items()
+    }
+
+    parameters = tuple(
+        Parameter(
+            label=c.name,
+            key=c.name,
+            target="overrides",
+            kind=c.kind,
+            low=c.low,
+            high=c.high,
+            log=c.log,
+        )
+        for c in constants
+    )
+    name = data.get("name", path.stem)
+    engine_study = Study(
+        path=path,
+        name=name,
+        description=data.get("description", ""),
+        seed=seed,
+        search=Search(batch_size=data.get("batch_size", 16)),
+        parameters=parameters,
+        suites=suites,
+        stages=(stage,),
+        objective=Objective(cells=()),  # the metrics are read by this engine, not scored
+        held_out=(),
+        data=data,
+    )
+    comparable = {
+        "file": {k: v for k, v in data.items() if k not in ("description", "chunk")},
+        "base": best,
+        "constants": [c.__dict__ for c in constants],
+    }
+    study = SensitivityStudy(
+        path=path,
+        name=name,
+        description=data.get("description", ""),
+        seed=seed,
+        method=method,
+        constants=constants,
+        metrics=metrics,
+        claims=claims,
+        engine_study=engine_study,
+        base_source=base_source,
+        chunk=data.get("chunk", 8),
+        data=data,
+        comparable=json.loads(json.dumps(comparable, default=str)),
+    )
+    _probe(study, check)
+    return study
+
+
+def _method(table: dict, fail) -> Method:
+    for key, value in table.items():
+        if key not in _METHOD_KEYS:
+            fail(f"method.{key}", f"unknown key (known: {', '.join(sorted(_METHOD_KEYS))})")
+        if not _is_type(value, _METHOD_KEYS[key]):
+            fail(f"method.{key}", f"wrong type: {value!r}")
+    method = Method(**table)
+    if method.name not in METHODS:
+        fail("method.name", f"unknown method {method.name!r}; one of {', '.join(METHODS)}")
+    if method.trajectories < 2:
+        fail(
+            "method.trajectories",
+            f"must be >= 2 (SALib's confidence intervals), got {method.trajectories}",
+        )
+    if method.levels < 2 or method.levels % 2:
+        fail("method.levels", f"must be an even number >= 2 (Morris), got {method.levels}")
+    if method.samples < 2:
+        fail("method.samples", f"must be >= 2, got {method.samples}")
+    if method.name == "sobol" and method.samples & (method.samples - 1):
+        fail("method.samples", f"Sobol's sequence needs a power of 2, got {method.samples}")
+    return method
+
+
+def _base(path: Path, base: str, fail) -> tuple[str, dict]:
+    """("defaults", {}) or (the best.toml's path, its tables)."""
+    if base == "defaults":
+        return base, {}
+    best_path = (path.parent / base).resolve()
+    try:
+        best = tomllib.loads(best_path.read_text())
+    except OSError as error:
+        fail("base", f"{base!r}: cannot read: {error.strerror or error} (or use 'defaults')")
+    except tomllib.TOMLDecodeError as error:
+        fail("base", f"{base!r}: not valid TOML: {error}")
+    for key, value in best.items():
+        if key not in ("overrides", "world_config", "world_params") or not isinstance(value, dict):
+            fail(
+                "base",
+                f"{base!r}: unexpected table {key!r} (a best.toml has overrides, "
+                "world_config, world_params)",
+            )
+    return str(best_path), best
+
+
+def _best_overrides(best: dict) -> dict:
+    """field -> value of the best.toml's overrides (the first system naming a field)."""
+    merged: dict = {}
+    for table in best.get("overrides", {}).values():
+        for key, value in table.items():
+            merged.setdefault(key, value)
+    return merged
+
+
+def _with_base(template: dict, best: dict) -> dict:
+    """The suite template with the best.toml's values fixed (the constants override them)."""
+    for system, table in best.get("overrides", {}).items():
+        if system in template.get("systems", []):
+            own = template.setdefault("overrides", {}).setdefault(system, {})
+            for key, value in table.items():
+                own.setdefault(key, value)
+    for key in ("world_config", "world_params"):
+        for field_name, value in best.get(key, {}).items():
+            template.setdefault(key, {}).setdefault(field_name, value)
+    return template
+
+
+def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ...]:
+    own = {k: v for k, v in table.items() if isinstance(v, dict)}
+    settings = {k: v for k, v in table.items() if not isinstance(v, dict)}
+    for key, value in settings.items():
+        if key not in _CONSTANTS_KEYS:
+            fail(
+                f"constants.{key}",
+                "unknown key (known: "
+                f"{', '.join(sorted(_CONSTANTS_KEYS))}, or a [constants.<field>] table)",
+            )
+        if not _is_type(value, _CONSTANTS_KEYS[key]):
+            fail(f"constants.{key}", f"wrong type: {value!r}")
+    which = settings.get("set", "P")
+    if which not in ("P", "none"):
+        fail("constants.set", f"{which!r}: 'P' (every P constant of MODEL §8) or 'none'")
+    factors = settings.get("factors", [0.5, 2.0])
+    if (
+        len(factors) != 2
+        or not all(_is_type(f, (int, float)) and math.isfinite(f) and f > 0 for f in factors)
+        or not factors[0] < factors[1]
+    ):
+        fail(
+            "constants.factors", f"expected [low factor, high factor], 0 < low < high: {factors!r}"
+        )
+    log = settings.get("log", True)
+    fields = {f for f in BrainConfig.__dataclass_fields__}
+    for key in ("exclude", "only"):
+        for name in settings.get(key, []):
+            if name not in fields:
+                fail(f"constants.{key}", f"{name!r} is not a BrainConfig field")
+    names = [n for n in P_CONSTANTS if which == "P"] + [n for n in own if n not in P_CONSTANTS]
+    names = [n for n in names if n not in settings.get("exclude", [])]
+    if "only" in settings:
+        names = [n for n in names if n in settings["only"]]
+    if "top_of" in settings or "top" in settings:
+        if "top_of" not in settings or "top" not in settings:
+            fail("constants.top_of", "top_of and top go together")
+        if settings["top"] <= 0:
+            fail("constants.top", f"must be > 0, got {settings['top']}")
+        ranking_path = (path.parent / settings["top_of"]) / RANKING_JSON
+        try:
+            ranking = json.loads(ranking_path.read_text())["constants"]
+        except (OSError, ValueError, KeyError) as error:
+            fail("constants.top_of", f"{ranking_path}: no finished study's ranking ({error})")
+        names = [n for n in ranking if n in names][: settings["top"]]
+    constants = []
+    for name in names:
+        where = f"constants.{name}"
+        if name not in fields:
+            fail(where, "not a BrainConfig field")
+        kind = field_kind(name)
+        if kind == "other":
+            fail(where, "a switch or reading, not a number: vary it in a calibration")
+        entry = own.get(name, {})
+        for key, value in entry.items():
+            if key not in _CONSTANT_KEYS:
+                fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(_CONSTANT_KEYS))})")
+            if not _is_type(value, _CONSTANT_KEYS[key]) or not math.isfinite(value):
+                fail(f"{where}.{key}", f"wrong type: {value!r}")
+        base = bases.get(name, getattr(BrainConfig(), name))
+        low, high, why = default_range(name, float(base), tuple(factors), bases)
+        low, high = entry.get("low", low), entry.get("high", high)
+        if "low" in entry or "high" in entry:
+            why = "set in the study file"
+        if not low < high:
+            fail(f"{where}.high", f"must be > low ({low}), got {high}")
+        lo, hi, lo_open = field_bounds(name)
+        if lo is not None and (low < lo or (lo_open and low <= lo)):
+            fail(f"{where}.low", f"{low} is outside the field's bounds (lo {lo})")
+        if hi is not None and high > hi:
+            fail(f"{where}.high", f"{high} is outside the field's bounds (hi {hi})")
+        scale = entry.get("log", log)
+        if scale and low <= 0:
+            fail(f"{where}.low", f"a log range needs low > 0, got {low}")
+        constants.append(Constant(name, low, high, base, scale, kind, why))
+    if not constants:
+        fail("constants", "names no constant")
+    return tuple(constants)
+
+
+def _size(path: Path, table: dict, suites: dict, fail) -> Stage:
+    _typed_table(path, "size", table, _SIZE_KEYS)
+    for key in ("runs", "iterations"):
+        if key not in table:
+            fail(f"size.{key}", "missing (required)")
+        if table[key] <= 0:
+            fail(f"size.{key}", f"must be > 0, got {table[key]}")
+    if table.get("seed", 0) < 0:
+        fail("size.seed", "must be >= 0")
+    own = {}
+    for suite, sizes in table.get("suites", {}).items():
+        if suite not in suites:
+            fail(f"size.suites.{suite}", "not a suite of the study")
+        if not isinstance(sizes, dict):
+            fail(f"size.suites.{suite}", "expected a table")
+        _typed_table(path, f"size.suites.{suite}", sizes, _SIZE_SUITE_KEYS)
+        for key, value in sizes.items():
+            if value < (0 if key == "seed" else 1):
+                fail(f"size.suites.{suite}.{key}", "out of range")
+        own[suite] = dict(sizes)
+    return Stage("sample", table["runs"], table["iterations"], seed=table.get("seed"), suites=own)
+
+
+def _probe(study: SensitivityStudy, check: bool) -> None:
+    """Build every suite at the centre of the space (worlds too, when ``check``), then the
+    brains with each constant at each end of its range, the others at the centre."""
+    engine = study.engine_study
+    centre = {c.name: c.centre() for c in study.constants}
+    trials = [(None, centre, check)]
+    for constant in study.constants:
+        for value in (constant.low, constant.high):
+            end = constant.value(0.0 if value == constant.low else 1.0)
+            trials.append((constant, {**centre, constant.name: end}, False))
+    for constant, values, worlds in trials:
+        for name, data in engine.suite_data(study.stage, values).items():
+            try:
+                if worlds:
+                    build_suite(data, study.path, check=True)
+                else:
+                    from antnav.runs.suite import suite_from_data
+
+                    suite_from_data(data, study.path, check_worlds=False, check_brain=check)
+            except SuiteError as error:
+                if constant is not None:
+                    raise StudyError(
+                        study.path,
+                        f"constants.{constant.name}",
+                        f"value {values[constant.name]!r} rejected in suite {name!r}: "
+                        f"{error.key}: {error.problem}",
+                    ) from None
+                if error.key in ("runs", "iterations", "seed"):
+                    raise StudyError(
+                        study.path, "size", f"suite {name!r}: {error.key}: {error.problem}"
+                    ) from None
+                raise StudyError(study.path, f"suites.{name}.{error.key}", error.problem) from None

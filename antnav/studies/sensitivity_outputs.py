@@ -1,0 +1,284 @@
+"""The outputs of a sensitivity study: sensitivity.md, sensitivity.csv, ranking.json and a
+figure per metric (issue 10; matplotlib's object-oriented API, no pyplot state)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from antnav.runs.results import atomic_write_bytes, atomic_write_text
+from antnav.studies import sensitivity_analysis as analysis
+from antnav.studies.sensitivity import MEASURED_RATE, planned_iterations, sessions
+from antnav.studies.sensitivity_file import RANKING_JSON
+
+MARKDOWN = "sensitivity.md"
+CSV = "sensitivity.csv"
+FIGURES = "figures"
+MORRIS_COLUMNS = ("mu_star", "mu_star_conf", "mu", "sigma")
+SOBOL_COLUMNS = ("S1", "S1_conf", "ST", "ST_conf")
+
+
+def analyse(study, outcome) -> dict:
+    """Everything the outputs show: indices per metric, ranking, verdicts per claim."""
+    design = outcome.design
+    names = [c.name for c in study.constants]
+    failed = outcome.failed
+    rows = range(len(design.units))
+    missing = {r for r in rows if r not in outcome.records}
+    groups = analysis.whole_groups(design, failed | missing)
+    tables = {}
+    for metric in study.metrics:
+        values = np.array(
+            [
+                outcome.records[r]["metrics"].get(metric, math.nan)
+                if r in outcome.records and outcome.records[r].get("error") is None
+                else math.nan
+                for r in rows
+            ]
+        )
+        tables[metric] = analysis.indices(
+            design, names, values, groups, study.method.levels, study.seed
+        )
+    verdicts = {}
+    for claim in study.claims.values():
+        held = {
+            r: claim.holds(outcome.records[r]["metrics"][claim.metric]) for g in groups for r in g
+        }
+        verdicts[claim.name] = (
+            analysis.verdicts(design, study.constants, claim, held, groups),
+            (sum(held.values()), len(held)),
+        )
+    return {
+        "groups": groups,
+        "missing": missing,
+        "tables": tables,
+        "ranking": analysis.ranking(tables, study.method.name, names),
+        "verdicts": verdicts,
+    }
+
+
+def write_outputs(study, outcome) -> dict:
+    """Write the outputs into the study folder; returns the analysis."""
+    out = Path(outcome.out_dir)
+    result = analyse(study, outcome)
+    atomic_write_text(out / CSV, _csv(study, result))
+    ranking = {
+        "method": study.method.name,
+        "complete": not result["missing"],
+        "constants": [n for n, _s in result["ranking"]],
+        "score": dict(result["ranking"]),
+    }
+    atomic_write_text(out / RANKING_JSON, json.dumps(ranking, indent=2) + "\n")
+    figures = {}
+    for metric, table in result["tables"].items():
+        if table:
+            path = out / FIGURES / f"{metric}.png"
+            atomic_write_bytes(path, _figure(study, metric, table))
+            figures[metric] = path.relative_to(out)
+    atomic_write_text(out / MARKDOWN, _markdown(study, outcome, result, figures))
+    return result
+
+
+def _columns(study) -> tuple[str, ...]:
+    return MORRIS_COLUMNS if study.method.name == "morris" else SOBOL_COLUMNS
+
+
+def _csv(study, result) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    columns = _columns(study)
+    writer.writerow(("method", "metric", "constant", "rank", *columns))
+    for metric, table in result["tables"].items():
+        if not table:
+            continue
+        index = analysis.importance(table, study.method.name)
+        ordered = sorted(table, key=lambda n: -index[n])
+        for rank, name in enumerate(ordered, 1):
+            writer.writerow(
+                (study.method.name, metric, name, rank, *(repr(table[name][c]) for c in columns))
+            )
+    return buffer.getvalue()
+
+
+def _figure(study, metric: str, table: dict) -> bytes:
+    """μ* against σ (Morris; S1 against ST for Sobol) and a ranked bar chart with CIs."""
+    from matplotlib.figure import Figure
+
+    morris = study.method.name == "morris"
+    x_key, y_key, conf = ("mu_star", "sigma", "mu_star_conf") if morris else ("ST", "S1", "ST_conf")
+    names = sorted(table, key=lambda n: -_zero(table[n][x_key]))
+    height = max(4.0, 0.22 * len(names) + 1.5)
+    figure = Figure(figsize=(12, height), layout="constrained")
+    left, right = figure.subplots(1, 2)
+    xs = np.array([_zero(table[n][x_key]) for n in names])
+    ys = np.array([_zero(table[n][y_key]) for n in names])
+    left.scatter(xs, ys, s=18)
+    for j, name in enumerate(names[:8]):  # label the most influential, not all (legibility)
+        left.annotate(name, (xs[j], ys[j]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    left.set_xlabel("μ* (metric units per whole range)" if morris else "ST")
+    left.set_ylabel("σ" if morris else "S1")
+    left.set_title(f"{metric}: {'μ* against σ' if morris else 'ST against S1'}")
+    errors = np.array([_zero(table[n][conf]) for n in names])
+    positions = np.arange(len(names))
+    right.barh(positions, xs, xerr=errors, capsize=2)
+    right.set_yticks(positions, names, fontsize=7)
+    right.invert_yaxis()
+    right.set_xlabel(("μ*" if morris else "ST") + " with its 95 % confidence interval")
+    right.set_title(f"{metric}: ranked")
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110)
+    return buffer.getvalue()
+
+
+def _zero(x: float) -> float:
+    return x if math.isfinite(x) else 0.0
+
+
+def _g(x) -> str:
+    return "nan" if not math.isfinite(x) else f"{x:.4g}"
+
+
+def _markdown(study, outcome, result, figures) -> str:
+    design = outcome.design
+    method = study.method
+    n, k = design.units.shape
+    per_sample = planned_iterations(study)
+    lines = [f"# Sensitivity study `{study.name}`", ""]
+    if study.description:
+        lines += [study.description, ""]
+    if method.name == "morris":
+        what = (
+            f"Morris elementary effects: {method.trajectories} trajectories × ({k} + 1) = {n} "
+            f"samples on a {method.levels}-level grid"
+        )
+    else:
+        what = f"Sobol indices (first, total order): N = {method.samples} × ({k} + 2) = {n} samples"
+    lines += [
+        f"- Method: {what} (SALib; design seed {study.seed}).",
+        f"- Base values: {study.base_source}.",
+        f"- Each sample: {per_sample:,} robot-iterations "
+        f"({', '.join(_size(study, s) for s in study.engine_study.suites)}).",
+        f"- Planned: {n * per_sample:,} robot-iterations, about "
+        f"{n * per_sample / MEASURED_RATE / 3600:.2f} CPU-hours at {MEASURED_RATE:,.0f} "
+        "robot-iterations per CPU-second (measured 2026-12-16).",
+        f"- Evaluated: {len(outcome.records)} of {n} samples; failed: {len(outcome.failed)}; "
+        f"groups analysed: {len(result['groups'])} of {len(design.groups)}"
+        + (" (the study is not finished: --resume)" if result["missing"] else "")
+        + ".",
+        "",
+        "## Constants and ranges",
+        "",
+        "| constant | base | low | high | scale | note |",
+        "|---|---|---|---|---|---|",
+    ]
+    for c in study.constants:
+        scale = "log" if c.log else "linear"
+        lines.append(
+            f"| `{c.name}` | {c.base:g} | {c.low:g} | {c.high:g} | {scale} | {c.clipped} |"
+        )
+    lines += ["", "## Metrics", ""]
+    for metric in study.metrics.values():
+        lines.append(f"- `{metric.name}`: {_describe(metric)}")
+    lines += ["", "## Ranking (all metrics)", ""]
+    lines += [
+        "Score: the largest over the metrics of the constant's "
+        + ("μ*" if method.name == "morris" else "ST")
+        + " divided by that metric's largest.",
+        "",
+        "| rank | constant | score |",
+        "|---|---|---|",
+    ]
+    for rank, (name, score) in enumerate(result["ranking"], 1):
+        lines.append(f"| {rank} | `{name}` | {score:.3f} |")
+    columns = _columns(study)
+    for metric, table in result["tables"].items():
+        lines += ["", f"## `{metric}`", ""]
+        if not table:
+            lines.append("No whole group: nothing to analyse.")
+            continue
+        if metric in figures:
+            lines += [f"![{metric}]({figures[metric]})", ""]
+        lines += ["| constant | " + " | ".join(columns) + " |", "|---" * (len(columns) + 1) + "|"]
+        index = analysis.importance(table, method.name)
+        for name in sorted(table, key=lambda m: -index[m]):
+            lines.append(f"| `{name}` | " + " | ".join(_g(table[name][c]) for c in columns) + " |")
+    lines += ["", "## Claims: verdicts per constant", ""]
+    lines.append(
+        "A claim holds at a sample when its rule holds for the sample's metric. A constant "
+        "is free when no step of it (two samples of whole groups differing in it alone) "
+        "changes the verdict; the range where the claim holds spans the constant's levels at "
+        "which it holds in at least half the samples."
+    )
+    for claim in study.claims.values():
+        table, (held, total) = result["verdicts"][claim.name]
+        lines += ["", f"### `{claim.name}`: {claim.rule}", ""]
+        if claim.description:
+            lines += [claim.description, ""]
+        lines += [f"Holds in {held} of {total} analysed samples.", ""]
+        free = [v.constant for v in table if v.free and v.steps]
+        lines += [f"Free ({len(free)}): " + (", ".join(f"`{f}`" for f in free) or "none"), ""]
+        lines += ["| constant | steps | flips | verdict | held by level |", "|---|---|---|---|---|"]
+        for v in table:
+            levels = "; ".join(f"{_g(a)}: {f:.2f} ({m})" for a, _b, m, f in v.levels)
+            lines.append(f"| `{v.constant}` | {v.steps} | {v.flips} | {v.text()} | {levels} |")
+    lines += ["", "## Failed samples", ""]
+    failed = sorted(outcome.failed)
+    if not failed:
+        lines.append("None.")
+    else:
+        dropped = sorted({design.group_of(r) for r in failed})
+        word = "trajectories" if method.name == "morris" else "blocks"
+        lines.append(
+            f"{len(failed)} samples failed; their {word} ({len(dropped)}: "
+            f"{', '.join(map(str, dropped))}) are left out of the analysis."
+        )
+        lines.append("")
+        for row in failed:
+            error = outcome.records[row]["error"].splitlines()[0][:300]
+            lines.append(
+                f"- sample {row} ({word[:-1] if word != 'blocks' else 'block'} "
+                f"{design.group_of(row)}): {error}"
+            )
+    lines += ["", "## Cost", ""]
+    history = sessions(outcome.out_dir)
+    cpu = sum(s["cpu_seconds"] for s in history)
+    iterations = sum(s["robot_iterations"] for s in history)
+    lines += [
+        f"- Sessions: {len(history)}; CPU time (this process and its workers, getrusage): "
+        f"{cpu:.1f} s = {cpu / 3600:.3f} CPU-hours.",
+        f"- Robot-iterations computed: {iterations:,}"
+        + (f" ({iterations / cpu:,.0f} per CPU-second)" if cpu > 0 else "")
+        + f"; runs computed {_total(history, 'runs_computed')}, read back "
+        f"{_total(history, 'runs_reused')}, failed {_total(history, 'runs_failed')}.",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _total(history, key: str) -> int:
+    return sum(s[key] for s in history)
+
+
+def _size(study, suite: str) -> str:
+    runs, iterations, _seed = study.stage.size(suite)
+    systems = len(study.engine_study.suites[suite].get("systems", []))
+    return f"{suite}: {systems} systems × {runs} runs × {iterations:,} iterations"
+
+
+def _describe(metric) -> str:
+    scale = f", per {metric.paper_iterations:,} iterations" if metric.paper_iterations else ""
+    if metric.kind == "count":
+        return f"mean {metric.metric} of {metric.systems[0]} in `{metric.suite}`{scale}"
+    if metric.kind == "difference":
+        a, b = metric.systems
+        return f"mean {metric.metric} of {a} minus {b} in `{metric.suite}`{scale}"
+    if metric.kind == "c1_fraction":
+        return (
+            f"fraction of System 0's runs of `{metric.suite}` ending in a cycle "
+            f"(find_cycle, window {metric.window})"
+        )
+    return f"claim term `{metric.term}` of `{metric.suite}` {metric.options}"

@@ -1,0 +1,176 @@
+"""The constants a sensitivity study varies, and their default ranges (MODEL §8, issue 10).
+
+The paper claims its constants "can vary over a wide range without degrading the system
+performance" (MODEL §10). The default space is every P constant of MODEL §8 that is a
+BrainConfig field, each from half to twice its base value (the paper's value, or a
+calibration's best value), clipped to the field's valid bounds (BrainConfig field metadata
+``lo``/``hi``), rates kept in [0, 1], drawn on a log scale (½× and 2× are as far from the
+base; the base is the range's geometric centre when nothing is clipped).
+
+Left out of the default space, with the reason:
+
+- ``n_neurons`` (l = 12): a network size, not a rate or threshold; it sets how many weights
+  each column has, so ½× and 2× compare different networks rather than one network's
+  constants, and the cost of a run grows with it. A study may still name it (``type =
+  "int"`` is handled: a design value is rounded to the nearest integer).
+- q = 22 (PI, CI columns): fixed by the sensors (MODEL §2), not a BrainConfig field.
+- the bounds e ∈ [0.1, 5] are varied (``e_min``, ``e_max``); λ ∈ [2300, 8000] is λ(0) and
+  ``lambda_max``, whose low end is raised to twice λ(0)'s base so that λ(0) ≤ λ_max holds
+  everywhere in the space (BrainConfig rejects λ(0) > λ_max; a sample doing so would fail).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+from antnav.brain.config import BrainConfig
+
+#: The P constants of MODEL §8 (BrainConfig field -> the paper's symbol and where it acts).
+P_CONSTANTS: dict[str, str] = {
+    # RR (MODEL §4)
+    "rr_weight_high": "RR weights U[0, 0.07]",
+    "kappa": "κ",
+    "phi_e": "φ_e",
+    "sigma": "σ",
+    "eta_beta": "η_β",
+    "beta0": "β0",
+    "alpha": "α",
+    "beta1": "β1",
+    "e0": "e(0)",
+    "e_min": "e lower bound",
+    "e_max": "e upper bound",
+    "beta_init": "β(0)",
+    "eta": "η",
+    # PI (MODEL §3)
+    "pi_weight_high": "PI weights U[0, 1]",
+    "theta": "Θ",
+    "acceptance": "O",
+    "eta_hat": "η̂",
+    "phi": "φ",
+    "eta_m": "η_m",
+    "tau": "τ",
+    "epsilon": "ε",
+    "gamma": "γ",
+    "pi_eta0": "PI η_j(0)",
+    "u0": "u_j(0)",
+    # CI (MODEL §3, R14)
+    "ci_weight_high": "CI weights U[0, 1]",
+    "ci_eta0": "CI η_j(0)",
+    "ci_m0": "m_j(0)",
+    # AR (MODEL §4)
+    "eta_prime": "η'",
+    # monotony (MODEL §6)
+    "lambda0": "λ(0)",
+    "lambda_max": "λ upper bound",
+    # System 2 (MODEL §7)
+    "phi_tilde": "φ̃",
+    "phi_hat": "φ̂",
+    "alpha1": "α1",
+    "alpha2": "α2",
+    "alpha3": "α3",
+    "theta_tilde": "Θ̃",
+    "theta_hat": "Θ̂",
+    "beta_theta": "β_Θ",
+    "y_a": "ȳ_a",
+    "y_b": "ȳ_b",
+}
+
+#: P constants of §8 left out of the default space (field -> why; module docstring).
+EXCLUDED: dict[str, str] = {
+    "n_neurons": "l, a network size (weights per column), not a constant of one network",
+}
+
+#: Rates of the paper kept in [0, 1] although BrainConfig only bounds them below: the
+#: Hebbian and decay rates η, η' (a rate above 1 overshoots its target every step).
+RATES = ("eta", "eta_prime")
+
+#: Joint bounds kept everywhere in the default space: (field, the field it may not fall
+#: below, factor of that field's base): λ_max ≥ 2 × λ(0)'s base ≥ λ(0).
+JOINT_LOW = {"lambda_max": ("lambda0", 2.0)}
+
+
+@dataclass(frozen=True)
+class Constant:
+    """One varied BrainConfig field: its range and scale.
+
+    name: the BrainConfig field (an override for every system of the study's suites).
+    low, high: the range, in the field's units.
+    base: the value at the centre of the study (the paper's, or a calibration's).
+    log: the design's unit interval maps to [low, high] log-uniformly (else linearly).
+    kind: "float" or "int" (an int's value is rounded to the nearest integer).
+    clipped: why the range is narrower than asked ("" when it is not).
+    """
+
+    name: str
+    low: float
+    high: float
+    base: float
+    log: bool = True
+    kind: str = "float"
+    clipped: str = ""
+
+    def value(self, unit: float) -> float | int:
+        """The value at ``unit`` ∈ [0, 1] of the range (0 -> low, 1 -> high)."""
+        unit = min(1.0, max(0.0, float(unit)))
+        if self.log:
+            x = math.exp(math.log(self.low) + unit * (math.log(self.high) - math.log(self.low)))
+        else:
+            x = self.low + unit * (self.high - self.low)
+        # Exact ends: exp(log(x)) may miss a bound by an ulp, and a bound is a valid value.
+        x = self.low if unit == 0.0 else self.high if unit == 1.0 else x
+        return round(x) if self.kind == "int" else float(x)
+
+    def centre(self) -> float | int:
+        """The value at the middle of the range (the base when nothing was clipped, log)."""
+        return self.value(0.5)
+
+
+def field_bounds(name: str) -> tuple[float | None, float | None, bool]:
+    """(lo, hi, lo_open) of a BrainConfig field from its metadata; rates of :data:`RATES`
+    and γ (u_j ≤ γ ≤ 1, BrainConfig) get hi = 1."""
+    meta = {f.name: f for f in dataclasses.fields(BrainConfig)}[name].metadata
+    lo, hi = meta.get("lo"), meta.get("hi")
+    if name in RATES or name == "gamma":
+        hi = 1.0 if hi is None else min(hi, 1.0)
+    return lo, hi, bool(meta.get("lo_open"))
+
+
+def field_kind(name: str) -> str:
+    """ "int", "float", or "other" (a switch or a categorical reading) of a BrainConfig field."""
+    fields = {f.name: f for f in dataclasses.fields(BrainConfig)}
+    kind = fields[name].type
+    if kind in ("int", int):
+        return "int"
+    if kind in ("float", float):
+        return "float"
+    return "other"
+
+
+def default_range(name: str, base: float, factors=(0.5, 2.0), bases=None) -> tuple:
+    """(low, high, why clipped) of field ``name``: base × factors, clipped to its bounds.
+
+    bases: every constant's base (for the joint bounds of :data:`JOINT_LOW`).
+    """
+    low, high = base * factors[0], base * factors[1]
+    lo, hi, _open = field_bounds(name)
+    why = []
+    if lo is not None and low < lo:
+        low, why = lo, [*why, f"low clipped to the bound {lo}"]
+    if hi is not None and high > hi:
+        high, why = hi, [*why, f"high clipped to the bound {hi}"]
+    if name in JOINT_LOW and bases and JOINT_LOW[name][0] in bases:
+        other, factor = JOINT_LOW[name]
+        floor = factor * bases[other]
+        if low < floor:
+            low, why = floor, [*why, f"low raised to {factor:g} × {other}'s base ({floor:g})"]
+    return low, high, "; ".join(why)
+
+
+def base_values(overrides: dict | None = None) -> dict[str, float]:
+    """The base value of every P constant: BrainConfig's default (the paper's value), or
+    ``overrides[field]`` (a calibration's best value)."""
+    defaults = BrainConfig()
+    overrides = overrides or {}
+    return {name: overrides.get(name, getattr(defaults, name)) for name in P_CONSTANTS}
