@@ -354,7 +354,8 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
         for name in settings.get(key, []):
             if name not in fields:
                 fail(f"constants.{key}", f"{name!r} is not a BrainConfig field")
-    names = [n for n in P_CONSTANTS if which == "P"] + [n for n in own if n not in P_CONSTANTS]
+    names = list(P_CONSTANTS) if which == "P" else []
+    names += [n for n in own if n not in names]
     names = [n for n in names if n not in settings.get("exclude", [])]
     if "only" in settings:
         names = [n for n in names if n in settings["only"]]
@@ -365,9 +366,12 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
             fail("constants.top", f"must be > 0, got {settings['top']}")
         ranking_path = (path.parent / settings["top_of"]) / RANKING_JSON
         try:
-            ranking = json.loads(ranking_path.read_text())["constants"]
+            stored = json.loads(ranking_path.read_text())
+            ranking, complete = stored["constants"], stored["complete"]
         except (OSError, ValueError, KeyError) as error:
             fail("constants.top_of", f"{ranking_path}: no finished study's ranking ({error})")
+        if not complete:
+            fail("constants.top_of", f"{ranking_path}: that study is not finished (--resume it)")
         names = [n for n in ranking if n in names][: settings["top"]]
     constants = []
     for name in names:

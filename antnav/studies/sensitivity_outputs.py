@@ -239,11 +239,9 @@ def _markdown(study, outcome, result, figures) -> str:
         )
         lines.append("")
         for row in failed:
-            error = outcome.records[row]["error"].splitlines()[0][:300]
-            lines.append(
-                f"- sample {row} ({word[:-1] if word != 'blocks' else 'block'} "
-                f"{design.group_of(row)}): {error}"
-            )
+            error = _short(outcome.records[row]["error"])
+            one = "trajectory" if method.name == "morris" else "block"
+            lines.append(f"- sample {row} ({one} {design.group_of(row)}): {error}")
     lines += ["", "## Cost", ""]
     history = sessions(outcome.out_dir)
     cpu = sum(s["cpu_seconds"] for s in history)
@@ -257,6 +255,13 @@ def _markdown(study, outcome, result, figures) -> str:
         f"{_total(history, 'runs_reused')}, failed {_total(history, 'runs_failed')}.",
     ]
     return "\n".join(lines) + "\n"
+
+
+def _short(error: str) -> str:
+    """An error in one line: where (its first line) and what (its last: the exception)."""
+    lines = [x.strip() for x in error.splitlines() if x.strip()]
+    head, last = lines[0].split(": Traceback")[0], lines[-1]
+    return (head if head == last else f"{head}: {last}")[:400]
 
 
 def _total(history, key: str) -> int:
