@@ -1,0 +1,42 @@
+"""SALib designs in unit coordinates: groups whole, steps that change one constant."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from antnav.studies.sensitivity_design import make_design
+from antnav.studies.sensitivity_file import Method
+
+
+def test_morris_trajectories_step_one_constant_at_a_time():
+    names = ["a", "b", "c"]
+    design = make_design(Method("morris", trajectories=5, levels=4), names, seed=1)
+    assert design.units.shape == (5 * 4, 3)
+    assert [len(g) for g in design.groups] == [4] * 5
+    # Every trajectory steps each constant exactly once, by Δ = p / (2 (p - 1)) = 2/3.
+    assert len(design.steps) == 5 * 3
+    for group in design.groups:
+        assert sorted(i for i, a, _b in design.steps if a in group) == [0, 1, 2]
+    for i, a, b in design.steps:
+        diff = design.units[b] - design.units[a]
+        assert np.count_nonzero(diff) == 1
+        assert abs(abs(diff[i]) - 2 / 3) < 1e-12
+    assert set(np.round(design.units.ravel(), 12)) <= {0.0, round(1 / 3, 12), round(2 / 3, 12), 1.0}
+
+
+def test_sobol_blocks_pair_a_with_each_ab_i():
+    names = ["a", "b"]
+    design = make_design(Method("sobol", samples=8), names, seed=1)
+    assert design.units.shape == (8 * 4, 2)
+    assert [len(g) for g in design.groups] == [4] * 8
+    for i, a, b in design.steps:
+        group = design.groups[design.group_of(a)]
+        assert a == group[0] and b == group[1 + i]
+        assert np.flatnonzero(design.units[a] != design.units[b]).tolist() == [i]
+
+
+def test_the_design_is_reproducible():
+    method = Method("morris", trajectories=3, levels=4)
+    first = make_design(method, ["a", "b"], seed=7).units
+    assert np.array_equal(first, make_design(method, ["a", "b"], seed=7).units)
+    assert not np.array_equal(first, make_design(method, ["a", "b"], seed=8).units)
