@@ -68,7 +68,8 @@ def test_top_of_needs_a_finished_study(tmp_path):
 
 def test_a_best_toml_sets_the_base(tmp_path):
     (tmp_path / "best.toml").write_text(
-        "[overrides.system1]\nkappa = 0.004\nactuator_width = 3.0\n[world_config]\nsensor_range = 9.0\n"
+        "[overrides.system1]\nkappa = 0.004\nactuator_width = 3.0\n"
+        "[world_config]\nsensor_range = 9.0\n"
     )
     path = tmp_path / "based.toml"
     source = text().replace('name = "synth"', 'name = "synth"\nbase = "best.toml"')
