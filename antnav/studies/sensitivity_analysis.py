@@ -114,17 +114,17 @@ def importance(table: dict, method: str) -> dict[str, float]:
 
 
 def ranking(tables: dict[str, dict | None], method: str, names) -> list[tuple[str, float]]:
-    """Constants, most influential first: the largest over the metrics of the index divided
-    by that metric's largest index (so metrics of different units weigh alike)."""
+    """Constants, most influential first: the mean over the metrics of the constant's index
+    divided by that metric's largest index (so metrics of different units weigh alike; a
+    metric no constant moves counts 0 for all)."""
     score = dict.fromkeys(names, 0.0)
-    for table in tables.values():
-        if not table:
-            continue
+    used = [t for t in tables.values() if t]
+    for table in used:
         index = importance(table, method)
         top = max(index.values(), default=0.0)
         if top > 0:
             for name, value in index.items():
-                score[name] = max(score[name], value / top)
+                score[name] += value / top / len(used)
     return sorted(score.items(), key=lambda item: (-item[1], list(names).index(item[0])))
 
 

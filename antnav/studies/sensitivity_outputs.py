@@ -186,9 +186,9 @@ def _markdown(study, outcome, result, figures) -> str:
         lines.append(f"- `{metric.name}`: {_describe(metric)}")
     lines += ["", "## Ranking (all metrics)", ""]
     lines += [
-        "Score: the largest over the metrics of the constant's "
+        "Score: the mean over the metrics of the constant's "
         + ("μ*" if method.name == "morris" else "ST")
-        + " divided by that metric's largest.",
+        + " divided by that metric's largest (1: the first on every metric).",
         "",
         "| rank | constant | score |",
         "|---|---|---|",
