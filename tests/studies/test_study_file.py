@@ -135,7 +135,10 @@ def test_categorical_and_int_parameters(write_study):
     assert caught.value.key == "parameters.proud"
 
 
-STUDIES = sorted((ROOT / "tasks" / "studies").glob("*.toml"))
+# sensitivity_*.toml are `antnav sensitivity` files (tests/studies/test_sensitivity_file.py).
+STUDIES = sorted(
+    p for p in (ROOT / "tasks" / "studies").glob("*.toml") if not p.stem.startswith("sensitivity")
+)
 
 
 @pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
