@@ -10,9 +10,14 @@ One concept per module:
 - :mod:`~antnav.studies.engine`: Optuna ask/tell over fidelity stages, resume, budgets.
 - :mod:`~antnav.studies.outputs`: study.md, best.toml and the figures.
 - :mod:`~antnav.studies.toml_text`: writing the TOML files the engine makes.
+- :mod:`~antnav.studies.sensitivity` (issue 10): ``antnav sensitivity``, SALib designs on
+  the same engine, with :mod:`~antnav.studies.sensitivity_file` (the study file),
+  :mod:`~antnav.studies.sensitivity_space` (the constants and ranges),
+  :mod:`~antnav.studies.sensitivity_design`, :mod:`~antnav.studies.sensitivity_metrics`,
+  :mod:`~antnav.studies.sensitivity_analysis` and :mod:`~antnav.studies.sensitivity_outputs`.
 
-``antnav calibrate STUDY.toml`` (docs/STUDIES.md) runs one; the sensitivity study of
-issue 10 reuses the trial, cache and objective modules.
+``antnav calibrate STUDY.toml`` (docs/STUDIES.md) runs one; ``antnav sensitivity`` reuses
+the trial, cache and engine modules.
 """
 
 from __future__ import annotations

@@ -52,7 +52,12 @@ class Verdict:
         if self.steps == 0:
             return "no step (every group with this constant failed)"
         if self.free:
-            return "free: no step changed the verdict"
+            held = [f for _a, _b, _m, f in self.levels]
+            if all(f == 1.0 for f in held):
+                return "free: holds over the whole range"
+            if all(f == 0.0 for f in held):
+                return "free: fails over the whole range (the claim never holds here)"
+            return "free: no step changed the verdict (the others' values decide it)"
         where = f"holds in {self.holds_range}" if self.holds_range else "holds nowhere"
         return f"changes the verdict in {self.flips} of {self.steps} steps; {where}"
 

@@ -221,7 +221,13 @@ def _markdown(study, outcome, result, figures) -> str:
             lines += [claim.description, ""]
         lines += [f"Holds in {held} of {total} analysed samples.", ""]
         free = [v.constant for v in table if v.free and v.steps]
+        changes = [v.constant for v in table if not v.free]
         lines += [f"Free ({len(free)}): " + (", ".join(f"`{f}`" for f in free) or "none"), ""]
+        lines += [
+            f"Change the verdict ({len(changes)}): "
+            + (", ".join(f"`{c}`" for c in changes) or "none"),
+            "",
+        ]
         lines += ["| constant | steps | flips | verdict | held by level |", "|---|---|---|---|---|"]
         for v in table:
             levels = "; ".join(f"{_g(a)}: {f:.2f} ({m})" for a, _b, m, f in v.levels)

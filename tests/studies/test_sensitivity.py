@@ -111,7 +111,8 @@ def test_ranks_the_constant_that_matters_first(tmp_path):
     assert float(beta["mu_star"]) == 0.0 and float(beta["sigma"]) == 0.0
     assert json.loads((out / "ranking.json").read_text())["constants"] == ["eta_r", "beta_a"]
     text = (out / "sensitivity.md").read_text()
-    assert "Free (1): `beta_a`" in text
+    assert "Free (1): `beta_a`" in text and "Change the verdict (1): `eta_r`" in text
+    assert "free: no step changed the verdict (the others' values decide it)" in text
     line = next(x for x in text.splitlines() if x.startswith("| `eta_r` |") and "steps" in x)
     assert "holds in [0.4, 0.8]" in line or "holds in [0.4, 0.4]" in line
     assert (out / "figures" / "synth.png").stat().st_size > 1000
@@ -215,7 +216,7 @@ def _saved(out: Path) -> dict[Path, bytes]:
 def test_kill_then_resume_loses_nothing(tmp_path):
     """kill -9 mid-study, then --resume: every sample written before the kill is kept as it
     was, and the results are those of an uninterrupted study."""
-    path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=300)
+    path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
     killed = tmp_path / "killed"
     process = _cli(path, "--out", killed, "--no-progress")
     deadline = time.monotonic() + 120
