@@ -12,8 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from antnav.brain import ConfigError, make_brain, preset
-from antnav.brain.brain import ObservationError
+from antnav.brain import ConfigError, ObservationError, make_brain, preset
 from antnav.cli import main
 from antnav.world import WorldConfig
 from antnav.world.config import WorldConfigError

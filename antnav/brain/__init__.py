@@ -4,16 +4,10 @@ It sees sensor arrays, never MuJoCo. ``make_brain(system, batch, seeds, **overri
 B runs stepped in lockstep; ``brain.step(observation)`` returns δ in degrees for each run.
 """
 
-from antnav.brain.brain import (
-    OBSERVATION_KEYS,
-    ROW_BARS,
-    ROW_SCALARS,
-    Brain,
-    BrainSnapshot,
-    ObservationError,
-    make_brain,
-)
+from antnav.brain.brain import Brain, make_brain
 from antnav.brain.config import PRESETS, BrainConfig, ConfigError, preset
+from antnav.brain.observation import OBSERVATION_KEYS, ObservationError
+from antnav.brain.snapshot import ROW_BARS, ROW_SCALARS, BrainSnapshot
 
 __all__ = [
     "OBSERVATION_KEYS",

@@ -86,7 +86,3 @@ class Actuator:
         h_max = np.maximum.reduce(h, axis=1)
         best = (h >= (h_max - TIE_TOLERANCE)[:, None]).argmax(axis=1)
         return np.where(h_max >= self.threshold, self.deltas[best], 0.0)
-
-    def __call__(self, y_rr: np.ndarray, y_ar: np.ndarray) -> np.ndarray:
-        """δ in degrees (B,) from RR and AR outputs (B, q) each (MODEL R18)."""
-        return self.adjust(np.stack([y_rr, y_ar], axis=1))

@@ -1,15 +1,16 @@
 """The brain: B independent runs of the modular neural network, stepped in lockstep (MODEL §2–9).
 
 To keep the number of numpy calls per iteration small, the two first-layer repertoires share
-arrays: index 0 of the repertoire axis is the PI (and, in the second layer, RR), index 1 the
-CI (and AR). The CI is a PI with no proud neuron and u ≡ 1 (MODEL R13), so one distance,
-winner and output computation serves both.
+arrays along a pathway axis: index 0 (``_REPULSIVE_PATH``) is the PI and, in the second layer,
+RR; index 1 (``_ATTRACTIVE_PATH``) the CI and AR. The CI is a PI with no proud neuron and
+u ≡ 1 (MODEL R13), so one distance, winner and output computation serves both.
 Learning and the monotony module run only on the iterations where their events happen.
+The observation checks live in :mod:`antnav.brain.observation`, the snapshot and recorder
+rows in :mod:`antnav.brain.snapshot`.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
@@ -30,75 +31,20 @@ from antnav.brain.columns import (
     columns_touched,
 )
 from antnav.brain.config import BrainConfig, ConfigError, preset
+from antnav.brain.observation import OBSERVATION_KEYS, ObservationError
+from antnav.brain.observation import load as load_observation
+from antnav.brain.snapshot import BrainSnapshot, build_snapshot, frozen_copy
+from antnav.brain.snapshot import write_row as write_snapshot_row
 
 __all__ = ["OBSERVATION_KEYS", "Brain", "BrainSnapshot", "ObservationError", "make_brain"]
 
-OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
-"""The world's observable names the brain reads, each (B, 67) (MODEL §1, R3–R5)."""
-
-_PI, _CI = 0, 1  # first layer; in the second layer the same indices are RR, AR
-_REP, _ATT = 0, 1  # contact classes
-_ONE_BITS = np.array(1.0).view(np.uint64)
+# The pathway axis of the internal arrays: the repulsive pathway (first layer PI, second
+# layer RR, contact class repulsive) and the attractive pathway (CI, AR, attractive).
+_REPULSIVE_PATH, _ATTRACTIVE_PATH = 0, 1
+_REP, _ATT = _REPULSIVE_PATH, _ATTRACTIVE_PATH  # contact classes, in the same order
 # The strided column view of step() is R11's positions 3k + i.
 assert np.array_equal(
     sliding_window_view(np.arange(N_SENSORS), COLUMN_SIZE)[::COLUMN_STRIDE], COLUMN_POSITIONS
-)
-
-
-class ObservationError(ValueError):
-    """An observation has a missing key, a wrong shape, NaN or a value outside [0, 1]."""
-
-
-@dataclasses.dataclass(frozen=True)
-class BrainSnapshot:
-    """A read-only copy of the network state after a step, every field (B, ...) (MODEL §2–8).
-
-    pi_winner, ci_winner: (B, 22) int, reasoning winners i^k; pi_output, ci_output: (B, 22)
-    their outputs y; rr_output, ar_output: (B, 22); activity: (B, 22) e_k; beta, phi, theta,
-    lam: (B,); monotony_count: (B,) quiet iterations; monotony_event, repulsive_learning,
-    attractive_learning: (B,) bool, the events of this step; rr_weights, ar_weights:
-    (B, 22, l).
-    """
-
-    pi_winner: np.ndarray
-    pi_output: np.ndarray
-    ci_winner: np.ndarray
-    ci_output: np.ndarray
-    rr_output: np.ndarray
-    ar_output: np.ndarray
-    activity: np.ndarray
-    beta: np.ndarray
-    phi: np.ndarray
-    theta: np.ndarray
-    lam: np.ndarray
-    monotony_count: np.ndarray
-    monotony_event: np.ndarray
-    repulsive_learning: np.ndarray
-    attractive_learning: np.ndarray
-    rr_weights: np.ndarray
-    ar_weights: np.ndarray
-
-
-#: BrainSnapshot fields that :meth:`Brain.write_row` writes, in its order: one value per run
-ROW_SCALARS = (
-    "beta",
-    "phi",
-    "theta",
-    "lam",
-    "monotony_count",
-    "monotony_event",
-    "repulsive_learning",
-    "attractive_learning",
-)
-#: ... and q values per run (one per column k).
-ROW_BARS = (
-    "pi_winner",
-    "pi_output",
-    "ci_winner",
-    "ci_output",
-    "rr_output",
-    "ar_output",
-    "activity",
 )
 
 
@@ -143,38 +89,38 @@ class Brain:
         self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
         self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
         # R21 "both": the crossed weights, indexed by their first-layer source like _w, so
-        # one gather at the winners serves both: [:, _PI] AR's from the PI, [:, _CI] RR's
-        # from the CI.
+        # one gather at the winners serves both: [:, _REPULSIVE_PATH] AR's from the PI,
+        # [:, _ATTRACTIVE_PATH] RR's from the CI.
         self._both = c.second_layer_wiring == "both"
         self._w2x = np.empty((ll, 2, b, q)) if self._both else None
         for i, seed in enumerate(self.seeds):
             rng = np.random.default_rng(seed)
-            self._w[:, :, _PI, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
-            self._w[:, :, _CI, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
-            self._w2[:, _PI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
-            self._w2[:, _CI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+            self._w[:, :, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
+            self._w[:, :, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
+            self._w2[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+            self._w2[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
             if self._both:
                 # Drawn after the default's draws: the other weights are the same either way.
-                self._w2x[:, _CI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
-                self._w2x[:, _PI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+                self._w2x[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+                self._w2x[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
-        self._u[:, _PI] = c.u0
+        self._u[:, _REPULSIVE_PATH] = c.u0
         self._eta = np.empty((ll, 2, b, q))
-        self._eta[:, _PI] = c.pi_eta0
-        self._eta[:, _CI] = c.ci_eta0
+        self._eta[:, _REPULSIVE_PATH] = c.pi_eta0
+        self._eta[:, _ATTRACTIVE_PATH] = c.ci_eta0
         self._ci_m = np.full((ll, b, q), c.ci_m0)
         self._proud = np.zeros((ll, 2, b, q), dtype=bool)  # W^k; the CI's stays empty
 
         self._e = np.full((b, q), c.e0)
         self._beta = np.empty((2, b, 1))  # β (RR), β_A (AR)
-        self._beta[_PI] = c.beta_init
-        self._beta[_CI] = c.beta_a
+        self._beta[_REPULSIVE_PATH] = c.beta_init
+        self._beta[_ATTRACTIVE_PATH] = c.beta_a
         phi0 = c.phi_hat if c.adaptive_phi_theta else c.phi
         theta0 = c.theta_hat if c.adaptive_phi_theta else c.theta
         self._phi = np.full(b, phi0)
         self._theta = np.full(b, theta0)
         self._neg_phi = np.empty((2, b, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
-        self._neg_phi[_CI] = -c.phi_c
+        self._neg_phi[_ATTRACTIVE_PATH] = -c.phi_c
         self._radii = self._ranks = None
         self._phi_theta_changed()
         self._proud_changed()
@@ -199,7 +145,6 @@ class Brain:
         self._d2 = np.empty(self._w.shape[1:])
         self._keys = np.empty(self._d2.shape, dtype=np.uint64)  # eq. (3)'s ranked distances
         self._inside = np.empty(self._radii.shape, dtype=bool)
-        self._shape = (b, N_SENSORS)
         self._base = np.arange(2 * b * q).reshape(2, b, q)
         self._actuator = Actuator(c)
         self._acceptance2 = c.acceptance**2
@@ -222,7 +167,7 @@ class Brain:
         contact flags 0 or 1.
         """
         c = self.config
-        obs = self._load(observation)
+        obs = load_observation(observation, self._obs)
         # (m, 2, B, q): the column inputs of PI and CI (R11).
         x = self._x
         np.copyto(x, self._x_view)
@@ -235,8 +180,8 @@ class Brain:
             # keys are its distances plus one constant rank and skip the radius test.
             bits = d2.view(np.uint64)
             keys = np.add(bits, self._ranks, out=self._keys)
-            inside = np.less(d2[:, _PI], self._radii, out=self._inside)
-            np.copyto(keys[:, _PI], bits[:, _PI], where=inside)
+            inside = np.less(d2[:, _REPULSIVE_PATH], self._radii, out=self._inside)
+            np.copyto(keys[:, _REPULSIVE_PATH], bits[:, _REPULSIVE_PATH], where=inside)
             win = pi.first_argmin(keys)
         else:
             win = pi.first_argmin(d2)
@@ -254,7 +199,7 @@ class Brain:
         # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
         # no colour (R17; attraction_repertoire.output and sees_colour compute the same
         # unfused: colour codes are >= 0, so "some code non-zero" is their logical or).
-        y2[_CI] *= np.logical_or.reduce(x[:, _CI], axis=0)
+        y2[_ATTRACTIVE_PATH] *= np.logical_or.reduce(x[:, _ATTRACTIVE_PATH], axis=0)
 
         # Actuator (R18), voters in the contract's (B, 2, q) order.
         delta = self._actuator.adjust(y2.transpose(1, 0, 2))
@@ -269,9 +214,9 @@ class Brain:
 
         # Degree of activity (eq. 8) and β dynamics (R15).
         if c.degree_of_activity:
-            self._e = rr.activity_update(self._e, y2[_PI], c)
+            self._e = rr.activity_update(self._e, y2[_REPULSIVE_PATH], c)
         if c.beta_dynamics:
-            self._beta[_PI] = rr.relax_beta(self._beta[_PI], c)
+            self._beta[_REPULSIVE_PATH] = rr.relax_beta(self._beta[_REPULSIVE_PATH], c)
 
         # Monotony module (§6, eq. 6, 9, 10).
         event = None
@@ -289,14 +234,14 @@ class Brain:
 
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
         if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
-            values = match[_PI] if c.adaptation_compares_match else y1[_PI]
+            values = match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
             self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
             self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
         # the learning winners already joined in _learn).
         if c.proud_neurons and not c.proud_from_learning_only:
-            self._proud.reshape(-1)[flat[_PI]] = True
+            self._proud.reshape(-1)[flat[_REPULSIVE_PATH]] = True
             self._proud_changed()
 
         # Innate override while a repulsive contact lasts (R19).
@@ -324,13 +269,15 @@ class Brain:
         # Weights are gathered as (m, n) and handed to the repertoires as (n, m).
         if rep_cols.any():
             bi, ki = np.nonzero(rep_cols)
-            d2_k = d2[:, _PI, bi, ki].T  # (n, l): the touched columns only
+            d2_k = d2[:, _REPULSIVE_PATH, bi, ki].T  # (n, l): the touched columns only
             if c.proud_neurons:
-                j = pi.select_winner(d2_k, self._proud[:, _PI, bi, ki].T, self._acceptance2)
+                j = pi.select_winner(
+                    d2_k, self._proud[:, _REPULSIVE_PATH, bi, ki].T, self._acceptance2
+                )
             else:
                 j = d2_k.argmin(axis=1)
-            xs = x[:, _PI, bi, ki].T
-            at = (j, _PI, bi, ki)
+            xs = x[:, _REPULSIVE_PATH, bi, ki].T
+            at = (j, _REPULSIVE_PATH, bi, ki)
             w_at = (slice(None), *at)
             w_new, eta_new, u_new = pi.learn(xs, self._w[w_at].T, self._eta[at], self._u[at], c)
             self._w[w_at] = w_new.T
@@ -348,9 +295,9 @@ class Brain:
         ci_cols = rep_cols | touched[_ATT]
         if ci_cols.any():
             bi, ki = np.nonzero(ci_cols)
-            j = win[_CI, bi, ki]
-            xs = x[:, _CI, bi, ki].T
-            at = (j, _CI, bi, ki)
+            j = win[_ATTRACTIVE_PATH, bi, ki]
+            xs = x[:, _ATTRACTIVE_PATH, bi, ki].T
+            at = (j, _ATTRACTIVE_PATH, bi, ki)
             w_at = (slice(None), *at)
             w_new, eta_new, m_new = ci.learn(
                 xs, self._w[w_at].T, self._eta[at], self._ci_m[j, bi, ki]
@@ -360,7 +307,7 @@ class Brain:
             self._ci_m[j, bi, ki] = m_new
             att = touched[_ATT, bi, ki]
             if att.any():
-                at = (j[att], _CI, bi[att], ki[att])
+                at = (j[att], _ATTRACTIVE_PATH, bi[att], ki[att])
                 y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
                 self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
                 self._w2_version += 1
@@ -380,30 +327,30 @@ class Brain:
         c = self.config
         rep = touched[_REP, bi, ki]
         if rep.any():
-            at = (j_ci[rep], _CI, bi[rep], ki[rep])
+            at = (j_ci[rep], _ATTRACTIVE_PATH, bi[rep], ki[rep])
             y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), c)
             self._w2x[at] = rr.hebbian(self._w2x[at], y_new, c)
         att = touched[_ATT, bi, ki]
         if att.any():
             ba, ka = bi[att], ki[att]
-            at = (win[_PI, ba, ka], _PI, ba, ka)
-            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_PI, ba, ka], c)
+            at = (win[_REPULSIVE_PATH, ba, ka], _REPULSIVE_PATH, ba, ka)
+            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_REPULSIVE_PATH, ba, ka], c)
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
         c = self.config
         e = self._e[event]
         # The repertoires take (n, l, q); the state is (l, n, q) for these runs.
-        u = self._u[:, _PI, event].swapaxes(0, 1)
-        self._u[:, _PI, event] = pi.monotony_decay(u, e, c).swapaxes(0, 1)
-        w2 = self._w2[:, _PI, event].swapaxes(0, 1)
-        self._w2[:, _PI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
+        u = self._u[:, _REPULSIVE_PATH, event].swapaxes(0, 1)
+        self._u[:, _REPULSIVE_PATH, event] = pi.monotony_decay(u, e, c).swapaxes(0, 1)
+        w2 = self._w2[:, _REPULSIVE_PATH, event].swapaxes(0, 1)
+        self._w2[:, _REPULSIVE_PATH, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         self._w2_version += 1
         if self._both:  # eq. (9) decays all of RR neuron k's weights, its CI ones too (R21)
-            w2 = self._w2x[:, _CI, event].swapaxes(0, 1)
-            self._w2x[:, _CI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
+            w2 = self._w2x[:, _ATTRACTIVE_PATH, event].swapaxes(0, 1)
+            self._w2x[:, _ATTRACTIVE_PATH, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         if c.beta_dynamics:
-            self._beta[_PI, event] = c.beta1
+            self._beta[_REPULSIVE_PATH, event] = c.beta1
 
     def _monotony_count(self) -> np.ndarray:
         """(B,) quiet iterations counted by the monotony module (0 when it is switched off)."""
@@ -412,64 +359,16 @@ class Brain:
         return self._clock.count(self.iteration - 1)
 
     def _phi_theta_changed(self) -> None:
-        self._neg_phi[_PI, :, 0] = -self._phi
+        self._neg_phi[_REPULSIVE_PATH, :, 0] = -self._phi
         self._theta2 = (self._theta * self._theta)[:, None]  # (B, 1)
         if self._radii is not None:
-            self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
+            self._radii = pi.radius_map(self._proud[:, _REPULSIVE_PATH], self._theta2)
 
     def _proud_changed(self) -> None:
         # Ranks over both repertoires: the CI's empty proud set gives equal ranks, so the one
         # ranked search is the CI's plain argmin too. Radii (l, B, q) for the PI only.
-        self._radii = pi.radius_map(self._proud[:, _PI], self._theta2)
+        self._radii = pi.radius_map(self._proud[:, _REPULSIVE_PATH], self._theta2)
         self._ranks = pi.winner_ranks(self._proud)
-
-    # --- input -----------------------------------------------------------------------------
-
-    def _load(self, observation: Mapping[str, np.ndarray]) -> np.ndarray:
-        """Copy the observation into the (4, B, 67) buffer, or raise ObservationError."""
-        buf = self._obs
-        for i, key in enumerate(OBSERVATION_KEYS):
-            try:
-                a = observation[key]
-            except (KeyError, TypeError, IndexError):
-                raise ObservationError(
-                    f"observation needs the key {key!r} (a mapping with {OBSERVATION_KEYS}), "
-                    f"got {type(observation).__name__}"
-                ) from None
-            if np.iscomplexobj(a):
-                # numpy would drop the imaginary part with only a warning.
-                raise ObservationError(f"observation[{key!r}] is complex, expected real numbers")
-            shape = a.shape if isinstance(a, np.ndarray) else np.shape(a)
-            if shape != self._shape and not (self.batch == 1 and shape == (N_SENSORS,)):
-                want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
-                raise ObservationError(f"observation[{key!r}] has shape {shape}, expected {want}")
-            try:
-                buf[i] = a
-            except (TypeError, ValueError) as err:
-                raise ObservationError(f"observation[{key!r}] is not numeric: {err}") from None
-        # One pass: the uint64 patterns of 0.0 … 1.0 are exactly those <= the pattern of 1.0
-        # (negatives, NaN and values above 1 have larger ones). −0.0 has a large pattern too,
-        # so a failure is confirmed by comparing values (NaN fails both comparisons).
-        if np.maximum.reduce(buf.view(np.uint64), axis=None) > _ONE_BITS and not (
-            np.minimum.reduce(buf, axis=None) >= 0.0 and np.maximum.reduce(buf, axis=None) <= 1.0
-        ):
-            self._bad_values(lambda v: ~((v >= 0.0) & (v <= 1.0)), "outside [0, 1] or NaN")
-        contacts = buf[2:]
-        # Values in [0, 1] sum to the number of non-zeros only if every non-zero is a 1.
-        if np.count_nonzero(contacts) != np.add.reduce(contacts, axis=None):
-            self._bad_values(lambda v: (v != 0.0) & (v != 1.0), "not a 0/1 contact flag", 2)
-        return buf
-
-    def _bad_values(self, is_bad, what: str, first: int = 0) -> None:
-        for i in range(first, len(OBSERVATION_KEYS)):
-            where = np.argwhere(is_bad(self._obs[i]))
-            if len(where):
-                run, pos = where[0]
-                raise ObservationError(
-                    f"observation[{OBSERVATION_KEYS[i]!r}] run {run} position {pos} = "
-                    f"{float(self._obs[i, run, pos])!r}: {what}"
-                )
-        raise AssertionError("unreachable: a bad value was detected but not found")
 
     # --- output for logging ----------------------------------------------------------------
 
@@ -484,20 +383,7 @@ class Brain:
         if self._last is None:
             raise RuntimeError("Brain.write_row: no step yet")
         win, y1, y2, onset, event = self._last
-        # Rows 0-3 interleave PI and CI (winner, output): two strided copies, not four.
-        bars[0:4:2] = win[:, b]  # pi_winner, ci_winner
-        bars[1:4:2] = y1[:, b]  # pi_output, ci_output
-        bars[4:6] = y2[:, b]  # rr_output, ar_output
-        bars[6] = self._e[b]
-        # Item by item: a tuple of numpy scalars converted at once costs more.
-        scalars[0] = self._beta[_PI, b, 0]
-        scalars[1] = self._phi[b]
-        scalars[2] = self._theta[b]
-        scalars[3] = self._clock.lam[b]
-        scalars[4] = self._monotony_count()[b]
-        scalars[5] = event[b]
-        scalars[6] = onset[b, _REP]
-        scalars[7] = onset[b, _ATT]
+        write_snapshot_row(b, scalars, bars, win, y1, y2, self._e, self._row_values(), event, onset)
 
     def snapshot(self) -> BrainSnapshot:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
@@ -510,86 +396,72 @@ class Brain:
             event = self._no_event
         else:
             win, y1, y2, onset, event = self._last
-        # One copy per dtype and shape, then views: a snapshot is taken every recorded
-        # iteration, and 17 separate copies cost more than the recording of them.
-        # Views of a read-only array are read-only themselves.
-        winners = _frozen_copy(win)
-        outputs = _frozen(np.concatenate((y1, y2, self._e[None])))  # (5, B, q)
-        # np.concatenate, not np.stack / np.column_stack: those cost several µs of Python.
-        scalars = np.concatenate((self._beta[_PI, :, 0], self._phi, self._theta, self._clock.lam))
-        scalars = _frozen(scalars.reshape(4, b))
-        flags = _frozen(np.concatenate((onset, event[:, None]), axis=1))  # (B, 3)
         if self._w2_copies is None or self._w2_copies[0] != self._w2_version:
-            rr_copy, ar_copy = _frozen_copy(self.rr_weights), _frozen_copy(self.ar_weights)
+            rr_copy, ar_copy = frozen_copy(self.rr_weights), frozen_copy(self.ar_weights)
             self._w2_copies = (self._w2_version, rr_copy, ar_copy)
         _, rr_weights, ar_weights = self._w2_copies
-        fields = dict(
-            pi_winner=winners[_PI],
-            pi_output=outputs[0],
-            ci_winner=winners[_CI],
-            ci_output=outputs[1],
-            rr_output=outputs[2],
-            ar_output=outputs[3],
-            activity=outputs[4],
-            beta=scalars[0],
-            phi=scalars[1],
-            theta=scalars[2],
-            lam=scalars[3],
-            monotony_count=_frozen(self._monotony_count()),
-            monotony_event=flags[:, 2],
-            repulsive_learning=flags[:, _REP],
-            attractive_learning=flags[:, _ATT],
-            rr_weights=rr_weights,
-            ar_weights=ar_weights,
-        )
-        return BrainSnapshot(**fields)
+        values = self._row_values()
+        return build_snapshot(win, y1, y2, self._e, values, event, onset, rr_weights, ar_weights)
+
+    def _row_values(self) -> tuple:
+        """(β, φ, Θ, λ, monotony count), each (B,), for the snapshot and the recorder rows."""
+        beta = self._beta[_REPULSIVE_PATH, :, 0]
+        return beta, self._phi, self._theta, self._clock.lam, self._monotony_count()
 
     # --- read-only views in the contract's (B, q, l) order, for tests and analysis ---------
 
     @property
     def pi_weights(self) -> np.ndarray:
         """(B, 22, l, 4) PI weights w_j^k (a read-only view)."""
-        return _readonly(self._w[:, :, _PI].transpose(2, 3, 1, 0))
+        return _readonly(self._w[:, :, _REPULSIVE_PATH].transpose(2, 3, 1, 0))
 
     @property
     def ci_weights(self) -> np.ndarray:
         """(B, 22, l, 4) CI weights (a read-only view)."""
-        return _readonly(self._w[:, :, _CI].transpose(2, 3, 1, 0))
+        return _readonly(self._w[:, :, _ATTRACTIVE_PATH].transpose(2, 3, 1, 0))
 
     @property
     def rr_weights(self) -> np.ndarray:
         """(B, 22, l) RR weights w^RR_k (a read-only view)."""
-        return _readonly(self._w2[:, _PI].transpose(1, 2, 0))
+        return _readonly(self._w2[:, _REPULSIVE_PATH].transpose(1, 2, 0))
 
     @property
     def ar_weights(self) -> np.ndarray:
         """(B, 22, l) AR weights w^AR_k (a read-only view)."""
-        return _readonly(self._w2[:, _CI].transpose(1, 2, 0))
+        return _readonly(self._w2[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
 
     @property
     def rr_ci_weights(self) -> np.ndarray | None:
         """(B, 22, l) RR neuron k's weights from CI column k (R21 "both"; else None)."""
-        return None if self._w2x is None else _readonly(self._w2x[:, _CI].transpose(1, 2, 0))
+        return (
+            None
+            if self._w2x is None
+            else _readonly(self._w2x[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
+        )
 
     @property
     def ar_pi_weights(self) -> np.ndarray | None:
         """(B, 22, l) AR neuron k's weights from PI column k (R21 "both"; else None)."""
-        return None if self._w2x is None else _readonly(self._w2x[:, _PI].transpose(1, 2, 0))
+        return (
+            None
+            if self._w2x is None
+            else _readonly(self._w2x[:, _REPULSIVE_PATH].transpose(1, 2, 0))
+        )
 
     @property
     def pi_potential(self) -> np.ndarray:
         """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
-        return _readonly(self._u[:, _PI].transpose(1, 2, 0))
+        return _readonly(self._u[:, _REPULSIVE_PATH].transpose(1, 2, 0))
 
     @property
     def pi_rate(self) -> np.ndarray:
         """(B, 22, l) PI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _PI].transpose(1, 2, 0))
+        return _readonly(self._eta[:, _REPULSIVE_PATH].transpose(1, 2, 0))
 
     @property
     def ci_rate(self) -> np.ndarray:
         """(B, 22, l) CI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _CI].transpose(1, 2, 0))
+        return _readonly(self._eta[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
 
     @property
     def ci_uses(self) -> np.ndarray:
@@ -599,7 +471,7 @@ class Brain:
     @property
     def proud(self) -> np.ndarray:
         """(B, 22, l) bool, the PI proud sets W^k (a read-only view)."""
-        return _readonly(self._proud[:, _PI].transpose(1, 2, 0))
+        return _readonly(self._proud[:, _REPULSIVE_PATH].transpose(1, 2, 0))
 
     def state_arrays(self) -> dict[str, np.ndarray]:
         """Every array of the state by name (copies, (B, q, l) order), for health checks.
@@ -614,7 +486,7 @@ class Brain:
         state = {name: np.array(getattr(self, name)) for name in names}
         state.update(
             activity=self._e.copy(),
-            beta=self._beta[_PI, :, 0].copy(),
+            beta=self._beta[_REPULSIVE_PATH, :, 0].copy(),
             phi=self._phi.copy(),
             theta=self._theta.copy(),
             lam=self._clock.lam.copy(),
@@ -622,17 +494,6 @@ class Brain:
             innate=self._innate.copy(),
         )
         return state
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    """``a`` itself, made read-only: only for arrays just made, that nothing else holds."""
-    a.setflags(write=False)
-    return a
-
-
-def _frozen_copy(a: np.ndarray) -> np.ndarray:
-    """A read-only C-ordered copy of ``a``."""
-    return _frozen(np.array(a, copy=True, order="C"))
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

@@ -20,7 +20,7 @@ def decide(rr=None, ar=None):
         y_rr[0, k] = v
     for k, v in (ar or {}).items():
         y_ar[0, k] = v
-    return float(ACT(y_rr, y_ar)[0])
+    return float(ACT.adjust(np.stack([y_rr, y_ar], axis=1))[0])
 
 
 def test_31_adjustments_in_tie_break_order():
