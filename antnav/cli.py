@@ -15,6 +15,7 @@ from pathlib import Path
 
 from antnav import __version__
 from antnav.argtypes import whole_number
+from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 #: The demo: one run of System 2 in the empty world, about a minute on one core.
@@ -68,7 +69,7 @@ def _run_spec(args, overrides, world_config, world_params=None):
         raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
     _check_run_memory(args.system, overrides, args.iterations)
     world = args.world
-    if world.endswith(".xml") or "/" in world:
+    if is_world_path(world):
         world = str(Path(world).resolve())
     from antnav.world import load_world
     from antnav.world.errors import WorldParamError
@@ -79,11 +80,9 @@ def _run_spec(args, overrides, world_config, world_params=None):
         raise UsageError(f"--world-param {error}") from None
     except Exception as error:
         raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
-    if not 0 <= args.start < len(world_spec.starts):
-        raise UsageError(
-            f"--start {args.start}: world {world_spec.name!r} has start poses "
-            f"0…{len(world_spec.starts) - 1}"
-        )
+    problem = start_problem(args.start, len(world_spec.starts))
+    if problem:
+        raise UsageError(f"--start {args.start}: world {world_spec.name!r} {problem}")
     spec = RunSpec(
         world=world,
         system=args.system,
@@ -407,6 +406,7 @@ _non_negative = whole_number(0)
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
+    from antnav.brain.config import SYSTEMS
     from antnav.recording.cli import add_record_arguments, add_view_command
     from antnav.runs.video import add_video_arguments
 
@@ -467,7 +467,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--system",
         default="system2",
-        choices=("system0", "system1", "system2"),
+        choices=SYSTEMS,
         help="the navigation system (default system2)",
     )
     run.add_argument(
@@ -487,7 +487,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--drive",
         default="kinematic",
-        choices=("kinematic", "dynamic"),
+        choices=DRIVES,
         help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
     )
     run.add_argument(

@@ -17,7 +17,7 @@ from typing import Any
 
 from antnav.brain.second_layer import WIRINGS
 
-__all__ = ["PRESETS", "BrainConfig", "ConfigError", "preset"]
+__all__ = ["PRESETS", "SYSTEMS", "BrainConfig", "ConfigError", "preset"]
 
 
 class ConfigError(ValueError):
@@ -299,6 +299,9 @@ PRESETS: dict[str, BrainConfig] = {
     # System 1 plus adaptive φ and Θ (MODEL §8).
     "system2": BrainConfig(),
 }
+
+SYSTEMS = tuple(PRESETS)
+"""The paper's systems by name, ("system0", "system1", "system2") (MODEL §8)."""
 
 
 def preset(system: str, **overrides: Any) -> BrainConfig:

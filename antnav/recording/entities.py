@@ -6,6 +6,8 @@ transform mirroring y so the top view shows +y up (rerun's 2D views draw +y down
 
 from __future__ import annotations
 
+from antnav.world.vocabulary import EVENT_KINDS
+
 TIMELINE = "iteration"
 
 WORLD = "world"
@@ -29,7 +31,7 @@ SERIES = "series"
 #: Each time-series entity holds several series (one Scalars column of width k, sent
 #: at once), named in this order; a view per entity.
 EVENT_COUNTS = "series/events"  # cumulative counts
-COUNT_SERIES = ("collision", "capture", "monotony")
+COUNT_SERIES = EVENT_KINDS  # one series per event kind
 BRAIN_PARAMETERS = "series/brain"
 BRAIN_PARAMETER_SERIES = ("beta", "phi", "theta")  # β eq. (7) R15; φ, Θ eq. (1), (3), (11)-(12)
 MONOTONY = "series/monotony"

@@ -41,10 +41,10 @@ from antnav.recording.sinks import (
     open_stream,
 )
 from antnav.recording.static import log_static
+from antnav.world.vocabulary import EVENT_KINDS as _EVENT_KINDS
 
 __all__ = ["DEFAULT_CONNECT_URL", "Recorder"]
 
-_EVENT_KINDS = ("collision", "capture", "monotony")
 _COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
 #: Time-series entity -> the BrainSnapshot fields it holds, one series each.
 _BRAIN_SERIES = {

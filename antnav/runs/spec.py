@@ -8,11 +8,10 @@ from typing import Any
 
 import numpy as np
 
-#: The drive modes of the world (MODEL R6).
-DRIVES = ("kinematic", "dynamic")
+from antnav.brain.config import SYSTEMS
+from antnav.world.vocabulary import DRIVES
 
-#: The three systems of the paper (MODEL §8).
-SYSTEMS = ("system0", "system1", "system2")
+__all__ = ["DRIVES", "SYSTEMS", "RunResult", "RunSpec"]
 
 #: What a run counts, in the paper's words (MODEL §10): collisions (R7), captures (R7),
 #: monotony events (MODEL P §6).

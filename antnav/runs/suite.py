@@ -62,6 +62,7 @@ from typing import Any
 from antnav.runs.layout import run_relpath
 from antnav.runs.paper_claims import CLAIM_IDS, CLAIMS
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
+from antnav.world.vocabulary import is_world_path, start_problem
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
@@ -225,7 +226,7 @@ def _int_list(path, key, values, minimum=None) -> tuple[int, ...]:
 
 def resolve_world(path: Path, value: str) -> tuple[str, str]:
     """(RunSpec.world, label) of a suite's world entry: a name, or a path beside the file."""
-    if value.endswith(".xml") or "/" in value:
+    if is_world_path(value):
         world = Path(value)
         if not world.is_absolute():
             world = (path.parent / world).resolve()
@@ -476,9 +477,9 @@ def suite_from_data(
             raise SuiteError(path, "starts", "is empty")
         for j, start in enumerate(starts):
             for label, count in zip(labels, start_counts, strict=True):
-                if start >= count:
-                    problem = f"world {label!r} has {count} start poses, got {start}"
-                    raise SuiteError(path, f"starts[{j}]", problem)
+                problem = start_problem(start, count)
+                if problem:
+                    raise SuiteError(path, f"starts[{j}]", f"world {label!r} {problem}")
 
     if "seed" in data and "seeds" in data:
         raise SuiteError(path, "seeds", "give either seed (a base) or seeds (a list), not both")

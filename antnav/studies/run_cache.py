@@ -24,6 +24,7 @@ from antnav.runs.results import is_done, read_summary, write_run
 from antnav.runs.spec import RunSpec
 from antnav.runs.suite import PlannedRun, plan_batches
 from antnav.studies.pool import StudyWorkers
+from antnav.world.vocabulary import is_world_path
 
 CACHE_DIR = "runs"
 KEY_FORMAT = 1  # bump when what a key covers changes
@@ -43,7 +44,7 @@ def resolved_config(spec: RunSpec) -> dict:
 def run_key(spec: RunSpec) -> str:
     """The cache key of ``spec`` (64 hex digits)."""
     world_file = None
-    if spec.world.endswith(".xml") or "/" in spec.world:
+    if is_world_path(spec.world):
         world_file = hashlib.sha256(Path(spec.world).read_bytes()).hexdigest()
     # The raw overrides and world config are left out: what they resolve to is in
     # "config", so an override that repeats a default names the same run.

@@ -10,25 +10,36 @@ Contract (docs/ARCHITECTURE.md)::
 ``antnav.make_env`` builds the reward-free dm-control environment (antnav.world.task).
 """
 
+import importlib
 import os
 
 # No display on the project's machines; must be set before dm_control is first imported.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-from antnav.world.config import WorldConfig
-from antnav.world.events import Event
-from antnav.world.sensors import BEARINGS_DEG, N_SENSORS
-from antnav.world.simulation import Simulation
-from antnav.world.worlds import WorldError, WorldObject, WorldSpec, load_world
+# Where each name lives. Loaded on first use, so the plain-data modules (vocabulary, errors)
+# can be imported without MuJoCo, as the runs layer and the CLI do.
+_LAZY = {
+    "BEARINGS_DEG": "antnav.world.sensors",
+    "N_SENSORS": "antnav.world.sensors",
+    "Event": "antnav.world.events",
+    "Simulation": "antnav.world.simulation",
+    "WorldConfig": "antnav.world.config",
+    "WorldError": "antnav.world.worlds",
+    "WorldObject": "antnav.world.worlds",
+    "WorldSpec": "antnav.world.worlds",
+    "load_world": "antnav.world.worlds",
+}
 
-__all__ = [
-    "BEARINGS_DEG",
-    "N_SENSORS",
-    "Event",
-    "Simulation",
-    "WorldConfig",
-    "WorldError",
-    "WorldObject",
-    "WorldSpec",
-    "load_world",
-]
+__all__ = sorted(_LAZY)
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'antnav.world' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

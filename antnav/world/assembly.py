@@ -45,6 +45,7 @@ from antnav.world.robot import (
 )
 from antnav.world.scale import SECONDS_PER_ITERATION, metres
 from antnav.world.sensors import colour_code
+from antnav.world.vocabulary import check_drive
 from antnav.world.worlds import (
     ATTRACTIVE,
     REPULSIVE,
@@ -87,8 +88,7 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
     ``path``: a world file, or a family's parameters (``WorldSpec.source``, MODEL R25).
     """
     config = config or WorldConfig()
-    if drive not in ("kinematic", "dynamic"):
-        raise ValueError(f"drive must be 'kinematic' or 'dynamic', got {drive!r}")
+    check_drive(drive)
     dynamic = drive == "dynamic"
     root = read_mjcf(path)
     classes = classify(root, path)

@@ -24,8 +24,8 @@ except ImportError as error:  # an optional extra
 
 from antnav.world.config import WorldConfig
 from antnav.world.sensors import N_SENSORS
-from antnav.world.simulation import OBSERVATION_KEYS
 from antnav.world.task import make_env
+from antnav.world.vocabulary import OBSERVATION_KEYS
 from antnav.world.worlds import WorldSpec
 
 ENV_ID = "antnav/Navigation-v0"

@@ -27,10 +27,8 @@ from antnav.world.drive import (
 from antnav.world.events import Event, EventBook
 from antnav.world.scale import UNITS_PER_METRE, metres
 from antnav.world.sensors import Sensors
+from antnav.world.vocabulary import DRIVES
 from antnav.world.worlds import WorldSpec
-
-DRIVES = ("kinematic", "dynamic")
-OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 
 
 class Simulation:

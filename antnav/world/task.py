@@ -19,7 +19,8 @@ from antnav.world.config import WorldConfig
 from antnav.world.events import Event
 from antnav.world.scale import SECONDS_PER_ITERATION
 from antnav.world.sensors import N_SENSORS
-from antnav.world.simulation import DRIVES, OBSERVATION_KEYS, Simulation
+from antnav.world.simulation import Simulation
+from antnav.world.vocabulary import OBSERVATION_KEYS, check_drive, start_problem
 from antnav.world.worlds import WorldSpec, load_world
 
 
@@ -76,8 +77,7 @@ class NavigationTask(composer.Task):
         config: WorldConfig | None = None,
         world_params=None,
     ):
-        if drive not in DRIVES:
-            raise ValueError(f"drive must be one of {', '.join(DRIVES)}, got {drive!r}")
+        check_drive(drive)
         if not isinstance(iterations, (int, np.integer)) or iterations < 1:
             raise ValueError(f"iterations must be a positive integer, got {iterations!r}")
         if isinstance(world, WorldSpec):
@@ -86,11 +86,9 @@ class NavigationTask(composer.Task):
             self.spec = world
         else:
             self.spec = load_world(world, world_params)
-        if not isinstance(start, (int, np.integer)) or not 0 <= start < len(self.spec.starts):
-            raise ValueError(
-                f"start must be an index into the {len(self.spec.starts)} start poses of "
-                f"world {self.spec.name!r} ({self.spec.source}), got {start!r}"
-            )
+        problem = start_problem(start, len(self.spec.starts))
+        if problem:
+            raise ValueError(f"start: world {self.spec.name!r} ({self.spec.source}) {problem}")
         self.drive = drive
         self.iterations = int(iterations)
         self.start = int(start)

@@ -32,14 +32,13 @@ from antnav.world.errors import WorldError, WorldParamError  # noqa: F401 (re-ex
 from antnav.world.families import FAMILIES, FamilyParams, family_params, no_params_error
 from antnav.world.robot import MODELS_DIR
 from antnav.world.scale import metres, units
+from antnav.world.vocabulary import N_STARTS, is_world_path
 
 WORLDS_DIR = MODELS_DIR / "worlds"
 REPULSIVE = "repulsive"
 ATTRACTIVE = "attractive"
 REPULSIVE_PREFIXES = ("repulsive", "wall", "obstacle")
 ATTRACTIVE_PREFIXES = ("attractive", "target")
-N_STARTS = 3
-"""Start poses per world; run i starts at pose i mod 3 (MODEL R9)."""
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -90,8 +89,7 @@ def known_worlds() -> list[str]:
 def resolve_world(world: str | Path) -> Path:
     """The MJCF file of ``world``: a name in ``antnav/models/worlds`` or a path (MODEL R9)."""
     text = str(world)
-    is_path = isinstance(world, Path) or "/" in text or text.endswith(".xml")
-    if is_path:
+    if is_world_path(world):
         path = Path(world).expanduser()
         if path.is_dir():
             raise WorldError(f"world file {path} is a directory, not an MJCF file")
