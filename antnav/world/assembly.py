@@ -34,6 +34,14 @@ from dm_control import composer
 from antnav.world.conditions import apply_to_robot
 from antnav.world.config import WorldConfig
 from antnav.world.families import FamilyParams
+from antnav.world.mjcf_conventions import (
+    ATTRACTIVE,
+    REPULSIVE,
+    WorldError,
+    classify,
+    is_floor,
+    read_mjcf,
+)
 from antnav.world.robot import (
     CHASSIS_BODY,
     CHASSIS_GEOM,
@@ -46,14 +54,6 @@ from antnav.world.robot import (
 from antnav.world.scale import SECONDS_PER_ITERATION, metres
 from antnav.world.sensors import colour_code
 from antnav.world.vocabulary import check_drive
-from antnav.world.worlds import (
-    ATTRACTIVE,
-    REPULSIVE,
-    WorldError,
-    classify,
-    is_floor,
-    read_mjcf,
-)
 
 ROBOT_PREFIX = "robot/"
 FLOOR_BIT, REPULSIVE_BIT, ATTRACTIVE_BIT = 1, 2, 4

@@ -1,18 +1,7 @@
 """Worlds: an MJCF file chosen by name or path, validated once, described for drawing (MODEL R9).
 
-World-file conventions (``antnav/models/worlds/*.xml`` and a user's own file):
-
-- lengths in metres at the scale of MODEL R1 (1 u = 0.1 m);
-- each geom's object class (MODEL R5) comes from its default class: the geom's ``class``, else
-  the ``childclass`` of its nearest body that has one, counting every class it is nested in;
-  a class named ``repulsive`` or ``attractive`` decides. Without one, the geom's name (else its
-  body's name) decides by prefix: ``wall``, ``obstacle``, ``repulsive`` / ``target``,
-  ``attractive``. Never the colour;
-- targets are mocap bodies, one target per body (MODEL R8); repulsive objects are static;
-- every object crosses the robot's sensor plane; the floor is a plane geom; other geoms must be
-  visual only (``contype="0" conaffinity="0"``);
-- three start poses ``<custom><numeric name="start_K" data="x y heading"/>``, K = 0, 1, 2,
-  x and y in metres, heading in degrees counter-clockwise from +x (MODEL R9).
+The world-file conventions (object classes, floor, start poses) are in
+:mod:`antnav.world.mjcf_conventions`.
 """
 
 from __future__ import annotations
@@ -25,20 +14,17 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from dm_control import mjcf
 from scipy.spatial import ConvexHull
 
+from antnav.world.assembly import build_model
 from antnav.world.errors import WorldError, WorldParamError  # noqa: F401 (re-exported)
 from antnav.world.families import FAMILIES, FamilyParams, family_params, no_params_error
+from antnav.world.mjcf_conventions import ATTRACTIVE, REPULSIVE
 from antnav.world.robot import MODELS_DIR
 from antnav.world.scale import metres, units
 from antnav.world.vocabulary import N_STARTS, is_world_path
 
 WORLDS_DIR = MODELS_DIR / "worlds"
-REPULSIVE = "repulsive"
-ATTRACTIVE = "attractive"
-REPULSIVE_PREFIXES = ("repulsive", "wall", "obstacle")
-ATTRACTIVE_PREFIXES = ("attractive", "target")
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -103,107 +89,6 @@ def resolve_world(world: str | Path) -> Path:
             f"(files in {WORLDS_DIR}); or give the path of an MJCF world file"
         )
     return path
-
-
-def read_mjcf(path: Path | FamilyParams):
-    """A world's dm_control ``mjcf`` tree: a family's, built from its parameters (MODEL R25),
-    or a world file's, parsed; any failure names the file."""
-    if isinstance(path, FamilyParams):
-        from antnav.world.arenas import build_arena
-
-        return build_arena(path)
-    try:
-        return mjcf.from_path(str(path))
-    except Exception as error:  # lxml, schema and attribute errors all mean: not usable MJCF
-        raise WorldError(f"{path}: cannot read the MJCF: {error}") from error
-
-
-def _class_names(element) -> list[str]:
-    """Default-class names that apply to a geom, nearest first (its class, then its parents)."""
-    dclass = element.dclass
-    node = element.parent
-    while dclass is None and node is not None and node.tag == "body":
-        dclass = node.childclass
-        node = node.parent
-    names = []
-    while dclass is not None and dclass.tag == "default":
-        if dclass.dclass is not None:
-            names.append(dclass.dclass)
-        dclass = dclass.parent
-    return names
-
-
-def _prefix_class(name: str | None) -> str | None:
-    if not name:
-        return None
-    lowered = name.lower()
-    if lowered.startswith(REPULSIVE_PREFIXES):
-        return REPULSIVE
-    if lowered.startswith(ATTRACTIVE_PREFIXES):
-        return ATTRACTIVE
-    return None
-
-
-def object_class(geom) -> str | None:
-    """Object class of a world geom from its default class or name, never its colour (MODEL R5).
-
-    Returns ``"repulsive"``, ``"attractive"`` or None (floor, visual geoms).
-    """
-    for name in _class_names(geom):
-        if name in (REPULSIVE, ATTRACTIVE):
-            return name
-    by_name = _prefix_class(geom.name)
-    if by_name is None and geom.parent.tag == "body":
-        by_name = _prefix_class(geom.parent.name)
-    return by_name
-
-
-def classify(root, path: Path) -> list[tuple[object, str | None]]:
-    """Every world geom with its class (MODEL R5); unclassifiable collidable geoms are an error."""
-    result = []
-    for geom in root.find_all("geom"):
-        cls = object_class(geom)
-        if cls is None and not is_floor(geom) and not _is_visual(geom):
-            label = geom.name or f"an unnamed geom in body {geom.parent.name!r}"
-            raise WorldError(
-                f"{path}: geom {label} is neither repulsive nor attractive: give it (or its "
-                f"body) class 'repulsive' or 'attractive', or a name starting with one of "
-                f"{', '.join(REPULSIVE_PREFIXES + ATTRACTIVE_PREFIXES)}; "
-                f"or make it visual only with contype='0' conaffinity='0'"
-            )
-        result.append((geom, cls))
-    return result
-
-
-def _resolved(geom, attribute: str):
-    """A geom attribute as MuJoCo resolves it: the geom's own, else its default classes'."""
-    value = getattr(geom, attribute)
-    if value is not None:
-        return value
-    dclass = geom.dclass
-    node = geom.parent
-    while dclass is None and node is not None and node.tag == "body":
-        dclass = node.childclass
-        node = node.parent
-    while dclass is not None and dclass.tag == "default":
-        if dclass.geom is not None and getattr(dclass.geom, attribute) is not None:
-            return getattr(dclass.geom, attribute)
-        dclass = dclass.parent
-    root_default = geom.root.default
-    if root_default.geom is not None and getattr(root_default.geom, attribute) is not None:
-        return getattr(root_default.geom, attribute)
-    return None
-
-
-def is_floor(geom) -> bool:
-    """True for a plane geom: the floor (or another plane), never an object."""
-    return _resolved(geom, "type") == "plane"
-
-
-def _is_visual(geom) -> bool:
-    contype = _resolved(geom, "contype")
-    conaffinity = _resolved(geom, "conaffinity")
-    return contype == 0 and conaffinity == 0
 
 
 def read_starts(model, path: Path) -> list[tuple[float, float, float]]:
@@ -301,8 +186,6 @@ def load_world(world: str | Path, params: Mapping[str, Any] | None = None) -> Wo
     object, a moving repulsive object, an object that misses the sensor plane, a malformed
     or overlapping start pose.
     """
-    from antnav.world.assembly import build_model
-
     is_family = not isinstance(world, Path) and str(world) in FAMILIES
     if not is_family and params:
         raise no_params_error(world, params)
