@@ -7,7 +7,6 @@ Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a wor
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import tomllib
@@ -32,10 +31,6 @@ class UsageError(Exception):
     def __init__(self, message: str, key: str | None = None):
         self.key = key
         super().__init__(message)
-
-
-class RunFailed(Exception):
-    """The run raised; its error was written to DIR/error.txt."""
 
 
 def parse_set(items: list[str], flag: str = "--set") -> dict:
@@ -123,25 +118,6 @@ def _out_dir(text, default: Path) -> Path:
         raise UsageError(str(error), key="--out") from None
 
 
-def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
-    """Run ``spec`` alone, write its files and figures into ``out_dir``; returns the summary."""
-    from antnav.runs import run_batch
-    from antnav.runs.drawing import world_drawing
-    from antnav.runs.layout import WORLD_JSON
-    from antnav.runs.report import run_figures
-    from antnav.runs.results import atomic_write_text, read_summary, write_run
-
-    (result,) = run_batch([spec], observer=observer)
-    if result.error is not None:
-        write_run(out_dir, result)
-        raise RunFailed(f"the run failed (see {out_dir / 'error.txt'}): {result.error}")
-    world = world_drawing(world_spec)
-    atomic_write_text(out_dir / WORLD_JSON, json.dumps(world, indent=1) + "\n")
-    write_run(out_dir, result)
-    run_figures(out_dir, world)
-    return read_summary(out_dir)
-
-
 def _print_run(summary: dict, out_dir: Path) -> None:
     rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
     print(
@@ -172,6 +148,7 @@ def cmd_run(args) -> int:
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
+    from antnav.runs.single import run_one
     from antnav.runs.video import run_video, video_path_from_args
 
     # The video's flags are checked before the output folder is made, so a bad one leaves
@@ -193,6 +170,7 @@ def cmd_run(args) -> int:
 
 def cmd_demo(args) -> int:
     from antnav.runs import RunSpec
+    from antnav.runs.single import run_one
     from antnav.world import load_world
 
     world_spec = load_world("empty")
@@ -709,6 +687,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
+    from antnav.runs.single import RunFailed
     from antnav.runs.suite import SuiteError
     from antnav.runs.video import VideoError
 
