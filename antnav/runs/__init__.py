@@ -2,6 +2,7 @@
 
 - :mod:`~antnav.runs.spec`: RunSpec (one run) and RunResult (what it produced).
 - :mod:`~antnav.runs.batch`: ``run_batch``, B runs stepped in lockstep (MODEL §9).
+- :mod:`~antnav.runs.single`: ``run_one``, one run with its files and figures (antnav run).
 - :mod:`~antnav.runs.suite`: suite files (TOML), validated at the edge.
 - :mod:`~antnav.runs.schedule` and :mod:`~antnav.runs.backends`: batches over local
   worker processes or a Ray cluster; resume.
