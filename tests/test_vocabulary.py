@@ -43,6 +43,12 @@ def test_runs_use_the_owning_layers_names():
     assert spec.DRIVES is world.DRIVES == ("kinematic", "dynamic")
 
 
+def test_every_event_kind_has_one_count():
+    assert tuple(world.COUNT_KEYS) == world.EVENT_KINDS
+    assert spec.COUNTED_KINDS is world.COUNT_KEYS
+    assert sorted(world.COUNT_KEYS.values()) == ["captures", "collisions", "monotonies"]
+
+
 def test_world_paths_and_start_indices():
     assert world.is_world_path("my/world") and world.is_world_path("arena.xml")
     assert not world.is_world_path("risky")

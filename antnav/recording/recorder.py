@@ -41,11 +41,11 @@ from antnav.recording.sinks import (
     open_stream,
 )
 from antnav.recording.static import log_static
+from antnav.world.vocabulary import COUNT_KEYS as _COUNT_KEYS
 from antnav.world.vocabulary import EVENT_KINDS as _EVENT_KINDS
 
 __all__ = ["DEFAULT_CONNECT_URL", "Recorder"]
 
-_COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
 #: Time-series entity -> the BrainSnapshot fields it holds, one series each.
 _BRAIN_SERIES = {
     ent.BRAIN_PARAMETERS: ent.BRAIN_PARAMETER_SERIES,

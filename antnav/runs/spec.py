@@ -9,13 +9,13 @@ from typing import Any
 import numpy as np
 
 from antnav.brain.config import SYSTEMS
-from antnav.world.vocabulary import DRIVES
+from antnav.world.vocabulary import COUNT_KEYS, DRIVES
 
 __all__ = ["DRIVES", "SYSTEMS", "RunResult", "RunSpec"]
 
 #: What a run counts, in the paper's words (MODEL §10): collisions (R7), captures (R7),
 #: monotony events (MODEL P §6).
-COUNTED_KINDS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+COUNTED_KINDS = COUNT_KEYS
 
 
 @dataclass(frozen=True)

@@ -9,8 +9,9 @@ import math
 from dataclasses import dataclass
 
 from antnav.runs.statistics import Compared, Described, ratio_of
+from antnav.world.vocabulary import COUNT_KEYS
 
-METRICS = ("collisions", "captures", "monotonies")
+METRICS = tuple(COUNT_KEYS.values())  # collisions, captures, monotonies
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ import numbers
 from pathlib import Path
 
 __all__ = [
+    "COUNT_KEYS",
     "DRIVES",
     "EVENT_KINDS",
     "N_STARTS",
@@ -29,6 +30,9 @@ OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attract
 EVENT_KINDS = ("collision", "capture", "monotony")
 """Event kinds: a collision and a capture are the world's (MODEL R7, R8), a monotony event
 the brain's (MODEL §6)."""
+
+COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+"""Event kind -> the name of its count in a run's results (MODEL §10)."""
 
 N_STARTS = 3
 """Start poses per world, ``start_0`` … ``start_2`` (MODEL R9: run i starts at pose i mod 3)."""
