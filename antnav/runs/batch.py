@@ -38,6 +38,7 @@ def run_batch(
     specs: Sequence[RunSpec],
     observer=None,
     progress: Callable[[int], None] | None = None,
+    threads: int = 1,
 ) -> list[RunResult]:
     """Step the runs ``specs`` in lockstep and return one RunResult per spec, in order.
 
@@ -48,11 +49,13 @@ def run_batch(
     observer: the recording hook (docs/ARCHITECTURE.md): begin(specs, world_spec, brain),
         iteration(n, sims, obs, deltas, brain, events), end(results).
     progress: called with the number of iterations done, about PROGRESS_CALLS times.
+    threads: dynamic drive: step the batch's physics on this many threads (results do not
+        depend on it; the kinematic drive ignores it).
     A run whose Simulation raises ends there with ``error`` set (its events and poses up to
     the failure are kept); the other runs go on. A brain failure ends the whole batch.
     """
     from antnav.brain import make_brain
-    from antnav.world import N_SENSORS, Event, Simulation, WorldConfig, load_world
+    from antnav.world import Event, Simulation, WorldBatch, WorldConfig, load_world
 
     check_batch(specs)
     first = specs[0]
@@ -73,9 +76,8 @@ def run_batch(
     brain = make_brain(
         system=first.system, batch=B, seeds=[spec.seed for spec in specs], **first.overrides
     )
-    obs = {key: np.zeros((B, N_SENSORS)) for key in SENSOR_KEYS}
-    # Each Simulation senses straight into its row of the batch arrays.
-    rows = [{key: obs[key][b] for key in SENSOR_KEYS} for b in range(B)]
+    world = WorldBatch(sims, threads=threads)
+    obs = world.rows  # (B, 67) per key, rewritten by every sense
     poses = np.full((B, N + 1, 3), np.nan)
     events: list[list] = [[] for _ in range(B)]
     errors: list[str | None] = [None] * B
@@ -89,32 +91,41 @@ def run_batch(
         for key in SENSOR_KEYS:
             obs[key][b] = 0.0  # a dead run feeds the brain nothing; its δ is ignored
 
+    def sense_failed(b: int) -> None:
+        fail(b, "sense")
+
+    def act_failed(b: int) -> None:
+        fail(b, "act")
+
     for n in range(N):
-        new: list[list] = [[] for _ in range(B)]
-        for b in alive:
-            sim = sims[b]
-            try:
-                sim.sense(out=rows[b])
-                poses[b, n] = sim.pose
-                new[b].extend(sim.events)
-            except Exception:
-                fail(b, "sense")
-        alive = [b for b in alive if errors[b] is None]
+        world.sense(alive, sense_failed)
+        if len(alive) < B or None in errors:
+            alive = [b for b in alive if errors[b] is None]
+            for b in alive:
+                poses[b, n] = sims[b].pose_u()
+        else:
+            poses[:, n] = world.poses()
         deltas = brain.step(obs)
         fired = brain.monotony_event
+        new: list[list] | None = None
         for b in alive:
-            if fired[b]:
-                x, y = float(poses[b, n, 0]), float(poses[b, n, 1])
-                new[b].append(Event(iteration=n, kind="monotony", x=x, y=y, object=""))
-            events[b].extend(new[b])
+            if sims[b].events:
+                new = new or [[] for _ in range(B)]
+                new[b].extend(sims[b].events)
+        if fired.any():
+            new = new or [[] for _ in range(B)]
+            for b in alive:
+                if fired[b]:
+                    x, y = float(poses[b, n, 0]), float(poses[b, n, 1])
+                    new[b].append(Event(iteration=n, kind="monotony", x=x, y=y, object=""))
+        if new is not None:
+            for b in alive:
+                events[b].extend(new[b])
         if observer is not None:
-            observer.iteration(n, sims, obs, deltas, brain, new)
-        for b in alive:
-            try:
-                sims[b].act(float(deltas[b]))
-            except Exception:
-                fail(b, "act")
-        alive = [b for b in alive if errors[b] is None]
+            observer.iteration(n, sims, obs, deltas, brain, new or [[] for _ in range(B)])
+        world.act(deltas.tolist(), alive, act_failed)
+        if None in errors:
+            alive = [b for b in alive if errors[b] is None]
         if progress is not None and (n + 1) % every == 0:
             progress(n + 1)
     for b in alive:

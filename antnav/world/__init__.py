@@ -17,6 +17,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 from antnav.world.config import WorldConfig
 from antnav.world.events import Event
+from antnav.world.lockstep import WorldBatch
 from antnav.world.sensors import BEARINGS_DEG, N_SENSORS
 from antnav.world.simulation import Simulation
 from antnav.world.worlds import WorldError, WorldObject, WorldSpec, load_world
@@ -26,6 +27,7 @@ __all__ = [
     "N_SENSORS",
     "Event",
     "Simulation",
+    "WorldBatch",
     "WorldConfig",
     "WorldError",
     "WorldObject",

@@ -49,6 +49,8 @@ class EventBook:
         self.consumed: int = -1
         self.consumed_at: int = 0
         self.in_repulsive_contact = False
+        self.moved = True
+        """A target moved since the Simulation last ran mj_kinematics (it resets this)."""
 
     def reset(self) -> None:
         """All targets back home and active; no contact episode under way."""
@@ -60,12 +62,14 @@ class EventBook:
     def _show(self, target: int) -> None:
         self.data.mocap_pos[self.index.target_mocap[target]] = self.home[target]
         self.active[target] = True
+        self.moved = True
 
     def _hide(self, target: int) -> None:
         hidden = self.home[target].copy()
         hidden[2] -= HIDDEN_DEPTH_M
         self.data.mocap_pos[self.index.target_mocap[target]] = hidden
         self.active[target] = False
+        self.moved = True
 
     def before_sensing(self, iteration: int) -> None:
         """Bring a lone consumed target back after ``single_return`` iterations (MODEL R8)."""

@@ -48,14 +48,74 @@ def contact_position(bearing: float) -> int:
     return round((clipped + 0.5 * math.pi) / _STEP)
 
 
-class Sensors:
-    """Preallocated sensor state of one robot: rays (MODEL R3, R4) and contacts (MODEL R5).
+class SensorArrays:
+    """The sensor arrays of B robots, (B, 67) each, shared by a lockstep batch (MODEL R3–R5).
 
-    ``cast`` and ``touch`` leave the arrays ``proximity``, ``colour``, ``contact_repulsive``
-    and ``contact_attractive`` (each (67,) float64); each ``cast`` makes new ``proximity`` and
-    ``colour`` arrays, each ``touch`` new contact arrays, so the caller may keep them. They
-    work on any (MjModel, MjData) pair built by antnav.world.assembly, so the dm-control Task
-    and the fast Simulation share them.
+    ``readings`` is (4, B, 67): proximity, colour, repulsive and attractive contact flags, in
+    the order of the observation keys. Each robot's :class:`Sensors` casts its rays into its
+    row of ``hit_m`` / ``geom_id`` and touches into its contact rows; :meth:`read_hits` then
+    turns every row's hits into proximities and colours at once. The mapping is elementwise,
+    so a batch gives each robot exactly what it gets alone (a batch of one).
+    """
+
+    def __init__(self, batch: int, radius_m: float, cutoff_m: float, colour_table: np.ndarray):
+        n = N_SENSORS
+        self.batch = batch
+        self.hit_m = np.full((batch, n), -1.0)
+        """Distance from the disc centre to the hit, m; −1 when the ray hits nothing."""
+        self.geom_id = np.full((batch, n), -1, dtype=np.int32)
+        self.directions = np.zeros((batch, n, 3))
+        # Ray directions as complex numbers e^{i(θ + heading)}: turning the fan by a heading is
+        # one multiply by e^{i·heading}, written straight into the x, y columns.
+        self.directions_xy = self.directions[:, :, :2].view(np.complex128)[:, :, 0]
+        self.turn = np.ones(batch, dtype=np.complex128)
+        """e^{i·heading} of each robot whose rays :meth:`point_rays` turns (kinematic)."""
+        self.readings = np.zeros((4, batch, n))
+        self._p_hit = np.array([-1.0, -0.5, 0.0, radius_m, cutoff_m])
+        self._p_value = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
+        self._colour_table = colour_table
+
+    def point_rays(self) -> None:
+        """Turn every robot's fan of rays by its ``turn`` (MODEL P §1 bearings)."""
+        np.multiply(_BASE, self.turn[:, None], out=self.directions_xy)
+
+    def clear_contacts(self) -> None:
+        """Zero the contact flags before the robots touch (MODEL R5)."""
+        self.readings[2:] = 0.0
+
+    def read_hits(self) -> None:
+        """p_i = max(0, 1 − d_i/R) and c_i for every row, from its hits (MODEL R3, R4).
+
+        d_i = hit − r is the distance from the rim; p = 0 and c = 0 when nothing is hit
+        within R. c_i is the hit geom's colour code.
+        """
+        # p(hit) as one piecewise-linear map: a miss (hit = −1) gives 0, a hit inside the disc
+        # (0 ≤ hit ≤ r, only when overlapping) gives 1, then 1 − (hit − r)/R down to 0 at r + R.
+        p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
+        self.readings[0] = p
+        # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
+        # the table's last entry, 0.
+        colour = self.readings[1]
+        self._colour_table.take(self.geom_id, out=colour)
+        colour *= np.ceil(p, out=p)
+
+
+_BASE = np.exp(1j * BEARINGS_RAD)
+"""e^{iθ_i} of the 67 bearings."""
+
+_NOTHING_NEAR: dict[int, float] = {}
+"""``near_repulsive`` of a pose with nothing within reach (never written to)."""
+
+
+class Sensors:
+    """The sensors of one robot: rays (MODEL R3, R4) and contacts (MODEL R5).
+
+    Its arrays are its row ``b`` of a :class:`SensorArrays` (its own batch of one unless
+    :meth:`bind` gives it a row of a lockstep batch's): ``cast`` fills the ray hits, ``touch``
+    sets the contact flags (the caller zeroes them first), and the batch's
+    :meth:`SensorArrays.read_hits` maps hits to proximity and colour. They work on any
+    (MjModel, MjData) pair built by antnav.world.assembly, so the dm-control Task and the fast
+    Simulation share them.
     """
 
     def __init__(self, index, sensor_range_u: float, contact_margin_u: float, noise=None):
@@ -65,42 +125,57 @@ class Sensors:
         self.margin_m = metres(contact_margin_u)
         self.cutoff_m = self.radius_m + self.range_m
         self.noise = noise  # (sigma, np.random.Generator) or None: MODEL R10
-        n = N_SENSORS
-        # Ray directions as complex numbers e^{iθ}: turning them by the heading is one
-        # multiply, written straight into the x, y columns of the (67, 3) direction array.
-        self._base = np.exp(1j * BEARINGS_RAD)
-        self._vec = np.zeros((n, 3))
-        self._vec_xy = self._vec[:, :2].view(np.complex128)[:, 0]
-        self._vec_flat = self._vec.reshape(-1)
         self._point = np.zeros(3)
-        self.geom_id = np.full(n, -1, dtype=np.int32)
-        self.hit_m = np.full(n, -1.0)
-        """Distance from the disc centre to the hit, m; −1 when the ray hits nothing."""
-        self.proximity = np.zeros(n)
-        self.colour = np.zeros(n)
-        self.contact_repulsive = np.zeros(n)
-        self.contact_attractive = np.zeros(n)
-        r, cutoff = self.radius_m, self.cutoff_m
-        self._p_hit = np.array([-1.0, -0.5, 0.0, r, cutoff])
-        self._p_value = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
         self._chassis_body = int(index.chassis_body)
-        self._colour_table = index.colour_table
         self._geom_class = index.geom_class.tolist()
         self._geom_target = index.geom_target.tolist()
-        self.near_repulsive: dict[int, float] = {}
+        self.near_repulsive: dict[int, float] = _NOTHING_NEAR
         """Repulsive geoms listed by the last ``touch`` with their distance in m: every one the
         next move could reach (MODEL R6)."""
         self.touched_targets: list[int] = []
         self.repulsive_object: int = -1
         """Nearest repulsive geom in contact at the last ``touch``, −1 for none (MODEL R7)."""
+        self.bind(self.own_arrays(1), 0)
 
-    def cast(self, model, data, x: float, y: float, z: float, heading: float) -> None:
-        """Cast the 67 rays from the disc centre (x, y, z m, heading rad) (MODEL R3, R4).
+    def own_arrays(self, batch: int) -> SensorArrays:
+        """New :class:`SensorArrays` for ``batch`` robots with this robot's sensor geometry."""
+        return SensorArrays(batch, self.radius_m, self.cutoff_m, self.index.colour_table)
 
-        p_i = max(0, 1 − d_i/R) with d_i = hit − r the distance from the rim; 0 when nothing
-        is hit within R. c_i = the hit geom's colour code, 0 when nothing is within R.
+    def bind(self, arrays: SensorArrays, b: int) -> None:
+        """Sense into row ``b`` of ``arrays`` from now on."""
+        self.arrays = arrays
+        self.row = b
+        self.hit_m = arrays.hit_m[b]
+        self.geom_id = arrays.geom_id[b]
+        self._turn = arrays.turn[b : b + 1]
+        self._directions_xy = arrays.directions_xy[b]
+        self._directions = arrays.directions[b].reshape(-1)
+        self.proximity, self.colour, self.contact_repulsive, self.contact_attractive = (
+            arrays.readings[:, b]
+        )
+
+    def set_heading(self, heading: float) -> None:
+        """The heading (rad) the batch's :meth:`SensorArrays.point_rays` turns the rays to."""
+        self._turn[0] = complex(math.cos(heading), math.sin(heading))
+
+    def set_turn(self, cos_heading: float, sin_heading: float) -> None:
+        """:meth:`set_heading` from the heading's cosine and sine, computed already."""
+        self._turn[0] = complex(cos_heading, sin_heading)
+
+    def clear_contacts(self) -> None:
+        """Zero this robot's contact flags (MODEL R5)."""
+        self.contact_repulsive[:] = 0.0
+        self.contact_attractive[:] = 0.0
+
+    def point_rays(self, heading: float) -> None:
+        """Turn this robot's rays to ``heading`` (rad) now, without the batch."""
+        np.multiply(_BASE, complex(math.cos(heading), math.sin(heading)), out=self._directions_xy)
+
+    def cast(self, model, data, x: float, y: float, z: float) -> None:
+        """Cast the 67 rays from the disc centre (x, y, z m), pointed already (MODEL R3, R4).
+
+        Fills ``hit_m`` and ``geom_id``: one ``mj_multiRay``, radial rays, cutoff r + R.
         """
-        np.multiply(self._base, complex(math.cos(heading), math.sin(heading)), out=self._vec_xy)
         point = self._point
         point[0] = x
         point[1] = y
@@ -109,7 +184,7 @@ class Sensors:
             model,
             data,
             point,
-            self._vec_flat,
+            self._directions,
             RAY_GEOM_GROUPS,
             1,
             self._chassis_body,
@@ -119,31 +194,30 @@ class Sensors:
             N_SENSORS,
             self.cutoff_m,
         )
-        # p(hit) as one piecewise-linear map: a miss (hit = −1) gives 0, a hit inside the disc
-        # (0 ≤ hit ≤ r, only when overlapping) gives 1, then 1 − (hit − r)/R down to 0 at r + R.
-        p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
-        # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
-        # the table's last entry, 0.
-        colour = self._colour_table.take(self.geom_id)
-        colour *= np.ceil(p)
-        if self.noise is not None:
-            sigma, rng = self.noise
-            seen = p > 0.0
-            p[seen] += rng.normal(0.0, sigma, N_SENSORS)[seen]
-            np.clip(p, 0.0, 1.0, out=p)
-        self.proximity = p
-        self.colour = colour
+
+    def add_noise(self) -> None:
+        """Gaussian noise on the proximities of rays that see something, clipped (MODEL R10)."""
+        sigma, rng = self.noise
+        p = self.proximity
+        seen = p > 0.0
+        p[seen] += rng.normal(0.0, sigma, N_SENSORS)[seen]
+        np.clip(p, 0.0, 1.0, out=p)
+
+    def nothing_near(self) -> None:
+        """What ``touch`` finds when no geom is within reach of the disc (MODEL R5, R6)."""
+        self.near_repulsive = _NOTHING_NEAR
+        self.touched_targets = []
+        self.repulsive_object = -1
 
     def touch(self, data, x: float, y: float, heading: float) -> None:
         """Contact flags per position from the contacts listed in ``data`` (MODEL R5).
 
-        A contact is a listed disc-object pair with distance ≤ the contact margin; its point's
+        Sets flags in the contact rows, which the caller has zeroed. A contact is a listed
+        disc-object pair with distance ≤ the contact margin; its point's
         bearing picks the position (:func:`contact_position`), its geom's class the array.
         Also lists the repulsive geoms within the disc's gap (``near_repulsive``, MODEL R6),
         the nearest repulsive geom touched and the targets touched (MODEL R7).
         """
-        self.contact_repulsive = np.zeros(N_SENSORS)
-        self.contact_attractive = np.zeros(N_SENSORS)
         self.touched_targets = []
         self.repulsive_object = -1
         near = self.near_repulsive = {}

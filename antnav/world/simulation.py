@@ -29,6 +29,12 @@ from antnav.world.sensors import Sensors
 from antnav.world.worlds import WorldSpec
 
 DRIVES = ("kinematic", "dynamic")
+CLEARANCE_DISTMAX_M = 1.0
+"""Largest disc-geom distance measured for skipping mj_collision, m (MODEL R6)."""
+CLEARANCE_SLACK_M = 1e-3
+"""Margin kept over the solvers' distance tolerance when skipping mj_collision, m."""
+CLEARANCE_BACKOFF = 4
+"""Senses to wait before measuring the clearance again after one that bought < one move."""
 OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 
 
@@ -118,6 +124,24 @@ class Simulation:
         self.iteration = 0
         self.events: list[Event] = []
         self._sensed = False
+        self._step_m = metres(config.speed)
+        self.sensors.set_heading(self._heading)
+        self._clearance = -1.0
+        """m the robot may still travel with nothing in reach (≥ 0: skip mj_collision)."""
+        self._measure_after = 0
+        self._clear_geoms = None
+        if drive == "kinematic" and model.npair == 0 and integrate:
+            # Only the fast path skips: the Task's MjData stays current for composer (render).
+            # Every geom the disc collides with (MuJoCo's contype/conaffinity rule); explicit
+            # <pair>s could add others, so a world with them always calls mj_collision.
+            disc = index.chassis_geom
+            contype, affinity = model.geom_contype, model.geom_conaffinity
+            self._clear_geoms = [
+                g
+                for g in range(model.ngeom)
+                if model.geom_bodyid[g] != model.geom_bodyid[disc]
+                and (contype[g] & affinity[disc] or contype[disc] & affinity[g])
+            ]
 
     # -- one iteration ------------------------------------------------------------------
 
@@ -129,24 +153,68 @@ class Simulation:
         mapping with those keys, e.g. rows of batch arrays) and returned as ``out``. Events go
         to ``self.events``; a captured target is consumed after it is sensed.
         """
-        model, data, index, sensors = self.model, self.data, self.index, self.sensors
-        if self._kinematic is not None:
-            # the kinematic robot is always at rest: only its pose changes
-            set_pose(data.qpos, index.qpos_adr, self._x, self._y, self._heading)
-        if self._book.consumed >= 0:
-            self._book.before_sensing(self.iteration)
-        mujoco.mj_kinematics(model, data)
-        mujoco.mj_collision(model, data)
+        sensors = self.sensors
+        arrays = sensors.arrays
+        if arrays.batch != 1:
+            raise RuntimeError("this Simulation senses in a WorldBatch: call its sense()")
+        arrays.clear_contacts()
+        arrays.point_rays()
+        self.sense_world()
+        arrays.read_hits()
+        if sensors.noise is not None:
+            sensors.add_noise()
+        readings = arrays.readings[:, 0]
+        if out is None:
+            return {key: readings[i].copy() for i, key in enumerate(OBSERVATION_KEYS)}
+        for i, key in enumerate(OBSERVATION_KEYS):
+            out[key][...] = readings[i]
+        return out
+
+    def sense_world(self) -> None:
+        """This robot's part of a sense: MuJoCo's calls, rays, contacts, events (MODEL R3–R8).
+
+        Fills the robot's rows of ray hits and contact flags (zeroed by the caller) and finds
+        the events; the hits become proximities and colours in
+        :meth:`SensorArrays.read_hits`, for a whole batch at once. In the kinematic drive the
+        rays must have been pointed (:meth:`SensorArrays.point_rays`).
+
+        Kinematic drive: when no geom can be within reach of the disc (``_clearance`` ≥ 0,
+        see :meth:`_measure_clearance`), ``mj_collision`` would list no contact that counts,
+        so it is not called, nor ``mj_kinematics`` (the rays see only the world's geoms,
+        which have not moved unless a target did).
+        """
+        data, sensors, book = self.data, self.sensors, self._book
+        if book.consumed >= 0:
+            book.before_sensing(self.iteration)
         if self._kinematic is not None:
             x, y, heading = self._x, self._y, self._heading
+            if self._clearance >= 0.0 and not book.moved:
+                sensors.cast(self.model, data, x, y, self._sensor_z)
+                sensors.nothing_near()
+                book.in_repulsive_contact = False
+                self.events = []
+                self._sensed = True
+                return
+            if book.moved:
+                book.moved = False
+                self._clearance = -1.0  # a target came back: measure afresh
+            set_pose(data.qpos, self.index.qpos_adr, x, y, heading)
+            mujoco.mj_kinematics(self.model, data)
+            mujoco.mj_collision(self.model, data)
             z = self._sensor_z
         else:
-            x, y, heading = robot_pose(data, index)
-            z = data.site_xpos[index.sensor_site, 2]
-        sensors.cast(model, data, x, y, z, heading)
+            book.moved = False
+            mujoco.mj_kinematics(self.model, data)
+            mujoco.mj_collision(self.model, data)
+            x, y, heading = robot_pose(data, self.index)
+            z = data.site_xpos[self.index.sensor_site, 2]
+            sensors.point_rays(heading)
+        sensors.cast(self.model, data, x, y, z)
         sensors.touch(data, x, y, heading)
+        if self._clear_geoms is not None and data.ncon == 0:
+            self._measure_clearance()
         if sensors.repulsive_object >= 0 or sensors.touched_targets:
-            self.events = self._book.update(
+            self.events = book.update(
                 self.iteration,
                 x * UNITS_PER_METRE,
                 y * UNITS_PER_METRE,
@@ -154,22 +222,37 @@ class Simulation:
                 sensors.touched_targets,
             )
         else:
-            self._book.in_repulsive_contact = False
+            book.in_repulsive_contact = False
             self.events = []
         self._sensed = True
-        if out is None:
-            # the sensors make new arrays at every sense: handing them out is safe
-            return {
-                "proximity": sensors.proximity,
-                "colour": sensors.colour,
-                "contact_repulsive": sensors.contact_repulsive,
-                "contact_attractive": sensors.contact_attractive,
-            }
-        out["proximity"][...] = sensors.proximity
-        out["colour"][...] = sensors.colour
-        out["contact_repulsive"][...] = sensors.contact_repulsive
-        out["contact_attractive"][...] = sensors.contact_attractive
-        return out
+
+    def _measure_clearance(self) -> None:
+        """Distance the robot may travel before a geom could come within reach (MODEL R6).
+
+        Called after ``mj_kinematics`` at a pose where ``mj_collision`` listed nothing. With
+        D the smallest signed distance from the disc to any geom it collides with
+        (``mj_geomDistance``, capped at ``CLEARANCE_DISTMAX_M``), the clearance is
+        D − v − ``CLEARANCE_SLACK_M``; each act lowers it by v, at least the distance moved.
+        While it is ≥ 0, every such geom is at least v + slack − (the move since) ≥ v away
+        from the disc: the distance changes by at most the length of a translation, and not
+        at all when the disc turns about its own axis. A geom ≥ v away is not a contact
+        (contact margin < v) and cannot be reached by the next move (KinematicDrive.move skips
+        it), so a sense without ``mj_collision`` gives the same result. The slack (1 mm)
+        covers the solvers' tolerance (1e-6 m) between this distance and ``mj_collision``'s.
+        Targets only ever move away (consumed) or back (``EventBook.moved``, which resets it).
+        """
+        if self.iteration < self._measure_after:
+            return
+        model, data, disc = self.model, self.data, self.index.chassis_geom
+        distance = CLEARANCE_DISTMAX_M
+        for geom in self._clear_geoms:
+            distance = min(
+                distance, mujoco.mj_geomDistance(model, data, disc, geom, distance, None)
+            )
+        self._clearance = distance - self._step_m - CLEARANCE_SLACK_M
+        if self._clearance < self._step_m:
+            # Near a geom a measurement buys at most one sense: measure less often there.
+            self._measure_after = self.iteration + CLEARANCE_BACKOFF
 
     def act(self, delta_deg: float) -> None:
         """Turn by δ degrees (left positive), then move (MODEL §9 step 4, R6).
@@ -185,15 +268,34 @@ class Simulation:
                 place_robot(self.model, self.data, self.index, self._x, self._y, self._heading)
                 mujoco.mj_kinematics(self.model, self.data)
                 mujoco.mj_collision(self.model, self.data)
+                self.sensors.clear_contacts()
                 self.sensors.touch(self.data, self._x, self._y, self._heading)
-            self._heading = math.remainder(self._heading + math.radians(delta), 2.0 * math.pi)
-            self._x, self._y = self._kinematic.move(
-                self._x, self._y, self._heading, self.sensors.near_repulsive
-            )
+                self._clearance = -1.0
+            heading = math.remainder(self._heading + math.radians(delta), 2.0 * math.pi)
+            self._heading = heading
+            ux, uy = math.cos(heading), math.sin(heading)
+            near = self.sensors.near_repulsive
+            if near:
+                self._x, self._y = self._kinematic.move(self._x, self._y, heading, near)
+            else:
+                # KinematicDrive.move with nothing near: the whole step, the same arithmetic
+                step = self._step_m
+                self._x, self._y = self._x + step * ux, self._y + step * uy
+            self.sensors.set_turn(ux, uy)
+            self._clearance -= self._step_m
         else:
             self._dynamic.command(delta)
             if self._integrate:
                 self._dynamic.integrate()
+        self.iteration += 1
+        self._sensed = False
+
+    def command(self, delta_deg: float) -> None:
+        """Dynamic drive: set the wheels for a turn of δ degrees and count the iteration, but
+        leave the physics step to the caller (:class:`antnav.world.lockstep.WorldBatch`)."""
+        if self._dynamic is None:
+            raise RuntimeError("Simulation.command is for the dynamic drive; use act")
+        self._dynamic.command(clip_turn(delta_deg, self._max_turn))
         self.iteration += 1
         self._sensed = False
 
@@ -202,11 +304,15 @@ class Simulation:
     @property
     def pose(self) -> np.ndarray:
         """(3,) copy: x u, y u, heading rad (counter-clockwise from +x, in [−π, π])."""
+        return np.array(self.pose_u())
+
+    def pose_u(self) -> tuple[float, float, float]:
+        """:attr:`pose` as a tuple of floats: x u, y u, heading rad."""
         if self._kinematic is not None:
             x, y, heading = self._x, self._y, self._heading
         else:
             x, y, heading = robot_pose(self.data, self.index)
-        return np.array([x * UNITS_PER_METRE, y * UNITS_PER_METRE, heading])
+        return (x * UNITS_PER_METRE, y * UNITS_PER_METRE, heading)
 
     @property
     def distances(self) -> np.ndarray:

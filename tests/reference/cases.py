@@ -36,8 +36,7 @@ def run_case(world, system, drive, seeds, iterations, overrides) -> list[dict]:
     from antnav.runs.spec import RunSpec
 
     specs = [
-        RunSpec(world, system, drive, seed, seed % 3, iterations, dict(overrides))
-        for seed in seeds
+        RunSpec(world, system, drive, seed, seed % 3, iterations, dict(overrides)) for seed in seeds
     ]
     out = []
     for result in run_batch(specs):
