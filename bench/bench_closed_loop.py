@@ -10,18 +10,19 @@ A lockstep batch of B = 16 robots (Table I's batches), System 2, kinematic drive
   on its own MjData, directions precomputed so only the MuJoCo calls and the pose write are
   timed);
 - **ratio** loop / floor (the issue's goal: <= 2);
-- the **split**: world = the world's part of the loop replayed alone on the loop's commands
-  (it must reproduce the loop's observations bit for bit, and does), brain = ``Brain.step``
-  replayed alone on the loop's observations (it must reproduce the loop's δ), bookkeeping =
-  loop - world - brain (poses, event lists, the loop itself).
+- the **split**, timed inside one more run_batch by wrappers around the world's calls
+  (``WorldBatch.sense`` / ``.act``, or each ``Simulation.sense`` / ``.act`` in code without
+  a WorldBatch) and ``Brain.step``; bookkeeping = the rest (poses, event lists, the loop).
 
 Then the dynamic drive: robot-iterations per second of a B = 16 ``run_batch``; where this
 code steps the batch's physics on threads (``run_batch(..., threads=)``), one thread and
 two threads are both measured, in this process.
 
 Every figure is the best of ``--repeat`` interleaved repeats (other programs on a shared
-machine only ever slow a repeat down). Not a test: nothing is asserted but the replays'
-equality. The code before a change is measured by running this same file on a copy of it:
+machine only ever slow a repeat down). The kinematic figures are CPU time of this process
+(``time.process_time``: what other programs take of the cores does not count; their cache
+traffic still does); the dynamic ones are wall time (threads). Not a test: nothing is
+asserted. The code before a change is measured by running this file on a copy of it:
 
     python bench/bench_closed_loop.py                       # this code
     git archive <rev> antnav models | tar -x -C /some/dir   # an older code ...
@@ -31,6 +32,7 @@ equality. The code before a change is measured by running this same file on a co
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import inspect
 import math
 import time
@@ -38,42 +40,20 @@ import time
 import mujoco
 import numpy as np
 
-from antnav.brain import make_brain
 from antnav.runs.batch import run_batch
 from antnav.runs.spec import RunSpec
 from antnav.world import BEARINGS_DEG, Simulation, load_world
 from antnav.world.sensors import RAY_GEOM_GROUPS
-
-KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 
 
 def specs_for(world: str, system: str, drive: str, batch: int, iterations: int):
     return [RunSpec(world, system, drive, seed, seed % 3, iterations, {}) for seed in range(batch)]
 
 
-class Tape:
-    """A run_batch observer that keeps every iteration's observations and δ."""
-
-    def __init__(self, iterations: int, batch: int):
-        self.obs = np.zeros((iterations, 4, batch, 67))
-        self.deltas = np.zeros((iterations, batch))
-
-    def begin(self, specs, world_spec, brain) -> None:
-        pass
-
-    def iteration(self, n, sims, obs, deltas, brain, events) -> None:
-        for i, key in enumerate(KEYS):
-            self.obs[n, i] = obs[key]
-        self.deltas[n] = deltas
-
-    def end(self, results) -> None:
-        pass
-
-
-def time_loop(specs, **kwargs) -> float:
+def time_loop(specs, clock=time.process_time, **kwargs) -> float:
     """Seconds per iteration of run_batch, between its first and its last progress call."""
     stamps: list[tuple[int, float]] = []
-    run_batch(specs, progress=lambda n: stamps.append((n, time.perf_counter())), **kwargs)
+    run_batch(specs, progress=lambda n: stamps.append((n, clock())), **kwargs)
     (n0, t0), (n1, t1) = stamps[0], stamps[-1]
     return (t1 - t0) / (n1 - n0)
 
@@ -103,64 +83,62 @@ def time_floor(world: str, poses: np.ndarray, starts: list[int]) -> float:
             jobs.append((data, data.qpos[a : a + 7], qpos, point, vec.reshape(-1), geom, hit))
     chassis = int(index.chassis_body)
     kinematics, collision, multi_ray = mujoco.mj_kinematics, mujoco.mj_collision, mujoco.mj_multiRay
-    started = time.perf_counter()
+    started = time.process_time()
     for data, qpos_view, qpos, point, vec, geom, hit in jobs:
         qpos_view[...] = qpos
         kinematics(model, data)
         collision(model, data)
         multi_ray(model, data, point, vec, RAY_GEOM_GROUPS, 1, chassis, geom, hit, None, 67, cutoff)
-    return (time.perf_counter() - started) / len(jobs)
+    return (time.process_time() - started) / len(jobs)
 
 
-def time_brain(system: str, seeds: list[int], tape: Tape) -> float:
-    """Seconds per iteration of Brain.step replayed on the tape's observations."""
-    brain = make_brain(system=system, batch=len(seeds), seeds=seeds)
-    steps = [{key: tape.obs[n, i] for i, key in enumerate(KEYS)} for n in range(len(tape.obs))]
-    step = brain.step
-    out = np.zeros_like(tape.deltas)
-    started = time.perf_counter()
-    for n, obs in enumerate(steps):
-        out[n] = step(obs)
-    elapsed = time.perf_counter() - started
-    assert np.array_equal(out, tape.deltas), "the brain replay differs from the loop"
-    return elapsed / len(steps)
+class Split:
+    """Timing wrappers around the world's and the brain's calls inside run_batch.
+
+    World: ``WorldBatch.sense`` and ``.act`` where this code has them, else each
+    ``Simulation.sense`` and ``.act`` (one wrapper per robot and call, about 0.1 µs each);
+    brain: ``Brain.step``. Bookkeeping is the rest of the loop.
+    """
+
+    def __init__(self):
+        import antnav.world as world
+        from antnav.brain.brain import Brain
+
+        owner = getattr(world, "WorldBatch", None) or Simulation
+        self.targets = [
+            (owner, "sense", "world"),
+            (owner, "act", "world"),
+            (Brain, "step", "brain"),
+        ]
+        self.seconds = {"world": 0.0, "brain": 0.0}
+
+    def __enter__(self):
+        self.saved = [(cls, name, getattr(cls, name)) for cls, name, _ in self.targets]
+        clock, seconds = time.process_time, self.seconds
+        for (cls, name, key), (_, _, function) in zip(self.targets, self.saved, strict=True):
+
+            def timed(*args, _function=function, _key=key, **kwargs):
+                started = clock()
+                try:
+                    return _function(*args, **kwargs)
+                finally:
+                    seconds[_key] += clock() - started
+
+            setattr(cls, name, timed)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for cls, name, function in self.saved:
+            setattr(cls, name, function)
 
 
-def time_world(world: str, specs, tape: Tape) -> float:
-    """Seconds per iteration of the world's part of the loop, replayed on the tape's δ."""
-    spec = load_world(world)
-    sims = [Simulation(spec, drive=s.drive, start=s.start) for s in specs]
-    n_iter, batch = tape.deltas.shape
-    commands = tape.deltas.tolist()
-    seen = np.zeros((n_iter, 4, batch, 67))
-    try:
-        from antnav.world import WorldBatch  # this code's batched world, if it has one
-    except ImportError:
-        WorldBatch = None
-    if WorldBatch is not None:
-        world_batch = WorldBatch(sims)
-        obs = world_batch.observation
-        sense, act = world_batch.sense, world_batch.act
-        started = time.perf_counter()
-        for n, deltas in enumerate(commands):
-            sense()
-            seen[n] = obs  # (4, B, 67)
-            act(deltas)
-        elapsed = time.perf_counter() - started
-    else:
-        obs = {key: np.zeros((batch, 67)) for key in KEYS}
-        rows = [{key: obs[key][b] for key in KEYS} for b in range(batch)]
-        started = time.perf_counter()
-        for n, deltas in enumerate(commands):
-            for b, sim in enumerate(sims):
-                sim.sense(out=rows[b])
-            for i, key in enumerate(KEYS):
-                seen[n, i] = obs[key]
-            for b, sim in enumerate(sims):
-                sim.act(deltas[b])
-        elapsed = time.perf_counter() - started
-    assert np.array_equal(seen, tape.obs), "the world replay differs from the loop"
-    return elapsed / n_iter
+def time_split(specs) -> tuple[float, float, float]:
+    """Seconds per iteration of the world, the brain and the rest in one run_batch."""
+    with Split() as split:
+        loop = time_loop(specs)
+    n = specs[0].iterations
+    world, brain = split.seconds["world"] / n, split.seconds["brain"] / n
+    return world, brain, loop - world - brain
 
 
 def main() -> None:
@@ -176,18 +154,17 @@ def main() -> None:
     specs = specs_for(args.world, args.system, "kinematic", B, N)
     run_batch(specs_for(args.world, args.system, "kinematic", 1, 10))  # warm-up, caches
 
-    tape = Tape(N, B)
-    results = run_batch(specs, observer=tape)
+    results = run_batch(specs)
     poses = np.stack([r.poses[:N] for r in results])  # the pose sensed at each iteration
-    seeds = [s.seed for s in specs]
-    loop, floor, world, brain = [], [], [], []
+    loop, floor, splits = [], [], []
     for _ in range(args.repeat):
         loop.append(time_loop(specs) / B)
         floor.append(time_floor(args.world, poses, [s.start for s in specs]))
-        world.append(time_world(args.world, specs, tape) / B)
-        brain.append(time_brain(args.system, seeds, tape) / B)
-    lp, fl, wo, br = (min(v) * 1e6 for v in (loop, floor, world, brain))
-    book = lp - wo - br
+        splits.append(time_split(specs))
+    lp, fl = min(loop) * 1e6, min(floor) * 1e6
+    # the split of the repeat with the fastest loop, per robot-iteration
+    wo, br, book = (v / B * 1e6 for v in min(splits, key=sum))
+    total = wo + br + book
     print(
         f"bench_closed_loop: {args.world}, {args.system}, kinematic, B = {B}, {N} iterations, "
         f"best of {args.repeat}; µs per robot-iteration"
@@ -196,22 +173,30 @@ def main() -> None:
     print(f"  loop (run_batch iteration):                        {lp:6.2f}")
     print(f"  ratio loop / floor:                                {lp / fl:6.2f}   (goal <= 2)")
     print(
-        f"  split: world {wo:.2f} ({wo / lp:.0%}), brain {br:.2f} ({br / lp:.0%}), "
-        f"bookkeeping {book:.2f} ({book / lp:.0%})"
+        f"  split (timed inside the loop, {total:.2f} µs): world {wo:.2f} ({wo / total:.0%}), "
+        f"brain {br:.2f} ({br / total:.0%}), bookkeeping {book:.2f} ({book / total:.0%})"
     )
-    print(f"  world / floor {wo / fl:.2f}, brain / floor {br / fl:.2f}")
 
     dyn = specs_for(args.world, args.system, "dynamic", B, args.dynamic_iterations)
-    threaded = "threads" in inspect.signature(run_batch).parameters
-    variants = {"default": {}}
-    if threaded:
-        variants = {"threads=1": {"threads": 1}, "threads=2": {"threads": 2}}
+    # opt-in, changes results: a physics step twice as long (10 substeps an iteration)
+    coarse = [dataclasses.replace(s, world_config={"physics_timestep": 0.01}) for s in dyn]
+    variants = {"default": (dyn, {})}
+    if "threads" in inspect.signature(run_batch).parameters:
+        variants = {
+            "threads=1": (dyn, {"threads": 1}),
+            "threads=2": (dyn, {"threads": 2}),
+            "threads=2, physics_timestep=0.01": (coarse, {"threads": 2}),
+        }
+    else:
+        variants["physics_timestep=0.01"] = (coarse, {})
     rates = {name: [] for name in variants}
     for _ in range(args.repeat):
-        for name, kwargs in variants.items():
-            rates[name].append(1.0 / (time_loop(dyn, **kwargs) / B))
-    text = ", ".join(f"{name} {max(r):,.0f}" for name, r in rates.items())
-    print(f"  dynamic, B = {B}, {args.dynamic_iterations} iterations: robot-iterations/s: {text}")
+        for name, (runs, kwargs) in variants.items():
+            seconds = time_loop(runs, clock=time.perf_counter, **kwargs)
+            rates[name].append(B / seconds)
+    print(f"  dynamic, B = {B}, {args.dynamic_iterations} iterations, robot-iterations/s (wall):")
+    for name, r in rates.items():
+        print(f"    {name:34} {max(r):8,.0f}")
 
 
 if __name__ == "__main__":

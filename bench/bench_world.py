@@ -105,14 +105,14 @@ def main() -> None:
         sim = Simulation(spec, start=0)
         sim.sense()
         sensors = sim.sensors
-        x, y, heading = sim.pose
+        x, y, _ = sim.pose
         z = sim.data.site_xpos[sim.index.sensor_site, 2]
         kinematic, forward, dynamic, rays, collision = [], [], [], [], []
         for _ in range(args.repeat):
             kinematic.append(time_world_step(spec, "kinematic", commands))
             forward.append(time_calls(functools.partial(mujoco.mj_forward, model, data), n))
             dynamic.append(time_world_step(spec, "dynamic", commands[:nd]))
-            cast = functools.partial(sensors.cast, sim.model, sim.data, x / 10, y / 10, z, heading)
+            cast = functools.partial(sensors.cast, x / 10, y / 10, z)
             rays.append(time_calls(cast, n))
             collide = functools.partial(mujoco.mj_collision, sim.model, sim.data)
             collision.append(time_calls(collide, n))
@@ -123,8 +123,8 @@ def main() -> None:
         )
     print(
         "ratio = world step time / bare mj_forward time (67 rangefinders); target: "
-        "kinematic >= 30,000 it/s and ratio <= 2.5. 'multiRay µs' is the whole 67-ray sensor "
-        "cast (mj_multiRay plus the proximity and colour arithmetic)."
+        "kinematic >= 30,000 it/s and ratio <= 2.5. 'multiRay µs' is the 67-ray cast "
+        "(mj_multiRay and the point written; the rays pointed already)."
     )
 
 

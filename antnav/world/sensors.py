@@ -9,6 +9,7 @@ chassis body is excluded too; consumed targets are moved out of the world (antna
 from __future__ import annotations
 
 import colorsys
+import functools
 import math
 
 import mujoco
@@ -126,6 +127,7 @@ class Sensors:
         self.cutoff_m = self.radius_m + self.range_m
         self.noise = noise  # (sigma, np.random.Generator) or None: MODEL R10
         self._point = np.zeros(3)
+        self._model_data = None
         self._chassis_body = int(index.chassis_body)
         self._geom_class = index.geom_class.tolist()
         self._geom_target = index.geom_target.tolist()
@@ -147,20 +149,18 @@ class Sensors:
         self.row = b
         self.hit_m = arrays.hit_m[b]
         self.geom_id = arrays.geom_id[b]
-        self._turn = arrays.turn[b : b + 1]
+        self.turn = arrays.turn[b : b + 1]
+        """(1,) view of e^{i·heading}, the robot's entry in ``arrays.turn``."""
         self._directions_xy = arrays.directions_xy[b]
         self._directions = arrays.directions[b].reshape(-1)
         self.proximity, self.colour, self.contact_repulsive, self.contact_attractive = (
             arrays.readings[:, b]
         )
+        self._rays()
 
     def set_heading(self, heading: float) -> None:
         """The heading (rad) the batch's :meth:`SensorArrays.point_rays` turns the rays to."""
-        self._turn[0] = complex(math.cos(heading), math.sin(heading))
-
-    def set_turn(self, cos_heading: float, sin_heading: float) -> None:
-        """:meth:`set_heading` from the heading's cosine and sine, computed already."""
-        self._turn[0] = complex(cos_heading, sin_heading)
+        self.turn[0] = complex(math.cos(heading), math.sin(heading))
 
     def clear_contacts(self) -> None:
         """Zero this robot's contact flags (MODEL R5)."""
@@ -171,19 +171,21 @@ class Sensors:
         """Turn this robot's rays to ``heading`` (rad) now, without the batch."""
         np.multiply(_BASE, complex(math.cos(heading), math.sin(heading)), out=self._directions_xy)
 
-    def cast(self, model, data, x: float, y: float, z: float) -> None:
-        """Cast the 67 rays from the disc centre (x, y, z m), pointed already (MODEL R3, R4).
+    def attach(self, model, data) -> None:
+        """Cast into ``data`` of ``model`` from now on (the robot's MjData)."""
+        self._model_data = (model, data)
+        self._rays()
 
-        Fills ``hit_m`` and ``geom_id``: one ``mj_multiRay``, radial rays, cutoff r + R.
-        """
-        point = self._point
-        point[0] = x
-        point[1] = y
-        point[2] = z
-        mujoco.mj_multiRay(
+    def _rays(self) -> None:
+        if getattr(self, "_model_data", None) is None:
+            return
+        model, data = self._model_data
+        # Every argument but the point's values is fixed: one call with all of them bound.
+        self._multi_ray = functools.partial(
+            mujoco.mj_multiRay,
             model,
             data,
-            point,
+            self._point,
             self._directions,
             RAY_GEOM_GROUPS,
             1,
@@ -194,6 +196,17 @@ class Sensors:
             N_SENSORS,
             self.cutoff_m,
         )
+
+    def cast(self, x: float, y: float, z: float) -> None:
+        """Cast the 67 rays from the disc centre (x, y, z m), pointed already (MODEL R3, R4).
+
+        Fills ``hit_m`` and ``geom_id``: one ``mj_multiRay``, radial rays, cutoff r + R.
+        """
+        point = self._point
+        point[0] = x
+        point[1] = y
+        point[2] = z
+        self._multi_ray()
 
     def add_noise(self) -> None:
         """Gaussian noise on the proximities of rays that see something, clipped (MODEL R10)."""

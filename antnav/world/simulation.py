@@ -103,6 +103,7 @@ class Simulation:
         if config.proximity_noise > 0:
             noise = (config.proximity_noise, np.random.default_rng(config.noise_seed))
         self.sensors = Sensors(index, config.sensor_range, config.contact_margin, noise)
+        self.sensors.attach(model, data)
         self._book = EventBook(data, index, config.single_target_return)
         self._max_turn = config.max_turn_deg
         if drive == "kinematic":
@@ -189,7 +190,7 @@ class Simulation:
         if self._kinematic is not None:
             x, y, heading = self._x, self._y, self._heading
             if self._clearance >= 0.0 and not book.moved:
-                sensors.cast(self.model, data, x, y, self._sensor_z)
+                sensors.cast(x, y, self._sensor_z)
                 sensors.nothing_near()
                 book.in_repulsive_contact = False
                 self.events = []
@@ -209,7 +210,7 @@ class Simulation:
             x, y, heading = robot_pose(data, self.index)
             z = data.site_xpos[self.index.sensor_site, 2]
             sensors.point_rays(heading)
-        sensors.cast(self.model, data, x, y, z)
+        sensors.cast(x, y, z)
         sensors.touch(data, x, y, heading)
         if self._clear_geoms is not None and data.ncon == 0:
             self._measure_clearance()
@@ -281,7 +282,7 @@ class Simulation:
                 # KinematicDrive.move with nothing near: the whole step, the same arithmetic
                 step = self._step_m
                 self._x, self._y = self._x + step * ux, self._y + step * uy
-            self.sensors.set_turn(ux, uy)
+            self.sensors.turn[0] = complex(ux, uy)  # where the next sense points the rays
             self._clearance -= self._step_m
         else:
             self._dynamic.command(delta)
