@@ -104,7 +104,7 @@ class SensorArrays:
 _BASE = np.exp(1j * BEARINGS_RAD)
 """e^{iθ_i} of the 67 bearings."""
 
-_NOTHING_NEAR: dict[int, float] = {}
+NOTHING_NEAR: dict[int, float] = {}
 """``near_repulsive`` of a pose with nothing within reach (never written to)."""
 
 
@@ -131,7 +131,7 @@ class Sensors:
         self._chassis_body = int(index.chassis_body)
         self._geom_class = index.geom_class.tolist()
         self._geom_target = index.geom_target.tolist()
-        self.near_repulsive: dict[int, float] = _NOTHING_NEAR
+        self.near_repulsive: dict[int, float] = NOTHING_NEAR
         """Repulsive geoms listed by the last ``touch`` with their distance in m: every one the
         next move could reach (MODEL R6)."""
         self.touched_targets: list[int] = []
@@ -215,12 +215,6 @@ class Sensors:
         seen = p > 0.0
         p[seen] += rng.normal(0.0, sigma, N_SENSORS)[seen]
         np.clip(p, 0.0, 1.0, out=p)
-
-    def nothing_near(self) -> None:
-        """What ``touch`` finds when no geom is within reach of the disc (MODEL R5, R6)."""
-        self.near_repulsive = _NOTHING_NEAR
-        self.touched_targets = []
-        self.repulsive_object = -1
 
     def touch(self, data, x: float, y: float, heading: float) -> None:
         """Contact flags per position from the contacts listed in ``data`` (MODEL R5).

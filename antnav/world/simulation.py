@@ -25,7 +25,7 @@ from antnav.world.drive import (
 )
 from antnav.world.events import Event, EventBook
 from antnav.world.scale import UNITS_PER_METRE, metres
-from antnav.world.sensors import Sensors
+from antnav.world.sensors import NOTHING_NEAR, Sensors
 from antnav.world.worlds import WorldSpec
 
 DRIVES = ("kinematic", "dynamic")
@@ -181,26 +181,27 @@ class Simulation:
 
         Kinematic drive: when no geom can be within reach of the disc (``_clearance`` ≥ 0,
         see :meth:`_measure_clearance`), ``mj_collision`` would list no contact that counts,
-        so it is not called, nor ``mj_kinematics`` (the rays see only the world's geoms,
-        which have not moved unless a target did).
+        so it is not called, nor (after the measurement) ``mj_kinematics``: the rays see only
+        the world's geoms, which have not moved unless a target did (``EventBook.moved``).
         """
         data, sensors, book = self.data, self.sensors, self._book
         if book.consumed >= 0:
             book.before_sensing(self.iteration)
         if self._kinematic is not None:
             x, y, heading = self._x, self._y, self._heading
-            if self._clearance >= 0.0 and not book.moved:
-                sensors.cast(x, y, self._sensor_z)
-                sensors.nothing_near()
-                book.in_repulsive_contact = False
-                self.events = []
-                self._sensed = True
-                return
             if book.moved:
                 book.moved = False
                 self._clearance = -1.0  # a target came back: measure afresh
+            elif self._clearance >= 0.0:
+                self._sense_clear(x, y)
+                return
             set_pose(data.qpos, self.index.qpos_adr, x, y, heading)
             mujoco.mj_kinematics(self.model, data)
+            if self._clear_geoms is not None and self.iteration >= self._measure_after:
+                self._measure_clearance()
+                if self._clearance >= 0.0:
+                    self._sense_clear(x, y)
+                    return
             mujoco.mj_collision(self.model, data)
             z = self._sensor_z
         else:
@@ -212,8 +213,6 @@ class Simulation:
             sensors.point_rays(heading)
         sensors.cast(x, y, z)
         sensors.touch(data, x, y, heading)
-        if self._clear_geoms is not None and data.ncon == 0:
-            self._measure_clearance()
         if sensors.repulsive_object >= 0 or sensors.touched_targets:
             self.events = book.update(
                 self.iteration,
@@ -227,23 +226,36 @@ class Simulation:
             self.events = []
         self._sensed = True
 
-    def _measure_clearance(self) -> None:
-        """Distance the robot may travel before a geom could come within reach (MODEL R6).
+    def _sense_clear(self, x: float, y: float) -> None:
+        """A kinematic sense with no geom within reach: rays only (see :meth:`sense_world`)."""
+        sensors = self.sensors
+        sensors.cast(x, y, self._sensor_z)
+        sensors.near_repulsive = NOTHING_NEAR
+        sensors.touched_targets = []
+        sensors.repulsive_object = -1
+        self._book.in_repulsive_contact = False
+        self.events = []
+        self._sensed = True
 
-        Called after ``mj_kinematics`` at a pose where ``mj_collision`` listed nothing. With
-        D the smallest signed distance from the disc to any geom it collides with
-        (``mj_geomDistance``, capped at ``CLEARANCE_DISTMAX_M``), the clearance is
-        D − v − ``CLEARANCE_SLACK_M``; each act lowers it by v, at least the distance moved.
-        While it is ≥ 0, every such geom is at least v + slack − (the move since) ≥ v away
-        from the disc: the distance changes by at most the length of a translation, and not
-        at all when the disc turns about its own axis. A geom ≥ v away is not a contact
-        (contact margin < v) and cannot be reached by the next move (KinematicDrive.move skips
-        it), so a sense without ``mj_collision`` gives the same result. The slack (1 mm)
-        covers the solvers' tolerance (1e-6 m) between this distance and ``mj_collision``'s.
-        Targets only ever move away (consumed) or back (``EventBook.moved``, which resets it).
+    def _measure_clearance(self) -> None:
+        """How far the robot may travel with no geom within reach of the disc (MODEL R5, R6).
+
+        Needs ``mj_kinematics`` at the current pose. With D the smallest signed distance
+        from the disc to any geom it collides with (``mj_geomDistance``, capped at
+        ``CLEARANCE_DISTMAX_M``), the clearance is D − v − ``CLEARANCE_SLACK_M``; each act
+        lowers it by v, at least the distance moved.
+
+        Why a sense may skip ``mj_collision`` while the clearance is ≥ 0: every such geom is
+        then at least v + slack − (the path moved since) ≥ v away from the disc, since a
+        translation by s changes the distance by at most s and the disc turning about its
+        own axis does not change it. A geom ≥ v away is no contact (the contact margin is
+        < v) and cannot be reached by the next move (``KinematicDrive.move`` skips geoms
+        listed at ≥ v), so the sense finds exactly what it finds with ``mj_collision``. The
+        slack (1 mm) covers the solvers' tolerance (1e-6 m) between this distance and
+        ``mj_collision``'s. Targets only move when consumed (away) or back
+        (``EventBook.moved``, which resets the clearance). Near a geom, where a measurement
+        buys nothing, the next one waits ``CLEARANCE_BACKOFF`` senses.
         """
-        if self.iteration < self._measure_after:
-            return
         model, data, disc = self.model, self.data, self.index.chassis_geom
         distance = CLEARANCE_DISTMAX_M
         for geom in self._clear_geoms:
@@ -251,8 +263,7 @@ class Simulation:
                 distance, mujoco.mj_geomDistance(model, data, disc, geom, distance, None)
             )
         self._clearance = distance - self._step_m - CLEARANCE_SLACK_M
-        if self._clearance < self._step_m:
-            # Near a geom a measurement buys at most one sense: measure less often there.
+        if self._clearance < 0.0:
             self._measure_after = self.iteration + CLEARANCE_BACKOFF
 
     def act(self, delta_deg: float) -> None:
