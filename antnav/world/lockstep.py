@@ -41,14 +41,14 @@ class WorldBatch:
             raise ValueError("WorldBatch: no Simulations given")
         first = self.sims[0]
         for b, sim in enumerate(self.sims):
+            if sim.drive != first.drive:
+                raise ValueError(
+                    f"WorldBatch: Simulation {b} drives {sim.drive}, not {first.drive}"
+                )
             if sim.model is not first.model or sim.config != first.config:
                 raise ValueError(
                     f"WorldBatch: Simulation {b} has another model or world config than "
                     "Simulation 0; a batch shares both"
-                )
-            if sim.drive != first.drive:
-                raise ValueError(
-                    f"WorldBatch: Simulation {b} drives {sim.drive}, not {first.drive}"
                 )
         if not isinstance(threads, int) or isinstance(threads, bool) or threads < 1:
             raise ValueError(f"WorldBatch: threads must be a positive integer, got {threads!r}")

@@ -230,6 +230,8 @@ class Simulation:
         """A kinematic sense with no geom within reach: rays only (see :meth:`sense_world`)."""
         sensors = self.sensors
         sensors.cast(x, y, self._sensor_z)
+        # data.contact as mj_collision would leave it for all that counts: nothing in reach
+        self.data.ncon = 0
         sensors.near_repulsive = NOTHING_NEAR
         sensors.touched_targets = []
         sensors.repulsive_object = -1

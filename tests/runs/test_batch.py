@@ -171,3 +171,15 @@ def test_a_batch_larger_than_any_internal_chunk_equals_its_runs_alone():
     for b in (0, 7, 8, 10):
         (alone,) = run_batch([specs[b]])
         same_run(results[b], alone)
+
+
+def test_dynamic_results_do_not_depend_on_the_physics_threads():
+    specs = [
+        RunSpec("risky", "system2", "dynamic", seed, seed % 3, 60, {"lambda0": 20.0})
+        for seed in range(3)
+    ]
+    one, two = run_batch(specs, threads=1), run_batch(specs, threads=2)
+    for a, b in zip(one, two, strict=True):
+        assert a.error is None and b.error is None
+        same_run(a, b)
+    assert any(r.events for r in one)  # something happened to compare
