@@ -33,6 +33,8 @@ CLEARANCE_DISTMAX_M = 1.0
 """Largest disc-geom distance measured for skipping mj_collision, m (MODEL R6)."""
 CLEARANCE_SLACK_M = 1e-3
 """Margin kept over the solvers' distance tolerance when skipping mj_collision, m."""
+CLEARANCE_REFINE_M2 = 0.1**2
+"""Geoms whose bounding-box distance is below √this m are measured with mj_geomDistance."""
 CLEARANCE_BACKOFF = 4
 """Senses to wait before measuring the clearance again after one that bought < one move."""
 OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
@@ -130,19 +132,11 @@ class Simulation:
         self._clearance = -1.0
         """m the robot may still travel with nothing in reach (≥ 0: skip mj_collision)."""
         self._measure_after = 0
-        self._clear_geoms = None
+        self._clear_boxes = None
         if drive == "kinematic" and model.npair == 0 and integrate:
             # Only the fast path skips: the Task's MjData stays current for composer (render).
-            # Every geom the disc collides with (MuJoCo's contype/conaffinity rule); explicit
-            # <pair>s could add others, so a world with them always calls mj_collision.
-            disc = index.chassis_geom
-            contype, affinity = model.geom_contype, model.geom_conaffinity
-            self._clear_geoms = [
-                g
-                for g in range(model.ngeom)
-                if model.geom_bodyid[g] != model.geom_bodyid[disc]
-                and (contype[g] & affinity[disc] or contype[disc] & affinity[g])
-            ]
+            disc_z = float(data.geom_xpos[index.chassis_geom, 2])
+            self._clear_boxes = clearance_boxes(model, data, index, disc_z)
 
     # -- one iteration ------------------------------------------------------------------
 
@@ -197,7 +191,7 @@ class Simulation:
                 return
             set_pose(data.qpos, self.index.qpos_adr, x, y, heading)
             mujoco.mj_kinematics(self.model, data)
-            if self._clear_geoms is not None and self.iteration >= self._measure_after:
+            if self._clear_boxes is not None and self.iteration >= self._measure_after:
                 self._measure_clearance()
                 if self._clearance >= 0.0:
                     self._sense_clear(x, y)
@@ -242,10 +236,12 @@ class Simulation:
     def _measure_clearance(self) -> None:
         """How far the robot may travel with no geom within reach of the disc (MODEL R5, R6).
 
-        Needs ``mj_kinematics`` at the current pose. With D the smallest signed distance
-        from the disc to any geom it collides with (``mj_geomDistance``, capped at
-        ``CLEARANCE_DISTMAX_M``), the clearance is D − v − ``CLEARANCE_SLACK_M``; each act
-        lowers it by v, at least the distance moved.
+        D is a lower bound of the distance from the disc to every geom it collides with: the
+        distance between their world bounding boxes (:func:`clearance_boxes`; exact for a
+        wall along an axis, smaller near corners and rotated geoms), and for geoms whose
+        bound is below 0.1 m their ``mj_geomDistance`` (needs ``mj_kinematics`` at this
+        pose), capped at ``CLEARANCE_DISTMAX_M``. The clearance is D − v −
+        ``CLEARANCE_SLACK_M``; each act lowers it by v, at least the distance moved.
 
         Why a sense may skip ``mj_collision`` while the clearance is ≥ 0: every such geom is
         then at least v + slack − (the path moved since) ≥ v away from the disc, since a
@@ -253,18 +249,33 @@ class Simulation:
         own axis does not change it. A geom ≥ v away is no contact (the contact margin is
         < v) and cannot be reached by the next move (``KinematicDrive.move`` skips geoms
         listed at ≥ v), so the sense finds exactly what it finds with ``mj_collision``. The
-        slack (1 mm) covers the solvers' tolerance (1e-6 m) between this distance and
-        ``mj_collision``'s. Targets only move when consumed (away) or back
-        (``EventBook.moved``, which resets the clearance). Near a geom, where a measurement
-        buys nothing, the next one waits ``CLEARANCE_BACKOFF`` senses.
+        slack (1 mm) covers rounding and the solvers' tolerance (1e-6 m) in
+        ``mj_collision``'s distances. Targets count at their home position, nearer than
+        where a consumed one waits. Near a geom, where a measurement buys nothing, the next
+        one waits ``CLEARANCE_BACKOFF`` senses.
         """
-        model, data, disc = self.model, self.data, self.index.chassis_geom
-        distance = CLEARANCE_DISTMAX_M
-        for geom in self._clear_geoms:
-            distance = min(
-                distance, mujoco.mj_geomDistance(model, data, disc, geom, distance, None)
-            )
-        self._clearance = distance - self._step_m - CLEARANCE_SLACK_M
+        x, y = self._x, self._y
+        nearest = CLEARANCE_DISTMAX_M
+        near = []
+        for geom, cx, cy, hx, hy, gz2 in self._clear_boxes:
+            gx = abs(x - cx) - hx
+            gy = abs(y - cy) - hy
+            d2 = gz2
+            if gx > 0.0:
+                d2 += gx * gx
+            if gy > 0.0:
+                d2 += gy * gy
+            if d2 < CLEARANCE_REFINE_M2:
+                near.append(geom)  # a loose bound near the disc: measure it exactly
+            elif d2 < nearest * nearest:
+                nearest = math.sqrt(d2)
+        if near:
+            model, data, disc = self.model, self.data, self.index.chassis_geom
+            for geom in near:
+                nearest = min(
+                    nearest, mujoco.mj_geomDistance(model, data, disc, geom, nearest, None)
+                )
+        self._clearance = nearest - self._step_m - CLEARANCE_SLACK_M
         if self._clearance < 0.0:
             self._measure_after = self.iteration + CLEARANCE_BACKOFF
 
@@ -350,6 +361,37 @@ class Simulation:
             for i, w in enumerate(self.data.warning)
             if w.number
         }
+
+
+def clearance_boxes(model, data, index, disc_z: float) -> list[tuple[float, ...]]:
+    """Per geom the disc collides with: its world bounding box grown by the disc's (MODEL R6).
+
+    Tuples (geom id, cx, cy, hx, hy, gz²) in m: the box centre, its half sizes plus the disc's
+    radius, and the squared vertical gap between the two boxes (0 when they overlap in
+    height). The distance from a disc centred at (x, y) to the geom is at least
+    √(max(0, |x − cx| − hx)² + max(0, |y − cy| − hy)² + gz²): the disc lies in its box, the
+    geom in its own. Needs ``mj_kinematics`` with every target at home (the state of a new
+    Simulation). "Collides with" is MuJoCo's rule: contype & conaffinity either way, other
+    bodies than the disc's.
+    """
+    disc = index.chassis_geom
+    contype, affinity = model.geom_contype, model.geom_conaffinity
+    radius = float(model.geom_size[disc][0])
+    half_height = float(model.geom_size[disc][1])
+    boxes = []
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] == model.geom_bodyid[disc]:
+            continue
+        if not (contype[g] & affinity[disc] or contype[disc] & affinity[g]):
+            continue
+        rotation = data.geom_xmat[g].reshape(3, 3)
+        centre = data.geom_xpos[g] + rotation @ model.geom_aabb[g, :3]
+        half = np.abs(rotation) @ model.geom_aabb[g, 3:]
+        gz = max(0.0, abs(float(centre[2]) - disc_z) - float(half[2]) - half_height)
+        boxes.append(
+            (g, float(centre[0]), float(centre[1]), half[0] + radius, half[1] + radius, gz * gz)
+        )
+    return [(box[0], *(float(v) for v in box[1:])) for box in boxes]
 
 
 def _check_drive(drive: str) -> None:
