@@ -6,9 +6,9 @@ A lockstep batch of B = 16 robots (Table I's batches), System 2, kinematic drive
 - **loop**: one iteration of ``run_batch`` (sense, events, brain, act, bookkeeping), timed
   between two of its progress calls, so the set-up (world compilation, brain weights) is out;
 - **floor**: ``mj_kinematics`` + ``mj_collision`` + one ``mj_multiRay`` of 67 rays, the MuJoCo
-  calls a kinematic iteration is built on, replayed on the poses the loop visited (each robot
-  on its own MjData, directions precomputed so only the MuJoCo calls and the pose write are
-  timed);
+  calls a kinematic iteration is built on, replayed on the poses the loop visited, in its
+  order (each robot on its own MjData, iteration by iteration; directions precomputed so only
+  the MuJoCo calls and the pose write are timed);
 - **ratio** loop / floor (the issue's goal: <= 2);
 - the **split**, timed inside one more run_batch by wrappers around the world's calls
   (``WorldBatch.sense`` / ``.act``, or each ``Simulation.sense`` / ``.act`` in code without
@@ -66,21 +66,22 @@ def time_floor(world: str, poses: np.ndarray, starts: list[int]) -> float:
     index = sims[0].index
     a = index.qpos_adr
     base = np.exp(1j * np.radians(BEARINGS_DEG))
+    cutoff = sims[0].sensors.cutoff_m
+    z = sims[0]._sensor_z
+    buffers = [(np.zeros(67, dtype=np.int32), np.zeros(67)) for _ in sims]
     jobs = []
-    for b, sim in enumerate(sims):
-        data = sim.data
-        cutoff = sim.sensors.cutoff_m
-        z = sim._sensor_z
-        geom = np.zeros(67, dtype=np.int32)
-        hit = np.zeros(67)
-        for x_u, y_u, heading in poses[b]:
+    # In the loop's order: iteration by iteration, the robots of the batch in turn.
+    for n in range(poses.shape[1]):
+        for b, sim in enumerate(sims):
+            x_u, y_u, heading = poses[b, n]
             qpos = np.array([x_u / 10, y_u / 10, 0, math.cos(heading / 2), 0, 0, 0])
             qpos[6] = math.sin(heading / 2)
             turned = base * complex(math.cos(heading), math.sin(heading))
             vec = np.zeros((67, 3))
             vec[:, 0], vec[:, 1] = turned.real, turned.imag
             point = np.array([x_u / 10, y_u / 10, z])
-            jobs.append((data, data.qpos[a : a + 7], qpos, point, vec.reshape(-1), geom, hit))
+            data = sim.data
+            jobs.append((data, data.qpos[a : a + 7], qpos, point, vec.reshape(-1), *buffers[b]))
     chassis = int(index.chassis_body)
     kinematics, collision, multi_ray = mujoco.mj_kinematics, mujoco.mj_collision, mujoco.mj_multiRay
     started = time.process_time()

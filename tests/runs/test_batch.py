@@ -183,3 +183,22 @@ def test_dynamic_results_do_not_depend_on_the_physics_threads():
         assert a.error is None and b.error is None
         same_run(a, b)
     assert any(r.events for r in one)  # something happened to compare
+
+
+def test_a_run_failing_to_sense_ends_alone(batch, monkeypatch):
+    specs, results = batch
+    real = antnav.world.Simulation
+
+    class Blind(real):
+        def sense_world(self):
+            if self.start == 2 and self.iteration == 40:
+                raise RuntimeError("lens cracked")
+            super().sense_world()
+
+    monkeypatch.setattr(antnav.world, "Simulation", Blind)
+    out = run_batch(specs)
+    assert "lens cracked" in out[2].error and "iteration 40 (sense)" in out[2].error
+    assert np.isnan(out[2].poses[40:]).all() and not np.isnan(out[2].poses[:40]).any()
+    assert out[2].events == [e for e in results[2].events if e.iteration < 40]
+    same_run(out[0], results[0])
+    same_run(out[1], results[1])
