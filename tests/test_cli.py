@@ -267,10 +267,10 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     real = antnav.world.Simulation
 
     class Broken(real):
-        def sense(self, out=None):
+        def sense_world(self):  # a robot's part of a sense, in a batch (WorldBatch)
             if self.iteration == 5:
                 raise RuntimeError("sensor unplugged")
-            return super().sense(out=out)
+            return super().sense_world()
 
     monkeypatch.setattr(
         antnav.world,
