@@ -25,10 +25,12 @@ class WorldBatch:
     """The world side of B lockstep runs: ``sense`` all, then ``act`` all (MODEL §9).
 
     Args:
-        sims: Simulations of one world, drive and world config (they share the compiled
-            model); from now on they sense only through this batch.
+        sims: Simulations of one drive, robot and sensor range, usually of one world and
+            config, sharing the compiled model (robots on models of their own get one colour
+            table per row); from now on they sense only through this batch.
         threads: dynamic drive only: step the B MjData on this many threads (the caller's
-            included); 1 steps them in turn on the caller's thread, as a lone Simulation does.
+            included), when they share one model; 1 steps them in turn on the caller's
+            thread, as a lone Simulation does.
 
     ``observation`` is the (4, B, 67) array of the readings (MODEL R3–R5) in the order of
     the observation keys, ``rows`` the same as a mapping of (B, 67) views; both are
@@ -45,14 +47,19 @@ class WorldBatch:
                 raise ValueError(
                     f"WorldBatch: Simulation {b} drives {sim.drive}, not {first.drive}"
                 )
-            if sim.model is not first.model or sim.config != first.config:
+            geometry = (sim.sensors.radius_m, sim.sensors.cutoff_m)
+            if geometry != (first.sensors.radius_m, first.sensors.cutoff_m):
                 raise ValueError(
-                    f"WorldBatch: Simulation {b} has another model or world config than "
-                    "Simulation 0; a batch shares both"
+                    f"WorldBatch: Simulation {b} has another robot radius or sensor range "
+                    "than Simulation 0; a batch shares both"
                 )
         if not isinstance(threads, int) or isinstance(threads, bool) or threads < 1:
             raise ValueError(f"WorldBatch: threads must be a positive integer, got {threads!r}")
+        shared = all(sim.model is first.model for sim in self.sims)
         self.arrays = first.sensors.own_arrays(len(self.sims))
+        if not shared:
+            # Robots on models of their own (e.g. worlds drawn per run): one table per row.
+            self.arrays.row_tables = [sim.index.colour_table for sim in self.sims]
         for b, sim in enumerate(self.sims):
             sim.sensors.bind(self.arrays, b)
             sim.sensors.set_heading(sim._heading)
@@ -60,7 +67,8 @@ class WorldBatch:
         self.rows = {key: self.observation[i] for i, key in enumerate(OBSERVATION_KEYS)}
         self._noisy = [sim for sim in self.sims if sim.sensors.noise is not None]
         self._physics = None
-        if first.drive == "dynamic" and threads > 1:
+        if first.drive == "dynamic" and threads > 1 and shared:
+            # One model for all: mujoco.batch.Batch steps them (else each steps alone).
             self._physics = _ThreadedPhysics(self.sims, threads)
 
     def sense(

@@ -75,6 +75,8 @@ class SensorArrays:
         self._p_hit = np.array([-1.0, -0.5, 0.0, radius_m, cutoff_m])
         self._p_value = np.array([0.0, 0.0, 1.0, 1.0, 0.0])
         self._colour_table = colour_table
+        self.row_tables: list[np.ndarray] | None = None
+        """One colour table per row, for robots on different models (else None: one table)."""
 
     def point_rays(self) -> None:
         """Turn every robot's fan of rays by its ``turn`` (MODEL P §1 bearings)."""
@@ -97,7 +99,11 @@ class SensorArrays:
         # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
         # the table's last entry, 0.
         colour = self.readings[1]
-        self._colour_table.take(self.geom_id, out=colour)
+        if self.row_tables is None:
+            self._colour_table.take(self.geom_id, out=colour)
+        else:
+            for table, geoms, row in zip(self.row_tables, self.geom_id, colour, strict=True):
+                table.take(geoms, out=row)
         colour *= np.ceil(p, out=p)
 
 

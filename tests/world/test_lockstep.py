@@ -123,10 +123,29 @@ def test_a_failing_robot_is_reported_and_reads_zero(shipped_worlds, monkeypatch)
         world.sense()
 
 
-def test_a_batch_needs_one_model_one_drive_and_whole_threads(shipped_worlds):
-    empty, risky = shipped_worlds["empty"], shipped_worlds["risky"]
-    with pytest.raises(ValueError, match="another model or world config"):
-        WorldBatch([Simulation(empty), Simulation(risky)])
+@pytest.mark.parametrize(("drive", "n"), [("kinematic", 300), ("dynamic", 40)])
+def test_robots_on_models_of_their_own_sense_what_they_sense_alone(shipped_worlds, drive, n):
+    """E.g. worlds drawn per run: one colour table per row, each robot's own physics."""
+    worlds = [shipped_worlds[name] for name in ("risky", "rich", "empty")]
+    deltas = commands(3, n, seed=6)
+    sims = [Simulation(spec, drive=drive, start=b) for b, spec in enumerate(worlds)]
+    world = WorldBatch(sims, threads=2)
+    seen = np.zeros((n, 4, 3, 67))
+    for k in range(n):
+        rows = world.sense()
+        seen[k] = [rows[key] for key in OBSERVATION_KEYS]
+        world.act(deltas[k].tolist())
+    for b, spec in enumerate(worlds):
+        obs, _, _ = alone(spec, drive, [b], deltas[:, b : b + 1])
+        assert np.array_equal(seen[:, :, b : b + 1], obs)
+    assert seen[:, 1].any()  # colours seen
+    assert drive == "dynamic" or seen[:, 2].any()  # walls touched
+
+
+def test_a_batch_needs_one_drive_one_sensor_geometry_and_whole_threads(shipped_worlds):
+    empty = shipped_worlds["empty"]
+    with pytest.raises(ValueError, match="another robot radius or sensor range"):
+        WorldBatch([Simulation(empty), Simulation(empty, config=WorldConfig(sensor_range=6))])
     with pytest.raises(ValueError, match="drives dynamic, not kinematic"):
         WorldBatch([Simulation(empty), Simulation(empty, drive="dynamic")])
     with pytest.raises(ValueError, match="threads must be a positive integer"):
