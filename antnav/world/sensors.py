@@ -141,6 +141,8 @@ class Sensors:
         """Repulsive geoms listed by the last ``touch`` with their distance in m: every one the
         next move could reach (MODEL R6)."""
         self.touched_targets: list[int] = []
+        self.touched = False
+        """True once ``touch`` set a contact flag (a lone robot then clears its rows)."""
         self.repulsive_object: int = -1
         """Nearest repulsive geom in contact at the last ``touch``, −1 for none (MODEL R7)."""
         self.bind(self.own_arrays(1), 0)
@@ -260,6 +262,7 @@ class Sensors:
             return
         pos = contact.pos
         nearest = math.inf
+        self.touched = True
         for k, other, cls, dist in touching:
             bearing = math.atan2(pos[k, 1] - y, pos[k, 0] - x) - heading
             i = contact_position(bearing)

@@ -35,8 +35,9 @@ CLEARANCE_SLACK_M = 1e-3
 """Margin kept over the solvers' distance tolerance when skipping mj_collision, m."""
 CLEARANCE_REFINE_M2 = 0.1**2
 """Geoms whose bounding-box distance is below √this m are measured with mj_geomDistance."""
-CLEARANCE_BACKOFF = 4
-"""Senses to wait before measuring the clearance again after one that bought < one move."""
+CLEARANCE_BACKOFF = (4, 32)
+"""Senses to wait before measuring the clearance again after one that found a geom within
+reach: the first, doubled after each such measurement up to the second."""
 OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 
 
@@ -132,6 +133,7 @@ class Simulation:
         self._clearance = -1.0
         """m the robot may still travel with nothing in reach (≥ 0: skip mj_collision)."""
         self._measure_after = 0
+        self._backoff = CLEARANCE_BACKOFF[0]
         self._clear_boxes = None
         if drive == "kinematic" and model.npair == 0 and integrate:
             # Only the fast path skips: the Task's MjData stays current for composer (render).
@@ -152,15 +154,18 @@ class Simulation:
         arrays = sensors.arrays
         if arrays.batch != 1:
             raise RuntimeError("this Simulation senses in a WorldBatch: call its sense()")
-        arrays.clear_contacts()
+        if sensors.touched:
+            arrays.clear_contacts()
+            sensors.touched = False
         arrays.point_rays()
         self.sense_world()
         arrays.read_hits()
         if sensors.noise is not None:
             sensors.add_noise()
-        readings = arrays.readings[:, 0]
         if out is None:
-            return {key: readings[i].copy() for i, key in enumerate(OBSERVATION_KEYS)}
+            readings = arrays.readings[:, 0].copy()  # one new block: the four arrays view it
+            return dict(zip(OBSERVATION_KEYS, readings, strict=True))
+        readings = arrays.readings[:, 0]
         for i, key in enumerate(OBSERVATION_KEYS):
             out[key][...] = readings[i]
         return out
@@ -252,7 +257,7 @@ class Simulation:
         slack (1 mm) covers rounding and the solvers' tolerance (1e-6 m) in
         ``mj_collision``'s distances. Targets count at their home position, nearer than
         where a consumed one waits. Near a geom, where a measurement buys nothing, the next
-        one waits ``CLEARANCE_BACKOFF`` senses.
+        one waits ``CLEARANCE_BACKOFF`` senses (more after each in a row).
         """
         x, y = self._x, self._y
         nearest = CLEARANCE_DISTMAX_M
@@ -277,7 +282,10 @@ class Simulation:
                 )
         self._clearance = nearest - self._step_m - CLEARANCE_SLACK_M
         if self._clearance < 0.0:
-            self._measure_after = self.iteration + CLEARANCE_BACKOFF
+            self._measure_after = self.iteration + self._backoff
+            self._backoff = min(2 * self._backoff, CLEARANCE_BACKOFF[1])
+        else:
+            self._backoff = CLEARANCE_BACKOFF[0]
 
     def act(self, delta_deg: float) -> None:
         """Turn by δ degrees (left positive), then move (MODEL §9 step 4, R6).
