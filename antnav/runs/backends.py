@@ -35,9 +35,6 @@ class BatchTask:
     specs: tuple[RunSpec, ...]
     record_path: str | None = None
     recording_name: str = "antnav"
-    threads: int = 1
-    """Dynamic drive: physics threads of the batch (``run_batch(threads=)``); results do not
-    depend on it."""
 
 
 @dataclass
@@ -60,9 +57,7 @@ def execute_batch(task: BatchTask, progress: Callable[[int], None] | None = None
                 path=Path(task.record_path), run_index=0, recording_name=task.recording_name
             )
             observer.check()
-        results = run_batch(
-            list(task.specs), observer=observer, progress=progress, threads=task.threads
-        )
+        results = run_batch(list(task.specs), observer=observer, progress=progress)
         return BatchOutcome(task.batch_id, results)
     except Exception:
         return BatchOutcome(task.batch_id, None, traceback.format_exc(limit=6).strip())

@@ -119,8 +119,6 @@ def run_suite(
     outcome = SuiteOutcome(out_dir, len(planned), len(planned) - len(pending), 0)
     batches = plan_batches(pending, suite.batch_size, workers)
     session = time.strftime("%Y%m%dT%H%M%S")
-    # Cores the worker processes leave idle step the dynamic drive's physics on threads.
-    threads = max(1, backends.default_workers() // workers) if backend == "local" else 1
     tasks = []
     for k, batch in enumerate(batches):
         record = batch[0].record
@@ -130,7 +128,6 @@ def run_suite(
                 specs=tuple(run.spec for run in batch),
                 record_path=str(out_dir / batch[0].relpath / "run.rrd") if record else None,
                 recording_name=f"antnav {suite.name} {batch[0].relpath}",
-                threads=threads,
             )
         )
     by_id = dict(enumerate(batches))

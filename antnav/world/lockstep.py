@@ -145,7 +145,7 @@ class _ThreadedPhysics:
     ``mujoco.batch.Batch`` keeps each simulation as its integration state (mjSTATE_INTEGRATION:
     time, qpos, qvel, actuator state, warm start, controls, mocap poses, ...), which is all
     ``mj_step`` depends on, and its results are bit-identical to a loop over one MjData per
-    simulation at any thread count (it releases the GIL while it steps). The Simulations keep
+    simulation at any thread count. The Simulations keep
     their own MjData for sensing: the state is copied into the batch before the step and back
     after it.
     """
