@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, view.
 
 Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world);
 130 interrupted.
@@ -23,7 +23,14 @@ DEMO_SEED = 1
 
 
 class UsageError(Exception):
-    """Bad input from the command line; the message names the flag and value."""
+    """Bad input from the command line; the message names the flag and value.
+
+    ``key``: the flag, config key or path at fault, when there is one.
+    """
+
+    def __init__(self, message: str, key: str | None = None):
+        self.key = key
+        super().__init__(message)
 
 
 class RunFailed(Exception):
@@ -47,23 +54,29 @@ def parse_set(items: list[str], flag: str = "--set") -> dict:
     return overrides
 
 
-def _run_spec(args, overrides, world_config):
+def _run_spec(args, overrides, world_config, world_params=None):
     from antnav.runs import RunSpec
-    from antnav.runs.suite import check_overrides, check_world_config
+    from antnav.runs.suite import validate_overrides, validate_world_config
 
-    problem = check_overrides(args.system, overrides)
-    if problem is not None:
-        raise UsageError(f"--set {problem}")
-    problem = check_world_config(world_config)
-    if problem is not None:
-        raise UsageError(f"--world-set {problem}")
+    try:
+        validate_overrides(args.system, overrides)
+    except ValueError as error:
+        raise UsageError(f"--set {error.key}: {error}", key=error.key) from None
+    try:
+        validate_world_config(world_config)
+    except ValueError as error:
+        raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
+    _check_run_memory(args.system, overrides, args.iterations)
     world = args.world
     if world.endswith(".xml") or "/" in world:
         world = str(Path(world).resolve())
     from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
 
     try:
-        world_spec = load_world(world)
+        world_spec = load_world(world, world_params)
+    except WorldParamError as error:
+        raise UsageError(f"--world-param {error}") from None
     except Exception as error:
         raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
     if not 0 <= args.start < len(world_spec.starts):
@@ -80,14 +93,41 @@ def _run_spec(args, overrides, world_config):
         iterations=args.iterations,
         overrides=overrides,
         world_config=world_config,
+        world_params=world_params or {},
     )
     return spec, world_spec
+
+
+def _check_run_memory(system: str, overrides: dict, iterations: int) -> None:
+    """UsageError with the estimate when one run of these sizes cannot fit in memory here."""
+    from antnav.brain import preset
+    from antnav.runs import budget
+
+    n_neurons = preset(system, **overrides).n_neurons
+    needed = budget.batch_bytes(1, iterations, n_neurons)
+    # Blame the larger of the two parts: the poses (iterations) or the brain (neurons).
+    poses = needed - budget.run_bytes(0, n_neurons)
+    key = "--iterations" if poses >= needed - poses else "--set n_neurons"
+    try:
+        budget.check_fits(key, needed, f"a run of {iterations} iterations, {n_neurons} neurons")
+    except budget.TooBig as error:
+        raise UsageError(f"{key}: {error}", key=key) from None
+
+
+def _out_dir(text, default: Path) -> Path:
+    """The checked output folder: ``--out`` if given (even ''), else ``default``."""
+    from antnav.runs.outdir import OutputDirError, check_out_dir
+
+    try:
+        return check_out_dir(default if text is None else text)
+    except OutputDirError as error:
+        raise UsageError(str(error), key="--out") from None
 
 
 def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
     """Run ``spec`` alone, write its files and figures into ``out_dir``; returns the summary."""
     from antnav.runs import run_batch
-    from antnav.runs.figures import world_drawing
+    from antnav.runs.drawing import world_drawing
     from antnav.runs.layout import WORLD_JSON
     from antnav.runs.report import run_figures
     from antnav.runs.results import atomic_write_text, read_summary, write_run
@@ -126,18 +166,29 @@ def _print_run(summary: dict, out_dir: Path) -> None:
 
 def cmd_run(args) -> int:
     spec, world_spec = _run_spec(
-        args, parse_set(args.set, "--set"), parse_set(args.world_set, "--world-set")
+        args,
+        parse_set(args.set, "--set"),
+        parse_set(args.world_set, "--world-set"),
+        parse_set(args.world_param, "--world-param"),
     )
-    out_dir = (
-        Path(args.out)
-        if args.out
-        else Path("logs") / (f"run-{world_spec.name}-{spec.system}-seed{spec.seed}")
-    )
+    default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
+    from antnav.runs.video import run_video, video_path_from_args
 
+    # The video's flags are checked before the output folder is made, so a bad one leaves
+    # nothing behind.
+    video = video_path_from_args(args, Path(default if args.out is None else args.out))
+    if video is not None and spec.world_config.get("target_return", "capture") != "capture":
+        raise UsageError(
+            "--video: a video replays only the default target return rule (capture), not "
+            f"--world-set target_return={spec.world_config['target_return']}"
+        )
+    out_dir = _out_dir(args.out, default)
     recorder = recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     _print_run(summary, out_dir)
+    if video is not None:
+        print(f"  {run_video(out_dir, video, every=args.video_every)}")
     return EXIT_OK
 
 
@@ -147,7 +198,8 @@ def cmd_demo(args) -> int:
 
     world_spec = load_world("empty")
     spec = RunSpec("empty", "system2", "kinematic", args.seed, 0, args.iterations, {})
-    out_dir = Path(args.out)
+    _check_run_memory("system2", {}, args.iterations)
+    out_dir = _out_dir(args.out, Path("logs/demo"))
     print(
         f"antnav demo: System 2 learns in the empty world, {spec.iterations} iterations "
         f"(seed {spec.seed}); writing {out_dir}/ ...",
@@ -159,24 +211,46 @@ def cmd_demo(args) -> int:
 
 
 def cmd_suite(args) -> int:
+    from antnav.runs.backends import check_backend
+    from antnav.runs.outdir import FolderLocked, folder_lock
     from antnav.runs.schedule import SuiteStateError, run_suite
     from antnav.runs.suite import load_suite
 
     suite = load_suite(args.file)  # SuiteError -> exit 2 before anything is written
-    out_dir = Path(args.out) if args.out else Path("logs") / suite.name
+    if args.address is not None and args.backend != "ray":
+        raise UsageError(
+            f"--address {args.address}: joins a Ray cluster, so it needs --backend ray "
+            f"(the {args.backend} backend would ignore it)",
+            key="--address",
+        )
+    if args.address is not None and args.workers is not None:
+        raise UsageError(
+            f"--workers {args.workers}: sizes a local Ray instance; a cluster joined with "
+            "--address uses its own CPUs",
+            key="--workers",
+        )
+    check_backend(args.backend)
+    out_dir = _out_dir(args.out, Path("logs") / suite.name)
     started = time.perf_counter()
     try:
-        outcome = run_suite(
-            suite,
-            out_dir,
-            workers=args.workers,
-            backend=args.backend,
-            address=args.address,
-            resume=args.resume,
-            show_progress=None if not args.no_progress else False,
-        )
-    except SuiteStateError as error:
+        with folder_lock(out_dir):
+            outcome = run_suite(
+                suite,
+                out_dir,
+                workers=args.workers,
+                backend=args.backend,
+                address=args.address,
+                resume=args.resume,
+                show_progress=None if not args.no_progress else False,
+                locked=True,
+            )
+            return _suite_summary(args, suite, out_dir, outcome, started)
+    except (SuiteStateError, FolderLocked) as error:
         raise UsageError(str(error)) from None
+
+
+def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
+    """Print the suite's outcome and write its report (under the folder's lock)."""
     wall = time.perf_counter() - started
     rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
     print(
@@ -185,10 +259,12 @@ def cmd_suite(args) -> int:
         f"backend {args.backend})"
     )
     if not args.no_report and outcome.finished + outcome.skipped > 0:
-        from antnav.runs.report import suite_report
+        from antnav.runs.report import report_many
 
-        files = suite_report(out_dir)
+        (files,) = report_many([out_dir])
         print(f"  report: {files.markdown}")
+        for path in files.claims:
+            print(f"  claims: {path}")
     print(f"  results: {out_dir}")
     if outcome.failures:
         print(
@@ -203,19 +279,93 @@ def cmd_suite(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from antnav.runs.report import ReportError, report
+    from antnav.runs.report import ReportError, report_many
 
     try:
-        files = report(Path(args.dir), example_run=args.example_run)
+        results = report_many(
+            [Path(d) for d in args.dir],
+            out=Path(args.out) if args.out else None,
+            example_run=args.example_run,
+        )
     except ReportError as error:
+        if str(error).startswith("example run"):
+            raise UsageError(f"--example-run {args.example_run}: {error}") from None
         raise UsageError(str(error)) from None
-    if files.markdown:
-        print(f"report: {files.markdown}")
-    for path in files.csv + files.figures:
-        print(f"  {path}")
-    if files.missing:
-        print(f"  ({len(files.missing)} planned runs have no results yet)")
+    skipped = []
+    for files in results:
+        if files.markdown:
+            print(f"report: {files.markdown}")
+        for path in files.csv + files.figures:
+            print(f"  {path}")
+        if files.missing:
+            print(f"  ({len(files.missing)} planned runs have no results yet)")
+        skipped += files.skipped
+    for files in results:
+        for path in files.claims:
+            print(f"claims: {path}")
+    if args.video:
+        from antnav.runs.video import example_run_videos
+
+        for directory in args.dir:
+            for path in example_run_videos(Path(directory), args.example_run, args.video_every):
+                print(f"video: {path}")
+    if skipped:
+        print(f"{len(skipped)} runs skipped, their files are unusable:", file=sys.stderr)
+        for entry in skipped:
+            print(f"  {entry}", file=sys.stderr)
+        return EXIT_FAILED
     return EXIT_OK
+
+
+def _hours(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}")
+    return value
+
+
+def cmd_calibrate(args) -> int:
+    from antnav.studies import StudyError, load_study
+    from antnav.studies.engine import StudyStateError, run_study
+
+    try:
+        study = load_study(args.file)  # StudyError -> exit 2 before anything is written
+    except StudyError as error:
+        raise UsageError(str(error)) from None
+    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    try:
+        outcome = run_study(
+            study,
+            out_dir,
+            resume=args.resume,
+            trials=args.trials,
+            hours=args.hours,
+            storage=args.storage,
+            backend=args.backend,
+            workers=args.workers,
+            address=args.address,
+            show_progress=None if not args.no_progress else False,
+        )
+    except StudyStateError as error:
+        raise UsageError(str(error)) from None
+    rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
+    print(
+        f"study {study.name}: {outcome.trials_done}/{outcome.trials_budget} trials done "
+        f"({outcome.finished_here} this session, {outcome.confirmed_here} confirmed), "
+        f"runs computed {outcome.runs_computed}, reused {outcome.runs_reused}, failed "
+        f"{outcome.runs_failed}; {outcome.wall_seconds:.1f} s ({rate:.0f} robot-iterations/s)"
+    )
+    if outcome.stopped_by == "hours":
+        print(f"  stopped by --hours: continue with --resume --out {out_dir}")
+    if outcome.best is not None:
+        best = outcome.best
+        print(f"  best: trial {best['number']} ({best['stage']}), objective {best['value']:.6g}")
+        print(f"  values: {out_dir / 'best.toml'}")
+    print(f"  report: {out_dir / 'study.md'}")
+    return EXIT_OK if outcome.best is not None or outcome.trials_done == 0 else EXIT_FAILED
 
 
 _positive = whole_number(1)
@@ -225,6 +375,7 @@ _non_negative = whole_number(0)
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
     from antnav.recording.cli import add_record_arguments, add_view_command
+    from antnav.runs.video import add_video_arguments
 
     parser = argparse.ArgumentParser(
         prog="antnav",
@@ -328,12 +479,21 @@ def build_parser() -> argparse.ArgumentParser:
         help="override a world config value (repeatable), e.g. --world-set sensor_range=6",
     )
     run.add_argument(
+        "--world-param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a family world's geometry (repeatable; empty and risky only, MODEL R25), "
+        "e.g. --world-param arena_side=60 --world-param target_side=1",
+    )
+    run.add_argument(
         "--out",
         default=None,
         metavar="DIR",
         help="output directory (default logs/run-WORLD-SYSTEM-seedS)",
     )
     add_record_arguments(run)
+    add_video_arguments(run)
     run.set_defaults(func=cmd_run)
 
     suite = commands.add_parser(
@@ -380,23 +540,94 @@ def build_parser() -> argparse.ArgumentParser:
 
     rep = commands.add_parser(
         "report",
-        help="tables and figures from saved results",
+        help="tables, figures and the paper's claims from saved results",
         description=(
-            "From a suite's output directory: report.md and table.csv in the layout of the "
+            "From each suite's output directory: report.md and table.csv in the layout of the "
             "paper's Tables I and II (mean, sd, 95%% bootstrap CI, the paper's values beside, "
-            "ratios, Mann–Whitney U), comparisons.csv, and figures/. From a run's directory: "
-            "its figures. Never re-runs anything."
+            "ratios, Mann–Whitney U, seed-paired Wilcoxon), comparisons.csv, and figures/; "
+            "from a run's directory: its figures. Over all the suites given: claims.md and "
+            "claims.csv, the paper's claims C1–C5 with our statistic, 95%% CI, test, the "
+            "paper's value and a verdict (rules in docs/CLAIMS.md), in the first suite's "
+            "directory or --out. Never re-runs anything. Exit code 1 when some runs' files "
+            "are unusable (each is named on stderr and in the reports, and left out), 2 on "
+            "bad input."
         ),
     )
-    rep.add_argument("dir", metavar="DIR", help="a suite's or a run's output directory")
+    rep.add_argument("dir", nargs="+", metavar="DIR", help="a suite's or a run's output directory")
     rep.add_argument(
         "--example-run",
         type=_non_negative,
         default=0,
         metavar="K",
-        help="run index drawn as each system's example (default 0)",
+        help="run index drawn as each system's example (default 0); must be a run of "
+        "every suite given",
     )
+    rep.add_argument(
+        "--out",
+        default=None,
+        metavar="OUT",
+        help="write everything here instead of into the directories: claims.md and "
+        "claims.csv in OUT, the report of directory D in OUT/<D's name>/",
+    )
+    add_video_arguments(rep, report=True)
     rep.set_defaults(func=cmd_report)
+
+    cal = commands.add_parser(
+        "calibrate",
+        help="search the model's unknowns against the paper (a study file, tasks/studies/)",
+        description=(
+            "Run or continue a study: Optuna trials, each a set of suites run through the "
+            "usual backends, screened cheaply and the best confirmed at full size. Writes "
+            "journal.log (the Optuna storage), runs/ (every run once), trials/, study.md, "
+            "best.toml and figures/ in --out. A bad study file exits 2 before anything is "
+            "written. See docs/STUDIES.md."
+        ),
+    )
+    cal.add_argument("file", metavar="STUDY.toml", help="the study file")
+    cal.add_argument(
+        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    cal.add_argument(
+        "--trials",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="first-stage trials in all, over every session (default: the file's search.trials)",
+    )
+    cal.add_argument(
+        "--hours",
+        type=_hours,
+        default=None,
+        metavar="H",
+        help="ask no new trial after H hours of this session (resume later with --resume)",
+    )
+    cal.add_argument(
+        "--storage",
+        default=None,
+        metavar="URL",
+        help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
+    )
+    cal.add_argument(
+        "--backend",
+        default="local",
+        choices=("local", "ray"),
+        help="local processes (default) or Ray (pip install 'antnav[ray]')",
+    )
+    cal.add_argument(
+        "--address", default=None, metavar="ADDR", help="join this Ray cluster (with --backend ray)"
+    )
+    cal.add_argument(
+        "--workers",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="worker processes (default: the number of cores)",
+    )
+    cal.add_argument(
+        "--out", default=None, metavar="DIR", help="the study folder (default logs/STUDY_NAME)"
+    )
+    cal.add_argument("--no-progress", action="store_true", help="no progress bar")
+    cal.set_defaults(func=cmd_calibrate)
 
     add_view_command(commands)
     return parser
@@ -409,10 +640,11 @@ def main(argv: list[str] | None = None) -> int:
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
     from antnav.runs.suite import SuiteError
+    from antnav.runs.video import VideoError
 
     try:
         return args.func(args)
-    except (UsageError, SuiteError, RecordingError, RayUnavailable) as error:
+    except (UsageError, SuiteError, RecordingError, RayUnavailable, VideoError) as error:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except RunFailed as error:

@@ -169,6 +169,14 @@ def test_smoke_suite_then_report(tmp_path):
     assert "empty_mean_curves.png" in figures
     assert "empty_system2_run000_trajectory.png" in figures
     assert "empty_system2_run000_learning.png" in figures
+    # the claims over this suite: smoke names none, so they are inferred from its world
+    # (empty) and systems (0, 1, 2): C1, C2, C3; C4 and C5 need the risky world
+    assert f"claims: {out / 'claims.md'}" in report.stdout
+    with (out / "claims.csv").open() as handle:
+        claims = list(csv.DictReader(handle))
+    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C2", "C3"}
+    assert {r["verdict"] for r in claims if r["claim"] in ("C4", "C5")} == {"not measured"}
+    assert "inferred from its world and systems" in (out / "claims.md").read_text()
 
 
 SUITE = """world = "empty"
@@ -232,6 +240,34 @@ def test_set_values_are_read_as_toml():
     }
 
 
+def test_set_takes_the_reading_switches_as_bare_words(tmp_path):
+    values = [
+        "second_layer_wiring=both",
+        "monotony_quiet=no_contact",
+        "adaptation_cases=as_written",
+    ]
+    assert parse_set([*values, "proud_literal_complete=true"]) == {
+        "second_layer_wiring": "both",
+        "monotony_quiet": "no_contact",
+        "adaptation_cases": "as_written",
+        "proud_literal_complete": True,
+    }
+    out = tmp_path / "r22"
+    args = ["run", "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--set", "monotony_quiet=no_contact"]) == 0
+    brain = json.loads((out / "summary.json").read_text())["config"]["brain"]
+    assert brain["monotony_quiet"] == "no_contact" and brain["second_layer_wiring"] == "own"
+
+
+def test_a_bad_reading_switch_exits_2_listing_the_choices(tmp_path, capsys):
+    out = tmp_path / "x"
+    args = ["run", "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--set", "second_layer_wiring=crossed"]) == 2
+    err = capsys.readouterr().err
+    assert "--set second_layer_wiring: " in err and "one of 'own', 'both'" in err
+    assert not out.exists()
+
+
 def test_every_flag_is_documented_in_help():
     parser = build_parser()
     commands = parser._subparsers._group_actions[0].choices
@@ -275,8 +311,8 @@ def test_failed_runs_exit_1_listing_them(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(
         antnav.world,
         "Simulation",
-        lambda spec, drive, start, config: (Broken if start == 0 else real)(
-            spec, drive=drive, start=start, config=config
+        lambda spec, drive, start, config, seed=None: (Broken if start == 0 else real)(
+            spec, drive=drive, start=start, config=config, seed=seed
         ),
     )
     path = tmp_path / "s.toml"
@@ -337,3 +373,139 @@ def test_bad_world_set_exits_2(tmp_path, capsys):
     )
     assert "--world-set gravity: unknown world config key" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_world_param_builds_the_world_the_run_uses(tmp_path):
+    out = tmp_path / "big"
+    args = ["run", "--iterations", "40", "--seed", "1", "--out", str(out)]
+    params = ["--world-param", "arena_side=60", "--world-param", "target_side=1"]
+    assert main([*args, *params]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["world_params"] == {"arena_side": 60, "target_side": 1}
+    # every parameter actually used, defaults included (MODEL R25)
+    assert summary["config"]["world_params"] == {
+        "arena_side": 60.0,
+        "target_side": 1.0,
+        "targets": [[-0.25, 0.25], [0.25, -0.25]],
+    }
+    world = json.loads((out / "world.json").read_text())
+    assert world["params"] == summary["config"]["world_params"]
+    east = next(o for o in world["objects"] if o["name"] == "wall_east")
+    assert min(x for x, _ in east["footprint"]) == pytest.approx(30.0)  # inner face at L/2
+    target = next(o for o in world["objects"] if o["name"] == "target_0")
+    xs = [x for x, _ in target["footprint"]]
+    assert (min(xs), max(xs)) == pytest.approx((-15.5, -14.5))  # −L/4 ± 0.5 u
+    # the default run's files say the shipped geometry, in the same keys
+    default = tmp_path / "default"
+    assert main(["run", "--iterations", "5", "--seed", "1", "--out", str(default)]) == 0
+    assert json.loads((default / "summary.json").read_text())["world_params"] == {}
+    assert json.loads((default / "world.json").read_text())["params"]["arena_side"] == 40.0
+
+
+@pytest.mark.parametrize(
+    ("world", "param", "message"),
+    [
+        ("empty", "arena_side=20", "--world-param arena_side: 20 u is outside its range 30..100"),
+        ("empty", "arena_side=nan", "--world-param arena_side: must be a finite number"),
+        ("empty", "arena_side=wide", "--world-param arena_side: expected a number"),
+        ("empty", "colour=3", "--world-param colour: unknown parameter of world 'empty'"),
+        ("empty", "sensor_range=6", "--world-param sensor_range: is a world config value"),
+        (
+            "empty",
+            "targets=[[0.5,0]]",
+            "--world-param targets: target 0 at (0.5, 0) L does not fit",
+        ),
+        ("risky", "corridor_width=3", "--world-param corridor_width: 3 u is outside its range"),
+        ("risky", "gap_beside_block=7", "--world-param gap_beside_block: 7 u is outside"),
+        ("risky", "corner_angle=120", "--world-param corner_angle: 120 degrees is outside"),
+        ("rich", "arena_side=50", "--world-param arena_side: world 'rich' is an MJCF file"),
+    ],
+)
+def test_bad_world_param_exits_2_naming_the_key_and_writes_nothing(
+    tmp_path, capsys, world, param, message
+):
+    out = tmp_path / "x"
+    args = ["run", "--world", world, "--iterations", "5", "--seed", "1", "--out", str(out)]
+    assert main([*args, "--world-param", param]) == 2
+    error = capsys.readouterr().err
+    assert message in error
+    assert len(error.strip().splitlines()) == 1  # one message
+    assert not out.exists()
+
+
+def test_report_exit_codes(tmp_path, capsys):
+    from tests.runs.synthetic import table_suite
+
+    folder = table_suite(tmp_path / "s", "s", "empty", [3, 4, 5], [6, 8, 10])
+    # a flag naming a run the suite does not have: exit 2, nothing written
+    assert main(["report", str(folder), "--example-run", "99"]) == 2
+    err = capsys.readouterr().err
+    assert "--example-run 99: example run 99 is not a run of suite 's'" in err
+    assert "runs 0…2" in err
+    assert not (folder / "report.md").exists() and not (folder / "claims.md").exists()
+    # a corrupt run: reported without it, named on stderr, exit 1
+    summary = folder / "empty" / "system1" / "run_002" / "summary.json"
+    summary.write_text(summary.read_text().replace('"collisions": 5', '"collisions": "five"'))
+    assert main(["report", str(folder), "--out", str(tmp_path / "out")]) == 1
+    captured = capsys.readouterr()
+    assert f"{summary}: collisions: expected a whole number >= 0, got 'five'" in captured.err
+    assert f"claims: {tmp_path / 'out' / 'claims.md'}" in captured.out
+    assert not (folder / "report.md").exists()  # --out: nothing written into the suite
+    # a suite.json that is not JSON: exit 2 naming it
+    (folder / "suite.json").write_text("{")
+    assert main(["report", str(folder)]) == 2
+    assert f"{folder / 'suite.json'}: cannot read" in capsys.readouterr().err
+
+
+def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
+    suite = tmp_path / "tiny.toml"
+    suite.write_text(
+        'world = "empty"\nsystems = ["system1", "system2"]\nruns = 2\niterations = 60\n'
+        'claims = ["C3"]\n'
+    )
+    out = tmp_path / "tiny"
+    assert main(["suite", str(suite), "--out", str(out), "--workers", "1", "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert f"claims: {out / 'claims.md'}" in printed
+    with (out / "claims.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    # the suite names C3 only: every other claim is "not measured" by it
+    assert {r["claim"] for r in rows if r["verdict"] != "not measured"} == {"C3"}
+
+
+@pytest.mark.parametrize(
+    ("setting", "problem"),
+    [
+        ("dead_sensor=99", "--world-set dead_sensor: world config: dead_sensor must be an integer"),
+        ("colour_misread=2", "--world-set colour_misread: world config: colour_misread must be"),
+        ("robot_mass=0", "--world-set robot_mass: world config: robot_mass must be a number"),
+    ],
+)
+def test_bad_physics_condition_exits_2_naming_the_key(tmp_path, capsys, setting, problem):
+    out = tmp_path / "x"
+    args = ["run", "--iterations", "5", "--seed", "1", "--world-set", setting, "--out", str(out)]
+    assert main(args) == 2
+    assert problem in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_bad_physics_condition_in_a_suite_exits_2(tmp_path, capsys):
+    suite = tmp_path / "bad.toml"
+    suite.write_text(
+        'name = "bad"\nworld = "empty"\nsystems = ["system0"]\nruns = 1\niterations = 10\n'
+        "[world_config]\nwheel_noise = 0.9\n"
+    )
+    out = tmp_path / "out"
+    assert main(["suite", str(suite), "--out", str(out)]) == 2
+    assert "world_config.wheel_noise: world config: wheel_noise must be" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_run_records_the_noise_seed_it_used(tmp_path):
+    from antnav.world.conditions import run_noise_seed
+
+    out = tmp_path / "noisy"
+    args = ["run", "--iterations", "5", "--seed", "4", "--out", str(out)]
+    assert main([*args, "--world-set", "proximity_noise=0.1"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["noise_seed_used"] == run_noise_seed(0, 4) != 0

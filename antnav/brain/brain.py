@@ -10,7 +10,7 @@ Learning and the monotony module run only on the iterations where their events h
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
@@ -106,7 +106,9 @@ class Brain:
     """B runs of the neural navigation system in lockstep (MODEL §2–9).
 
     config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
-    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,).
+    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,). The other
+    readings of MODEL §11 (R21 wiring, R22 quiet, R23 proud, R24 cases) are config fields;
+    their defaults take the same path as before they existed.
 
     Internally the per-neuron arrays are laid out (l, 2, B, q) and the first-layer weights
     (m, l, 2, B, q): the inputs broadcast over the outermost neuron axis and each of the m
@@ -118,13 +120,17 @@ class Brain:
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
         if not isinstance(config, BrainConfig):
-            raise ConfigError(f"config must be a BrainConfig, got {type(config).__name__}")
-        seeds = list(seeds)
+            raise ConfigError(
+                f"config must be a BrainConfig, got {type(config).__name__}", key="config"
+            )
+        seeds = _seed_list(seeds)
         if not seeds:
-            raise ConfigError("seeds: need at least one seed (one per run)")
+            raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
         for i, s in enumerate(seeds):
             if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
-                raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer")
+                raise ConfigError(
+                    f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds"
+                )
         self.config = config
         self.seeds = tuple(int(s) for s in seeds)
         self.batch = b = len(seeds)
@@ -136,12 +142,21 @@ class Brain:
         # order so a run's weights do not depend on the internal layout.
         self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
         self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
+        # R21 "both": the crossed weights, indexed by their first-layer source like _w, so
+        # one gather at the winners serves both: [:, _PI] AR's from the PI, [:, _CI] RR's
+        # from the CI.
+        self._both = c.second_layer_wiring == "both"
+        self._w2x = np.empty((ll, 2, b, q)) if self._both else None
         for i, seed in enumerate(self.seeds):
             rng = np.random.default_rng(seed)
             self._w[:, :, _PI, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
             self._w[:, :, _CI, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
             self._w2[:, _PI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
             self._w2[:, _CI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+            if self._both:
+                # Drawn after the default's draws: the other weights are the same either way.
+                self._w2x[:, _CI, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+                self._w2x[:, _PI, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _PI] = c.u0
         self._eta = np.empty((ll, 2, b, q))
@@ -165,6 +180,11 @@ class Brain:
         self._proud_changed()
 
         self._clock = monotony.MonotonyClock(b, c)
+        self._quiet_no_contact = c.monotony_quiet == "no_contact"  # R22
+        # W^k grows by PI learning winners: R12b's default, or R23 under the literal reading.
+        self._learners_join = c.proud_neurons and (
+            c.proud_from_learning_only or c.proud_literal_complete
+        )
         self._present = np.zeros((b, 2), dtype=bool)  # contacts of each class at n − 1
         self._innate = np.zeros(b)  # the current repulsive episode's innate δ
 
@@ -225,8 +245,11 @@ class Brain:
         match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
         y1 = self._u.reshape(-1)[flat] * match
 
-        # Second layer: RR (eq. 7) and AR (R17) outputs.
+        # Second layer: RR (eq. 7) and AR (R17) outputs. Under R21 "both" each also reads
+        # the other repertoire's winner (second_layer.inner_product, fused).
         s = y1 * self._w2.reshape(-1)[flat]
+        if self._both:
+            s += (y1 * self._w2x.reshape(-1)[flat])[::-1]
         y2 = rr.output(s, self._beta, c.alpha)
         # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
         # no colour (R17; attraction_repertoire.output and sees_colour compute the same
@@ -242,7 +265,7 @@ class Brain:
         self._present = present
         learned = bool(np.logical_or.reduce(onset, axis=None))
         if learned:
-            self._learn(obs, x, d2, win, onset)
+            self._learn(obs, x, d2, win, y1, onset)
 
         # Degree of activity (eq. 8) and β dynamics (R15).
         if c.degree_of_activity:
@@ -253,7 +276,11 @@ class Brain:
         # Monotony module (§6, eq. 6, 9, 10).
         event = None
         if c.monotony:
-            event = self._clock.tick(self.iteration, onset.any(axis=1) if learned else None)
+            if self._quiet_no_contact:  # R22: every iteration in contact restarts the count
+                restart = present.any(axis=1) if present.any() else None
+            else:
+                restart = onset.any(axis=1) if learned else None
+            event = self._clock.tick(self.iteration, restart)
             if event is not None and event.any():
                 self._monotony(event)
             else:
@@ -266,7 +293,8 @@ class Brain:
             self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
             self._phi_theta_changed()
 
-        # Literal eq. (3) (R12b off): every reasoning winner joins W^k.
+        # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
+        # the learning winners already joined in _learn).
         if c.proud_neurons and not c.proud_from_learning_only:
             self._proud.reshape(-1)[flat[_PI]] = True
             self._proud_changed()
@@ -283,11 +311,12 @@ class Brain:
 
     # --- events ----------------------------------------------------------------------------
 
-    def _learn(self, obs, x, d2, win, onset) -> None:
+    def _learn(self, obs, x, d2, win, y1, onset) -> None:
         """The learning of §3–4 for every contact onset, in the columns holding the contacts.
 
         Repulsive onset: PI learning (eq. 4-5) and RR Hebbian learning (R16); any onset: CI
-        learning (R14); attractive onset: AR Hebbian learning (R17).
+        learning (R14); attractive onset: AR Hebbian learning (R17). Under R21 "both" the
+        crossed weights learn too (:meth:`_learn_crossed`).
         """
         c = self.config
         touched = columns_touched(obs[2:]) & onset.T[:, :, None]  # (2, B, q), R11
@@ -307,7 +336,7 @@ class Brain:
             self._w[w_at] = w_new.T
             self._eta[at] = eta_new
             self._u[at] = u_new
-            if c.proud_neurons and c.proud_from_learning_only:
+            if self._learners_join:
                 self._proud[at] = True
                 now_proud = np.ones(len(bi), dtype=bool)
                 self._radii[j, bi, ki] = pi.radius_map(now_proud, self._theta2[bi, 0])
@@ -335,6 +364,30 @@ class Brain:
                 y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
                 self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
                 self._w2_version += 1
+            if self._both:
+                self._learn_crossed(xs, w_new, j, bi, ki, touched, win, y1)
+
+    def _learn_crossed(self, xs, w_ci, j_ci, bi, ki, touched, win, y1) -> None:
+        """R21 "both": each second-layer neuron's weights from the other repertoire learn.
+
+        xs, w_ci, j_ci: the CI inputs, updated weights and learning winners of the columns
+        (bi, ki) the CI learned in (R14). Repulsive onset: RR's CI weight of the CI learning
+        winner grows by η_R · y^CI (its output after the CI update; R16's rate and cap).
+        Attractive onset: AR's PI weight grows by η' · y^PI (R17's rate and cap) for the PI
+        reasoning winner with this iteration's output, since the PI does not learn on an
+        attractive contact.
+        """
+        c = self.config
+        rep = touched[_REP, bi, ki]
+        if rep.any():
+            at = (j_ci[rep], _CI, bi[rep], ki[rep])
+            y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), c)
+            self._w2x[at] = rr.hebbian(self._w2x[at], y_new, c)
+        att = touched[_ATT, bi, ki]
+        if att.any():
+            ba, ka = bi[att], ki[att]
+            at = (win[_PI, ba, ka], _PI, ba, ka)
+            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_PI, ba, ka], c)
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
@@ -346,6 +399,9 @@ class Brain:
         w2 = self._w2[:, _PI, event].swapaxes(0, 1)
         self._w2[:, _PI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         self._w2_version += 1
+        if self._both:  # eq. (9) decays all of RR neuron k's weights, its CI ones too (R21)
+            w2 = self._w2x[:, _CI, event].swapaxes(0, 1)
+            self._w2x[:, _CI, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
         if c.beta_dynamics:
             self._beta[_PI, event] = c.beta1
 
@@ -380,6 +436,9 @@ class Brain:
                     f"observation needs the key {key!r} (a mapping with {OBSERVATION_KEYS}), "
                     f"got {type(observation).__name__}"
                 ) from None
+            if np.iscomplexobj(a):
+                # numpy would drop the imaginary part with only a warning.
+                raise ObservationError(f"observation[{key!r}] is complex, expected real numbers")
             shape = a.shape if isinstance(a, np.ndarray) else np.shape(a)
             if shape != self._shape and not (self.batch == 1 and shape == (N_SENSORS,)):
                 want = f"{self._shape}" + (f" or ({N_SENSORS},)" if self.batch == 1 else "")
@@ -425,24 +484,20 @@ class Brain:
         if self._last is None:
             raise RuntimeError("Brain.write_row: no step yet")
         win, y1, y2, onset, event = self._last
-        bars[0] = win[_PI, b]
-        bars[1] = y1[_PI, b]
-        bars[2] = win[_CI, b]
-        bars[3] = y1[_CI, b]
-        bars[4] = y2[_PI, b]
-        bars[5] = y2[_CI, b]
+        # Rows 0-3 interleave PI and CI (winner, output): two strided copies, not four.
+        bars[0:4:2] = win[:, b]  # pi_winner, ci_winner
+        bars[1:4:2] = y1[:, b]  # pi_output, ci_output
+        bars[4:6] = y2[:, b]  # rr_output, ar_output
         bars[6] = self._e[b]
-        count = self._monotony_count()[b]
-        scalars[:] = (
-            self._beta[_PI, b, 0],
-            self._phi[b],
-            self._theta[b],
-            self._clock.lam[b],
-            count,
-            event[b],
-            onset[b, _REP],
-            onset[b, _ATT],
-        )
+        # Item by item: a tuple of numpy scalars converted at once costs more.
+        scalars[0] = self._beta[_PI, b, 0]
+        scalars[1] = self._phi[b]
+        scalars[2] = self._theta[b]
+        scalars[3] = self._clock.lam[b]
+        scalars[4] = self._monotony_count()[b]
+        scalars[5] = event[b]
+        scalars[6] = onset[b, _REP]
+        scalars[7] = onset[b, _ATT]
 
     def snapshot(self) -> BrainSnapshot:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
@@ -512,6 +567,16 @@ class Brain:
         return _readonly(self._w2[:, _CI].transpose(1, 2, 0))
 
     @property
+    def rr_ci_weights(self) -> np.ndarray | None:
+        """(B, 22, l) RR neuron k's weights from CI column k (R21 "both"; else None)."""
+        return None if self._w2x is None else _readonly(self._w2x[:, _CI].transpose(1, 2, 0))
+
+    @property
+    def ar_pi_weights(self) -> np.ndarray | None:
+        """(B, 22, l) AR neuron k's weights from PI column k (R21 "both"; else None)."""
+        return None if self._w2x is None else _readonly(self._w2x[:, _PI].transpose(1, 2, 0))
+
+    @property
     def pi_potential(self) -> np.ndarray:
         """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
         return _readonly(self._u[:, _PI].transpose(1, 2, 0))
@@ -537,10 +602,15 @@ class Brain:
         return _readonly(self._proud[:, _PI].transpose(1, 2, 0))
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """Every array of the state by name (copies, (B, q, l) order), for health checks."""
+        """Every array of the state by name (copies, (B, q, l) order), for health checks.
+
+        Under R21 "both" also ``rr_ci_weights`` and ``ar_pi_weights``.
+        """
         names = (
             "pi_weights ci_weights rr_weights ar_weights pi_potential pi_rate ci_rate ci_uses proud"
         ).split()
+        if self._both:
+            names += ["rr_ci_weights", "ar_pi_weights"]
         state = {name: np.array(getattr(self, name)) for name in names}
         state.update(
             activity=self._e.copy(),
@@ -571,22 +641,76 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return view
 
 
+def _seed_list(seeds) -> list:
+    """``seeds`` as a list, or ConfigError when it is not a sequence of seeds (MODEL R10)."""
+    if isinstance(seeds, str | bytes) or not isinstance(seeds, Iterable):
+        raise ConfigError(
+            f"seeds = {seeds!r}: must be a sequence of non-negative integers, one per run "
+            f"(e.g. seeds=[{seeds!r}] for one run)",
+            key="seeds",
+        )
+    return list(seeds)
+
+
 def make_brain(
     system: str = "system2",
     batch: int | None = None,
     seeds: Sequence[int] | None = None,
     **overrides,
 ) -> Brain:
-    """Build B runs of ``system`` ('system0' | 'system1' | 'system2') (MODEL §8).
+    """Build B runs of the paper's neural navigation system, stepped in lockstep (MODEL §8).
 
-    batch: B (default: len(seeds), or 1); seeds: one int per run (default 0 … B−1);
-    overrides: :class:`BrainConfig` field names; an unknown name raises ConfigError.
+    numpy only: the brain sees sensor arrays, never MuJoCo (MODEL §2–8).
+
+    Arguments:
+        system: ``"system0"`` (the earlier baseline: plain winner-take-all, fixed β, no
+            monotony), ``"system1"`` (proud neurons, degree of activity, β dynamics, the
+            monotony module) or ``"system2"`` (System 1 plus adaptive φ and Θ).
+        batch: B, the number of runs (default: ``len(seeds)``, or 1).
+        seeds: one non-negative int per run; seed s draws that run's initial weights
+            (MODEL R10), so a run's result does not depend on B or on its place in the
+            batch. Default 0 … B−1.
+        **overrides: :class:`~antnav.brain.config.BrainConfig` fields (e.g. ``phi_hat=0.3``,
+            ``lambda0=40``); an unknown name or a value out of bounds raises ``ConfigError``
+            naming the field.
+
+    Returns:
+        A :class:`Brain`. ``brain.step(observation)`` runs one iteration (MODEL §9 step 3)
+        and returns δ, shape (B,) float64, in degrees (positive turns left), within
+        [−15, 15] with the default ``innate_delta`` (the world clips to it anyway). The
+        observation is a mapping with the keys ``proximity``, ``colour``,
+        ``contact_repulsive`` and ``contact_attractive`` (:data:`OBSERVATION_KEYS`), each
+        (B, 67) (or (67,) when B = 1) with values in [0, 1], the contacts 0 or 1: exactly
+        what :func:`antnav.make_env`'s observations hold (other keys are ignored). Bad
+        shapes or values raise ``ObservationError``. ``brain.monotony_event`` (B,) bool
+        tells which runs had a monotony event this step; ``brain.snapshot()`` copies the
+        whole state (weights, β, φ, Θ, ...).
+
+    Example:
+        >>> import numpy as np
+        >>> import antnav
+        >>> brain = antnav.make_brain("system2", seeds=[1, 2])
+        >>> nothing = np.zeros((2, 67))
+        >>> observation = dict.fromkeys(antnav.brain.OBSERVATION_KEYS, nothing)
+        >>> brain.step(observation).shape
+        (2,)
+
+        With the world (one run):
+
+        >>> env = antnav.make_env("empty", iterations=20)
+        >>> brain = antnav.make_brain("system2", seeds=[1])
+        >>> timestep = env.reset()
+        >>> while not timestep.last():
+        ...     timestep = env.step(brain.step(timestep.observation))
     """
+    if batch is not None and (isinstance(batch, bool) or not isinstance(batch, int) or batch < 1):
+        raise ConfigError(f"batch = {batch!r}: must be a positive integer", key="batch")
     if seeds is None:
-        b = 1 if batch is None else batch
-        if isinstance(b, bool) or not isinstance(b, int) or b < 1:
-            raise ConfigError(f"batch = {batch!r}: must be a positive integer")
-        seeds = list(range(b))
-    elif batch is not None and batch != len(seeds):
-        raise ConfigError(f"batch = {batch!r} but {len(seeds)} seeds given; need one per run")
+        seeds = list(range(1 if batch is None else batch))
+    else:
+        seeds = _seed_list(seeds)
+        if batch is not None and batch != len(seeds):
+            raise ConfigError(
+                f"batch = {batch!r} but {len(seeds)} seeds given; need one per run", key="batch"
+            )
     return Brain(preset(system, **overrides), seeds)

@@ -31,6 +31,7 @@ from antnav.recording.scene import (
     ray_segments,
     sensor_bearings,
 )
+from antnav.recording.scene3d import body_pose_columns, log_static_3d
 from antnav.recording.sinks import (
     DEFAULT_CONNECT_URL,
     check_path,
@@ -58,11 +59,30 @@ def _run_sensor_range(spec) -> float:
     """R in u of the run ``spec`` (its world_config overrides, MODEL R3)."""
     from antnav.world import WorldConfig
 
-    overrides = getattr(spec, "world_config", None) or {}
     try:
-        return float(WorldConfig.from_dict(overrides).sensor_range)
+        return float(WorldConfig.from_dict(spec.world_config).sensor_range)
     except ValueError as err:
         raise RecordingError(f"recording: the run's world_config: {err}") from None
+
+
+def _is_mjcf_world(world_spec) -> bool:
+    """Whether the world's MuJoCo model can be built, which the 3D scene is drawn from: a
+    family world (MODEL R25) or a world file that exists."""
+    from antnav.world import WorldSpec
+
+    if not isinstance(world_spec, WorldSpec):
+        return False
+    return world_spec.params is not None or (
+        world_spec.path is not None and Path(world_spec.path).is_file()
+    )
+
+
+def _shape_source(world_spec, spec):
+    """A Simulation of the recorded run's world, whose model the 3D scene is read from."""
+    from antnav.world import Simulation, WorldConfig
+
+    overrides = getattr(spec, "world_config", None) or {}
+    return Simulation(world_spec, config=WorldConfig.from_dict(overrides))
 
 
 def _positive_int(name: str, value) -> int:
@@ -94,6 +114,10 @@ class Recorder:
     sensor_range: R in u, the length of a ray that hits nothing (MODEL R3); by
         default the recorded run's own (its spec's ``world_config``, else
         WorldConfig's default).
+    scene_3d: also record the 3D scene (the world's geoms, the targets, the robot's
+        geoms at its body's actual pose; antnav/recording/scene3d.py).
+        By default, whenever the world's model can be built (a family world, or a world
+        file that exists); the sims must then be Simulations (their ``data`` and ``index``).
 
     Raises RecordingError (naming the file, address or value) on bad arguments,
     from ``check()`` when the file cannot be written or no viewer listens, and
@@ -115,6 +139,7 @@ class Recorder:
         flush_seconds: float = 2.0,
         robot_radius: float = ROBOT_RADIUS,
         sensor_range: float | None = None,
+        scene_3d: bool | None = None,
     ) -> None:
         if path is None and connect is None:
             raise RecordingError("Recorder needs a path to write or a viewer to connect to")
@@ -145,6 +170,7 @@ class Recorder:
         self.flush_seconds = float(flush_seconds)
         self.robot_radius = float(robot_radius)
         self.sensor_range = None if sensor_range is None else float(sensor_range)
+        self.scene_3d = scene_3d
         if connect is not None:
             grpc_address(connect)
         self._stream: rr.RecordingStream | None = None
@@ -174,7 +200,10 @@ class Recorder:
     # -- the observer protocol ------------------------------------------------------------
 
     def begin(self, specs, world_spec, brain) -> None:
-        """Open the recording, send the blueprint and the world's static geometry."""
+        """Open the recording, send the blueprint and the world's static geometry.
+
+        specs: the batch's RunSpec (antnav.runs.spec); world_spec: its antnav.world.WorldSpec.
+        """
         if self._stream is not None:
             raise RecordingError(f"recording {self.target}: begin() called twice")
         if self.run_index >= len(specs):
@@ -185,6 +214,7 @@ class Recorder:
         self._spec = specs[self.run_index]
         self._batch = len(specs)
         self._ray_range = self.sensor_range or _run_sensor_range(self._spec)
+        self._scene_3d = _is_mjcf_world(world_spec) if self.scene_3d is None else self.scene_3d
         self._targets = [o for o in world_spec.objects if o.cls == "attractive"]
         self._target_strips = [closed_polygon(o.footprint) for o in self._targets]
         self._bearings = None
@@ -200,6 +230,8 @@ class Recorder:
             stream.send_recording_name(self.recording_name)
             stream.send_property("run", rr.AnyValues(**self._spec_values()))
             log_static(stream, world_spec, self.robot_radius, _BRAIN_SERIES)
+            if self._scene_3d:
+                log_static_3d(stream, _shape_source(world_spec, self._spec))
             stream.flush(timeout_sec=30.0)
 
     def iteration(self, n, sims, obs, deltas, brain, events) -> None:
@@ -223,7 +255,12 @@ class Recorder:
             return
         sim = sims[b]
         pose = sim.pose
-        self._samples.append(n, pose, deltas[b], brain, b)
+        if self._scene_3d:
+            # current_data: a kinematic sense may skip placing the bodies (Simulation.sense_world)
+            data = sim.current_data()
+            self._samples.append(n, pose, deltas[b], brain, b, data, sim.index.chassis_body)
+        else:
+            self._samples.append(n, pose, deltas[b], brain, b)
         if n % self.ray_every == 0:
             self._ray_rows.append(
                 n,
@@ -268,8 +305,7 @@ class Recorder:
         self.flush()
         with self._failures("finish"):
             counts = {k: int(v) for k, v in result.counts.items()}
-            if counts:
-                self._stream.send_property("summary", rr.AnyValues(**counts))
+            self._stream.send_property("summary", rr.AnyValues(**counts))
             self._stream.flush(timeout_sec=120.0)
             self._stream.disconnect()
         self._stream = None
@@ -277,7 +313,7 @@ class Recorder:
             raise RecordingError(f"recording {self.path} was not written (no file after closing)")
         seen = {_COUNT_KEYS[k]: v for k, v in self._counts.items()}
         for key, value in seen.items():
-            if key in result.counts and int(result.counts[key]) != value:
+            if int(result.counts[key]) != value:
                 raise RecordingError(
                     f"recording {self.target}: it saw {value} {key} but the run reports "
                     f"{result.counts[key]}"
@@ -318,9 +354,12 @@ class Recorder:
         )
 
     def _send_samples(self) -> None:
+        body = self._samples.body[: self._samples.size].copy()
         times, pose, delta, scalars, bars = self._samples.drain()
         if not len(times):
             return
+        if self._scene_3d:
+            self._send(ent.ROBOT3D, times, body_pose_columns(body[:, :3], body[:, 3:]))
         xy = pose[:, :2]
         self._send(ent.ROBOT, times, rr.Points2D.columns(positions=xy))
         vectors = self.robot_radius * np.stack([np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
@@ -367,6 +406,14 @@ class Recorder:
                 strips=self._target_strips * k, colors=colours.reshape(-1, 3)
             ).partition([len(self._targets)] * k),
         )
+        if self._scene_3d:
+            self._send(
+                ent.TARGETS3D,
+                times,
+                rr.Boxes3D.columns(colors=colours.reshape(-1, 3)).partition(
+                    [len(self._targets)] * k
+                ),
+            )
 
     def _send_rays(self) -> None:
         times, columns = self._ray_rows.drain()
@@ -433,11 +480,8 @@ class Recorder:
 
     def _spec_values(self) -> dict:
         spec = self._spec
-        values = {
-            key: getattr(spec, key)
-            for key in ("world", "system", "drive", "seed", "start", "iterations")
-            if hasattr(spec, key)
-        }
+        keys = ("world", "system", "drive", "seed", "start", "iterations")
+        values = {key: getattr(spec, key) for key in keys}
         values["record_every"] = self.every
         return {k: (v if isinstance(v, (int, float, str)) else str(v)) for k, v in values.items()}
 

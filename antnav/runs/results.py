@@ -26,7 +26,7 @@ TRAJECTORY = "trajectory.npz"
 ERROR = "error.txt"
 EVENT_COLUMNS = ("iteration", "kind", "x", "y", "object")
 
-#: Keys every summary.json holds (the issue's list, and what the report reads).
+#: Keys every summary.json holds (what the report reads).
 SUMMARY_KEYS = (
     "world",
     "system",
@@ -88,6 +88,12 @@ def summary_dict(result: RunResult, extra: dict | None = None) -> dict:
         "config": result.config,
         "antnav_version": __version__,
     }
+    world = (result.config or {}).get("world")
+    if world and "noise_seed" in world:
+        from antnav.world.conditions import run_noise_seed
+
+        # The seed the run's noise drew from (MODEL R10, R26): the one Simulation(seed=) used.
+        summary["noise_seed_used"] = run_noise_seed(world["noise_seed"], spec.seed)
     summary.update(extra or {})
     return summary
 

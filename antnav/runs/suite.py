@@ -19,12 +19,28 @@ Keys (all at the top level unless said)::
     seeds = [...]                # or an explicit list, one per run
     batch_size = 16              # optional: runs stepped in lockstep per batch
     record = [0]                 # optional: run indices (per system) recorded to run.rrd
+    claims = ["C3", "C2"]        # optional: the paper's claims this suite measures
+                                 # (antnav.runs.paper_claims), in every world; or a table
+                                 # per world: claims = { empty = ["C3"], risky = ["C4"] }.
+                                 # Without it the report infers them (docs/CLAIMS.md).
 
     [overrides.system2]          # brain config overrides, per system (MODEL intro)
     phi_tilde = 0.007
 
-    [world_config]               # world config overrides, every run (WorldConfig fields)
-    sensor_range = 8.0
+    [world_config]               # world config overrides, every run (WorldConfig fields):
+    sensor_range = 8.0           # R, u (MODEL R3; any world)
+    target_return = "capture"    # consumed target returns: "capture" | "iterations" | "first"
+    target_return_after = 500    # N of "iterations" / "first", 0..20000 (MODEL R8, R25)
+
+    [world_params]               # a family world's geometry (MODEL R25; empty and risky
+    arena_side = 60.0            # only; rich and MJCF files take none). With several worlds
+    target_side = 1.0            # give one table per world: [world_params.risky] ...
+    # empty:  arena_side (u, 30..100, default 40), target_side (u, 0.5..4, default 2),
+    #         targets (centres as fractions of arena_side, default [[-0.25, 0.25],
+    #         [0.25, -0.25]]; 1 to 8 of them)
+    # risky:  arena_side, target_side as above, corridor_width (u, 4.1..10, default 6),
+    #         gap_beside_block (u, 2.5..6, default 3.5), corner_angle (degrees, 30..90,
+    #         default 60)
 
     [reference]                  # the paper's values, shown beside ours in the report
     source = "Antonelo et al. 2006, Table I"
@@ -44,10 +60,12 @@ from pathlib import Path
 from typing import Any
 
 from antnav.runs.layout import run_relpath
+from antnav.runs.paper_claims import CLAIM_IDS, CLAIMS
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
+DEFAULT_NEURONS = 12  # BrainConfig.n_neurons, l (MODEL P)
 
 _TOP_KEYS = {
     "name": str,
@@ -62,8 +80,10 @@ _TOP_KEYS = {
     "seeds": list,
     "batch_size": int,
     "record": list,
+    "claims": (list, dict),
     "overrides": dict,
     "world_config": dict,
+    "world_params": dict,
     "reference": dict,
 }
 _REQUIRED = ("world", "systems", "runs", "iterations")
@@ -111,13 +131,16 @@ class Suite:
     record: tuple[int, ...]
     overrides: dict = field(default_factory=dict)  # system -> {key: value}
     world_config: dict = field(default_factory=dict)  # WorldConfig overrides, every run
+    world_params: dict = field(default_factory=dict)  # world label -> family params (R25)
     reference: dict = field(default_factory=dict)  # world label -> system -> {metric: value}
     reference_source: str = ""
     world_start_counts: tuple[int, ...] = ()
+    claims: dict | None = None  # world label -> claim ids (None: not given, inferred)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain dict of the validated suite (written as suite.json beside its results)."""
-        return {
+        """Plain dict of the validated suite (written as suite.json beside its results;
+        ``claims`` only when the suite file names them)."""
+        data = {
             "name": self.name,
             "description": self.description,
             "source": str(self.path),
@@ -132,9 +155,14 @@ class Suite:
             "record": list(self.record),
             "overrides": self.overrides,
             "world_config": self.world_config,
+            # only when given, so a suite folder from before world families still resumes
+            **({"world_params": self.world_params} if self.world_params else {}),
             "reference": self.reference,
             "reference_source": self.reference_source,
         }
+        if self.claims is not None:
+            data["claims"] = {label: list(ids) for label, ids in self.claims.items()}
+        return data
 
     def planned_runs(self) -> list[PlannedRun]:
         """Every run of the suite, world by world, system by system, in run order.
@@ -159,6 +187,7 @@ class Suite:
                         iterations=self.iterations,
                         overrides=self.overrides.get(system, {}),
                         world_config=self.world_config,
+                        world_params=self.world_params.get(label, {}),
                     )
                     planned.append(
                         PlannedRun(
@@ -204,52 +233,157 @@ def resolve_world(path: Path, value: str) -> tuple[str, str]:
     return value, value
 
 
-def _check_world(path: Path, key: str, world: str) -> int:
-    """Load the world to check it exists; returns its number of start poses."""
+def _check_world(path: Path, key: str, world: str, params=None, params_key="") -> int:
+    """Load the world (with its family parameters) to check it; returns its start poses."""
     from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
 
     try:
-        spec = load_world(world)
+        spec = load_world(world, params)
+    except WorldParamError as error:
+        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
     except Exception as error:  # any failure to load is the suite's problem, named
         raise SuiteError(path, key, f"unknown or invalid world {world!r}: {error}") from None
     return len(spec.starts)
 
 
-def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
-    """None when ``overrides`` are valid brain config for ``system``; else the offending key
-    and problem as "key: problem"."""
+def _check_params(path: Path, world: str, params: dict, params_key: str) -> None:
+    """Validate family parameters without building the world (``check_worlds=False``)."""
+    from antnav.world.errors import WorldParamError
+    from antnav.world.families import FAMILIES, family_params, no_params_error
+
+    try:
+        if world in FAMILIES:
+            family_params(world, params)
+        elif params:
+            raise no_params_error(world, params)
+    except WorldParamError as error:
+        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
+
+
+def _world_params(path: Path, table: dict, labels: list[str]) -> tuple[dict, dict]:
+    """The ``[world_params]`` table as (label -> params, label -> key prefix for errors).
+
+    One world: its keys directly (or a ``[world_params.<world>]`` table); several worlds:
+    one table per world (MODEL R25).
+    """
+    per_world = {k: v for k, v in table.items() if k in labels and isinstance(v, dict)}
+    flat = {k: v for k, v in table.items() if k not in per_world}
+    if per_world and flat:
+        key = sorted(flat)[0]
+        raise SuiteError(
+            path, f"world_params.{key}", "give either parameters or [world_params.<world>] tables"
+        )
+    if flat:
+        if len(labels) > 1:
+            raise SuiteError(
+                path,
+                f"world_params.{sorted(flat)[0]}",
+                f"with several worlds ({', '.join(labels)}), give [world_params.<world>]",
+            )
+        return {labels[0]: flat}, {labels[0]: "world_params"}
+    return (
+        {label: dict(values) for label, values in per_world.items()},
+        {label: f"world_params.{label}" for label in per_world},
+    )
+
+
+def validate_overrides(system: str, overrides: dict[str, Any]) -> None:
+    """Raise :class:`antnav.brain.ConfigError` (its ``key`` the offending field) unless
+    ``overrides`` are valid brain config for ``system``."""
     import dataclasses
 
-    from antnav.brain import BrainConfig, preset
+    from antnav.brain import BrainConfig, ConfigError, preset
 
     known = {f.name for f in dataclasses.fields(BrainConfig)}
     for key in overrides:
         if key not in known:
-            return f"{key}: unknown brain config key (known: {', '.join(sorted(known))})"
+            raise ConfigError(
+                f"unknown brain config key (known: {', '.join(sorted(known))})", key=key
+            )
     try:
         preset(system, **overrides)
-    except Exception as error:  # the brain's own validation names the value
-        bad = next((k for k in overrides if k in str(error)), None)
-        return f"{bad or 'overrides'}: {error}"
-    return None
+    except ConfigError as error:
+        if error.key is None:
+            raise ConfigError(str(error), key="overrides") from None
+        raise
 
 
-def check_world_config(values: dict[str, Any]) -> str | None:
-    """None when ``values`` are valid world config overrides; else "key: problem"."""
+def validate_world_config(values: dict[str, Any]) -> None:
+    """Raise :class:`antnav.world.config.WorldConfigError` (its ``key`` the offending field)
+    unless ``values`` are valid world config overrides."""
     import dataclasses
 
     from antnav.world import WorldConfig
+    from antnav.world.config import WorldConfigError
 
     known = {f.name for f in dataclasses.fields(WorldConfig)}
     for key in values:
         if key not in known:
-            return f"{key}: unknown world config key (known: {', '.join(sorted(known))})"
+            raise WorldConfigError(
+                key, f"unknown world config key (known: {', '.join(sorted(known))})"
+            )
+    WorldConfig.from_dict(values)
+
+
+def _problem(check, *args) -> str | None:
     try:
-        WorldConfig.from_dict(values)
-    except Exception as error:  # the world's own validation names the value
-        bad = next((k for k in values if k in str(error)), None)
-        return f"{bad or 'world_config'}: {error}"
+        check(*args)
+    except ValueError as error:
+        return f"{getattr(error, 'key', None) or 'config'}: {error}"
     return None
+
+
+def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_overrides` as None or "key: problem"."""
+    return _problem(validate_overrides, system, overrides)
+
+
+def check_world_config(values: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_world_config` as None or "key: problem"."""
+    return _problem(validate_world_config, values)
+
+
+def _check_name(path: Path, name: str) -> None:
+    """The name becomes the default output directory logs/NAME: one plain path component."""
+    if (
+        not name
+        or name in (".", "..")
+        or name.startswith(".")
+        or any(c in name for c in "/\\")
+        or not name.isprintable()
+    ):
+        raise SuiteError(
+            path,
+            "name",
+            f"must be a plain folder name (no '/', '\\', leading '.' or control characters), "
+            f"got {name!r}",
+        )
+
+
+def _check_memory(path, runs, iterations, n_worlds, neurons: dict, batch: int) -> None:
+    """SuiteError naming the size at fault when the suite cannot fit in memory here."""
+    from antnav.runs import budget
+
+    planned = runs * n_worlds * len(neurons)
+    for system, n_neurons in neurons.items():
+        if isinstance(n_neurons, bool) or not isinstance(n_neurons, int):
+            continue  # the brain's validation names it
+        needed = budget.suite_bytes(planned, batch, 1, iterations, n_neurons)
+        # Blame the size that contributes most.
+        parts = {
+            "runs": planned * budget.PLANNED_RUN_BYTES,
+            "iterations": batch * 2 * (iterations + 1) * budget.POSE_BYTES,
+            f"overrides.{system}.n_neurons": budget.run_bytes(0, n_neurons) * batch,
+        }
+        key = max(parts, key=parts.get)
+        what = f"runs = {runs}, iterations = {iterations}" + (
+            f", n_neurons = {n_neurons}" if n_neurons != DEFAULT_NEURONS else ""
+        )
+        try:
+            budget.check_fits(key, needed, f"the suite ({what})")
+        except budget.TooBig as error:
+            raise SuiteError(path, key, str(error)) from None
 
 
 def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = True) -> Suite:
@@ -260,12 +394,27 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
     except OSError as error:
         raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
+    except UnicodeDecodeError as error:
+        raise SuiteError(
+            path, "(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})"
+        ) from None
     except tomllib.TOMLDecodeError as error:
         raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
+    return suite_from_data(data, path, check_worlds=check_worlds, check_brain=check_brain)
 
+
+def suite_from_data(
+    data: dict, path: Path | str, check_worlds: bool = True, check_brain: bool = True
+) -> Suite:
+    """Validate a suite given as data (a suite file's parsed TOML); raises :class:`SuiteError`.
+
+    path: where the data comes from (named in errors; relative world paths resolve beside
+    it). A study's trials are suites made as data (:mod:`antnav.studies.trial_suites`).
+    """
+    path = Path(path)
     for key, value in data.items():
         if key not in _TOP_KEYS:
             raise SuiteError(path, key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
@@ -279,6 +428,10 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if data[key] <= 0:
             raise SuiteError(path, key, f"must be > 0, got {data[key]}")
     runs, iterations = data["runs"], data["iterations"]
+    # Before anything is built from them (a seed per run): sizes no machine can hold.
+    _check_memory(path, runs, iterations, 1, {"": 12}, 1)
+    if "name" in data:
+        _check_name(path, data["name"])
 
     world_entries = data["world"] if isinstance(data["world"], list) else [data["world"]]
     if not world_entries:
@@ -293,7 +446,15 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
             raise SuiteError(path, key, f"world {label!r} listed twice")
         worlds.append(world)
         labels.append(label)
-        start_counts.append(_check_world(path, key, world) if check_worlds else 3)
+    world_params, params_keys = _world_params(path, data.get("world_params", {}), labels)
+    for j, (world, label) in enumerate(zip(worlds, labels, strict=True)):
+        key = "world" if isinstance(data["world"], str) else f"world[{j}]"
+        params, params_key = world_params.get(label, {}), params_keys.get(label, "")
+        if check_worlds:
+            start_counts.append(_check_world(path, key, world, params, params_key))
+        else:
+            start_counts.append(3)
+            _check_params(path, world, params, params_key)
 
     systems = data["systems"]
     if not systems:
@@ -351,23 +512,25 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         if not isinstance(table, dict):
             raise SuiteError(path, f"overrides.{system}", f"expected a table, got {table!r}")
         if check_brain:
-            problem = check_overrides(system, table)
-            if problem is not None:
-                raise SuiteError(
-                    path,
-                    f"overrides.{system}.{problem.split(':', 1)[0]}",
-                    problem.split(":", 1)[1].strip(),
-                )
+            try:
+                validate_overrides(system, table)
+            except ValueError as error:
+                raise SuiteError(path, f"overrides.{system}.{error.key}", str(error)) from None
         overrides[system] = dict(table)
 
     world_config = dict(data.get("world_config", {}))
     if check_brain and world_config:
-        problem = check_world_config(world_config)
-        if problem is not None:
-            key, detail = problem.split(":", 1)
-            raise SuiteError(path, f"world_config.{key}", detail.strip())
+        try:
+            validate_world_config(world_config)
+        except ValueError as error:
+            raise SuiteError(path, f"world_config.{error.key}", str(error)) from None
 
     reference, source = _reference(path, data.get("reference", {}), labels, systems)
+    claims = _claims(path, data["claims"], labels, systems) if "claims" in data else None
+    neurons = {
+        system: overrides.get(system, {}).get("n_neurons", DEFAULT_NEURONS) for system in systems
+    }
+    _check_memory(path, runs, iterations, len(worlds), neurons, min(batch_size, runs))
 
     return Suite(
         path=path,
@@ -385,10 +548,42 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
         record=record,
         overrides=overrides,
         world_config=world_config,
+        world_params=world_params,
         reference=reference,
         reference_source=source,
         world_start_counts=tuple(start_counts),
+        claims=claims,
     )
+
+
+def _claim_list(path, key, values, systems) -> tuple[str, ...]:
+    if not isinstance(values, list):
+        raise SuiteError(path, key, f"expected a list of claim ids, got {values!r}")
+    for j, claim in enumerate(values):
+        if claim not in CLAIM_IDS:
+            raise SuiteError(path, f"{key}[{j}]", f"unknown claim {claim!r}; one of {CLAIM_IDS}")
+        if not CLAIMS[claim].fits(systems):
+            needs = CLAIMS[claim].systems or CLAIMS[claim].any_of
+            word = "all" if CLAIMS[claim].systems else "one"
+            raise SuiteError(
+                path, f"{key}[{j}]", f"{claim} needs {word} of the systems {list(needs)}"
+            )
+    if len(set(values)) != len(values):
+        raise SuiteError(path, key, f"a claim is listed twice: {values}")
+    return tuple(values)
+
+
+def _claims(path, value, labels: list[str], systems: list[str]) -> dict[str, tuple[str, ...]]:
+    """The paper's claims a suite measures (MODEL §10): world label -> claim ids."""
+    if isinstance(value, list):
+        ids = _claim_list(path, "claims", value, systems)
+        return {label: ids for label in labels}
+    claims = {label: () for label in labels}
+    for label, ids in value.items():
+        if label not in labels:
+            raise SuiteError(path, f"claims.{label}", f"not one of this suite's worlds {labels}")
+        claims[label] = _claim_list(path, f"claims.{label}", ids, systems)
+    return claims
 
 
 def _reference_entry(path, key, table) -> dict:

@@ -65,7 +65,10 @@ class WorldBatch:
             sim.sensors.set_heading(sim._heading)
         self.observation = self.arrays.readings
         self.rows = {key: self.observation[i] for i, key in enumerate(OBSERVATION_KEYS)}
-        self._noisy = [sim for sim in self.sims if sim.sensors.noise is not None]
+        # Robots whose readings get noise or conditions after read_hits (MODEL R10, R26).
+        self._conditioned = [
+            sim for sim in self.sims if sim.sensors.noise is not None or sim._conditions is not None
+        ]
         self._physics = None
         if first.drive == "dynamic" and threads > 1 and shared:
             # One model for all: mujoco.batch.Batch steps them (else each steps alone).
@@ -77,6 +80,11 @@ class WorldBatch:
         on_error: Callable[[int], None] | None = None,
     ) -> dict[str, np.ndarray]:
         """Every robot in ``alive`` (default: all) senses and finds its events (MODEL §9).
+
+        Each robot's MuJoCo calls (:meth:`Simulation.sense_world`), then one
+        :meth:`SensorArrays.read_hits` for the batch, then each robot's noise and physics
+        conditions on its own generators (:meth:`Simulation.condition_readings`, MODEL R10,
+        R26): the same steps, in the same order per robot, as a lone :meth:`Simulation.sense`.
 
         A robot whose sensing raises is passed to ``on_error`` (called inside the ``except``,
         so the traceback is at hand), or the error propagates when none is given. Rows of
@@ -97,8 +105,8 @@ class WorldBatch:
                 failed.append(b)
                 on_error(b)
         arrays.read_hits()
-        for sim in self._noisy:
-            sim.sensors.add_noise()
+        for sim in self._conditioned:
+            sim.condition_readings()
         if failed or len(sensed) < len(sims):
             live = np.zeros(len(sims), dtype=bool)
             live[list(sensed)] = True

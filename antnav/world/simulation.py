@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from antnav.world.assembly import ModelIndex, build_model, candidate_gap, index_model
+from antnav.world.conditions import for_simulation, run_noise_seed
 from antnav.world.config import WorldConfig
 from antnav.world.drive import (
     DynamicDrive,
@@ -49,6 +50,8 @@ class Simulation:
         drive: ``"kinematic"`` (default, the paper's robot) or ``"dynamic"`` (MODEL R6).
         start: index into ``spec.starts`` (MODEL R9).
         config: world parameters (:class:`WorldConfig`); defaults are the spec's.
+        seed: the run's seed; with it the noise of the conditions is the run's own
+            (``conditions.run_noise_seed``, MODEL R10, R26); without it ``noise_seed``.
 
     Determinism (MODEL R10): no randomness but the optional sensor noise, which has its own
     seed; the same commands give the same trajectory bit for bit.
@@ -60,12 +63,13 @@ class Simulation:
         drive: str = "kinematic",
         start: int = 0,
         config: WorldConfig | None = None,
+        seed: int | None = None,
     ):
         _check_drive(drive)
         config = config or WorldConfig()
-        model, index = build_model(spec.path, drive, config)
+        model, index = build_model(spec.source, drive, config)
         data = mujoco.MjData(model)
-        self._bind(spec, model, data, index, drive, start, config, integrate=True)
+        self._bind(spec, model, data, index, drive, start, config, integrate=True, seed=seed)
 
     @classmethod
     def bound_to(
@@ -85,14 +89,16 @@ class Simulation:
         _check_drive(drive)
         config = config or WorldConfig()
         self = cls.__new__(cls)
-        self._bind(spec, model, data, index_model(model, spec.path), drive, start, config, False)
+        self._bind(
+            spec, model, data, index_model(model, spec.source), drive, start, config, False, None
+        )
         return self
 
-    def _bind(self, spec, model, data, index: ModelIndex, drive, start, config, integrate):
+    def _bind(self, spec, model, data, index: ModelIndex, drive, start, config, integrate, seed):
         if not isinstance(start, (int, np.integer)) or not 0 <= start < len(spec.starts):
             raise ValueError(
                 f"start must be an index into the {len(spec.starts)} start poses of world "
-                f"{spec.name!r} ({spec.path}), got {start!r}"
+                f"{spec.name!r} ({spec.source}), got {start!r}"
             )
         self.spec = spec
         self.model = model
@@ -102,12 +108,22 @@ class Simulation:
         self.start = int(start)
         self.config = config
         self._integrate = integrate
+        # --- physics conditions hook 1/4 (MODEL R26): the run's noise seed and conditions ---
+        self.noise_seed = run_noise_seed(config.noise_seed, seed)
+        self._conditions = for_simulation(config, index, drive, self.noise_seed)
+        # --- end hook 1/4 ---
         noise = None
         if config.proximity_noise > 0:
-            noise = (config.proximity_noise, np.random.default_rng(config.noise_seed))
+            noise = (config.proximity_noise, np.random.default_rng(self.noise_seed))
         self.sensors = Sensors(index, config.sensor_range, config.contact_margin, noise)
         self.sensors.attach(model, data)
-        self._book = EventBook(data, index, config.single_target_return)
+        self._book = EventBook(
+            data,
+            index,
+            config.single_target_return,
+            config.target_return,
+            config.target_return_after,
+        )
         self._max_turn = config.max_turn_deg
         if drive == "kinematic":
             self._kinematic = KinematicDrive(
@@ -129,12 +145,16 @@ class Simulation:
         self.events: list[Event] = []
         self._sensed = False
         self._step_m = metres(config.speed)
+        # Farthest a geom can count at a sense: reached by the next move, or in contact.
+        self._reach_m = max(self._step_m, metres(config.contact_margin))
         self.sensors.set_heading(self._heading)
         self._clearance = -1.0
         """m the robot may still travel with nothing in reach (≥ 0: skip mj_collision)."""
         self._measure_after = 0
         self._backoff = CLEARANCE_BACKOFF[0]
         self._clear_boxes = None
+        self._bodies_stale = False
+        """A clear sense left the robot's bodies in ``data`` behind (see :meth:`current_data`)."""
         if drive == "kinematic" and model.npair == 0 and integrate:
             # Only the fast path skips: the Task's MjData stays current for composer (render).
             disc_z = float(data.geom_xpos[index.chassis_geom, 2])
@@ -160,8 +180,7 @@ class Simulation:
         arrays.point_rays()
         self.sense_world()
         arrays.read_hits()
-        if sensors.noise is not None:
-            sensors.add_noise()
+        self.condition_readings()
         if out is None:
             readings = arrays.readings[:, 0].copy()  # one new block: the four arrays view it
             return dict(zip(OBSERVATION_KEYS, readings, strict=True))
@@ -196,6 +215,7 @@ class Simulation:
                 return
             set_pose(data.qpos, self.index.qpos_adr, x, y, heading)
             mujoco.mj_kinematics(self.model, data)
+            self._bodies_stale = False
             if self._clear_boxes is not None and self.iteration >= self._measure_after:
                 self._measure_clearance()
                 if self._clearance >= 0.0:
@@ -225,8 +245,26 @@ class Simulation:
             self.events = []
         self._sensed = True
 
+    def condition_readings(self) -> None:
+        """The noise and conditions on this robot's readings, after ``read_hits`` (MODEL R10, R26).
+
+        Proximity noise, then colour misreadings, then the dead position (so it reads exactly
+        0), in place on the robot's rows; each draws from its own generator, one draw per
+        sense whichever way the sense went (a clear sense too), so a robot in a batch gets
+        the draws it gets alone. Only the readings change: the events were found from the
+        contacts themselves, so a dead contact sensor still lets the world count a collision.
+        """
+        sensors = self.sensors
+        if sensors.noise is not None:
+            sensors.add_noise()
+        # --- physics conditions hook 2/4 (MODEL R26): misreadings, dead position ---
+        if self._conditions is not None:
+            self._conditions.sensed(sensors)
+        # --- end hook 2/4 ---
+
     def _sense_clear(self, x: float, y: float) -> None:
         """A kinematic sense with no geom within reach: rays only (see :meth:`sense_world`)."""
+        self._bodies_stale = True
         sensors = self.sensors
         sensors.cast(x, y, self._sensor_z)
         # data.contact as mj_collision would leave it for all that counts: nothing in reach
@@ -245,14 +283,15 @@ class Simulation:
         distance between their world bounding boxes (:func:`clearance_boxes`; exact for a
         wall along an axis, smaller near corners and rotated geoms), and for geoms whose
         bound is below 0.1 m their ``mj_geomDistance`` (needs ``mj_kinematics`` at this
-        pose), capped at ``CLEARANCE_DISTMAX_M``. The clearance is D − v −
-        ``CLEARANCE_SLACK_M``; each act lowers it by v, at least the distance moved.
+        pose), capped at ``CLEARANCE_DISTMAX_M``. The clearance is D − a −
+        ``CLEARANCE_SLACK_M``, a = max(v, contact margin); each act lowers it by v, at least
+        the distance moved (wheel-speed noise changes the turn only, MODEL R26).
 
         Why a sense may skip ``mj_collision`` while the clearance is ≥ 0: every such geom is
-        then at least v + slack − (the path moved since) ≥ v away from the disc, since a
+        then at least a + slack − (the path moved since) ≥ a away from the disc, since a
         translation by s changes the distance by at most s and the disc turning about its
-        own axis does not change it. A geom ≥ v away is no contact (the contact margin is
-        < v) and cannot be reached by the next move (``KinematicDrive.move`` skips geoms
+        own axis does not change it. A geom ≥ a away is no contact (beyond the contact
+        margin) and cannot be reached by the next move (``KinematicDrive.move`` skips geoms
         listed at ≥ v), so the sense finds exactly what it finds with ``mj_collision``. The
         slack (1 mm) covers rounding and the solvers' tolerance (1e-6 m) in
         ``mj_collision``'s distances. Targets count at their home position, nearer than
@@ -280,7 +319,7 @@ class Simulation:
                 nearest = min(
                     nearest, mujoco.mj_geomDistance(model, data, disc, geom, nearest, None)
                 )
-        self._clearance = nearest - self._step_m - CLEARANCE_SLACK_M
+        self._clearance = nearest - self._reach_m - CLEARANCE_SLACK_M
         if self._clearance < 0.0:
             self._measure_after = self.iteration + self._backoff
             self._backoff = min(2 * self._backoff, CLEARANCE_BACKOFF[1])
@@ -294,7 +333,7 @@ class Simulation:
         turns by δ, then the robot moves v, stopping ``stop_short`` u before a repulsive object
         it would overlap. Dynamic: δ and v become wheel speeds and MuJoCo integrates.
         """
-        delta = clip_turn(delta_deg, self._max_turn)
+        delta = self._turn(delta_deg)
         if self._kinematic is not None:
             if not self._sensed:
                 # The list of nearby objects must be the current pose's.
@@ -317,7 +356,7 @@ class Simulation:
             self.sensors.turn[0] = complex(ux, uy)  # where the next sense points the rays
             self._clearance -= self._step_m
         else:
-            self._dynamic.command(delta)
+            self._wheels(delta)
             if self._integrate:
                 self._dynamic.integrate()
         self.iteration += 1
@@ -325,12 +364,32 @@ class Simulation:
 
     def command(self, delta_deg: float) -> None:
         """Dynamic drive: set the wheels for a turn of δ degrees and count the iteration, but
-        leave the physics step to the caller (:class:`antnav.world.lockstep.WorldBatch`)."""
+        leave the physics step to the caller (:class:`antnav.world.lockstep.WorldBatch`).
+
+        The same clipping and wheel-speed noise as :meth:`act` (MODEL R26).
+        """
         if self._dynamic is None:
             raise RuntimeError("Simulation.command is for the dynamic drive; use act")
-        self._dynamic.command(clip_turn(delta_deg, self._max_turn))
+        self._wheels(self._turn(delta_deg))
         self.iteration += 1
         self._sensed = False
+
+    def _turn(self, delta_deg: float) -> float:
+        """δ clipped to ±max_turn, then as the wheels make it (degrees, MODEL P §1, R26)."""
+        delta = clip_turn(delta_deg, self._max_turn)
+        # --- physics conditions hook 3/4 (MODEL R26): kinematic wheel-speed noise ---
+        if self._conditions is not None:
+            delta = self._conditions.turn(delta)
+        # --- end hook 3/4 ---
+        return delta
+
+    def _wheels(self, delta: float) -> None:
+        """Dynamic drive: the wheel commands for a turn of δ degrees, with their noise (R26)."""
+        self._dynamic.command(delta)
+        # --- physics conditions hook 4/4 (MODEL R26): dynamic wheel-speed noise ---
+        if self._conditions is not None:
+            self._conditions.wheels(self.data)
+        # --- end hook 4/4 ---
 
     # -- state ----------------------------------------------------------------------------
 
@@ -346,6 +405,21 @@ class Simulation:
         else:
             x, y, heading = robot_pose(self.data, self.index)
         return (x * UNITS_PER_METRE, y * UNITS_PER_METRE, heading)
+
+    def current_data(self) -> mujoco.MjData:
+        """``data`` with every body where it is at the last sense, e.g. to draw the robot.
+
+        A kinematic sense that skipped ``mj_kinematics`` (nothing within reach, see
+        :meth:`sense_world`) leaves the robot's bodies where the last full sense put them;
+        this places them at the current pose first. It changes nothing the run computes:
+        every later sense or move that reads the robot's bodies places them itself.
+        """
+        if self._bodies_stale:
+            data = self.data
+            set_pose(data.qpos, self.index.qpos_adr, self._x, self._y, self._heading)
+            mujoco.mj_kinematics(self.model, data)
+            self._bodies_stale = False
+        return self.data
 
     @property
     def distances(self) -> np.ndarray:

@@ -57,6 +57,30 @@ def test_valid_suite_plans_runs_like_the_paper(tmp_path):
     assert suite.reference_source == "Table I"
 
 
+def test_reading_switches_are_overridable_by_name(tmp_path):
+    suite = load(
+        tmp_path,
+        """
+        world = "empty"
+        systems = ["system1", "system2"]
+        runs = 2
+        iterations = 5
+
+        [overrides.system1]
+        second_layer_wiring = "both"
+        monotony_quiet = "no_contact"
+
+        [overrides.system2]
+        proud_from_learning_only = false
+        proud_literal_complete = true
+        adaptation_cases = "as_written"
+        """,
+    )
+    by_system = {p.spec.system: p.spec.overrides for p in suite.planned_runs()}
+    assert by_system["system1"] == {"monotony_quiet": "no_contact", "second_layer_wiring": "both"}
+    assert by_system["system2"]["adaptation_cases"] == "as_written"
+
+
 def test_listed_starts_and_seeds(tmp_path):
     suite = load(
         tmp_path,
@@ -91,6 +115,16 @@ BAD = [
     ("[overrides.system0]\nphi = 1.0", "overrides.system0", "not one of this suite"),
     ("[overrides.system1]\nno_such_field = 1.0", "overrides.system1.no_such_field", "unknown"),
     ('[overrides.system1]\nphi = "wide"', "overrides.system1.phi", "must be a number"),
+    (
+        '[overrides.system1]\nmonotony_quiet = "never"',
+        "overrides.system1.monotony_quiet",
+        "must be one of 'no_onset', 'no_contact'",
+    ),
+    (
+        "[overrides.system1]\nsecond_layer_wiring = 2",
+        "overrides.system1.second_layer_wiring",
+        "one of",
+    ),
     ("[reference.system1]\ncollisions = 'many'", "reference.system1.collisions", "expected"),
     ("[world_config]\nbogus = 1", "world_config.bogus", "unknown world config key"),
     ("[world_config]\nspeed = -1.0", "world_config.speed", "positive"),
@@ -185,3 +219,128 @@ def test_every_provided_suite_file_is_valid(path):
     # The files users run must pass the same validation, worlds and brain configs included.
     suite = load_suite(path)
     assert suite.runs > 0 and suite.iterations > 0 and suite.systems
+
+
+#: [world_params] problems (MODEL R25): (suite lines, key named, a word of the problem)
+BAD_WORLD_PARAMS = [
+    ('world = "empty"\n[world_params]\narena_side = 20', "world_params.arena_side", "range"),
+    ('world = "empty"\n[world_params]\narena_side = nan', "world_params.arena_side", "finite"),
+    ('world = "empty"\n[world_params]\narena_side = "big"', "world_params.arena_side", "number"),
+    ('world = "empty"\n[world_params]\nbogus = 1', "world_params.bogus", "unknown parameter"),
+    ('world = "empty"\n[world_params]\nsensor_range = 6', "world_params.sensor_range", "config"),
+    (
+        'world = "empty"\n[world_params]\ntargets = [[0.6, 0.0]]',
+        "world_params.targets[0]",
+        "range",
+    ),
+    ('world = "rich"\n[world_params]\narena_side = 50', "world_params.arena_side", "no world"),
+    (
+        'world = ["empty", "risky"]\n[world_params]\narena_side = 50',
+        "world_params.arena_side",
+        "give [world_params.<world>]",
+    ),
+    (
+        'world = ["empty", "risky"]\n[world_params.risky]\ncorner_angle = 20',
+        "world_params.risky.corner_angle",
+        "range 30..90",
+    ),
+    (
+        'world = ["empty", "risky"]\n[world_params.empty]\ncorner_angle = 45',
+        "world_params.empty.corner_angle",
+        "unknown parameter of world 'empty'",
+    ),
+    (
+        'world = ["empty", "rich"]\n[world_params.rich]\narena_side = 50',
+        "world_params.rich.arena_side",
+        "takes no world parameters",
+    ),
+]
+
+
+@pytest.mark.parametrize("check_worlds", [False, True])
+@pytest.mark.parametrize(("lines", "key", "problem"), BAD_WORLD_PARAMS)
+def test_bad_world_params_name_the_key(tmp_path, lines, key, problem, check_worlds):
+    head = 'systems = ["system1"]\nruns = 2\niterations = 10\n'
+    path = write(tmp_path, head + lines + "\n")
+    with pytest.raises(SuiteError) as caught:
+        load_suite(path, check_worlds=check_worlds)
+    assert caught.value.key == key
+    assert problem in caught.value.problem
+
+
+def test_world_params_reach_every_run_of_their_world(tmp_path):
+    text = """
+    world = ["empty", "risky", "rich"]
+    systems = ["system1"]
+    runs = 2
+    iterations = 10
+    [world_params.empty]
+    arena_side = 60.0
+    target_side = 1.0
+    [world_params.risky]
+    corner_angle = 45.0
+    """
+    suite = load_suite(write(tmp_path, text))
+    by_world = {p.spec.world: p.spec.world_params for p in suite.planned_runs()}
+    assert by_world == {
+        "empty": {"arena_side": 60.0, "target_side": 1.0},
+        "risky": {"corner_angle": 45.0},
+        "rich": {},
+    }
+    assert suite.to_dict()["world_params"]["risky"] == {"corner_angle": 45.0}
+    one = load(tmp_path, _with("[world_params]\narena_side = 50"))
+    assert {p.spec.world_params["arena_side"] for p in one.planned_runs()} == {50}
+    # a suite without world_params writes suite.json as before (old folders still resume)
+    assert "world_params" not in load(tmp_path, VALID).to_dict()
+
+
+def test_world_params_are_part_of_the_batch_key(tmp_path):
+    from antnav.runs.spec import RunSpec
+
+    a = RunSpec("empty", "system1", "kinematic", 1, 0, 10, {}, {}, {"arena_side": 60})
+    b = RunSpec("empty", "system1", "kinematic", 1, 0, 10, {}, {}, {})
+    assert a.batch_key() != b.batch_key() and hash(a) != hash(b)
+    assert a.to_dict()["world_params"] == {"arena_side": 60}
+
+
+def test_claims_key(tmp_path):
+    assert load(tmp_path, VALID).claims is None
+    assert "claims" not in load(tmp_path, VALID).to_dict()  # not given: the report infers
+    suite = load(tmp_path, 'claims = ["C3", "C2"]\n' + VALID)
+    assert suite.claims == {"empty": ("C3", "C2")}
+    assert suite.to_dict()["claims"] == {"empty": ["C3", "C2"]}
+    two = VALID.replace('world = "empty"', 'world = ["empty", "risky"]').split("[reference]")[0]
+    suite = load(tmp_path, 'claims = { risky = ["C4"] }\n' + two)
+    assert suite.claims == {"empty": (), "risky": ("C4",)}
+
+
+@pytest.mark.parametrize(
+    "line, key, problem",
+    [
+        ('claims = ["C9"]', "claims[0]", "unknown claim 'C9'"),
+        ('claims = ["C1"]', "claims[0]", "C1 needs all of the systems ['system0']"),
+        ('claims = ["C3", "C3"]', "claims", "listed twice"),
+        ('claims = "C3"', "claims", "expected a list or a table"),
+        ('claims = { moon = ["C3"] }', "claims.moon", "not one of this suite's worlds"),
+        ('claims = { empty = "C3" }', "claims.empty", "expected a list of claim ids"),
+    ],
+)
+def test_bad_claims_name_the_key(tmp_path, line, key, problem):
+    with pytest.raises(SuiteError) as error:
+        load(tmp_path, line + "\n" + VALID)
+    assert error.value.key == key and problem in error.value.problem
+
+
+def test_provided_suites_name_their_claims():
+    tasks = Path(__file__).resolve().parents[2] / "tasks"
+    expected = {
+        "cycles": ("C1",),
+        "table1": ("C2", "C3"),
+        "table1_dynamic": ("C2", "C3"),
+        "table2": ("C4", "C5"),
+        "table2_match": ("C4", "C5"),
+        "table2_literal": ("C4", "C5"),
+    }
+    for name, claims in expected.items():
+        suite = load_suite(tasks / f"{name}.toml", check_worlds=False, check_brain=False)
+        assert set(suite.claims.values()) == {claims}, name
