@@ -110,3 +110,19 @@ def test_targets_turn_grey_in_3d_when_consumed(dynamic_recording):
     rows = back[ent.TARGETS3D].columns["Boxes3D:colors"]
     grey = np.uint32(int.from_bytes(bytes([*palette.CONSUMED, 255]), "big"))
     assert any(grey in row for row in rows)
+
+
+def test_the_kinematic_robot_moves_with_its_pose_though_senses_skip_placing_it(tmp_path):
+    """Most kinematic senses skip mj_kinematics (nothing within reach, MODEL R6): the 3D
+    scene still draws the robot where it is, at every recorded iteration."""
+    path = tmp_path / "run.rrd"
+    spec = RunSpec("empty", "system2", "kinematic", 1, 0, 300, {})
+    (result,) = run_batch([spec], observer=Recorder(path=path, every=3, scene_3d=True))
+    robot = read_recording(path)[ent.ROBOT3D]
+    xyz = np.array([row[0] for row in robot.columns["Transform3D:translation"]])
+    xyzw = np.array([row[0] for row in robot.columns["Transform3D:quaternion"]])
+    poses = result.poses[robot.times]
+    np.testing.assert_allclose(xyz[:, :2], poses[:, :2] / 10.0, atol=1e-6)
+    yaw = 2.0 * np.arctan2(xyzw[:, 2], xyzw[:, 3])
+    np.testing.assert_allclose(np.remainder(yaw - poses[:, 2] + np.pi, 2 * np.pi), np.pi, atol=1e-5)
+    assert np.ptp(poses[:, 0]) > 5.0  # it did drive
