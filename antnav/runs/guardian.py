@@ -20,7 +20,11 @@ import time
 #: The environment variable holding the token (its value is random per suite session).
 TOKEN_VARIABLE = "ANTNAV_RAY_GUARD"
 #: How long the guardian keeps sweeping for processes carrying the token (s).
-SWEEP_SECONDS = 20.0
+SWEEP_SECONDS = 30.0
+#: Consecutive empty looks (0.2 s apart) before the sweep ends: a child that a marked
+#: process forked just before its kill can take a moment to show up, more so on a loaded
+#: machine (its environ is unreadable while it execs).
+QUIET_LOOKS = 10
 
 
 def marked_processes(token: str, exclude: set[int]) -> list[int]:
@@ -45,7 +49,7 @@ def sweep(token: str, exclude: set[int], seconds: float = SWEEP_SECONDS) -> int:
     killed: set[int] = set()
     quiet = 0
     deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline and quiet < 3:
+    while time.monotonic() < deadline and quiet < QUIET_LOOKS:
         pids = marked_processes(token, exclude)
         for pid in pids:
             try:
