@@ -256,7 +256,9 @@ class Recorder:
         sim = sims[b]
         pose = sim.pose
         if self._scene_3d:
-            self._samples.append(n, pose, deltas[b], brain, b, sim.data, sim.index.chassis_body)
+            # current_data: a kinematic sense may skip placing the bodies (Simulation.sense_world)
+            data = sim.current_data()
+            self._samples.append(n, pose, deltas[b], brain, b, data, sim.index.chassis_body)
         else:
             self._samples.append(n, pose, deltas[b], brain, b)
         if n % self.ray_every == 0:

@@ -23,6 +23,7 @@ _LAZY = {
     "N_SENSORS": "antnav.world.sensors",
     "Event": "antnav.world.events",
     "Simulation": "antnav.world.simulation",
+    "WorldBatch": "antnav.world.lockstep",
     "WorldConfig": "antnav.world.config",
     "WorldError": "antnav.world.worlds",
     "WorldObject": "antnav.world.worlds",

@@ -72,6 +72,8 @@ class EventBook:
         """The target consumed last while any is out, −1 when all are active."""
         self.consumed_at: int = 0
         self.in_repulsive_contact = False
+        self.moved = True
+        """A target moved since the Simulation last ran mj_kinematics (it resets this)."""
 
     def reset(self) -> None:
         """All targets back home and active; no contact episode under way."""
@@ -83,12 +85,14 @@ class EventBook:
     def _show(self, target: int) -> None:
         self.data.mocap_pos[self.index.target_mocap[target]] = self.home[target]
         self.active[target] = True
+        self.moved = True
 
     def _hide(self, target: int) -> None:
         hidden = self.home[target].copy()
         hidden[2] -= HIDDEN_DEPTH_M
         self.data.mocap_pos[self.index.target_mocap[target]] = hidden
         self.active[target] = False
+        self.moved = True
 
     def before_sensing(self, iteration: int) -> None:
         """Bring back the consumed targets whose time has come (MODEL R8)."""

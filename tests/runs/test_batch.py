@@ -190,3 +190,60 @@ def test_a_batch_larger_than_any_internal_chunk_equals_its_runs_alone():
     for b in (0, 7, 8, 10):
         (alone,) = run_batch([specs[b]])
         same_run(results[b], alone)
+
+
+def test_dynamic_results_do_not_depend_on_the_physics_threads():
+    specs = [
+        RunSpec("risky", "system2", "dynamic", seed, seed % 3, 60, {"lambda0": 20.0})
+        for seed in range(3)
+    ]
+    one, two = run_batch(specs, threads=1), run_batch(specs, threads=2)
+    for a, b in zip(one, two, strict=True):
+        assert a.error is None and b.error is None
+        same_run(a, b)
+    assert any(r.events for r in one)  # something happened to compare
+
+
+def test_a_run_failing_to_sense_ends_alone(batch, monkeypatch):
+    specs, results = batch
+    real = antnav.world.Simulation
+
+    class Blind(real):
+        def sense_world(self):
+            if self.start == 2 and self.iteration == 40:
+                raise RuntimeError("lens cracked")
+            super().sense_world()
+
+    monkeypatch.setattr(antnav.world, "Simulation", Blind)
+    out = run_batch(specs)
+    assert "lens cracked" in out[2].error and "iteration 40 (sense)" in out[2].error
+    assert np.isnan(out[2].poses[40:]).all() and not np.isnan(out[2].poses[:40]).any()
+    assert out[2].events == [e for e in results[2].events if e.iteration < 40]
+    same_run(out[0], results[0])
+    same_run(out[1], results[1])
+
+
+CONDITIONS = {  # every sensed and actuation condition of MODEL R26, and the model ones
+    "proximity_noise": 0.1,
+    "colour_misread": 0.3,
+    "dead_sensor": 33,
+    "wheel_noise": 0.15,
+    "wheel_friction": 0.5,
+    "robot_mass": 0.8,
+}
+
+
+@pytest.mark.parametrize(("drive", "n"), [("kinematic", 600), ("dynamic", 120)])
+def test_under_every_condition_a_run_is_the_same_in_any_batch(drive, n):
+    specs = [
+        RunSpec("risky", "system2", drive, seed, seed % 3, n, {"lambda0": 20.0}, CONDITIONS)
+        for seed in (1, 4, 5)
+    ]
+    results = run_batch(specs)
+    for s, result in zip(specs, results, strict=True):
+        assert result.error is None
+        (alone,) = run_batch([s])
+        same_run(result, alone)
+    clean = run_batch([RunSpec("risky", "system2", drive, 1, 1, n, {"lambda0": 20.0})])
+    assert not np.array_equal(clean[0].poses, results[0].poses)  # the conditions act
+    assert any(r.events for r in results)
