@@ -7,7 +7,6 @@ Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a wor
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import tomllib
@@ -15,6 +14,7 @@ from pathlib import Path
 
 from antnav import __version__
 from antnav.argtypes import whole_number
+from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 #: The demo: one run of System 2 in the empty world, about a minute on one core.
@@ -31,10 +31,6 @@ class UsageError(Exception):
     def __init__(self, message: str, key: str | None = None):
         self.key = key
         super().__init__(message)
-
-
-class RunFailed(Exception):
-    """The run raised; its error was written to DIR/error.txt."""
 
 
 def parse_set(items: list[str], flag: str = "--set") -> dict:
@@ -68,7 +64,7 @@ def _run_spec(args, overrides, world_config, world_params=None):
         raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
     _check_run_memory(args.system, overrides, args.iterations)
     world = args.world
-    if world.endswith(".xml") or "/" in world:
+    if is_world_path(world):
         world = str(Path(world).resolve())
     from antnav.world import load_world
     from antnav.world.errors import WorldParamError
@@ -79,11 +75,9 @@ def _run_spec(args, overrides, world_config, world_params=None):
         raise UsageError(f"--world-param {error}") from None
     except Exception as error:
         raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
-    if not 0 <= args.start < len(world_spec.starts):
-        raise UsageError(
-            f"--start {args.start}: world {world_spec.name!r} has start poses "
-            f"0…{len(world_spec.starts) - 1}"
-        )
+    problem = start_problem(args.start, len(world_spec.starts))
+    if problem:
+        raise UsageError(f"--start {args.start}: world {world_spec.name!r} {problem}")
     spec = RunSpec(
         world=world,
         system=args.system,
@@ -124,25 +118,6 @@ def _out_dir(text, default: Path) -> Path:
         raise UsageError(str(error), key="--out") from None
 
 
-def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
-    """Run ``spec`` alone, write its files and figures into ``out_dir``; returns the summary."""
-    from antnav.runs import run_batch
-    from antnav.runs.drawing import world_drawing
-    from antnav.runs.layout import WORLD_JSON
-    from antnav.runs.report import run_figures
-    from antnav.runs.results import atomic_write_text, read_summary, write_run
-
-    (result,) = run_batch([spec], observer=observer)
-    if result.error is not None:
-        write_run(out_dir, result)
-        raise RunFailed(f"the run failed (see {out_dir / 'error.txt'}): {result.error}")
-    world = world_drawing(world_spec)
-    atomic_write_text(out_dir / WORLD_JSON, json.dumps(world, indent=1) + "\n")
-    write_run(out_dir, result)
-    run_figures(out_dir, world)
-    return read_summary(out_dir)
-
-
 def _print_run(summary: dict, out_dir: Path) -> None:
     rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
     print(
@@ -173,6 +148,7 @@ def cmd_run(args) -> int:
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
+    from antnav.runs.single import run_one
     from antnav.runs.video import run_video, video_path_from_args
 
     # The video's flags are checked before the output folder is made, so a bad one leaves
@@ -194,6 +170,7 @@ def cmd_run(args) -> int:
 
 def cmd_demo(args) -> int:
     from antnav.runs import RunSpec
+    from antnav.runs.single import run_one
     from antnav.world import load_world
 
     world_spec = load_world("empty")
@@ -407,6 +384,7 @@ _non_negative = whole_number(0)
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
+    from antnav.brain.config import SYSTEMS
     from antnav.recording.cli import add_record_arguments, add_view_command
     from antnav.runs.video import add_video_arguments
 
@@ -467,7 +445,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--system",
         default="system2",
-        choices=("system0", "system1", "system2"),
+        choices=SYSTEMS,
         help="the navigation system (default system2)",
     )
     run.add_argument(
@@ -487,7 +465,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--drive",
         default="kinematic",
-        choices=("kinematic", "dynamic"),
+        choices=DRIVES,
         help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
     )
     run.add_argument(
@@ -709,6 +687,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
+    from antnav.runs.single import RunFailed
     from antnav.runs.suite import SuiteError
     from antnav.runs.video import VideoError
 

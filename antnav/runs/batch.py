@@ -15,8 +15,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from antnav.runs.spec import RunResult, RunSpec, count_events
+from antnav.world.vocabulary import OBSERVATION_KEYS
 
-SENSOR_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 #: How many times per batch ``progress`` is called (at most, plus once at the end).
 PROGRESS_CALLS = 200
 
@@ -92,7 +92,7 @@ def run_batch(
 
     def fail(b: int, stage: str) -> None:
         errors[b] = f"iteration {n} ({stage}): " + traceback.format_exc(limit=4).strip()
-        for key in SENSOR_KEYS:
+        for key in OBSERVATION_KEYS:
             obs[key][b] = 0.0  # a dead run feeds the brain nothing; its δ is ignored
 
     def sense_failed(b: int) -> None:

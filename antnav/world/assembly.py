@@ -34,6 +34,14 @@ from dm_control import composer
 from antnav.world.conditions import apply_to_robot
 from antnav.world.config import WorldConfig
 from antnav.world.families import FamilyParams
+from antnav.world.mjcf_conventions import (
+    ATTRACTIVE,
+    REPULSIVE,
+    WorldError,
+    classify,
+    is_floor,
+    read_mjcf,
+)
 from antnav.world.robot import (
     CHASSIS_BODY,
     CHASSIS_GEOM,
@@ -45,14 +53,7 @@ from antnav.world.robot import (
 )
 from antnav.world.scale import SECONDS_PER_ITERATION, metres
 from antnav.world.sensors import colour_code
-from antnav.world.worlds import (
-    ATTRACTIVE,
-    REPULSIVE,
-    WorldError,
-    classify,
-    is_floor,
-    read_mjcf,
-)
+from antnav.world.vocabulary import check_drive
 
 ROBOT_PREFIX = "robot/"
 FLOOR_BIT, REPULSIVE_BIT, ATTRACTIVE_BIT = 1, 2, 4
@@ -87,8 +88,7 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
     ``path``: a world file, or a family's parameters (``WorldSpec.source``, MODEL R25).
     """
     config = config or WorldConfig()
-    if drive not in ("kinematic", "dynamic"):
-        raise ValueError(f"drive must be 'kinematic' or 'dynamic', got {drive!r}")
+    check_drive(drive)
     dynamic = drive == "dynamic"
     root = read_mjcf(path)
     classes = classify(root, path)

@@ -16,7 +16,8 @@ import mujoco
 import numpy as np
 from mujoco import batch as mujoco_batch
 
-from antnav.world.simulation import OBSERVATION_KEYS, Simulation
+from antnav.world.simulation import Simulation
+from antnav.world.vocabulary import OBSERVATION_KEYS
 
 _STATE = mujoco.mjtState.mjSTATE_INTEGRATION
 

@@ -27,9 +27,9 @@ from antnav.world.drive import (
 from antnav.world.events import Event, EventBook
 from antnav.world.scale import UNITS_PER_METRE, metres
 from antnav.world.sensors import NOTHING_NEAR, Sensors
+from antnav.world.vocabulary import DRIVES, OBSERVATION_KEYS
 from antnav.world.worlds import WorldSpec
 
-DRIVES = ("kinematic", "dynamic")
 CLEARANCE_DISTMAX_M = 1.0
 """Largest disc-geom distance measured for skipping mj_collision, m (MODEL R6)."""
 CLEARANCE_SLACK_M = 1e-3
@@ -39,7 +39,6 @@ CLEARANCE_REFINE_M2 = 0.1**2
 CLEARANCE_BACKOFF = (4, 32)
 """Senses to wait before measuring the clearance again after one that found a geom within
 reach: the first, doubled after each such measurement up to the second."""
-OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 
 
 class Simulation:
