@@ -68,17 +68,19 @@ class SampleBuffer:
         self.bars = np.empty((capacity, n_bars, q), dtype=np.float32)
         self.body = np.zeros((capacity, 7))
 
-    def append(self, n: int, pose, delta: float, brain, b: int, body_data=None, body=0) -> None:
-        """Copy one row; with ``body_data`` (an MjData), body ``body``'s pose too."""
+    def append(self, n: int, pose, delta: float, brain, b: int, body_pos=None, body_quat=None):
+        """Copy one row; with ``body_pos`` (3,) m and ``body_quat`` (4,) w x y z, the body's
+        pose too (the caller passes views of MjData's ``xpos[body]`` / ``xquat[body]``, made
+        once: MjData's properties build a new array at every access)."""
         i = self.size
         self.times[i] = n
         self.pose[i] = pose
         self.delta[i] = delta
         brain.write_row(b, self.scalars[i], self.bars[i])
-        if body_data is not None:
+        if body_pos is not None:
             row = self.body[i]
-            row[:3] = body_data.xpos[body]
-            row[3:] = body_data.xquat[body]
+            row[:3] = body_pos
+            row[3:] = body_quat
         self.size = i + 1
 
     @property

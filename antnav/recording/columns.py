@@ -133,3 +133,78 @@ def line_strips_column(strips: np.ndarray, per_row: int) -> rr.ComponentColumn:
         _ArrowBatch(line_strips_array(strips)),
         lengths=np.full(len(strips) // per_row, per_row),
     )
+
+
+# -- plain components, built straight into Arrow --------------------------------------------
+#
+# rerun's own ``Archetype.columns(...)`` converts through its generic batch converters
+# (attrs classes, flatten, checks: about half a millisecond per column of a few thousand
+# rows); a flush sends about twenty such columns. These build the same Arrow arrays in the
+# components' own types, with the offsets computed once.
+
+
+def _offsets(rows: int, per_row: int) -> np.ndarray:
+    return np.arange(rows + 1, dtype=np.int32) * np.int32(per_row)
+
+
+def _column(descriptor, array: pa.Array, rows: int, per_row: int) -> rr.ComponentColumn:
+    if len(array) != rows * per_row:
+        raise ValueError(f"{len(array)} values do not make {rows} rows of {per_row}")
+    return rr.ComponentColumn(descriptor, _ArrowBatch(array), offsets=_offsets(rows, per_row))
+
+
+def vectors_array(values: np.ndarray, data_type: pa.DataType) -> pa.Array:
+    """Fixed-size float32 vectors (n, d) as one Arrow array of ``data_type``
+    (rerun's Position2D, Vector2D, Translation3D, RotationQuat: fixed_size_list<float>[d])."""
+    # A copy, always: Arrow would share a float32 array's memory, and the caller's
+    # buffers are refilled while rerun still holds the chunk.
+    values = np.array(values, dtype=np.float32, order="C")
+    d = data_type.list_size
+    if values.ndim != 2 or values.shape[1] != d:
+        raise ValueError(f"vectors of {d} need shape (n, {d}), got {values.shape}")
+    return pa.FixedSizeListArray.from_arrays(
+        pa.array(values.reshape(-1), type=data_type.value_type), type=data_type
+    )
+
+
+def vectors_column(descriptor, values: np.ndarray, per_row: int = 1) -> rr.ComponentColumn:
+    """A column of fixed-size vectors: ``per_row`` rows of ``values`` (n, d) at each index.
+
+    ``descriptor``: the archetype's, e.g. ``rr.Points2D.descriptor_positions()``; the Arrow
+    type is the component's (from the descriptor's component type).
+    """
+    data_type = _COMPONENT_TYPES[descriptor.component_type]
+    return _column(descriptor, vectors_array(values, data_type), len(values) // per_row, per_row)
+
+
+def scalars_column(values: np.ndarray) -> rr.ComponentColumn:
+    """A ``Scalars:scalars`` column: row i of ``values`` (k, m) are the m series at index i."""
+    values = np.array(values, dtype=np.float64, order="C")  # a copy, as in vectors_array
+    if values.ndim != 2:
+        raise ValueError(f"scalar rows need shape (k, m), got {values.shape}")
+    k, m = values.shape
+    return _column(rr.Scalars.descriptor_scalars(), pa.array(values.reshape(-1)), k, m)
+
+
+def colours_column(descriptor, rgb: np.ndarray, per_row: int = 1) -> rr.ComponentColumn:
+    """A column of opaque colours: ``rgb`` (n, 3) uint8, ``per_row`` of them at each index
+    (rerun's Color: 0xRRGGBBAA as uint32)."""
+    rgb = np.asarray(rgb, dtype=np.uint32)
+    if rgb.ndim != 2 or rgb.shape[1] != 3:
+        raise ValueError(f"colours need shape (n, 3), got {rgb.shape}")
+    packed = (rgb[:, 0] << 24) | (rgb[:, 1] << 16) | (rgb[:, 2] << 8) | np.uint32(0xFF)
+    return _column(descriptor, pa.array(packed, type=pa.uint32()), len(rgb) // per_row, per_row)
+
+
+def floats_column(descriptor, values: np.ndarray, per_row: int = 1) -> rr.ComponentColumn:
+    """A column of float32 values (e.g. rerun's Radius), ``per_row`` at each index."""
+    values = np.array(values, dtype=np.float32, order="C").reshape(-1)  # a copy
+    return _column(descriptor, pa.array(values), len(values) // per_row, per_row)
+
+
+_COMPONENT_TYPES = {
+    "rerun.components.Position2D": rr.components.Position2DBatch._ARROW_DATATYPE,
+    "rerun.components.Vector2D": rr.components.Vector2DBatch._ARROW_DATATYPE,
+    "rerun.components.Translation3D": rr.components.Translation3DBatch._ARROW_DATATYPE,
+    "rerun.components.RotationQuat": rr.components.RotationQuatBatch._ARROW_DATATYPE,
+}

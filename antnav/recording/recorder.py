@@ -23,7 +23,15 @@ from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
 from antnav.recording.buffers import ArrayRows, RowBuffer, SampleBuffer
-from antnav.recording.columns import bar_chart_column, line_strips_column, tensor_column
+from antnav.recording.columns import (
+    bar_chart_column,
+    colours_column,
+    floats_column,
+    line_strips_column,
+    scalars_column,
+    tensor_column,
+    vectors_column,
+)
 from antnav.recording.errors import RecordingError
 from antnav.recording.scene import (
     ROBOT_RADIUS,
@@ -83,6 +91,12 @@ def _shape_source(world_spec, spec):
 
     overrides = getattr(spec, "world_config", None) or {}
     return Simulation(world_spec, config=WorldConfig.from_dict(overrides))
+
+
+#: Time-series entity -> the columns of brain.write_row's scalars it plots.
+_SERIES_AT = {e: [ROW_SCALARS.index(f) for f in fields] for e, fields in _BRAIN_SERIES.items()}
+#: Bar-chart entity -> the row of brain.write_row's bars it shows.
+_BARS_AT = {entity: ROW_BARS.index(field) for field, entity in ent.COLUMN_BARS.items()}
 
 
 def _positive_int(name: str, value) -> int:
@@ -222,6 +236,7 @@ class Recorder:
         self._sample_times = np.zeros(0, dtype=np.int64)
         self._target_state = None
         self._events: list = []
+        self._body_data = self._body_views = None  # the chassis pose's views in sim.data
         self._flush_deadline = time.monotonic() + self.flush_seconds
         self._make_buffers()
         with self._failures("open"):
@@ -256,7 +271,11 @@ class Recorder:
         sim = sims[b]
         pose = sim.pose
         if self._scene_3d:
-            self._samples.append(n, pose, deltas[b], brain, b, sim.data, sim.index.chassis_body)
+            if sim.data is not self._body_data:
+                self._body_data = data = sim.data
+                chassis = sim.index.chassis_body
+                self._body_views = (data.xpos[chassis], data.xquat[chassis])
+            self._samples.append(n, pose, deltas[b], brain, b, *self._body_views)
         else:
             self._samples.append(n, pose, deltas[b], brain, b)
         if n % self.ray_every == 0:
@@ -352,24 +371,31 @@ class Recorder:
         )
 
     def _send_samples(self) -> None:
-        body = self._samples.body[: self._samples.size].copy()
+        k = self._samples.size
+        body = self._samples.body[:k]
         times, pose, delta, scalars, bars = self._samples.drain()
-        if not len(times):
+        if not k:
             return
         if self._scene_3d:
             self._send(ent.ROBOT3D, times, body_pose_columns(body[:, :3], body[:, 3:]))
         xy = pose[:, :2]
-        self._send(ent.ROBOT, times, rr.Points2D.columns(positions=xy))
+        positions = [vectors_column(rr.Points2D.descriptor_positions(), xy)]
+        self._send(ent.ROBOT, times, positions)
         vectors = self.robot_radius * np.stack([np.cos(pose[:, 2]), np.sin(pose[:, 2])], axis=1)
-        self._send(ent.HEADING, times, rr.Arrows2D.columns(origins=xy, vectors=vectors))
-        self._send(ent.TRAJECTORY, times, rr.Points2D.columns(positions=xy))
-        self._send(ent.DELTA, times, rr.Scalars.columns(scalars=delta))
-        for entity, fields in _BRAIN_SERIES.items():
-            at = [ROW_SCALARS.index(f) for f in fields]
-            self._send(entity, times, rr.Scalars.columns(scalars=scalars[:, at]))
-        for field, entity in ent.COLUMN_BARS.items():
-            k = ROW_BARS.index(field)
-            self._send(entity, times, [bar_chart_column(bars[:, k])])
+        self._send(
+            ent.HEADING,
+            times,
+            [
+                vectors_column(rr.Arrows2D.descriptor_origins(), xy),
+                vectors_column(rr.Arrows2D.descriptor_vectors(), vectors),
+            ],
+        )
+        self._send(ent.TRAJECTORY, times, positions)
+        self._send(ent.DELTA, times, [scalars_column(delta[:, None])])
+        for entity, at in _SERIES_AT.items():
+            self._send(entity, times, [scalars_column(scalars[:, at])])
+        for entity, k_bar in _BARS_AT.items():
+            self._send(entity, times, [bar_chart_column(bars[:, k_bar])])
         self._sample_times = times
 
     def _send_counts(self, events) -> None:
@@ -393,24 +419,24 @@ class Recorder:
         if not len(times) or not self._targets:
             return
         active = np.array(columns[0], dtype=bool)
-        k = len(times)
+        k, m = len(times), len(self._targets)
         colours = np.where(
             active[..., None], np.array(palette.ATTRACTIVE), np.array(palette.CONSUMED)
         ).astype(np.uint8)
+        strips = self._target_strips
+        if len({len(s) for s in strips}) == 1:  # the same polygon size (boxes): one array
+            strips_column = line_strips_column(np.concatenate([strips] * k), m)
+        else:
+            strips_column = rr.LineStrips2D.columns(strips=strips * k).partition([m] * k)[0]
+        colours = colours.reshape(-1, 3)
         self._send(
             ent.TARGETS,
             times,
-            rr.LineStrips2D.columns(
-                strips=self._target_strips * k, colors=colours.reshape(-1, 3)
-            ).partition([len(self._targets)] * k),
+            [strips_column, colours_column(rr.LineStrips2D.descriptor_colors(), colours, m)],
         )
         if self._scene_3d:
             self._send(
-                ent.TARGETS3D,
-                times,
-                rr.Boxes3D.columns(colors=colours.reshape(-1, 3)).partition(
-                    [len(self._targets)] * k
-                ),
+                ent.TARGETS3D, times, [colours_column(rr.Boxes3D.descriptor_colors(), colours, m)]
             )
 
     def _send_rays(self) -> None:
@@ -419,7 +445,7 @@ class Recorder:
             return
         poses, distances, colour_codes, repulsive, attractive = columns
         contacts = repulsive + attractive
-        k, n_rays = distances.shape
+        n_rays = distances.shape[1]
         if self._bearings is None or len(self._bearings) != n_rays:
             self._bearings = sensor_bearings(n_rays)
         segments = ray_segments(
@@ -431,9 +457,12 @@ class Recorder:
             times,
             [
                 line_strips_column(segments, n_rays),
-                *rr.LineStrips2D.columns(
-                    colors=palette.ray_colours(colour_codes).reshape(-1, 3), radii=radii
-                ).partition([n_rays] * k),
+                colours_column(
+                    rr.LineStrips2D.descriptor_colors(),
+                    palette.ray_colours(colour_codes).reshape(-1, 3),
+                    n_rays,
+                ),
+                floats_column(rr.LineStrips2D.descriptor_radii(), radii, n_rays),
             ],
         )
 

@@ -19,6 +19,7 @@ import rerun as rr
 
 from antnav.recording import entities as ent
 from antnav.recording import palette
+from antnav.recording.columns import vectors_column
 from antnav.world.assembly import CLASS_REPULSIVE
 from antnav.world.scale import UNITS_PER_METRE
 
@@ -166,4 +167,7 @@ def log_static_3d(stream, sim) -> list[Shape]:
 def body_pose_columns(pos: np.ndarray, quat_wxyz: np.ndarray):
     """Transform3D columns of the robot's body pose, (k, 3) m and (k, 4) w x y z."""
     xyzw = np.concatenate([quat_wxyz[:, 1:], quat_wxyz[:, :1]], axis=1)
-    return rr.Transform3D.columns(translation=pos, quaternion=xyzw)
+    return [
+        vectors_column(rr.Transform3D.descriptor_translation(), pos),
+        vectors_column(rr.Transform3D.descriptor_quaternion(), xyzw),
+    ]
