@@ -53,8 +53,8 @@ class SampleBuffer:
 
     Per row: the iteration, the pose (3,), δ, and run b's brain values written by
     ``brain.write_row`` (``n_scalars`` values, ``n_bars`` × q bars, in the brain's
-    ROW_SCALARS / ROW_BARS order), and optionally the robot body's 3D pose ``body``
-    (7,): position m, quaternion w x y z. The hot path: a handful of row copies, no
+    ROW_SCALARS / ROW_BARS order), and optionally the robot body's 3D pose: ``body_pos``
+    (3,) m and ``body_quat`` (4,) w x y z. The hot path: a handful of row copies, no
     Python objects kept.
     """
 
@@ -66,7 +66,8 @@ class SampleBuffer:
         self.delta = np.empty(capacity)
         self.scalars = np.empty((capacity, n_scalars))
         self.bars = np.empty((capacity, n_bars, q), dtype=np.float32)
-        self.body = np.zeros((capacity, 7))
+        self.body_pos = np.zeros((capacity, 3))  # m
+        self.body_quat = np.zeros((capacity, 4))  # w x y z
 
     def append(self, n: int, pose, delta: float, brain, b: int, body_pos=None, body_quat=None):
         """Copy one row; with ``body_pos`` (3,) m and ``body_quat`` (4,) w x y z, the body's
@@ -78,9 +79,8 @@ class SampleBuffer:
         self.delta[i] = delta
         brain.write_row(b, self.scalars[i], self.bars[i])
         if body_pos is not None:
-            row = self.body[i]
-            row[:3] = body_pos
-            row[3:] = body_quat
+            self.body_pos[i] = body_pos
+            self.body_quat[i] = body_quat
         self.size = i + 1
 
     @property
@@ -90,7 +90,7 @@ class SampleBuffer:
     def drain(self):
         """(times, pose, delta, scalars, bars) of the rows so far, as copies; empties it.
 
-        Read ``body[:size]`` before draining for the body poses.
+        Read ``body_pos[:size]`` and ``body_quat[:size]`` before draining for the body poses.
         """
         k, self.size = self.size, 0
         return (

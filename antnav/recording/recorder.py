@@ -372,12 +372,12 @@ class Recorder:
 
     def _send_samples(self) -> None:
         k = self._samples.size
-        body = self._samples.body[:k]
+        body_pos, body_quat = self._samples.body_pos[:k], self._samples.body_quat[:k]
         times, pose, delta, scalars, bars = self._samples.drain()
         if not k:
             return
         if self._scene_3d:
-            self._send(ent.ROBOT3D, times, body_pose_columns(body[:, :3], body[:, 3:]))
+            self._send(ent.ROBOT3D, times, body_pose_columns(body_pos, body_quat))
         xy = pose[:, :2]
         positions = [vectors_column(rr.Points2D.descriptor_positions(), xy)]
         self._send(ent.ROBOT, times, positions)

@@ -110,3 +110,20 @@ def test_targets_turn_grey_in_3d_when_consumed(dynamic_recording):
     rows = back[ent.TARGETS3D].columns["Boxes3D:colors"]
     grey = np.uint32(int.from_bytes(bytes([*palette.CONSUMED, 255]), "big"))
     assert any(grey in row for row in rows)
+
+
+def test_body_poses_survive_many_flushes_of_reused_buffers(tmp_path):
+    # Rows are copied out of the preallocated buffers at each flush, before they are
+    # refilled: with a flush every 7 samples, every sent pose must still be its own.
+    path = tmp_path / "run.rrd"
+    spec = RunSpec("risky", "system2", "dynamic", 2, 0, 120, {})
+    (result,) = run_batch([spec], observer=Recorder(path=path, every=1, flush_every=7))
+    back = read_recording(path)
+    robot, top = back[ent.ROBOT3D], back[ent.ROBOT]
+    assert robot.times.tolist() == list(range(120))
+    xyz = np.array([row[0] for row in robot.columns["Transform3D:translation"]])
+    np.testing.assert_allclose(xyz[:, :2], result.poses[:120, :2] / 10.0, atol=1e-6)
+    xy = np.array([row[0] for row in top.columns["Points2D:positions"]])
+    np.testing.assert_allclose(xy, result.poses[:120, :2], atol=1e-4)
+    # ...and the robot moved, so a stale row would show
+    assert np.ptp(xy[:, 0]) + np.ptp(xy[:, 1]) > 0.5
