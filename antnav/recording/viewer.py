@@ -63,9 +63,12 @@ def viewer_command(path: Path, web: bool, executable: str, bind: str = DEFAULT_B
     (HTTP on WEB_PORT, data on DATA_PORT) on the address ``bind`` only."""
     if not web:
         return [executable, str(path)]
+    # --serve-web, not --web-viewer: that one also opens this machine's browser, which
+    # writes its profile into the user's home (~/.config/chromium) and on a server opens
+    # nothing anyone sees; the user opens the address listening_note prints.
     return [
         executable,
-        "--web-viewer",
+        "--serve-web",
         "--bind",
         bind,
         "--web-viewer-port",
@@ -80,9 +83,10 @@ def listening_note(bind: str) -> str:
     """Where the web viewer listens, said before it starts."""
     host = f"[{bind}]" if ":" in bind else bind
     shown = "localhost" if bind in ("127.0.0.1", "::1") else host
+    data = f"rerun%2Bhttp%3A%2F%2F{host if shown == host else shown}%3A{DATA_PORT}%2Fproxy"
     note = (
-        f"antnav view: serving the web viewer on http://{shown}:{WEB_PORT} (recording data on "
-        f"{host}:{DATA_PORT})"
+        f"antnav view: serving the web viewer on http://{shown}:{WEB_PORT}/?url={data} (open "
+        f"it in a browser; recording data on {host}:{DATA_PORT})"
     )
     if bind in ("127.0.0.1", "::1", "localhost"):
         return note + "; only this machine can open it (--bind 0.0.0.0 to share it)"
@@ -94,7 +98,7 @@ def open_viewer(target: Path, web: bool = False, bind: str = DEFAULT_BIND) -> in
 
     ``target`` is a ``.rrd`` file or a run directory holding ``run.rrd``. The native
     viewer needs a display; ``web=True`` serves the web viewer over HTTP instead
-    (``rerun --web-viewer``) on ``bind`` only (default 127.0.0.1, this machine), and says
+    (``rerun --serve-web``) on ``bind`` only (default 127.0.0.1, this machine), and says
     where it listens; open that address in a browser. Without a
     recording, a viewer, or a display, prints why on stderr and returns non-zero
     (2: no recording, 3: no viewer or no display). The viewer runs with rerun's

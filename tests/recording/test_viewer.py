@@ -71,7 +71,9 @@ def test_the_web_viewer_needs_no_display(recording, monkeypatch, calls):
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     assert open_viewer(recording, web=True) == 0
     ((command, env),) = calls
-    assert command[:2] == ["/opt/rerun", "--web-viewer"] and command[-1] == str(recording)
+    # --serve-web: serve only; --web-viewer would also open a browser here, writing its
+    # profile into the home
+    assert command[:2] == ["/opt/rerun", "--serve-web"] and command[-1] == str(recording)
     # This machine only, unless asked: nobody else on the network can read the run.
     assert command[command.index("--bind") + 1] == "127.0.0.1"
     assert env["CI"] == "1"
@@ -83,7 +85,7 @@ def test_the_web_viewer_says_where_it_listens(recording, monkeypatch, calls, cap
     ((command, _),) = calls
     assert command[command.index("--bind") + 1] == "0.0.0.0"
     err = capsys.readouterr().err
-    assert "http://0.0.0.0:9090" in err and "0.0.0.0:9876" in err
+    assert "http://0.0.0.0:9090/?url=rerun%2Bhttp%3A%2F%2F0.0.0.0%3A9876%2Fproxy" in err
 
 
 def test_no_rerun_executable_exits_3(recording, monkeypatch, capsys):
