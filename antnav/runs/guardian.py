@@ -4,8 +4,8 @@
 a driver killed with SIGKILL, and some ignore SIGTERM. Before it starts Ray, the driver
 marks the environment every Ray process inherits with a token, and starts this guardian
 with a pipe on its stdin. When the pipe closes (the driver ended, however it ended), the
-guardian kills every process whose environment holds the token and removes Ray's temporary
-folder (its session files), then exits. Run as ``python -m antnav.runs.guardian TOKEN
+guardian kills every process whose environment holds the token, or that holds a file open
+in Ray's temporary folder (agents that renamed themselves), and removes that folder (its session files), then exits. Run as ``python -m antnav.runs.guardian TOKEN
 DRIVER_PID TEMP_DIR``.
 """
 
@@ -27,9 +27,16 @@ SWEEP_SECONDS = 30.0
 QUIET_LOOKS = 10
 
 
-def marked_processes(token: str, exclude: set[int]) -> list[int]:
-    """Pids of the processes (of this user) whose initial environment holds ``token``."""
+def marked_processes(token: str, exclude: set[int], temp_dir: str | None = None) -> list[int]:
+    """Pids of the processes (of this user) whose initial environment holds ``token``, or
+    that hold a file open under ``temp_dir`` (Ray's session folder).
+
+    The second test is needed because Ray's agents rename themselves with setproctitle,
+    which may overwrite the memory /proc/PID/environ reads; their log files stay open in
+    the session folder.
+    """
     needle = f"{TOKEN_VARIABLE}={token}".encode()
+    inside = None if temp_dir is None else os.path.realpath(temp_dir) + os.sep
     found = []
     for name in os.listdir("/proc"):
         if not name.isdigit() or int(name) in exclude:
@@ -38,19 +45,41 @@ def marked_processes(token: str, exclude: set[int]) -> list[int]:
             with open(f"/proc/{name}/environ", "rb") as environ:
                 if needle in environ.read().split(b"\0"):
                     found.append(int(name))
+                    continue
         except OSError:  # gone, or not ours
             continue
+        if inside is not None and _holds_file_under(int(name), inside):
+            found.append(int(name))
     return found
 
 
-def sweep(token: str, exclude: set[int], seconds: float = SWEEP_SECONDS) -> int:
+def _holds_file_under(pid: int, folder: str) -> bool:
+    """Whether process ``pid`` has a file open (or its working folder) under ``folder``."""
+    try:
+        links = [f"/proc/{pid}/cwd"] + [
+            f"/proc/{pid}/fd/{fd}" for fd in os.listdir(f"/proc/{pid}/fd")
+        ]
+    except OSError:
+        return False
+    for link in links:
+        try:
+            if os.readlink(link).startswith(folder):
+                return True
+        except OSError:
+            continue
+    return False
+
+
+def sweep(
+    token: str, exclude: set[int], seconds: float = SWEEP_SECONDS, temp_dir: str | None = None
+) -> int:
     """SIGKILL every marked process until none is left (or ``seconds`` pass); returns how
     many were killed. Processes may still be spawning while it runs, hence the repeats."""
     killed: set[int] = set()
     quiet = 0
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline and quiet < QUIET_LOOKS:
-        pids = marked_processes(token, exclude)
+        pids = marked_processes(token, exclude, temp_dir)
         for pid in pids:
             try:
                 os.kill(pid, signal.SIGKILL)
@@ -70,7 +99,7 @@ def main(argv: list[str]) -> int:
     signal.signal(signal.SIGHUP, signal.SIG_IGN)
     while sys.stdin.buffer.read(65536):
         pass
-    sweep(token, {os.getpid(), driver})
+    sweep(token, {os.getpid(), driver}, temp_dir=temp_dir)
     shutil.rmtree(temp_dir, ignore_errors=True)
     return 0
 

@@ -144,6 +144,21 @@ def _session_processes(sid: int) -> set[int]:
     return found
 
 
+def _describe(pids) -> dict:
+    """What each pid runs and whether it carries the guardian's token (for the message)."""
+    out = {}
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmd = f.read().replace(b"\0", b" ").decode(errors="replace")[:120]
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                marked = b"ANTNAV_RAY_GUARD=" in f.read()
+        except OSError as error:
+            cmd, marked = f"({error})", None
+        out[pid] = (cmd, marked)
+    return out
+
+
 def _alive(pid: int) -> bool:
     try:
         with open(f"/proc/{pid}/stat") as stat:
@@ -221,10 +236,38 @@ def test_killing_the_driver_ends_its_local_ray_instance_and_removes_its_files(tm
         _procs, left = _kill_driver_and_watch(
             tmp_path, "ray", expected=6, env_extra={"TMPDIR": str(temp)}
         )
-        assert not left, f"survived the driver: {left}"
+        assert not left, f"survived the driver: {_describe(left)}"
         deadline = time.monotonic() + 30
         while any(temp.iterdir()) and time.monotonic() < deadline:
             time.sleep(0.3)  # the guardian removes Ray's folder after its sweep
         assert not any(temp.iterdir()), list(temp.rglob("*"))[:5]
     finally:
         shutil.rmtree(temp, ignore_errors=True)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_the_guardian_finds_a_process_by_a_file_open_in_the_session_folder(tmp_path):
+    """Ray's agents may overwrite their environment (setproctitle): a process without the
+    token but with a log file open in Ray's folder is the guardian's too; one elsewhere not."""
+    from antnav.runs.guardian import marked_processes
+
+    session, elsewhere = tmp_path / "session", tmp_path / "elsewhere"
+    session.mkdir()
+    elsewhere.mkdir()
+    hold = (
+        "import sys, time; f = open(sys.argv[1], 'w'); print('ready', flush=True); time.sleep(60)"
+    )
+    inside = subprocess.Popen(
+        [sys.executable, "-c", hold, str(session / "agent.log")], stdout=subprocess.PIPE
+    )
+    outside = subprocess.Popen(
+        [sys.executable, "-c", hold, str(elsewhere / "other.log")], stdout=subprocess.PIPE
+    )
+    try:
+        assert inside.stdout.readline() == outside.stdout.readline() == b"ready\n"
+        found = marked_processes("no-such-token", {os.getpid()}, str(session))
+        assert inside.pid in found and outside.pid not in found
+    finally:
+        for process in (inside, outside):
+            process.kill()
+            process.wait()
