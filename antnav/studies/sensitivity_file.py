@@ -76,7 +76,14 @@ from antnav.studies.sensitivity_space import (
     field_kind,
 )
 from antnav.studies.space import Parameter
-from antnav.studies.study_file import Search, Study, StudyError, _is_type, _typed_table
+from antnav.studies.study_file import (
+    Search,
+    Study,
+    StudyError,
+    _is_type,
+    _typed_table,
+    read_top_table,
+)
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
 
 METHODS = ("morris", "sobol")
@@ -159,20 +166,7 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
     def fail(key, problem):
         raise StudyError(path, key, problem)
 
-    try:
-        data = tomllib.loads(path.read_text())
-    except OSError as error:
-        fail("(file)", f"cannot read: {error.strerror or error}")
-    except tomllib.TOMLDecodeError as error:
-        fail("(syntax)", f"not valid TOML: {error}")
-    for key, value in data.items():
-        if key not in _TOP_KEYS:
-            fail(key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
-        if not _is_type(value, _TOP_KEYS[key]):
-            fail(key, f"wrong type: {value!r}")
-    for key in _REQUIRED:
-        if key not in data:
-            fail(key, "missing (required)")
+    data = read_top_table(path, fail, _TOP_KEYS, _REQUIRED)
     seed = data.get("seed", 1)
     if seed < 0:
         fail("seed", f"must be >= 0, got {seed}")

@@ -160,6 +160,29 @@ def _typed_table(path, where: str, table: dict, keys: dict) -> None:
             fail(f"{where}.{key}", f"wrong type: {value!r}")
 
 
+def read_top_table(path: Path, fail, top_keys: dict, required: tuple[str, ...]) -> dict:
+    """A study file's TOML as a dict whose top-level keys are known, of their type, and the
+    required ones present; ``fail(key, problem)`` raises, naming the key (the file's own
+    problems under "(file)" and "(syntax)")."""
+    try:
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
+    except OSError as error:
+        fail("(file)", f"cannot read: {error.strerror or error}")
+    except UnicodeDecodeError as error:
+        fail("(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})")
+    except tomllib.TOMLDecodeError as error:
+        fail("(syntax)", f"not valid TOML: {error}")
+    for key, value in data.items():
+        if key not in top_keys:
+            fail(key, f"unknown key (known: {', '.join(sorted(top_keys))})")
+        if not _is_type(value, top_keys[key]):
+            fail(key, f"wrong type: {value!r}")
+    for key in required:
+        if key not in data:
+            fail(key, "missing (required)")
+    return data
+
+
 def load_study(path: Path | str, check: bool = True) -> Study:
     """Read and validate a study file; raises :class:`StudyError` (file and key named).
 
@@ -171,20 +194,7 @@ def load_study(path: Path | str, check: bool = True) -> Study:
     def fail(key, problem):
         raise StudyError(path, key, problem)
 
-    try:
-        data = tomllib.loads(path.read_text())
-    except OSError as error:
-        fail("(file)", f"cannot read: {error.strerror or error}")
-    except tomllib.TOMLDecodeError as error:
-        fail("(syntax)", f"not valid TOML: {error}")
-    for key, value in data.items():
-        if key not in _TOP_KEYS:
-            fail(key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
-        if not _is_type(value, _TOP_KEYS[key]):
-            fail(key, f"wrong type: {value!r}")
-    for key in _REQUIRED:
-        if key not in data:
-            fail(key, "missing (required)")
+    data = read_top_table(path, fail, _TOP_KEYS, _REQUIRED)
     seed = data.get("seed", DEFAULT_SEED)
     if seed < 0:
         fail("seed", f"must be >= 0, got {seed}")

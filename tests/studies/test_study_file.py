@@ -146,3 +146,15 @@ def test_provided_study_files_validate(path):
     """Every study file in tasks/studies validates."""
     assert tomllib.loads(path.read_text())
     load_study(path)
+
+
+@pytest.mark.parametrize("command", ["calibrate", "sensitivity"])
+def test_a_binary_study_file_exits_2_naming_the_file(tmp_path, capsys, command):
+    from antnav.cli import main
+
+    path = tmp_path / "bin.toml"
+    path.write_bytes(b"\xff\xfe\x00binary")
+    out = tmp_path / "out"
+    assert main([command, str(path), "--out", str(out)]) == 2
+    assert f"{path}: (file): not a UTF-8 text file" in capsys.readouterr().err
+    assert not out.exists()
