@@ -120,8 +120,11 @@ def conditions(suites: list[SuiteData]) -> dict[Condition, list[SuiteData]]:
 
 
 def wants_physics_table(suites: list[SuiteData]) -> bool:
-    """True when the suites span more than one condition: the report then writes physics.md."""
-    return len(conditions(suites)) > 1
+    """True when the suites span more than one drive or world config: the report then writes
+    physics.md. Suites that differ only in brain overrides or world parameters (e.g. a
+    calibration's cycles and Table I suites, each with its systems' overrides) are not
+    physics conditions of each other."""
+    return len({(c.drive, c.changes) for c in conditions(suites)}) > 1
 
 
 # -- cells ---------------------------------------------------------------------------------
