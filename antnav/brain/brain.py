@@ -261,7 +261,9 @@ class Brain:
 
         Repulsive onset: PI learning (eq. 4-5) and RR Hebbian learning (R16); any onset: CI
         learning (R14); attractive onset: AR Hebbian learning (R17). Under R21 "both" the
-        crossed weights learn too (:meth:`_learn_crossed`).
+        crossed weights learn too (:meth:`_learn_crossed`). A PI learning winner joins W^k
+        under R12b's default and, under the literal reading, with ``proud_literal_complete``
+        (MODEL R23).
         """
         c = self.config
         touched = columns_touched(obs[2:]) & onset.T[:, :, None]  # (2, B, q), R11

@@ -1,7 +1,7 @@
 """The innate monotony module: an internally triggered reinforcement (MODEL §6, P).
 
 A monotony event fires when λ iterations pass with no contact onset of either class (or,
-with ``monotony_quiet = "no_contact"``, R22, with no contact at all: every iteration in
+with ``monotony_quiet = "no_contact"`` (MODEL R22), with no contact at all: every iteration in
 contact restarts the count, the paper's "does not detect any repulsive or attractive
 contacts"). After each event λ ← min(1.2 λ, 8000) and the count restarts. On the event
 the PI potentials decay (eq. 6, :func:`antnav.brain.proximity_identifier.monotony_decay`),

@@ -125,28 +125,45 @@ def make_sampler(study: Study, number: int):
     )
 
 
-def prepare_study_dir(study: Study, out_dir: Path, resume: bool) -> None:
-    """Create the study folder, or check it holds this very study when resuming."""
-    meta_path = out_dir / STUDY_JSON
-    meta = {"name": study.name, "study": json.loads(json.dumps(study.comparable()))}
-    if meta_path.exists():
+def prepare_folder(
+    out_dir: Path,
+    state_path: Path,
+    state: dict,
+    study_file: Path,
+    resume: bool,
+    kind: str = "study",
+    changed: str = "its file changed beyond search.trials, description and held_out",
+    require_empty: bool = False,
+) -> None:
+    """Create a study folder holding ``state`` (JSON) and a copy of the study file, or, when
+    resuming, check that ``state_path`` holds this very ``state``. StudyStateError otherwise
+    (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
+    and no state is refused too."""
+    if state_path.exists():
         if not resume:
             raise StudyStateError(
-                f"{out_dir}: already holds a study; pass --resume to continue it, "
+                f"{out_dir}: already holds a {kind}; pass --resume to continue it, "
                 "or choose another --out"
             )
         try:
-            stored = json.loads(meta_path.read_text())
+            stored = json.loads(state_path.read_text())
         except ValueError as error:
-            raise StudyStateError(f"{meta_path}: unreadable: {error}") from None
-        if stored != meta:
+            raise StudyStateError(f"{state_path}: unreadable: {error}") from None
+        if stored != state:
             raise StudyStateError(
-                f"{out_dir}: holds a different study (its file changed beyond search.trials, "
-                "description and held_out); resume needs the same study file"
+                f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
             )
+    elif require_empty and out_dir.exists() and any(out_dir.glob("*")):
+        raise StudyStateError(f"{out_dir}: not empty and not a {kind} folder")
     out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out_dir / STUDY_TOML, study.path.read_text())
-    atomic_write_text(meta_path, json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    atomic_write_text(out_dir / STUDY_TOML, study_file.read_text())
+    atomic_write_text(state_path, json.dumps(state, indent=2, sort_keys=True) + "\n")
+
+
+def prepare_study_dir(study: Study, out_dir: Path, resume: bool) -> None:
+    """Create the study folder, or check it holds this very study when resuming."""
+    meta = {"name": study.name, "study": json.loads(json.dumps(study.comparable()))}
+    prepare_folder(out_dir, out_dir / STUDY_JSON, meta, study.path, resume)
 
 
 class Engine:

@@ -31,7 +31,7 @@ from pathlib import Path
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds
+from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds, prepare_folder
 from antnav.studies.objective import TrialResults
 from antnav.studies.sensitivity_design import Design, make_design
 from antnav.studies.sensitivity_file import SensitivityStudy
@@ -82,27 +82,16 @@ def planned_iterations(study: SensitivityStudy) -> int:
 
 def _prepare(study: SensitivityStudy, out_dir: Path, resume: bool) -> None:
     state = {"name": study.name, "study": study.comparable}
-    path = out_dir / STATE_JSON
-    if path.exists():
-        if not resume:
-            raise StudyStateError(
-                f"{out_dir}: already holds a sensitivity study; pass --resume to continue it, "
-                "or choose another --out"
-            )
-        try:
-            stored = json.loads(path.read_text())
-        except ValueError as error:
-            raise StudyStateError(f"{path}: unreadable: {error}") from None
-        if stored != state:
-            raise StudyStateError(
-                f"{out_dir}: holds a different sensitivity study (its file or base changed); "
-                "resume needs the same study file"
-            )
-    elif any(out_dir.glob("*")) if out_dir.exists() else False:
-        raise StudyStateError(f"{out_dir}: not empty and not a sensitivity study folder")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out_dir / STUDY_TOML, study.path.read_text())
-    atomic_write_text(path, json.dumps(state, indent=2, sort_keys=True) + "\n")
+    prepare_folder(
+        out_dir,
+        out_dir / STATE_JSON,
+        state,
+        study.path,
+        resume,
+        kind="sensitivity study",
+        changed="its file or base changed",
+        require_empty=True,
+    )
 
 
 def _read_records(out_dir: Path, study: SensitivityStudy, design: Design) -> dict[int, dict]:
