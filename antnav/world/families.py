@@ -36,6 +36,7 @@ BLOCK_WIDTH = 2.0
 """Width of risky's block along the outer wall, u."""
 MIN_BLOCK_DEPTH = 0.5
 """The block must reach at least this far into the corridor (u), or it is no obstacle."""
+_ROUNDING = 1e-9  # u, below any geometric effect
 U_TURN = 4.1
 """The robot's U-turn diameter 2r + 2v/δ_max ≈ 4.1 u (MODEL R9): the narrowest corridor."""
 
@@ -215,7 +216,9 @@ class RiskyParams(FamilyParams):
     def __post_init__(self) -> None:
         super().__post_init__()
         depth = self.corridor_width - self.gap_beside_block
-        if depth < MIN_BLOCK_DEPTH:
+        # A gap written as the bound itself (4.1 and 3.6) must pass although 4.1 - 3.6
+        # rounds to 0.4999...: a study's range ends there.
+        if depth < MIN_BLOCK_DEPTH - _ROUNDING:
             raise self.error(
                 "gap_beside_block",
                 f"{self.gap_beside_block:g} u leaves the block {depth:g} u deep in a "

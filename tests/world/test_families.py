@@ -53,6 +53,15 @@ def test_a_bad_world_parameter_is_one_error_naming_the_key(world, params, key, p
     assert isinstance(caught.value, WorldError)  # callers that catch WorldError see it too
 
 
+def test_a_gap_at_its_bound_is_accepted_despite_rounding():
+    # 4.1 − 3.6 is 0.4999999999999996 in floating point: the bound written as such loads,
+    # and a hundredth of a unit more is refused.
+    risky = load_world("risky", {"corridor_width": 4.1, "gap_beside_block": 3.6})
+    assert risky.params.gap_beside_block == 3.6
+    with pytest.raises(WorldParamError, match="deep"):
+        load_world("risky", {"corridor_width": 4.1, "gap_beside_block": 3.61})
+
+
 def test_a_target_that_overlaps_an_obstacle_names_the_key():
     # A narrow corner keeps a big target clear of its arms only far down its bisector: at
     # L = 30 with a 10 u corridor, 4 u target and 30° it lands on the corridor's long wall.
