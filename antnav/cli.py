@@ -360,7 +360,9 @@ def cmd_sensitivity(args) -> int:
         outcome = run_sensitivity(
             study,
             out_dir,
-            resume=args.resume,
+            resume=args.resume or args.report,
+            hours=args.hours,
+            max_samples=0 if args.report else None,
             backend=args.backend,
             workers=args.workers,
             address=args.address,
@@ -374,6 +376,8 @@ def cmd_sensitivity(args) -> int:
         f"({outcome.evaluated_here} this session, {len(outcome.failed)} failed), runs computed "
         f"{outcome.runs_computed}, reused {outcome.runs_reused}; {outcome.wall_seconds:.1f} s"
     )
+    if outcome.stopped_by == "hours":
+        print(f"  stopped by --hours: continue with --resume --out {out_dir}")
     print(f"  report: {out_dir / 'sensitivity.md'}")
     return EXIT_OK if len(outcome.failed) < total else EXIT_FAILED
 
@@ -654,6 +658,19 @@ def build_parser() -> argparse.ArgumentParser:
     sen.add_argument("file", metavar="STUDY.toml", help="the sensitivity study file")
     sen.add_argument(
         "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    sen.add_argument(
+        "--hours",
+        type=_hours,
+        default=None,
+        metavar="H",
+        help="start no new chunk of samples after H hours of this session; the report "
+        "analyses the whole trajectories / blocks so far (resume later with --resume)",
+    )
+    sen.add_argument(
+        "--report",
+        action="store_true",
+        help="evaluate nothing: write the report of the samples saved in --out (e.g. after a kill)",
     )
     sen.add_argument(
         "--backend",

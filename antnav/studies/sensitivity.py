@@ -23,6 +23,7 @@ together with its whole group (a Morris trajectory, a Sobol block), never silent
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from dataclasses import dataclass, field
@@ -59,6 +60,7 @@ class SensitivityOutcome:
     robot_iterations: int = 0
     cpu_seconds: float = 0.0
     wall_seconds: float = 0.0
+    stopped_by: str = "design"  # "design" (every sample evaluated) | "hours" | "samples"
 
     @property
     def failed(self) -> set[int]:
@@ -133,11 +135,16 @@ def run_sensitivity(
     show_progress: bool | None = None,
     write_outputs: bool = True,
     max_samples: int | None = None,
+    hours: float | None = None,
 ) -> SensitivityOutcome:
     """Run (or continue) ``study`` in ``out_dir`` and write its outputs.
 
-    max_samples: evaluate at most this many new samples in this session (tests; the
-    study can be resumed)."""
+    max_samples: evaluate at most this many new samples in this session (0: none, only
+    write the outputs of the samples saved); the study can be resumed.
+    hours: start no new chunk of samples after this much wall time (h); the outputs then
+    analyse the whole groups evaluated so far, and ``resume`` continues the study."""
+    if hours is not None and not (math.isfinite(hours) and hours > 0):
+        raise ValueError(f"hours: must be > 0, got {hours!r}")
     backends.check_backend(backend)
     out_dir = Path(out_dir)
     _prepare(study, out_dir, resume)
@@ -153,9 +160,11 @@ def run_sensitivity(
         show_progress=False,
     )
     todo = [r for r in range(len(design.units)) if r not in outcome.records]
-    if max_samples is not None:
+    if max_samples is not None and len(todo) > max_samples:
         todo = todo[:max_samples]
+        outcome.stopped_by = "samples"
     started, cpu_started = time.monotonic(), _cpu_seconds()
+    deadline = None if hours is None else started + hours * 3600.0
     session = time.strftime("%Y%m%dT%H%M%S")
     from tqdm import tqdm
 
@@ -171,6 +180,9 @@ def run_sensitivity(
     try:
         with engine.pool:
             for start in range(0, len(todo), study.chunk):
+                if deadline is not None and time.monotonic() >= deadline:
+                    outcome.stopped_by = "hours"
+                    break
                 chunk = todo[start : start + study.chunk]
                 runnable = []
                 for row in chunk:

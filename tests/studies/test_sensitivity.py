@@ -263,3 +263,53 @@ def test_bad_study_file_exits_2_naming_the_key(tmp_path):
     assert process.returncode == 2
     assert "constants.beta_a.hihg" in err and str(bad) in err
     assert not (tmp_path / "out").exists()
+
+
+class _Clock:
+    """A clock for the sensitivity module alone: every reading is 0.6 h after the last."""
+
+    def __init__(self):
+        self.now = 0.0
+
+    def monotonic(self):
+        self.now += 0.6 * 3600.0
+        return self.now
+
+    strftime = staticmethod(time.strftime)
+
+
+def test_hours_stops_between_chunks_and_resume_finishes(tmp_path, monkeypatch):
+    """--hours 1 on a clock that advances 0.6 h per reading: the first chunk (4 samples) is
+    evaluated, the second is not started; the report covers trajectory 0 (samples 0-2), the
+    only whole one, and says the study is unfinished. --resume then gives the uninterrupted
+    study's results, and --report rewrites them without evaluating anything."""
+    import antnav.studies.sensitivity as sensitivity
+
+    path = synthetic(tmp_path, trajectories=6, chunk=4)
+    out = tmp_path / "out"
+    with monkeypatch.context() as patch:
+        patch.setattr(sensitivity, "time", _Clock())
+        stopped = run(path, out, hours=1.0)
+    assert stopped.stopped_by == "hours"
+    assert stopped.evaluated_here == 4 and len(_saved(out)) == 4
+    assert json.loads((out / "ranking.json").read_text())["complete"] is False
+    assert "(the study is not finished: --resume)" in (out / "sensitivity.md").read_text()
+
+    finished = run(path, out, resume=True)
+    assert finished.stopped_by == "design" and finished.evaluated_here == 18 - 4
+    reference = tmp_path / "reference"
+    run(path, reference)
+    assert rows(out) == rows(reference)
+
+    (out / "sensitivity.csv").unlink()
+    report = _cli(path, "--out", out, "--report", "--no-progress")
+    _out, err = report.communicate(timeout=120)
+    assert report.returncode == 0, err
+    assert rows(out) == rows(reference)
+    sessions = [json.loads(x) for x in (out / "sessions.jsonl").read_text().splitlines()]
+    assert sessions[-1]["samples_evaluated"] == 0 and sessions[-1]["runs_computed"] == 0
+
+
+def test_hours_must_be_positive(tmp_path):
+    with pytest.raises(ValueError, match="hours"):
+        run(synthetic(tmp_path, trajectories=2), tmp_path / "out", hours=0.0)
