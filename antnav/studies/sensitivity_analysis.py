@@ -7,6 +7,10 @@ Indices, per metric, over the whole groups only (a group with a failed sample is
   elementary effect is Δmetric / Δ with Δ the step as a fraction of the constant's range,
   so μ* is in the metric's units per whole range.
 - Sobol (SALib ``analyze.sobol``): S1, ST and their 95 % confidence intervals.
+- One at a time (no SALib index): per constant, over its own sweep, ``span`` (largest minus
+  smallest value of the metric), ``low_to_high`` (the value at the range's high end minus at
+  its low end: the sign is the direction) and ``max_step`` (the largest change between two
+  neighbouring levels), in the metric's units; ``curve`` holds the sweep itself.
 
 Claim verdicts (the rule, documented in docs/STUDIES.md): a claim holds at a sample when its
 metric satisfies the claim's comparison (:class:`~antnav.studies.sensitivity_metrics.
@@ -30,6 +34,9 @@ from antnav.studies.sensitivity_design import Design, problem
 CONFIDENCE = 0.95
 RESAMPLES = 1000
 SOBOL_BINS = 4
+OAT_KEYS = ("span", "low_to_high", "max_step")
+#: The index each method ranks by.
+RANK_KEY = {"morris": "mu_star", "sobol": "ST", "oat": "span"}
 
 
 @dataclass(frozen=True)
@@ -72,6 +79,8 @@ def indices(design: Design, names, values: np.ndarray, groups, levels: int, seed
     (NaN at failed rows); ``groups``: the whole groups. None when no group is whole."""
     if not groups:
         return None
+    if design.method == "oat":
+        return _sweeps(design, names, values, groups)
     rows = [r for g in groups for r in g]
     x, y = design.units[rows], np.asarray(values, dtype=np.float64)[rows]
     with warnings.catch_warnings(), np.errstate(all="ignore"):
@@ -107,14 +116,34 @@ def indices(design: Design, names, values: np.ndarray, groups, levels: int, seed
     return {name: {key: _number(result[key][j]) for key in keys} for j, name in enumerate(names)}
 
 
+def _sweeps(design: Design, names, values: np.ndarray, groups) -> dict:
+    """One at a time: each constant's span, end-to-end change, largest step and curve (NaN
+    for a constant whose sweep is not whole)."""
+    values = np.asarray(values, dtype=np.float64)
+    nan = dict.fromkeys(OAT_KEYS, math.nan)
+    table = {name: {**nan, "curve": ()} for name in names}
+    for group in groups:
+        j = design.varied(design.groups.index(group))
+        y = values[list(group)]
+        units = design.units[list(group), j]
+        table[names[j]] = {
+            "span": float(np.max(y) - np.min(y)),
+            "low_to_high": float(y[-1] - y[0]),
+            "max_step": float(np.max(np.abs(np.diff(y)))) if len(y) > 1 else 0.0,
+            "curve": tuple(zip(units.tolist(), y.tolist(), strict=True)),
+        }
+    return table
+
+
 def _number(value) -> float:
     value = float(np.ma.filled(value, np.nan)) if np.ma.is_masked(value) else float(value)
     return value if math.isfinite(value) else math.nan
 
 
 def importance(table: dict, method: str) -> dict[str, float]:
-    """constant -> its index for ranking (Morris μ*, Sobol ST), NaN read as 0."""
-    key = "mu_star" if method == "morris" else "ST"
+    """constant -> its index for ranking (Morris μ*, Sobol ST, one at a time the span), NaN
+    read as 0."""
+    key = RANK_KEY[method]
     return {n: (v[key] if math.isfinite(v[key]) else 0.0) for n, v in table.items()}
 
 
@@ -136,15 +165,19 @@ def ranking(tables: dict[str, dict | None], method: str, names) -> list[tuple[st
 def verdicts(design: Design, constants, claim, held: dict[int, bool], groups) -> list[Verdict]:
     """The verdict of each constant on ``claim``; ``held``: row -> whether the claim holds
     (rows of whole groups only)."""
-    rows = {r for g in groups for r in g}
+    every = {r for g in groups for r in g}
     out = []
     for j, constant in enumerate(constants):
+        rows = every
+        if design.method == "oat":  # a constant's levels are those of its own sweep
+            own = [g for i, g in enumerate(design.groups) if design.varied(i) == j]
+            rows = every.intersection(r for g in own for r in g)
         steps = [(a, b) for i, a, b in design.steps if i == j and a in rows and b in rows]
         flips = sum(held[a] != held[b] for a, b in steps)
         units = design.units[sorted(rows), j] if rows else np.array([])
         held_rows = np.array([held[r] for r in sorted(rows)], dtype=bool)
         levels = []
-        if design.method == "morris":
+        if design.method in ("morris", "oat"):
             for level in np.unique(np.round(units, 9)):
                 mask = np.isclose(units, level)
                 value = constant.value(level)

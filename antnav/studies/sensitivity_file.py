@@ -12,9 +12,10 @@ key, before anything runs or is written. Keys::
     chunk = 8                        # samples evaluated together (and saved) at a time
 
     [method]
-    name = "morris"                  # Morris elementary effects (default) or "sobol"
+    name = "morris"                  # Morris elementary effects (default), "sobol", or
+                                     # "oat" (one at a time: a sweep per constant)
     trajectories = 10                # Morris: r trajectories of k + 1 samples
-    levels = 4                       # Morris: grid levels p
+    levels = 4                       # Morris: grid levels p (even); oat: levels per sweep
     samples = 64                     # Sobol: N base samples (N × (k + 2) evaluations)
 
     [constants]
@@ -86,7 +87,7 @@ from antnav.studies.study_file import (
 )
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
 
-METHODS = ("morris", "sobol")
+METHODS = ("morris", "sobol", "oat")
 RANKING_JSON = "ranking.json"  # a finished study's constants, most influential first
 
 _TOP_KEYS = {
@@ -121,7 +122,8 @@ _SIZE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
 
 @dataclass(frozen=True)
 class Method:
-    """The design and analysis: Morris (r trajectories, p levels) or Sobol (N samples)."""
+    """The design and analysis: Morris (r trajectories, p levels), Sobol (N samples), or one
+    at a time (p levels per constant's sweep)."""
 
     name: str = "morris"
     trajectories: int = 10
@@ -266,7 +268,9 @@ def _method(table: dict, fail) -> Method:
             "method.trajectories",
             f"must be >= 2 (SALib's confidence intervals), got {method.trajectories}",
         )
-    if method.levels < 2 or method.levels % 2:
+    if method.name == "oat" and method.levels < 2:
+        fail("method.levels", f"must be >= 2 (the two ends of each range), got {method.levels}")
+    if method.name != "oat" and (method.levels < 2 or method.levels % 2):
         fail("method.levels", f"must be an even number >= 2 (Morris), got {method.levels}")
     if method.samples < 2:
         fail("method.samples", f"must be >= 2, got {method.samples}")

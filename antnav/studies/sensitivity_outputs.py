@@ -21,6 +21,12 @@ CSV = "sensitivity.csv"
 FIGURES = "figures"
 MORRIS_COLUMNS = ("mu_star", "mu_star_conf", "mu", "sigma")
 SOBOL_COLUMNS = ("S1", "S1_conf", "ST", "ST_conf")
+OAT_COLUMNS = analysis.OAT_KEYS
+#: What a method's ranking index is called in the report.
+INDEX_NAME = {"morris": "μ*", "sobol": "ST", "oat": "span"}
+#: What a method's groups are called (singular, plural).
+GROUP_WORDS = {"morris": ("trajectory", "trajectories"), "sobol": ("block", "blocks"),
+               "oat": ("sweep", "sweeps")}  # fmt: skip
 
 
 def analyse(study, outcome) -> dict:
@@ -85,7 +91,7 @@ def write_outputs(study, outcome) -> dict:
 
 
 def _columns(study) -> tuple[str, ...]:
-    return MORRIS_COLUMNS if study.method.name == "morris" else SOBOL_COLUMNS
+    return {"morris": MORRIS_COLUMNS, "sobol": SOBOL_COLUMNS, "oat": OAT_COLUMNS}[study.method.name]
 
 
 def _csv(study, result) -> str:
@@ -106,9 +112,13 @@ def _csv(study, result) -> str:
 
 
 def _figure(study, metric: str, table: dict) -> bytes:
-    """μ* against σ (Morris; S1 against ST for Sobol) and a ranked bar chart with CIs."""
+    """μ* against σ (Morris; S1 against ST for Sobol) and a ranked bar chart with CIs; one at
+    a time, each constant's sweep (the metric against the constant's value / its base) and
+    the ranked spans."""
     from matplotlib.figure import Figure
 
+    if study.method.name == "oat":
+        return _sweep_figure(study, metric, table)
     morris = study.method.name == "morris"
     x_key, y_key, conf = ("mu_star", "sigma", "mu_star_conf") if morris else ("ST", "S1", "ST_conf")
     names = sorted(table, key=lambda n: -_zero(table[n][x_key]))
@@ -129,6 +139,37 @@ def _figure(study, metric: str, table: dict) -> bytes:
     right.set_yticks(positions, names, fontsize=7)
     right.invert_yaxis()
     right.set_xlabel(("μ*" if morris else "ST") + " with its 95 % confidence interval")
+    right.set_title(f"{metric}: ranked")
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110)
+    return buffer.getvalue()
+
+
+def _sweep_figure(study, metric: str, table: dict) -> bytes:
+    from matplotlib.figure import Figure
+
+    constants = {c.name: c for c in study.constants}
+    names = sorted(table, key=lambda n: -_zero(table[n]["span"]))
+    figure = Figure(figsize=(12, 4.5), layout="constrained")
+    left, right = figure.subplots(1, 2)
+    for name in names:
+        curve = table[name]["curve"]
+        if curve:
+            c = constants[name]
+            x = [c.value(u) / c.base if c.base else c.value(u) for u, _y in curve]
+            left.plot(x, [y for _u, y in curve], marker="o", label=name)
+    if all(constants[n].log and constants[n].base > 0 for n in names):
+        left.set_xscale("log")
+    left.axvline(1.0, color="0.6", linewidth=0.8)
+    left.set_xlabel("value / base value")
+    left.set_ylabel(metric)
+    left.set_title(f"{metric}: one constant at a time, the others at their base")
+    left.legend(fontsize=7)
+    positions = np.arange(len(names))
+    right.barh(positions, [_zero(table[n]["span"]) for n in names])
+    right.set_yticks(positions, names, fontsize=7)
+    right.invert_yaxis()
+    right.set_xlabel("span (largest − smallest value over the sweep)")
     right.set_title(f"{metric}: ranked")
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=110)
@@ -156,10 +197,18 @@ def _markdown(study, outcome, result, figures) -> str:
             f"Morris elementary effects: {method.trajectories} trajectories × ({k} + 1) = {n} "
             f"samples on a {method.levels}-level grid"
         )
+    elif method.name == "oat":
+        what = (
+            f"one at a time: {k} sweeps × {method.levels} levels = {n} samples, each "
+            "constant over its range with the others at their base values"
+        )
     else:
         what = f"Sobol indices (first, total order): N = {method.samples} × ({k} + 2) = {n} samples"
     lines += [
-        f"- Method: {what} (SALib; design seed {study.seed}).",
+        f"- Method: {what} "
+        + (
+            "(no random design)." if method.name == "oat" else f"(SALib; design seed {study.seed})."
+        ),
         f"- Base values: {study.base_source}.",
         f"- Each sample: {per_sample:,} robot-iterations "
         f"({', '.join(_size(study, s) for s in study.engine_study.suites)}).",
@@ -187,7 +236,7 @@ def _markdown(study, outcome, result, figures) -> str:
     lines += ["", "## Ranking (all metrics)", ""]
     lines += [
         "Score: the mean over the metrics of the constant's "
-        + ("μ*" if method.name == "morris" else "ST")
+        + INDEX_NAME[method.name]
         + " divided by that metric's largest (1: the first on every metric).",
         "",
         "| rank | constant | score |",
@@ -203,10 +252,18 @@ def _markdown(study, outcome, result, figures) -> str:
             continue
         if metric in figures:
             lines += [f"![{metric}]({figures[metric]})", ""]
-        lines += ["| constant | " + " | ".join(columns) + " |", "|---" * (len(columns) + 1) + "|"]
+        sweep = method.name == "oat"
+        head = ["constant", *columns] + (["sweep (value: metric)"] if sweep else [])
+        lines += ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
         index = analysis.importance(table, method.name)
+        constants = {c.name: c for c in study.constants}
         for name in sorted(table, key=lambda m: -index[m]):
-            lines.append(f"| `{name}` | " + " | ".join(_g(table[name][c]) for c in columns) + " |")
+            cells = [f"`{name}`", *(_g(table[name][c]) for c in columns)]
+            if sweep:
+                c = constants[name]
+                curve = table[name]["curve"]
+                cells.append("; ".join(f"{_g(c.value(u))}: {_g(y)}" for u, y in curve) or "–")
+            lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "## Claims: verdicts per constant", ""]
     lines.append(
         "A claim holds at a sample when its rule holds for the sample's metric. A constant "
@@ -238,7 +295,7 @@ def _markdown(study, outcome, result, figures) -> str:
         lines.append("None.")
     else:
         dropped = sorted({design.group_of(r) for r in failed})
-        word = "trajectories" if method.name == "morris" else "blocks"
+        word = GROUP_WORDS[method.name][1]
         lines.append(
             f"{len(failed)} samples failed; their {word} ({len(dropped)}: "
             f"{', '.join(map(str, dropped))}) are left out of the analysis."
@@ -246,7 +303,7 @@ def _markdown(study, outcome, result, figures) -> str:
         lines.append("")
         for row in failed:
             error = _short(outcome.records[row]["error"])
-            one = "trajectory" if method.name == "morris" else "block"
+            one = GROUP_WORDS[method.name][0]
             lines.append(f"- sample {row} ({one} {design.group_of(row)}): {error}")
     lines += ["", "## Cost", ""]
     history = sessions(outcome.out_dir)

@@ -112,7 +112,10 @@ class Constant:
     clipped: str = ""
 
     def value(self, unit: float) -> float | int:
-        """The value at ``unit`` ∈ [0, 1] of the range (0 -> low, 1 -> high)."""
+        """The value at ``unit`` ∈ [0, 1] of the range (0 -> low, 1 -> high); NaN: the base
+        value (a one-at-a-time design's constants that its sweep does not vary)."""
+        if math.isnan(float(unit)):
+            return round(self.base) if self.kind == "int" else float(self.base)
         unit = min(1.0, max(0.0, float(unit)))
         if self.log:
             x = math.exp(math.log(self.low) + unit * (math.log(self.high) - math.log(self.low)))

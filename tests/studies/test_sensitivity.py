@@ -139,6 +139,41 @@ def test_sobol_ranks_them_too(tmp_path):
     assert float(table["synth", "beta_a"]["ST"]) == 0.0
 
 
+def test_one_at_a_time_sweeps_find_the_constant_and_its_range(tmp_path):
+    """5 levels of eta_r over [0.4, 1.6] (linear): 0.4, 0.7, 1.0, 1.3, 1.6, so the metric
+    (eta_r - 0.4)² is 0, 0.09, 0.36, 0.81, 1.44: span 1.44, largest step 1.44 - 0.81 =
+    0.63, and the claim (≤ 0.2) holds at 0.4 and 0.7 only (one flip in four steps). beta_a's
+    sweep leaves eta_r at its base (BrainConfig's 0.8: metric 0.16, the claim holds), so its
+    span is 0 and it is free over its whole range."""
+    text = (
+        synthetic(tmp_path)
+        .read_text()
+        .replace("trajectories = 6\nlevels = 4", 'name = "oat"\nlevels = 5')
+    )
+    path = tmp_path / "oat.toml"
+    path.write_text(text)
+    out = tmp_path / "out"
+    outcome = run(path, out)
+    assert len(outcome.records) == 2 * 5 and not outcome.failed
+    table = {(r["metric"], r["constant"]): r for r in rows(out)}
+    eta, beta = table["synth", "eta_r"], table["synth", "beta_a"]
+    assert eta["rank"] == "1" and beta["rank"] == "2"
+    assert float(eta["span"]) == pytest.approx(1.44)
+    assert float(eta["low_to_high"]) == pytest.approx(1.44)
+    assert float(eta["max_step"]) == pytest.approx(0.63)
+    assert float(beta["span"]) == 0.0
+    beta_sweep = [r for r in outcome.records.values() if r["values"]["eta_r"] == 0.8]
+    assert len(beta_sweep) == 5
+    assert [r["metrics"]["synth"] for r in beta_sweep] == [pytest.approx(0.16)] * 5
+    text = (out / "sensitivity.md").read_text()
+    assert "one at a time: 2 sweeps × 5 levels = 10 samples" in text
+    line = next(x for x in text.splitlines() if x.startswith("| `eta_r` |") and "steps" in x)
+    assert "changes the verdict in 1 of 4 steps; holds in [0.4, 0.7]" in line
+    line = next(x for x in text.splitlines() if x.startswith("| `beta_a` | 4 | 0 |"))
+    assert "free: holds over the whole range" in line
+    assert (out / "figures" / "synth.png").stat().st_size > 1000
+
+
 def test_an_invalid_sample_is_reported_and_its_trajectory_dropped(tmp_path):
     """e_min ∈ [0.05, 0.2], e(0) ∈ [0.15, 2]: each end is valid at the other's centre (the
     file loads), but BrainConfig rejects e_min > e(0); with seed 2 one sample has it."""

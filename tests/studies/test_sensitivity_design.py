@@ -40,3 +40,26 @@ def test_the_design_is_reproducible():
     first = make_design(method, ["a", "b"], seed=7).units
     assert np.array_equal(first, make_design(method, ["a", "b"], seed=7).units)
     assert not np.array_equal(first, make_design(method, ["a", "b"], seed=8).units)
+
+
+def test_one_at_a_time_sweeps_each_constant_over_its_range_with_the_others_at_base():
+    design = make_design(Method("oat", levels=5), ["a", "b", "c"], seed=1)
+    assert design.units.shape == (3 * 5, 3)
+    assert [len(g) for g in design.groups] == [5] * 3
+    for j, group in enumerate(design.groups):
+        assert design.varied(j) == j
+        sweep = design.units[list(group)]
+        assert sweep[:, j].tolist() == [0.0, 0.25, 0.5, 0.75, 1.0]
+        assert np.isnan(np.delete(sweep, j, axis=1)).all()  # the others at their base
+    # the steps are the neighbouring levels of each sweep, each in its own constant
+    assert len(design.steps) == 3 * 4
+    for i, a, b in design.steps:
+        assert design.group_of(a) == design.group_of(b) == i and b == a + 1
+
+
+def test_nan_is_the_base_value():
+    from antnav.studies.sensitivity_space import Constant
+
+    assert Constant("phi", 0.25, 1.0, 0.5).value(float("nan")) == 0.5
+    assert Constant("delta_t", 5, 20, 10, log=False, kind="int").value(float("nan")) == 10
+    assert Constant("phi", 0.25, 1.0, 0.5).value(0.0) == 0.25

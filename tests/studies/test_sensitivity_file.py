@@ -86,7 +86,10 @@ def test_the_provided_study_files_load():
     for name in ("sensitivity_p", "sensitivity_pilot"):
         study = load_sensitivity(ROOT / "tasks" / "studies" / f"{name}.toml")
         assert len(study.constants) == 40
-    try:
-        load_sensitivity(ROOT / "tasks" / "studies" / "sensitivity_p_sobol.toml")
-    except StudyError as error:  # until stage 1 has run into logs/sensitivity_p
-        assert error.key == "constants.top_of"
+    for name in ("sensitivity_p_sobol", "sensitivity_p_oat"):
+        try:
+            study = load_sensitivity(ROOT / "tasks" / "studies" / f"{name}.toml")
+        except StudyError as error:  # until stage 1 has finished in results/sensitivity_p
+            assert error.key == "constants.top_of"
+        else:
+            assert len(study.constants) == 5
