@@ -7,7 +7,9 @@ Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a wor
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 import time
 import tomllib
 from pathlib import Path
@@ -17,6 +19,7 @@ from antnav.argtypes import whole_number
 from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM death
 #: The demo: one run of System 2 in the empty world, about a minute on one core.
 DEMO_ITERATIONS = 150_000
 DEMO_SEED = 1
@@ -698,10 +701,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill PID``), raised in the main thread like Ctrl-C."""
+
+
+def _terminate(signum, frame) -> None:
+    # One clean stop: a second SIGTERM during the cleanup kills at once (as kill -9 would,
+    # which every output survives).
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``antnav`` console script; returns the exit code."""
+    """Entry point of the ``antnav`` console script; returns the exit code.
+
+    SIGTERM stops a command as Ctrl-C does, so that a study or suite stopped by ``kill``
+    still closes its workers and records its session (exit code 143, 130 for Ctrl-C).
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _terminate) if in_main_thread else None
+    try:
+        return _dispatch(args)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _dispatch(args) -> int:
     from antnav.recording import RecordingError
     from antnav.runs.backends import RayUnavailable
     from antnav.runs.single import RunFailed
@@ -716,6 +744,9 @@ def main(argv: list[str] | None = None) -> int:
     except RunFailed as error:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_FAILED
+    except Terminated:
+        print(f"antnav {args.command}: terminated (SIGTERM)", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
         print(f"antnav {args.command}: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

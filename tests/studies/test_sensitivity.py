@@ -278,6 +278,32 @@ def test_kill_then_resume_loses_nothing(tmp_path):
     assert {p.relative_to(killed): d for p, d in after.items()} == ref
 
 
+def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
+    """``kill PID`` (SIGTERM) mid-study: exit code 143, the workers stopped, the session's
+    record written (what was evaluated and its CPU time), and --resume finishes the study
+    with the samples saved before the stop untouched."""
+    path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
+    out = tmp_path / "out"
+    process = _cli(path, "--out", out, "--no-progress")
+    deadline = time.monotonic() + 120
+    while len(_saved(out)) < 4 and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert process.poll() is None, "the study ended before it could be stopped"
+    process.send_signal(signal.SIGTERM)
+    _out, err = process.communicate(timeout=120)
+    assert process.returncode == 143, err
+    assert "terminated (SIGTERM)" in err
+    before = _saved(out)
+    sessions = [json.loads(x) for x in (out / "sessions.jsonl").read_text().splitlines()]
+    assert len(sessions) == 1 and sessions[0]["samples_evaluated"] == len(before) < 24
+    assert sessions[0]["cpu_seconds"] > 0
+    resumed = _cli(path, "--out", out, "--resume", "--no-progress")
+    _out, err = resumed.communicate(timeout=300)
+    assert resumed.returncode == 0, err
+    after = _saved(out)
+    assert len(after) == 24 and all(after[p] == data for p, data in before.items())
+
+
 def test_an_occupied_folder_needs_resume(tmp_path):
     from antnav.studies.engine import StudyStateError
 
