@@ -100,19 +100,30 @@ class ClaimEntry:
     options: dict[str, type | tuple]  # option name -> accepted type(s)
     required: tuple[str, ...] = ()
     doc: str = ""
+    #: optional ``check(options, template) -> (option, problem) | None``: the study file's
+    #: options checked against the suite's template before anything runs.
+    check: Callable[[dict, dict], tuple[str, str] | None] | None = None
 
 
 #: name -> ClaimEntry; add one with :func:`register_claim`.
 CLAIMS: dict[str, ClaimEntry] = {}
 
 
-def register_claim(name: str, options: dict | None = None, required: tuple[str, ...] = ()):
+def register_claim(
+    name: str, options: dict | None = None, required: tuple[str, ...] = (), check=None
+):
     """Register ``function(results: TrialResults, suite: str, **options) -> float`` as the
-    claim term ``name`` (decorator). ``options``: name -> type(s) the study file may give."""
+    claim term ``name`` (decorator). ``options``: name -> type(s) the study file may give;
+    ``check``: see :class:`ClaimEntry`."""
 
     def decorate(function):
         CLAIMS[name] = ClaimEntry(
-            name, function, dict(options or {}), tuple(required), (function.__doc__ or "").strip()
+            name,
+            function,
+            dict(options or {}),
+            tuple(required),
+            (function.__doc__ or "").strip(),
+            check,
         )
         return function
 
@@ -155,6 +166,40 @@ def c1_cycles(results: TrialResults, suite: str, target=1.0, window=1000) -> flo
     return (float(target) - sum(c.cyclic for c in found) / len(found)) ** 2
 
 
+def _check_ratio(options: dict, template: dict) -> tuple[str, str] | None:
+    systems = options["systems"]
+    if len(systems) != 2 or len(set(systems)) != 2:
+        return "systems", f"expected two different systems [a, b], got {systems!r}"
+    for system in systems:
+        if system not in template.get("systems", []):
+            return "systems", f"{system!r} is not a system of that suite"
+    if options["metric"] not in METRICS:
+        return "metric", f"unknown metric {options['metric']!r}; one of {METRICS}"
+    paper = options["paper"]
+    if not (math.isfinite(paper) and paper > 0):
+        return "paper", f"must be a ratio > 0, got {paper!r}"
+    return None
+
+
+@register_claim(
+    "ratio",
+    options={"systems": list, "metric": str, "paper": (int, float)},
+    required=("systems", "metric", "paper"),
+    check=_check_ratio,
+)
+def ratio(results: TrialResults, suite: str, systems, metric: str, paper) -> float:
+    """ln(((m_a + c) / (m_b + c)) / paper)², m the two systems' mean counts over the suite's
+    (seed-paired) runs and c the pseudo count 0.5: how far the ratio of two systems' means
+    is from the paper's, whatever their common level (Table II: collisions System 1 / System
+    2 = 445 / 71 = 6.27, the claim that System 2 is the safer, C4)."""
+    a, b = (
+        float(np.mean([s[metric] for s in results.summaries(suite, system=name)]))
+        for name in systems
+    )
+    c = DEFAULT_PSEUDO_COUNT
+    return math.log((a + c) / (b + c) / float(paper)) ** 2
+
+
 @dataclass(frozen=True)
 class Claim:
     """A claim term of the objective: a registry entry applied to one suite, weighted."""
@@ -166,7 +211,9 @@ class Claim:
 
     @property
     def label(self) -> str:
-        return f"{self.suite}:{self.name}"
+        """suite:name, and :metric for a term that takes one (two ratios of one suite)."""
+        metric = self.options.get("metric")
+        return f"{self.suite}:{self.name}" + (f":{metric}" if metric else "")
 
     def term(self, results: TrialResults) -> float:
         """w · the entry's value (≥ 0)."""
@@ -319,7 +366,14 @@ def parse_objective(table: Any, suites: dict[str, dict], fail) -> Objective:
         for key in registered.required:
             if key not in options:
                 fail(f"{where}.{key}", f"missing (required by {name})")
-        claims.append(Claim(name, entry["suite"], float(weight), options))
+        if registered.check is not None:
+            problem = registered.check(options, suites[entry["suite"]])
+            if problem is not None:
+                fail(f"{where}.{problem[0]}", problem[1])
+        claim = Claim(name, entry["suite"], float(weight), options)
+        if claim.label in {c.label for c in claims}:
+            fail(where, f"a second claim term {claim.label!r}: the objective would count one")
+        claims.append(claim)
     if not cells and not claims:
         fail("objective", "names no cell and no claim term")
     return Objective(tuple(cells), tuple(claims), float(pseudo))

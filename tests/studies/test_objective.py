@@ -132,3 +132,61 @@ def test_c1_cycles_is_the_squared_shortfall_of_the_cycle_fraction(tmp_path):
     assert Claim("c1_cycles", "cycles", 1.0, {"target": 0.75}).term(results) == 0.0
     with pytest.raises(ValueError, match="as long as the window"):
         Claim("c1_cycles", "cycles", 1.0, {"window": 5000}).term(results)
+
+
+def test_ratio_is_the_squared_log_of_the_ratio_over_the_paper(results):
+    # collisions: System 1 mean 4, System 2 mean 8: (4.5 / 8.5) against the paper's 0.5.
+    claim = Claim("ratio", "t", 1.0, {"systems": ["system1", "system2"], "metric": "collisions",
+                                       "paper": 0.5})  # fmt: skip
+    assert claim.term(results) == pytest.approx(math.log(4.5 / 8.5 / 0.5) ** 2, rel=1e-12)
+    # at the paper's ratio exactly: captures 12 and 3, (12.5 / 3.5)
+    exact = {"systems": ["system1", "system2"], "metric": "captures", "paper": 12.5 / 3.5}
+    assert Claim("ratio", "t", 1.0, exact).term(results) == pytest.approx(0.0, abs=1e-24)
+    # the ratio is the first system's over the second's
+    swapped = {"systems": ["system2", "system1"], "metric": "collisions", "paper": 2.0}
+    assert Claim("ratio", "t", 1.0, swapped).term(results) == pytest.approx(
+        math.log(8.5 / 4.5 / 2.0) ** 2, rel=1e-12
+    )
+
+
+@pytest.mark.parametrize(
+    ("options", "key", "problem"),
+    [
+        ({"systems": ["system1"], "metric": "collisions", "paper": 6.0}, "systems", "two"),
+        ({"systems": ["system1", "system3"], "metric": "collisions", "paper": 6.0}, "systems",
+         "'system3' is not a system"),
+        ({"systems": ["system1", "system2"], "metric": "bumps", "paper": 6.0}, "metric",
+         "unknown metric"),
+        ({"systems": ["system1", "system2"], "metric": "collisions", "paper": 0}, "paper",
+         "> 0"),
+        ({"systems": ["system1", "system2"], "metric": "collisions"}, "paper", "missing"),
+    ],
+)  # fmt: skip
+def test_a_bad_ratio_option_is_named(options, key, problem):
+    from antnav.studies.objective import parse_objective
+
+    def fail(where, text):
+        raise ValueError(f"{where}: {text}")
+
+    suites = {"t": {"world": "empty", "systems": ["system1", "system2"]}}
+    table = {"claims": [{"name": "ratio", "suite": "t", **options}]}
+    with pytest.raises(ValueError, match=f"objective.claims\\[0\\].{key}: .*{problem}"):
+        parse_objective(table, suites, fail)
+
+
+def test_two_ratios_of_one_suite_are_two_terms_and_a_repeat_is_refused(results):
+    from antnav.studies.objective import parse_objective
+
+    def fail(where, text):
+        raise ValueError(f"{where}: {text}")
+
+    suites = {"t": {"world": "empty", "systems": ["system1", "system2"]}}
+    pair = {"name": "ratio", "suite": "t", "systems": ["system1", "system2"], "paper": 1.0}
+    table = {"claims": [{**pair, "metric": "collisions"}, {**pair, "metric": "captures"}]}
+    objective = parse_objective(table, suites, fail)
+    terms = objective.terms(results)
+    assert sorted(terms) == ["t:ratio:captures", "t:ratio:collisions"]
+    assert terms["t:ratio:captures"] == pytest.approx(math.log(12.5 / 3.5) ** 2, rel=1e-12)
+    table["claims"].append({**pair, "metric": "captures", "paper": 2.0})
+    with pytest.raises(ValueError, match=r"objective.claims\[2\]: a second claim term"):
+        parse_objective(table, suites, fail)
