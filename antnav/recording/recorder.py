@@ -39,7 +39,12 @@ from antnav.recording.scene import (
     ray_segments,
     sensor_bearings,
 )
-from antnav.recording.scene3d import body_pose_columns, log_static_3d
+from antnav.recording.scene3d import (
+    body_pose_columns,
+    chassis_offset,
+    log_static_3d,
+    placed_body_poses,
+)
 from antnav.recording.sinks import (
     DEFAULT_CONNECT_URL,
     check_path,
@@ -237,6 +242,10 @@ class Recorder:
         self._target_state = None
         self._events: list = []
         self._body_data = self._body_views = None  # the chassis pose's views in sim.data
+        # The kinematic drive places the robot by its planar pose, so its body pose follows
+        # from the pose (computed at each flush); the dynamic drive's is MuJoCo's, copied.
+        self._placed = self._scene_3d and self._spec.drive == "kinematic"
+        self._offset = None  # the chassis in the robot's frame (placed_body_poses)
         self._flush_deadline = time.monotonic() + self.flush_seconds
         self._make_buffers()
         with self._failures("open"):
@@ -270,8 +279,14 @@ class Recorder:
             return
         sim = sims[b]
         pose = sim.pose
-        if self._scene_3d:
-            # current_data: a kinematic sense may skip placing the bodies (Simulation.sense_world)
+        if self._placed:
+            if self._offset is None:
+                # current_data: a kinematic sense may skip placing the bodies (sense_world)
+                data = sim.current_data()
+                chassis = sim.index.chassis_body
+                self._offset = chassis_offset(pose, data.xpos[chassis], data.xquat[chassis])
+            self._samples.append(n, pose, deltas[b], brain, b)
+        elif self._scene_3d:
             data = sim.current_data()
             if data is not self._body_data:
                 self._body_data = data
@@ -378,7 +393,10 @@ class Recorder:
         times, pose, delta, scalars, bars = self._samples.drain()
         if not k:
             return
-        if self._scene_3d:
+        if self._placed:
+            placed = placed_body_poses(pose, self._offset)
+            self._send(ent.ROBOT3D, times, body_pose_columns(*placed))
+        elif self._scene_3d:
             self._send(ent.ROBOT3D, times, body_pose_columns(body_pos, body_quat))
         xy = pose[:, :2]
         positions = [vectors_column(rr.Points2D.descriptor_positions(), xy)]

@@ -12,6 +12,7 @@ drive the recording shows the pose MuJoCo integrated.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -171,3 +172,38 @@ def body_pose_columns(pos: np.ndarray, quat_wxyz: np.ndarray):
         vectors_column(rr.Transform3D.descriptor_translation(), pos),
         vectors_column(rr.Transform3D.descriptor_quaternion(), xyzw),
     ]
+
+
+def chassis_offset(pose_u, body_pos, body_quat) -> tuple[np.ndarray, np.ndarray]:
+    """The chassis body's pose in the robot's planar frame: (3,) m and (4,) w x y z, from one
+    placed pose (x u, y u, heading rad) and the body's world pose there (MuJoCo's xpos,
+    xquat). Constant under the kinematic drive, which places the robot by its planar pose."""
+    x, y, heading = (float(v) for v in pose_u)
+    c, s = math.cos(heading), math.sin(heading)
+    d = np.asarray(body_pos, dtype=np.float64) - (x / UNITS_PER_METRE, y / UNITS_PER_METRE, 0.0)
+    local = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]])
+    half = np.array([[math.cos(0.5 * heading)], [-math.sin(0.5 * heading)]])  # the yaw's inverse
+    return local, _yaw_times(half[0], half[1], np.asarray(body_quat, dtype=np.float64)[None])[0]
+
+
+def placed_body_poses(poses_u: np.ndarray, offset) -> tuple[np.ndarray, np.ndarray]:
+    """The chassis' world poses, (k, 3) m and (k, 4) w x y z, of a robot placed at each
+    planar pose of ``poses_u`` (k, 3) (x u, y u, heading rad) with the chassis ``offset``
+    of :func:`chassis_offset`: what ``mj_kinematics`` computes for the kinematic drive, up
+    to rounding, without calling it every iteration."""
+    local, quat = offset
+    heading = poses_u[:, 2]
+    c, s = np.cos(heading), np.sin(heading)
+    pos = np.empty((len(poses_u), 3))
+    pos[:, 0] = poses_u[:, 0] / UNITS_PER_METRE + c * local[0] - s * local[1]
+    pos[:, 1] = poses_u[:, 1] / UNITS_PER_METRE + s * local[0] + c * local[1]
+    pos[:, 2] = local[2]
+    return pos, _yaw_times(np.cos(0.5 * heading), np.sin(0.5 * heading), quat[None])
+
+
+def _yaw_times(w1, z1, q2: np.ndarray) -> np.ndarray:
+    """(w1 + z1 k) ⊗ q2 for yaw quaternions (w1, 0, 0, z1) and q2 (k or 1, 4) w x y z."""
+    w2, x2, y2, z2 = q2[:, 0], q2[:, 1], q2[:, 2], q2[:, 3]
+    return np.stack(
+        [w1 * w2 - z1 * z2, w1 * x2 - z1 * y2, w1 * y2 + z1 * x2, w1 * z2 + z1 * w2], axis=1
+    )

@@ -143,3 +143,38 @@ def test_body_poses_survive_many_flushes_of_reused_buffers(tmp_path):
     np.testing.assert_allclose(xy, result.poses[:120, :2], atol=1e-4)
     # ...and the robot moved, so a stale row would show
     assert np.ptp(xy[:, 0]) + np.ptp(xy[:, 1]) > 0.5
+
+
+def test_the_placed_kinematic_body_pose_is_mujocos():
+    """Under the kinematic drive the recorder derives the chassis pose from the planar pose
+    (no mj_kinematics per iteration): at every iteration of a run it equals the pose MuJoCo
+    places the body at (current_data: mj_kinematics at the current pose), up to rounding."""
+    from antnav.recording.scene3d import chassis_offset, placed_body_poses
+
+    class BodyPoses:
+        def __init__(self):
+            self.poses, self.pos, self.quat = [], [], []
+
+        def begin(self, specs, world_spec, brain):
+            pass
+
+        def iteration(self, n, sims, obs, deltas, brain, events):
+            sim = sims[0]
+            data, chassis = sim.current_data(), sim.index.chassis_body
+            self.poses.append(sim.pose)
+            self.pos.append(data.xpos[chassis].copy())
+            self.quat.append(data.xquat[chassis].copy())
+
+        def end(self, results):
+            pass
+
+    seen = BodyPoses()
+    run_batch([RunSpec("risky", "system1", "kinematic", 3, 1, 400, {})], observer=seen)
+    poses, pos, quat = (np.array(v) for v in (seen.poses, seen.pos, seen.quat))
+    assert np.ptp(poses[:, 2]) > 1.0  # it turned
+    offset = chassis_offset(poses[7], pos[7], quat[7])
+    placed_pos, placed_quat = placed_body_poses(poses, offset)
+    np.testing.assert_allclose(placed_pos, pos, rtol=0, atol=1e-12)
+    # q and −q are the same rotation
+    sign = np.sign(np.sum(placed_quat * quat, axis=1))[:, None]
+    np.testing.assert_allclose(placed_quat * sign, quat, rtol=0, atol=1e-12)
