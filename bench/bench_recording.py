@@ -113,7 +113,7 @@ def main() -> None:
     base_cpus = np.array(cpus["no recording"])
     print(
         f"{'configuration':<24} {'wall s':>8} {'ratio':>7} {'range':>13} "
-        f"{'cpu s':>7} {'ratio':>7} {'file':>9}  check"
+        f"{'cpu s':>7} {'ratio':>7} {'range':>13} {'file':>9}  check"
     )
     for label, every in CONFIGS:
         ratios = np.array(walls[label]) / base_walls  # paired: the same round's baseline
@@ -134,7 +134,8 @@ def main() -> None:
         print(
             f"{label:<24} {np.median(walls[label]):8.2f} {np.median(ratios):7.3f} "
             f"{f'{ratios.min():.2f}-{ratios.max():.2f}':>13} "
-            f"{np.median(cpus[label]):7.2f} {np.median(cpu_ratios):7.3f} {size:>9}  {check}"
+            f"{np.median(cpus[label]):7.2f} {np.median(cpu_ratios):7.3f} "
+            f"{f'{cpu_ratios.min():.2f}-{cpu_ratios.max():.2f}':>13} {size:>9}  {check}"
         )
     spread = {k: f"{min(v):.2f}-{max(v):.2f}" for k, v in walls.items()}
     print(f"wall time range over the rounds: {spread}")
