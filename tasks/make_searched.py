@@ -5,11 +5,13 @@
 
 Study 3 (table2_search) searched System 2's readings and unknowns and the risky world's
 geometry on top of study 1's values; its best.toml holds only what it searched. These suites
-are Table I and Table II at study 1's values with study 3's on top, on seeds that no study or
-suite used (4001...): Table II asks whether the search's result holds on new runs, Table I
-whether its claims survive the readings found (the readings that apply to System 1 too, R12b,
-R23 and R21, change both systems; the risky world's corridor, gap and corner do not apply to
-the empty world). Every value comes from the two best.toml files, nothing is set here.
+are `cycles`, Table I and Table II at study 1's values with study 3's on top, on seeds that no
+study or suite used (4001...): Table II asks whether the search's result holds on new runs,
+Table I and `cycles` whether their claims survive the readings found. The readings searched
+for System 1 too (R12b, R23, R21) are readings of the model, so System 0 takes them as well
+(only R21 acts on it: it has no proud neurons); R20, R24, δ_T, ψ̄, ν̄ are System 2's; the risky
+world's corridor, gap and corner do not apply to the empty world. Every value comes from the
+two best.toml files, nothing is set here.
 """
 
 from __future__ import annotations
@@ -25,25 +27,31 @@ SEED = 4001  # unused elsewhere: screening 1001... / 3001..., confirmations 1...
 EMPTY_KEYS = ("arena_side", "target_side")  # the world parameters the empty family takes
 
 SUITES = {
+    "cycles_searched": dict(
+        world="empty", systems=["system0"], runs=38, iterations=3000, batch_size=19,
+        claims=["C1"], reference="cycles.toml",
+    ),
     "table1_searched": dict(
-        world="empty", claims=["C2", "C3"], reference="table1.toml",
+        world="empty", systems=["system1", "system2"], runs=30, iterations=150000,
+        batch_size=16, claims=["C2", "C3"], reference="table1.toml",
     ),
     "table2_searched": dict(
-        world="risky", claims=["C4", "C5"], reference="table2.toml",
+        world="risky", systems=["system1", "system2"], runs=30, iterations=150000,
+        batch_size=16, claims=["C4", "C5"], reference="table2.toml",
     ),
 }  # fmt: skip
-SYSTEMS = ["system1", "system2"]
+SYSTEMS = ["system0", "system1", "system2"]
 
 
 def merged(base: dict, searched: dict) -> dict:
     """Study 1's tables with study 3's values on top (per system, per table)."""
     out: dict = {"overrides": {}, "world_config": {}, "world_params": {}}
     fitted = base.get("overrides", {}).get("system1", {})
+    found = searched.get("overrides", {})
     for system in SYSTEMS:
-        out["overrides"][system] = {
-            **base.get("overrides", {}).get(system, fitted),
-            **searched.get("overrides", {}).get(system, {}),
-        }
+        # System 0 was not searched: it takes the readings searched for System 1 (model-wide)
+        mine = found.get(system, found.get("system1", {}) if system == "system0" else {})
+        out["overrides"][system] = {**base.get("overrides", {}).get(system, fitted), **mine}
     for table in ("world_config", "world_params"):
         out[table] = {**base.get(table, {}), **searched.get(table, {})}
     return out
@@ -62,14 +70,14 @@ def suite(name: str, spec: dict, values: dict, sources: list[Path]) -> str:
             f"{SEED}, never used by a study."
         ),
         "world": spec["world"],
-        "systems": SYSTEMS,
-        "runs": 30,
-        "iterations": 150000,
+        "systems": spec["systems"],
+        "runs": spec["runs"],
+        "iterations": spec["iterations"],
         "drive": "kinematic",
         "seed": SEED,
-        "batch_size": 16,
+        "batch_size": spec["batch_size"],
         "claims": spec["claims"],
-        "overrides": values["overrides"],
+        "overrides": {s: values["overrides"][s] for s in spec["systems"]},
         "world_config": values["world_config"],
         "world_params": params,
     }

@@ -46,7 +46,13 @@ def test_searched_values_override_the_calibrated_ones_per_system(tmp_path):
         for name, spec in make.SUITES.items()
     }
     table1, table2 = suites["table1_searched"], suites["table2_searched"]
+    # System 0: study 1's own values, and the readings searched for System 1 (model-wide)
+    cycles = suites["cycles_searched"]
+    assert cycles.systems == ("system0",) or list(cycles.systems) == ["system0"]
+    assert cycles.overrides["system0"] == {"eta_r": 0.3, "second_layer_wiring": "both"}
+    assert cycles.runs == 38 and cycles.iterations == 3000
     for suite in (table1, table2):
+        assert "system0" not in suite.overrides
         # System 1: study 1's value where study 3 searched nothing, study 3's where it did
         assert suite.overrides["system1"] == {"eta_r": 0.5, "second_layer_wiring": "both"}
         # System 2 starts from System 1's fitted values (study 1 had no System 2)
