@@ -1,89 +1,130 @@
-"""Write the calibrated suites (`tasks/*_calibrated.toml`) from a calibration's best.toml.
+"""Write the calibrated suites (`tasks/*_<name>.toml`) from calibrations' best.toml files.
 
     python tasks/make_calibrated.py results/studies/table1_fit/best.toml
+    python tasks/make_calibrated.py --name searched --seed 4001 \
+        results/studies/table1_fit/best.toml results/studies/table2_search/best.toml
 
-Study 2 of the calibration (docs/REPRODUCTION.md): `cycles`, Table I and Table II at the
-fitted values, on seeds that neither the screening (1001...) nor the confirmation (1...) of
-the fit used. Every value comes from best.toml, nothing is set here: the fitted non-P values
-(R16-R18, R21, R22) are the same for every system, so the fitted `system1` overrides apply
-to System 1 and System 2 alike and the `system0` ones to System 0; the fitted world
-parameters (the empty world's family) give the arena and target sides of `risky` too, with
-its corridor, gap and corner at their defaults (MODEL R25); the world config (sensor range,
-target return rule) is the same for every world.
+`cycles`, Table I and Table II at a calibration's values, on seeds no study used. Every value
+comes from the best.toml files, nothing is set here. Several files are laid on top of each
+other in order, per system and per table (a later study's best.toml holds only what it
+searched).
+
+- Study 2 of the calibration (docs/REPRODUCTION.md), `*_calibrated`: study 1's values on
+  seeds from 2001, which neither the screening (1001...) nor the confirmation (1...) of the
+  fit used. Study 1 fitted the non-P values (R16-R18, R21, R22) for every system alike, so
+  its `system1` overrides apply to System 1 and System 2 and its `system0` ones to System 0.
+- Study 3's check, `*_searched`: study 1's values with table2_search's on top, seeds from
+  4001 (unused by every study: screenings 1001... / 3001..., confirmations 1... / 3101...).
+  The readings that study searched for System 1 too (R12b, R23, R21) are readings of the
+  model, so System 0 takes them as well (only R21 acts on it: it has no proud neurons); R20,
+  R24, δ_T, ψ̄, ν̄ are System 2's alone.
+
+The world config (sensor range, target return rule) is the same for every world; the empty
+world takes only the arena and target sides of the world parameters (MODEL R25), `risky`
+every one given (the others at their defaults).
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
 import tomllib
 from pathlib import Path
 
 from antnav.studies.toml_text import dumps
 
 HERE = Path(__file__).resolve().parent
-SEED = 2001  # unused by the fit: screening 1001..., confirmation 1...
-WORLD_KEYS = ("arena_side", "target_side")  # the world parameters both families share
+SEED = 2001  # study 2's: unused by the fit (screening 1001..., confirmation 1...)
+EMPTY_KEYS = ("arena_side", "target_side")  # the world parameters the empty family takes
+SYSTEMS = ("system0", "system1", "system2")
 
 SUITES = {
-    "cycles_calibrated": dict(
+    "cycles": dict(
         world="empty", systems=["system0"], runs=38, iterations=3000, batch_size=19,
         claims=["C1"], reference="cycles.toml",
     ),
-    "table1_calibrated": dict(
+    "table1": dict(
         world="empty", systems=["system1", "system2"], runs=30, iterations=150000,
         batch_size=16, claims=["C2", "C3"], reference="table1.toml",
     ),
-    "table2_calibrated": dict(
+    "table2": dict(
         world="risky", systems=["system1", "system2"], runs=30, iterations=150000,
         batch_size=16, claims=["C4", "C5"], reference="table2.toml",
     ),
 }  # fmt: skip
 
 
-def suite(name: str, spec: dict, best: dict, source: Path) -> str:
-    """The TOML text of one calibrated suite."""
-    overrides = best.get("overrides", {})
-    fitted = overrides.get("system1", {})
+def merged(bests: list[dict]) -> dict:
+    """The tables of several best.toml files, each on top of the ones before.
+
+    The first file's System 1 overrides stand for System 2 where it has none (study 1
+    fitted no System 2); a later file's System 1 overrides stand for System 0 (readings of
+    the model, searched where System 0 was not)."""
+    first = bests[0].get("overrides", {})
+    out: dict = {"overrides": {}, "world_config": {}, "world_params": {}}
+    for system in SYSTEMS:
+        values = dict(first.get(system, first.get("system1", {})))
+        for later in bests[1:]:
+            found = later.get("overrides", {})
+            model_wide = found.get("system1", {}) if system == "system0" else {}
+            values.update(found.get(system, model_wide))
+        out["overrides"][system] = values
+    for table in ("world_config", "world_params"):
+        for best in bests:
+            out[table].update(best.get(table, {}))
+    return out
+
+
+def suite(name: str, spec: dict, values: dict, sources: list[Path], seed: int = SEED) -> str:
+    """The TOML text of one suite at ``values`` (:func:`merged`)."""
+    reference_name = spec["reference"].removesuffix(".toml")
+    if len(sources) == 1:
+        where = f"{sources[0]} (calibration study 1), seeds from {seed}, never used by the fit."
+    else:
+        where = f"{' + '.join(map(str, sources))}, seeds from {seed}, never used by a study."
+    params = values["world_params"]
+    if spec["world"] == "empty":
+        params = {k: v for k, v in params.items() if k in EMPTY_KEYS}
     data = {
         "name": name,
-        "description": (
-            f"{spec['reference'].removesuffix('.toml')} at the values of {source} "
-            f"(calibration study 1), seeds from {SEED}, never used by the fit."
-        ),
+        "description": f"{reference_name} at the values of {where}",
         "world": spec["world"],
         "systems": spec["systems"],
         "runs": spec["runs"],
         "iterations": spec["iterations"],
         "drive": "kinematic",
-        "seed": SEED,
+        "seed": seed,
         "batch_size": spec["batch_size"],
         "claims": spec["claims"],
-        "overrides": {system: dict(overrides.get(system, fitted)) for system in spec["systems"]},
+        "overrides": {system: values["overrides"][system] for system in spec["systems"]},
     }
-    if best.get("world_config"):
-        data["world_config"] = dict(best["world_config"])
-    params = {k: v for k, v in best.get("world_params", {}).items() if k in WORLD_KEYS}
+    if values["world_config"]:
+        data["world_config"] = dict(values["world_config"])
     if params:
         data["world_params"] = params
     reference = tomllib.loads((HERE / spec["reference"]).read_text()).get("reference")
     if reference:
         data["reference"] = reference
-    header = f"Written by tasks/make_calibrated.py from {source}; do not edit by hand."
+    header = (
+        f"Written by tasks/make_calibrated.py from {' and '.join(map(str, sources))}; "
+        "do not edit by hand."
+    )
     return dumps(data, header)
 
 
-def main(argv: list[str]) -> int:
-    if len(argv) != 1:
-        print(__doc__, file=sys.stderr)
-        return 2
-    source = Path(argv[0])
-    best = tomllib.loads(source.read_text())
-    for name, spec in SUITES.items():
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("best", nargs="+", type=Path, help="best.toml files, in order")
+    parser.add_argument("--name", default="calibrated", help="suffix of the suites' names")
+    parser.add_argument("--seed", type=int, default=SEED, help="base seed of the runs")
+    args = parser.parse_args(argv)
+    values = merged([tomllib.loads(p.read_text()) for p in args.best])
+    for reference, spec in SUITES.items():
+        name = f"{reference}_{args.name}"
         path = HERE / f"{name}.toml"
-        path.write_text(suite(name, spec, best, source))
+        path.write_text(suite(name, spec, values, args.best, args.seed))
         print(path)
     return 0
 
 
 if __name__ == "__main__":
-    raise SystemExit(main(sys.argv[1:]))
+    raise SystemExit(main())

@@ -1,4 +1,5 @@
-"""tasks/make_calibrated.py: the calibrated suites carry the fitted values and fresh seeds."""
+"""tasks/make_calibrated.py: the calibrated suites carry the fitted values and fresh seeds;
+a later study's values go on top of an earlier one's, per system and per world."""
 
 from __future__ import annotations
 
@@ -30,8 +31,9 @@ def _module():
 
 def test_every_calibrated_suite_validates_with_the_fitted_values(tmp_path):
     make = _module()
+    values = make.merged([BEST])
     for name, spec in make.SUITES.items():
-        text = make.suite(name, spec, BEST, Path("best.toml"))
+        text = make.suite(name, spec, values, [Path("best.toml")])
         suite = suite_from_data(tomllib.loads(text), tmp_path / f"{name}.toml")
         world = spec["world"]
         assert suite.world_params == {world: {"arena_side": 70.0, "target_side": 1.0}}
@@ -42,3 +44,69 @@ def test_every_calibrated_suite_validates_with_the_fitted_values(tmp_path):
         seeds = [run.spec.seed for run in suite.planned_runs()]
         # never a seed of the fit: screening from 1001, confirmation 1 ... 38
         assert min(seeds) == 2001 and not set(seeds) & set(range(1, 1100))
+
+
+def test_the_committed_calibrated_suites_are_the_scripts_output():
+    make = _module()
+    source = Path("results/studies/table1_fit/best.toml")
+    values = make.merged([tomllib.loads((ROOT / source).read_text())])
+    for reference, spec in make.SUITES.items():
+        name = f"{reference}_calibrated"
+        assert (ROOT / "tasks" / f"{name}.toml").read_text() == make.suite(
+            name, spec, values, [source]
+        )
+
+
+SEARCHED = {
+    "overrides": {
+        "system1": {"eta_r": 0.7, "second_layer_wiring": "both"},
+        "system2": {"eta_r": 0.7, "second_layer_wiring": "both", "delta_t": 7, "psi_bar": 4},
+    },
+    "world_params": {"corridor_width": 5.0, "gap_beside_block": 3.0, "corner_angle": 45.0},
+}
+
+
+def test_a_later_studys_values_go_on_top_per_system_and_world(tmp_path):
+    make = _module()
+    values = make.merged([BEST, SEARCHED])
+    sources = [Path("a/best.toml"), Path("b/best.toml")]
+    suites = {
+        name: suite_from_data(
+            tomllib.loads(make.suite(name, spec, values, sources, seed=4001)),
+            tmp_path / f"{name}.toml",
+        )
+        for name, spec in make.SUITES.items()
+    }
+    cycles, table1, table2 = suites["cycles"], suites["table1"], suites["table2"]
+    # System 0 was not searched: its own fitted values, and the readings searched for
+    # System 1 (model-wide), not System 2's own
+    assert cycles.overrides["system0"] == {
+        "eta_r": 0.7,
+        "monotony_quiet": "no_contact",
+        "second_layer_wiring": "both",
+    }
+    for suite in (table1, table2):
+        assert "system0" not in suite.overrides
+        assert suite.overrides["system1"] == {
+            "eta_r": 0.7,
+            "monotony_quiet": "no_contact",
+            "second_layer_wiring": "both",
+        }
+        assert suite.overrides["system2"] == {
+            **suite.overrides["system1"],
+            "delta_t": 7,
+            "psi_bar": 4,
+        }
+        assert suite.world_config["sensor_range"] == 6.0
+    for suite in suites.values():
+        seeds = [run.spec.seed for run in suite.planned_runs()]
+        assert min(seeds) == 4001 and not set(seeds) & set(range(1, 4001))
+    # the corridor, gap and corner are risky's; the empty world takes only the sides
+    assert table1.world_params == {"empty": {"arena_side": 70.0, "target_side": 1.0}}
+    assert table2.world_params["risky"] == {
+        "arena_side": 70.0,
+        "target_side": 1.0,
+        "corridor_width": 5.0,
+        "gap_beside_block": 3.0,
+        "corner_angle": 45.0,
+    }
