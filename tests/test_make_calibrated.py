@@ -7,6 +7,8 @@ import importlib.util
 import tomllib
 from pathlib import Path
 
+import pytest
+
 from antnav.runs.suite import suite_from_data
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -46,14 +48,25 @@ def test_every_calibrated_suite_validates_with_the_fitted_values(tmp_path):
         assert min(seeds) == 2001 and not set(seeds) & set(range(1, 1100))
 
 
-def test_the_committed_calibrated_suites_are_the_scripts_output():
+@pytest.mark.parametrize(
+    ("suffix", "seed", "sources"),
+    [
+        ("calibrated", 2001, ["results/studies/table1_fit/best.toml"]),
+        (
+            "searched",
+            4001,
+            ["results/studies/table1_fit/best.toml", "results/studies/table2_search/best.toml"],
+        ),
+    ],
+)
+def test_the_committed_suites_are_the_scripts_output(suffix, seed, sources):
     make = _module()
-    source = Path("results/studies/table1_fit/best.toml")
-    values = make.merged([tomllib.loads((ROOT / source).read_text())])
+    sources = [Path(s) for s in sources]
+    values = make.merged([tomllib.loads((ROOT / s).read_text()) for s in sources])
     for reference, spec in make.SUITES.items():
-        name = f"{reference}_calibrated"
+        name = f"{reference}_{suffix}"
         assert (ROOT / "tasks" / f"{name}.toml").read_text() == make.suite(
-            name, spec, values, [source]
+            name, spec, values, sources, seed
         )
 
 
