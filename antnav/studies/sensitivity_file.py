@@ -144,7 +144,7 @@ class SensitivityStudy:
     metrics: dict[str, Metric]
     claims: dict[str, ClaimRule]
     engine_study: Study  # the study engine's view: one stage, the constants as parameters
-    base_source: str  # "defaults" or the best.toml's path
+    base_source: str  # "defaults" or the best.toml's path as the study file gives it
     chunk: int
     data: dict
     comparable: dict  # what must not change for --resume
@@ -297,7 +297,9 @@ def _base(path: Path, base: str, fail) -> tuple[str, dict]:
                 f"{base!r}: unexpected table {key!r} (a best.toml has overrides, "
                 "world_config, world_params)",
             )
-    return str(best_path), best
+    # As written in the study file (relative to it): the resolved path names one machine's
+    # checkout, and the report is committed.
+    return f"{base} (beside the study file)", best
 
 
 def _best_overrides(best: dict) -> dict:
