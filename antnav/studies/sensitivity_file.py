@@ -299,7 +299,7 @@ def _base(path: Path, base: str, fail) -> tuple[str, dict]:
             )
     # As written in the study file (relative to it): the resolved path names one machine's
     # checkout, and the report is committed.
-    return f"{base} (beside the study file)", best
+    return f"{base} (relative to the study file)", best
 
 
 def _best_overrides(best: dict) -> dict:
