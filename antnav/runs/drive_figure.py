@@ -54,7 +54,8 @@ def _draw(ax, run: RunData, drive: str, iterations: int) -> int:
     events = run.events
     hit = events.of_kind("collision") & (events.iteration < iterations)
     # circles hollow, crosses plain: both in the paper's collision green
-    style = {"facecolors": "none", "edgecolors": COLLISION} if marker == "o" else {"color": COLLISION}
+    hollow = {"facecolors": "none", "edgecolors": COLLISION}
+    style = hollow if marker == "o" else {"color": COLLISION}
     ax.scatter(
         events.x[hit],
         events.y[hit],
