@@ -87,6 +87,14 @@ def synthetic(tmp_path, seed=3, trajectories=6, chunk=4, iterations=10, constant
     return path
 
 
+def with_method(tmp_path, method: str) -> Path:
+    """The synthetic study with another [method] body (e.g. 'name = "sobol"...')."""
+    text = synthetic(tmp_path).read_text().replace("trajectories = 6\nlevels = 4", method)
+    path = tmp_path / "method.toml"
+    path.write_text(text)
+    return path
+
+
 def run(path, out, **kwargs):
     return run_sensitivity(load_sensitivity(path), out, workers=1, show_progress=False, **kwargs)
 
@@ -124,13 +132,7 @@ def test_ranks_the_constant_that_matters_first(tmp_path):
 def test_sobol_ranks_them_too(tmp_path):
     """Sobol: the metric depends on eta_r alone, so its true ST is 1 and beta_a's 0 (the
     estimate at N = 16 is rough: only the order and the exact zero are checked)."""
-    text = (
-        synthetic(tmp_path)
-        .read_text()
-        .replace("trajectories = 6\nlevels = 4", 'name = "sobol"\nsamples = 16')
-    )
-    path = tmp_path / "sobol.toml"
-    path.write_text(text)
+    path = with_method(tmp_path, 'name = "sobol"\nsamples = 16')
     outcome = run(path, tmp_path / "out")
     assert len(outcome.records) == 16 * (2 + 2)
     table = {(r["metric"], r["constant"]): r for r in rows(tmp_path / "out")}
@@ -145,13 +147,7 @@ def test_one_at_a_time_sweeps_find_the_constant_and_its_range(tmp_path):
     0.63, and the claim (≤ 0.2) holds at 0.4 and 0.7 only (one flip in four steps). beta_a's
     sweep leaves eta_r at its base (BrainConfig's 0.8: metric 0.16, the claim holds), so its
     span is 0 and it is free over its whole range."""
-    text = (
-        synthetic(tmp_path)
-        .read_text()
-        .replace("trajectories = 6\nlevels = 4", 'name = "oat"\nlevels = 5')
-    )
-    path = tmp_path / "oat.toml"
-    path.write_text(text)
+    path = with_method(tmp_path, 'name = "oat"\nlevels = 5')
     out = tmp_path / "out"
     outcome = run(path, out)
     assert len(outcome.records) == 2 * 5 and not outcome.failed
