@@ -244,16 +244,22 @@ def _saved(out: Path) -> dict[Path, bytes]:
     return {p: p.read_bytes() for p in (out / SAMPLES).rglob(SAMPLE_JSON)}
 
 
+def _running(path, out, saved: int):
+    """The study started by the CLI in a subprocess, once it has saved ``saved`` samples."""
+    process = _cli(path, "--out", out, "--no-progress")
+    deadline = time.monotonic() + 120
+    while len(_saved(out)) < saved and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert process.poll() is None, "the study ended before it could be stopped"
+    return process
+
+
 def test_kill_then_resume_loses_nothing(tmp_path):
     """kill -9 mid-study, then --resume: every sample written before the kill is kept as it
     was, and the results are those of an uninterrupted study."""
     path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
     killed = tmp_path / "killed"
-    process = _cli(path, "--out", killed, "--no-progress")
-    deadline = time.monotonic() + 120
-    while len(_saved(killed)) < 6 and process.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert process.poll() is None, "the study ended before it could be killed"
+    process = _running(path, killed, saved=6)
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
     before = _saved(killed)
@@ -280,11 +286,7 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     with the samples saved before the stop untouched."""
     path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
     out = tmp_path / "out"
-    process = _cli(path, "--out", out, "--no-progress")
-    deadline = time.monotonic() + 120
-    while len(_saved(out)) < 4 and process.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert process.poll() is None, "the study ended before it could be stopped"
+    process = _running(path, out, saved=4)
     process.send_signal(signal.SIGTERM)
     _out, err = process.communicate(timeout=120)
     assert process.returncode == 143, err
