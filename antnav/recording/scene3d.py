@@ -182,8 +182,9 @@ def chassis_offset(pose_u, body_pos, body_quat) -> tuple[np.ndarray, np.ndarray]
     c, s = math.cos(heading), math.sin(heading)
     d = np.asarray(body_pos, dtype=np.float64) - (x / UNITS_PER_METRE, y / UNITS_PER_METRE, 0.0)
     local = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]])
-    half = np.array([[math.cos(0.5 * heading)], [-math.sin(0.5 * heading)]])  # the yaw's inverse
-    return local, _yaw_times(half[0], half[1], np.asarray(body_quat, dtype=np.float64)[None])[0]
+    # The yaw's inverse (w, 0, 0, −z) times the body's quaternion.
+    w, z = math.cos(0.5 * heading), -math.sin(0.5 * heading)
+    return local, _yaw_times(w, z, np.asarray(body_quat, dtype=np.float64)[None])[0]
 
 
 def placed_body_poses(poses_u: np.ndarray, offset) -> tuple[np.ndarray, np.ndarray]:

@@ -123,7 +123,7 @@ def _sweeps(design: Design, names, values: np.ndarray, groups) -> dict:
     nan = dict.fromkeys(OAT_KEYS, math.nan)
     table = {name: {**nan, "curve": ()} for name in names}
     for group in groups:
-        j = design.varied(design.groups.index(group))
+        j = design.varied(design.group_of(group[0]))
         y = values[list(group)]
         units = design.units[list(group), j]
         table[names[j]] = {
