@@ -89,16 +89,19 @@ def write_row(
     bars[1:4:2] = first_outputs[:, b]  # pi_output, ci_output
     bars[4:6] = second_outputs[:, b]  # rr_output, ar_output
     bars[6] = activity[b]
-    # Item by item: a tuple of numpy scalars converted at once costs more.
+    # One assignment of Python numbers: .item() makes no numpy scalar, and a tuple of
+    # numpy scalars (or eight item-by-item assignments) costs about twice as much.
     beta, phi, theta, lam, count = values
-    scalars[0] = beta[b]
-    scalars[1] = phi[b]
-    scalars[2] = theta[b]
-    scalars[3] = lam[b]
-    scalars[4] = count[b]
-    scalars[5] = event[b]
-    scalars[6] = onset[b, 0]
-    scalars[7] = onset[b, 1]
+    scalars[:] = (
+        beta.item(b),
+        phi.item(b),
+        theta.item(b),
+        lam.item(b),
+        count.item(b),
+        event.item(b),
+        onset.item(b, 0),
+        onset.item(b, 1),
+    )
 
 
 def build_snapshot(

@@ -278,7 +278,7 @@ class Recorder:
         if n % self.every:
             return
         sim = sims[b]
-        pose = sim.pose
+        pose = sim.pose_u()  # a tuple: np.array of it (sim.pose) costs ~1 µs an iteration
         if self._placed:
             if self._offset is None:
                 # current_data: a kinematic sense may skip placing the bodies (sense_world)
@@ -432,7 +432,7 @@ class Recorder:
             mine = np.sort(at[kinds == kind]) if len(at) else at
             totals[:, i] = self._counts[kind] + np.searchsorted(mine, times, side="right")
             self._counts[kind] += len(mine)
-        self._send(ent.EVENT_COUNTS, times, rr.Scalars.columns(scalars=totals))
+        self._send(ent.EVENT_COUNTS, times, [scalars_column(totals)])
 
     def _send_targets(self) -> None:
         times, columns = self._target_rows.drain()

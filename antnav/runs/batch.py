@@ -87,6 +87,7 @@ def run_batch(
     errors: list[str | None] = [None] * B
     alive = list(range(B))
     every = max(1, N // PROGRESS_CALLS)
+    no_events = ((),) * B  # what an observer gets at an iteration without events: immutable
     if observer is not None:
         observer.begin(list(specs), world_spec, brain)
 
@@ -126,7 +127,7 @@ def run_batch(
             for b in alive:
                 events[b].extend(new[b])
         if observer is not None:
-            observer.iteration(n, sims, obs, deltas, brain, new or [[] for _ in range(B)])
+            observer.iteration(n, sims, obs, deltas, brain, new or no_events)
         world.act(deltas.tolist(), alive, act_failed)
         if None in errors:
             alive = [b for b in alive if errors[b] is None]

@@ -70,7 +70,10 @@ class FakeSim:
 
     @property
     def pose(self):
-        return np.array([self.x0 + 0.28 * self.iteration, 0.0, 0.0])
+        return np.array(self.pose_u())
+
+    def pose_u(self):
+        return (self.x0 + 0.28 * self.iteration, 0.0, 0.0)
 
     @property
     def distances(self):
