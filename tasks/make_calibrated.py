@@ -1,7 +1,7 @@
 """Write the calibrated suites (`tasks/*_<name>.toml`) from calibrations' best.toml files.
 
-    python tasks/make_calibrated.py results/studies/table1_fit/best.toml
-    python tasks/make_calibrated.py --name searched --seed 4001 \
+    python tasks/make_calibrated.py --dynamic results/studies/table1_fit/best.toml
+    python tasks/make_calibrated.py --dynamic --name searched --seed 4001 \
         results/studies/table1_fit/best.toml results/studies/table2_search/best.toml
 
 `cycles`, Table I and Table II at a calibration's values, on seeds no study used. Every value
@@ -18,6 +18,9 @@ searched).
   The readings that study searched for System 1 too (R12b, R23, R21) are readings of the
   model, so System 0 takes them as well (only R21 acts on it: it has no proud neurons); R20,
   R24, δ_T, ψ̄, ν̄ are System 2's alone.
+
+With ``--dynamic``, every suite also under the dynamic drive (`*_<name>_dynamic`, the same
+runs, so `antnav report` pairs them with the kinematic ones: physics validation, MODEL R26).
 
 The world config (sensor range, target return rule) is the same for every world; the empty
 world takes only the arena and target sides of the world parameters (MODEL R25), `risky`
@@ -74,8 +77,15 @@ def merged(bests: list[dict]) -> dict:
     return out
 
 
-def suite(name: str, spec: dict, values: dict, sources: list[Path], seed: int = SEED) -> str:
-    """The TOML text of one suite at ``values`` (:func:`merged`)."""
+def suite(
+    name: str,
+    spec: dict,
+    values: dict,
+    sources: list[Path],
+    seed: int = SEED,
+    drive: str = "kinematic",
+) -> str:
+    """The TOML text of one suite at ``values`` (:func:`merged`), under ``drive``."""
     reference_name = spec["reference"].removesuffix(".toml")
     if len(sources) == 1:
         where = f"{sources[0]} (calibration study 1), seeds from {seed}, never used by the fit."
@@ -86,12 +96,13 @@ def suite(name: str, spec: dict, values: dict, sources: list[Path], seed: int = 
         params = {k: v for k, v in params.items() if k in EMPTY_KEYS}
     data = {
         "name": name,
-        "description": f"{reference_name} at the values of {where}",
+        "description": f"{reference_name} at the values of {where}"
+        + ("" if drive == "kinematic" else f" Under the {drive} drive (physics validation)."),
         "world": spec["world"],
         "systems": spec["systems"],
         "runs": spec["runs"],
         "iterations": spec["iterations"],
-        "drive": "kinematic",
+        "drive": drive,
         "seed": seed,
         "batch_size": spec["batch_size"],
         "claims": spec["claims"],
@@ -116,13 +127,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("best", nargs="+", type=Path, help="best.toml files, in order")
     parser.add_argument("--name", default="calibrated", help="suffix of the suites' names")
     parser.add_argument("--seed", type=int, default=SEED, help="base seed of the runs")
+    parser.add_argument(
+        "--dynamic",
+        action="store_true",
+        help="also the same suites under the dynamic drive, *_<name>_dynamic (same runs)",
+    )
     args = parser.parse_args(argv)
     values = merged([tomllib.loads(p.read_text()) for p in args.best])
+    drives = ("kinematic", "dynamic") if args.dynamic else ("kinematic",)
     for reference, spec in SUITES.items():
-        name = f"{reference}_{args.name}"
-        path = HERE / f"{name}.toml"
-        path.write_text(suite(name, spec, values, args.best, args.seed))
-        print(path)
+        for drive in drives:
+            name = f"{reference}_{args.name}" + ("" if drive == "kinematic" else f"_{drive}")
+            path = HERE / f"{name}.toml"
+            path.write_text(suite(name, spec, values, args.best, args.seed, drive))
+            print(path)
     return 0
 
 

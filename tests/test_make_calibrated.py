@@ -68,6 +68,28 @@ def test_the_committed_suites_are_the_scripts_output(suffix, seed, sources):
         assert (ROOT / "tasks" / f"{name}.toml").read_text() == make.suite(
             name, spec, values, sources, seed
         )
+        dynamic = f"{name}_dynamic"
+        assert (ROOT / "tasks" / f"{dynamic}.toml").read_text() == make.suite(
+            dynamic, spec, values, sources, seed, drive="dynamic"
+        )
+
+
+def test_a_dynamic_suite_plans_the_kinematic_suites_runs_on_wheels(tmp_path):
+    """What the physics report pairs: same systems, seeds, starts, lengths and values."""
+    make = _module()
+    values = make.merged([BEST, SEARCHED])
+    for name, spec in make.SUITES.items():
+        planned = {}
+        for drive in ("kinematic", "dynamic"):
+            text = make.suite(name, spec, values, [Path("best.toml")], drive=drive)
+            suite = suite_from_data(tomllib.loads(text), tmp_path / f"{name}_{drive}.toml")
+            assert {run.spec.drive for run in suite.planned_runs()} == {drive}
+            planned[drive] = [
+                (r.spec.system, r.spec.seed, r.spec.start, r.spec.iterations, r.spec.overrides)
+                for r in suite.planned_runs()
+            ]
+        assert planned["dynamic"] == planned["kinematic"]
+        assert len(planned["dynamic"]) == spec["runs"] * len(spec["systems"])
 
 
 SEARCHED = {
