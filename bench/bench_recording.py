@@ -7,8 +7,9 @@ overhead of a configuration is its time divided by the unrecorded run's time *of
 round*, and the figure reported is the median of those paired ratios over ``--repeat``
 rounds (with their range), which a busy shared machine disturbs much less than a ratio of
 single times. Each time includes the Recorder's begin and end (the final flush and closing
-the file). Prints wall and CPU time (medians), the paired ratios, the file sizes, and a
-check that each file holds one sample per recorded iteration and ends at the run's
+the file). Prints wall and CPU time (medians), the paired ratios, the file sizes, the
+number of rounds whose CPU ratio is within the goal (<= 1.3; "reliably" means every round),
+and a check that each file holds one sample per recorded iteration and ends at the run's
 collision count. Two reference lines time observers
 that only read the brain and the pose: with ``brain.write_row`` (what the Recorder does,
 the part of the cost that is not the recording layer's) and with a full
@@ -32,6 +33,7 @@ from antnav.recording import entities as ent
 from antnav.recording.readback import read_recording
 from antnav.runs import RunSpec, run_batch
 
+GOAL = 1.3  # issue 13: full-rate recording at most 1.3x the unrecorded run, reliably
 ROWS_ONLY, SNAPSHOT_ONLY = 0, -1  # not recordings: observers that only read the brain
 CONFIGS = (
     ("no recording", None),
@@ -113,7 +115,7 @@ def main() -> None:
     base_cpus = np.array(cpus["no recording"])
     print(
         f"{'configuration':<24} {'wall s':>8} {'ratio':>7} {'range':>13} "
-        f"{'cpu s':>7} {'ratio':>7} {'range':>13} {'file':>9}  check"
+        f"{'cpu s':>7} {'ratio':>7} {'range':>13} {'<=1.3':>6} {'file':>9}  check"
     )
     for label, every in CONFIGS:
         ratios = np.array(walls[label]) / base_walls  # paired: the same round's baseline
@@ -135,7 +137,8 @@ def main() -> None:
             f"{label:<24} {np.median(walls[label]):8.2f} {np.median(ratios):7.3f} "
             f"{f'{ratios.min():.2f}-{ratios.max():.2f}':>13} "
             f"{np.median(cpus[label]):7.2f} {np.median(cpu_ratios):7.3f} "
-            f"{f'{cpu_ratios.min():.2f}-{cpu_ratios.max():.2f}':>13} {size:>9}  {check}"
+            f"{f'{cpu_ratios.min():.2f}-{cpu_ratios.max():.2f}':>13} "
+            f"{f'{int((cpu_ratios <= GOAL).sum())}/{len(cpu_ratios)}':>6} {size:>9}  {check}"
         )
     spread = {k: f"{min(v):.2f}-{max(v):.2f}" for k, v in walls.items()}
     print(f"wall time range over the rounds: {spread}")
