@@ -126,12 +126,17 @@ def test_cell_text_gives_verdict_statistic_interval_and_n():
 
 # -- the study's suite files -------------------------------------------------------------
 
-PLANNED_RATE = {"kinematic": 20000.0, "dynamic": 2800.0, "dynamic_half": 2000.0}
+PLANNED_RATE = {
+    "kinematic": 20000.0,
+    "dynamic": 2800.0,
+    "dynamic_half": 2000.0,
+    "dynamic_double": 5000.0,
+}
 
 
 def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
     files = sorted((TASKS / "physics").glob("*.toml"))
-    assert len(files) == 30
+    assert len(files) == 32
     suites = [load_suite(f) for f in files]
     seconds = 0.0
     kinds: dict[str, set] = {}
@@ -140,16 +145,17 @@ def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
         plan = tuple((r.spec.seed, r.spec.start, r.spec.system) for r in suite.planned_runs())
         kinds.setdefault(kind, set()).add((plan, suite.iterations))
         rate = PLANNED_RATE[suite.drive]
-        if suite.world_config.get("physics_timestep") == 0.0025:
-            rate = PLANNED_RATE["dynamic_half"]
+        step = suite.world_config.get("physics_timestep")
+        if step is not None:
+            rate = PLANNED_RATE[{0.0025: "dynamic_half", 0.01: "dynamic_double"}[step]]
         seconds += len(suite.planned_runs()) * suite.iterations / rate
     # every suite of a kind runs the same seeds, starts and lengths: paired by run
     assert all(len(plans) == 1 for plans in kinds.values())
-    assert 3.0 * 3600 < seconds < 4.0 * 3600  # the header's 3.6 CPU-hours
+    assert 3.0 * 3600 < seconds < 4.0 * 3600  # the header's 3.8 CPU-hours
     conditions = {
         physics.Condition(s.drive, tuple(sorted(s.world_config.items())), "") for s in suites
     }
-    assert len(conditions) == 15
+    assert len(conditions) == 16
 
 
 def test_dynamic_suites_are_the_kinematic_ones_on_wheels():

@@ -282,10 +282,13 @@ CONDITIONS = [  # the strong strengths of tasks/physics/
     {"wheel_noise": 0.15},
     {"dead_sensor": 33},
     {"physics_timestep": 0.0025},
+    {"physics_timestep": 0.01},  # the larger step the convergence test decides on
 ]
 
 
-@pytest.mark.parametrize("values", CONDITIONS, ids=lambda v: next(iter(v)))
+@pytest.mark.parametrize(
+    "values", CONDITIONS, ids=lambda v: f"{next(iter(v))}={next(iter(v.values()))}"
+)
 def test_dynamic_run_under_each_condition_raises_no_mujoco_warning(shipped_worlds, values):
     spec = shipped_worlds["risky"]
     sim = Simulation(spec, drive="dynamic", start=1, config=WorldConfig(**values), seed=1)
