@@ -131,12 +131,14 @@ PLANNED_RATE = {
     "dynamic": 2800.0,
     "dynamic_half": 2000.0,
     "dynamic_double": 5000.0,
+    "dynamic_quad": 7000.0,
 }
+STEP_KINDS = {0.0025: "dynamic_half", 0.01: "dynamic_double", 0.02: "dynamic_quad"}
 
 
 def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
     files = sorted((TASKS / "physics").glob("*.toml"))
-    assert len(files) == 32
+    assert len(files) == 34
     suites = [load_suite(f) for f in files]
     seconds = 0.0
     kinds: dict[str, set] = {}
@@ -147,15 +149,15 @@ def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
         rate = PLANNED_RATE[suite.drive]
         step = suite.world_config.get("physics_timestep")
         if step is not None:
-            rate = PLANNED_RATE[{0.0025: "dynamic_half", 0.01: "dynamic_double"}[step]]
+            rate = PLANNED_RATE[STEP_KINDS[step]]
         seconds += len(suite.planned_runs()) * suite.iterations / rate
     # every suite of a kind runs the same seeds, starts and lengths: paired by run
     assert all(len(plans) == 1 for plans in kinds.values())
-    assert 3.0 * 3600 < seconds < 4.0 * 3600  # the header's 3.8 CPU-hours
+    assert 3.0 * 3600 < seconds < 4.0 * 3600  # the header's 3.9 CPU-hours
     conditions = {
         physics.Condition(s.drive, tuple(sorted(s.world_config.items())), "") for s in suites
     }
-    assert len(conditions) == 16
+    assert len(conditions) == 17
 
 
 def test_dynamic_suites_are_the_kinematic_ones_on_wheels():

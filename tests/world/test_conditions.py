@@ -282,7 +282,8 @@ CONDITIONS = [  # the strong strengths of tasks/physics/
     {"wheel_noise": 0.15},
     {"dead_sensor": 33},
     {"physics_timestep": 0.0025},
-    {"physics_timestep": 0.01},  # the larger step the convergence test decides on
+    {"physics_timestep": 0.01},  # the larger steps the convergence test decides on
+    {"physics_timestep": 0.02},
 ]
 
 
