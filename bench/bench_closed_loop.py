@@ -14,9 +14,11 @@ A lockstep batch of B = 16 robots (Table I's batches), System 2, kinematic drive
   (``WorldBatch.sense`` / ``.act``, or each ``Simulation.sense`` / ``.act`` in code without
   a WorldBatch) and ``Brain.step``; bookkeeping = the rest (poses, event lists, the loop).
 
-Then the dynamic drive: robot-iterations per second of a B = 16 ``run_batch``; where this
-code steps the batch's physics on threads (``run_batch(..., threads=)``), one thread and
-two threads are both measured, in this process.
+Then the dynamic drive: robot-iterations per second of a B = 16 ``run_batch`` at the default
+physics step, at two and four times it (``physics_timestep`` 0.01 and 0.02 s: opt-in, they
+change results; the physics study's convergence test says whether the claims survive), and,
+where this code steps the batch's physics on threads (``run_batch(..., threads=)``), on two
+threads, all in this process; the speed-up is against the default of the same repeat.
 
 Every figure is the best of ``--repeat`` interleaved repeats (other programs on a shared
 machine only ever slow a repeat down). The kinematic figures are CPU time of this process
@@ -179,25 +181,29 @@ def main() -> None:
     )
 
     dyn = specs_for(args.world, args.system, "dynamic", B, args.dynamic_iterations)
-    # opt-in, changes results: a physics step twice as long (10 substeps an iteration)
-    coarse = [dataclasses.replace(s, world_config={"physics_timestep": 0.01}) for s in dyn]
+    # opt-in, changes results: physics steps two and four times as long (10 and 5 substeps
+    # an iteration), allowed where the physics study's convergence test agrees (issue 12)
+    coarse = {
+        step: [dataclasses.replace(s, world_config={"physics_timestep": step}) for s in dyn]
+        for step in (0.01, 0.02)
+    }
     variants = {"default": (dyn, {})}
+    for step, runs in coarse.items():
+        variants[f"physics_timestep={step}"] = (runs, {})
     if "threads" in inspect.signature(run_batch).parameters:
-        variants = {
-            "threads=1": (dyn, {"threads": 1}),
-            "threads=2": (dyn, {"threads": 2}),
-            "threads=2, physics_timestep=0.01": (coarse, {"threads": 2}),
-        }
-    else:
-        variants["physics_timestep=0.01"] = (coarse, {})
+        variants["threads=2"] = (dyn, {"threads": 2})
+        variants["threads=2, physics_timestep=0.02"] = (coarse[0.02], {"threads": 2})
     rates = {name: [] for name in variants}
     for _ in range(args.repeat):
         for name, (runs, kwargs) in variants.items():
             seconds = time_loop(runs, clock=time.perf_counter, **kwargs)
             rates[name].append(B / seconds)
     print(f"  dynamic, B = {B}, {args.dynamic_iterations} iterations, robot-iterations/s (wall):")
+    base = np.array(rates["default"])
     for name, r in rates.items():
-        print(f"    {name:34} {max(r):8,.0f}")
+        gain = np.array(r) / base  # paired: the same repeat's default
+        spread = f"{gain.min():.2f}-{gain.max():.2f}"
+        print(f"    {name:34} {max(r):8,.0f}   x{np.median(gain):.2f} ({spread})")
 
 
 if __name__ == "__main__":
