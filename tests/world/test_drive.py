@@ -156,6 +156,30 @@ def test_dynamic_drive_turns_left_for_positive_delta(shipped_worlds, delta):
     assert turn == pytest.approx(6 * delta, rel=0.2)
 
 
+def _response(spec, step: float) -> tuple[float, float]:
+    """u travelled in 40 straight iterations from rest, then ° turned by 6 × 15° and 10 straight."""
+    sim = Simulation(spec, drive="dynamic", start=0, config=WorldConfig(physics_timestep=step))
+    straight = drive(sim, [0.0] * 40)
+    travelled = float(np.hypot(*(straight[-1][:2] - straight[0][:2])))
+    turned = unwrapped_turn(drive(sim, [15.0] * 6 + [0.0] * 10))
+    return travelled, turned
+
+
+@pytest.mark.parametrize(("step", "converged"), [(0.0025, True), (0.01, True), (0.02, False)])
+def test_the_wheels_respond_alike_at_converged_physics_steps(shipped_worlds, step, converged):
+    """The physics step (MODEL R6, R26) is converged where the drive's response is that of the
+    default 0.005 s within 1 % of distance and 3 % of turn: true at half and twice the step;
+    at four times it (5 steps an iteration) the wheel servos lag and the turn falls short by
+    about a quarter, so 0.02 s is not a valid step whatever the claims say."""
+    base_distance, base_turn = _response(shipped_worlds["empty"], 0.005)
+    distance, turn = _response(shipped_worlds["empty"], step)
+    assert 0.95 * 11.2 < base_distance and base_turn == pytest.approx(90.0, rel=0.1)
+    alike = distance == pytest.approx(base_distance, rel=0.01) and turn == pytest.approx(
+        base_turn, rel=0.03
+    )
+    assert alike == converged
+
+
 def test_dynamic_drive_pushing_a_wall_is_stable_and_does_not_tunnel(shipped_worlds):
     """Straight at the north wall (inner face y = 20 u) for 300 iterations: the robot stays
     outside it, senses it dead ahead, and MuJoCo raises no warning."""
