@@ -625,26 +625,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="URL",
         help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
     )
-    cal.add_argument(
-        "--backend",
-        default="local",
-        choices=("local", "ray"),
-        help="local processes (default) or Ray (pip install 'antnav[ray]')",
-    )
-    cal.add_argument(
-        "--address", default=None, metavar="ADDR", help="join this Ray cluster (with --backend ray)"
-    )
-    cal.add_argument(
-        "--workers",
-        type=_positive,
-        default=None,
-        metavar="N",
-        help="worker processes (default: the number of cores)",
-    )
-    cal.add_argument(
-        "--out", default=None, metavar="DIR", help="the study folder (default logs/STUDY_NAME)"
-    )
-    cal.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_study_execution(cal)
     cal.set_defaults(func=cmd_calibrate)
 
     sen = commands.add_parser(
@@ -675,30 +656,35 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="evaluate nothing: write the report of the samples saved in --out (e.g. after a kill)",
     )
-    sen.add_argument(
+    _add_study_execution(sen)
+    sen.set_defaults(func=cmd_sensitivity)
+
+    add_view_command(commands)
+    return parser
+
+
+def _add_study_execution(parser: argparse.ArgumentParser) -> None:
+    """Where and how a study (calibrate, sensitivity) runs: backend, workers, folder, progress."""
+    parser.add_argument(
         "--backend",
         default="local",
         choices=("local", "ray"),
         help="local processes (default) or Ray (pip install 'antnav[ray]')",
     )
-    sen.add_argument(
+    parser.add_argument(
         "--address", default=None, metavar="ADDR", help="join this Ray cluster (with --backend ray)"
     )
-    sen.add_argument(
+    parser.add_argument(
         "--workers",
         type=_positive,
         default=None,
         metavar="N",
         help="worker processes (default: the number of cores)",
     )
-    sen.add_argument(
+    parser.add_argument(
         "--out", default=None, metavar="DIR", help="the study folder (default logs/STUDY_NAME)"
     )
-    sen.add_argument("--no-progress", action="store_true", help="no progress bar")
-    sen.set_defaults(func=cmd_sensitivity)
-
-    add_view_command(commands)
-    return parser
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 class Terminated(KeyboardInterrupt):
