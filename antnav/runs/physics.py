@@ -333,6 +333,56 @@ def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
     return out
 
 
+# -- per-run counts against the baseline ---------------------------------------------------
+
+#: The counts compared run by run (a calibration fits them: a condition can keep a claim's
+#: ratio and still move both systems' counts).
+COUNT_METRICS = ("collisions", "captures")
+
+
+def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
+    """Every condition against its baseline on each system's per-run counts, paired by run.
+
+    Per system and metric: the mean count under the condition and under the baseline, and
+    the Wilcoxon signed-rank test of log(count + 1) per pair (+1: runs with 0 events). Not a
+    claim of the paper: it shows what a condition does to the numbers a claim's ratio hides.
+    """
+    out = []
+    for condition, group in grouped.items():
+        base = condition.baseline
+        if base is None or base not in grouped:
+            continue
+        systems = sorted({sys for s in group for (_, sys) in s.runs})
+        for system in systems:
+            pairs_ = _paired(group, grouped[base], system)
+            for metric in COUNT_METRICS:
+                x = [math.log1p(a.counts[metric]) for a, _ in pairs_]
+                y = [math.log1p(b.counts[metric]) for _, b in pairs_]
+                p = _signed_rank(x, y) if pairs_ else NAN
+                if len(pairs_) < MIN_PAIRS:
+                    verdict = UNTESTED
+                else:
+                    verdict = DIFFERS if math.isfinite(p) and p < verdicts.ALPHA else AGREES
+                mean = [
+                    float(np.mean([r[i].counts[metric] for r in pairs_])) if pairs_ else NAN
+                    for i in (0, 1)
+                ]
+                out.append(
+                    Comparison(
+                        condition.label,
+                        base.label,
+                        f"{metric} per run ({system})",
+                        len(pairs_),
+                        mean[0],
+                        mean[1],
+                        "Wilcoxon signed-rank of log(count + 1) per run",
+                        None if not math.isfinite(p) else p,
+                        verdict,
+                    )
+                )
+    return out
+
+
 # -- files ---------------------------------------------------------------------------------
 
 
@@ -413,6 +463,42 @@ def physics_markdown(grouped: dict[Condition, list[SuiteData]]) -> tuple[str, li
         )
     if not compared:
         lines.append("| – | – | no condition has its baseline among the suites | | | | | | |")
+    counted = count_comparisons(grouped)
+    if counted:
+        lines += [
+            "",
+            "## Per-run counts against the baseline (paired by system, seed and start)",
+            "",
+            "Not a claim: what each condition does to the counts themselves (a claim's ratio "
+            "can hold while both systems' counts move). *differs*: p < "
+            f"{verdicts.ALPHA}.",
+            "",
+            "| condition | baseline | measure | n | condition's mean | baseline's mean | "
+            "ratio | p | result |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
+    for c in counted:
+        p = "–" if c.p is None else f"{c.p:.3g}"
+        ratio = c.statistic / c.baseline_statistic if c.baseline_statistic else NAN
+        lines.append(
+            f"| {c.condition} | {c.baseline} | {c.column} | {c.n} | {_g(c.statistic)} | "
+            f"{_g(c.baseline_statistic)} | {_g(ratio)} | {p} | {c.verdict} |"
+        )
+        csv_rows.append(
+            [
+                "counts",
+                c.condition,
+                c.column,
+                c.baseline,
+                c.n,
+                c.statistic,
+                NAN,
+                NAN,
+                c.baseline_statistic,
+                "" if c.p is None else c.p,
+                c.verdict,
+            ]
+        )
     return "\n".join(lines) + "\n", csv_rows
 
 

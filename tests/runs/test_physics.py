@@ -230,3 +230,31 @@ def test_fewer_than_eight_pairs_are_not_tested_even_when_every_pair_differs():
     [c] = [c for c in physics.comparisons(physics.conditions([kin, dyn])) if "coll" in c.column]
     # 7 pairs all one way: p = 2 / 2^7 = 0.0156, which can never be < 0.01
     assert c.n == 7 and c.p == pytest.approx(2 / 2**7) and c.verdict == physics.UNTESTED
+
+
+def test_per_run_counts_a_doubled_count_differs_and_an_equal_one_agrees(tmp_path):
+    seeds = range(1, 11)
+    kin = suite_of(c3_runs(6, 2, seeds), "k")
+    dyn = suite_of(c3_runs(12, 2, seeds), "d", drive="dynamic")
+    found = {c.column: c for c in physics.count_comparisons(physics.conditions([kin, dyn]))}
+    assert set(found) == {
+        f"{m} per run ({s})" for m in ("collisions", "captures") for s in ("system1", "system2")
+    }
+    doubled = found["collisions per run (system1)"]
+    # 10 pairs, every difference log(13) − log(7) > 0: exact two-sided p = 2 / 2^10
+    assert doubled.n == 10 and doubled.statistic == 12.0 and doubled.baseline_statistic == 6.0
+    assert doubled.p == pytest.approx(2 / 2**10) and doubled.verdict == physics.DIFFERS
+    same = found["collisions per run (system2)"]
+    assert same.p is None and same.verdict == physics.AGREES and same.statistic == 2.0
+    text = physics.write_physics([kin, dyn], tmp_path, figure=False)[0].read_text()
+    assert "| dynamic | kinematic | collisions per run (system1) | 10 | 12 | 6 | 2 |" in text
+    # the claim's ratio moved too (3 → 6), so the claims table says so independently
+    assert "| dynamic | kinematic | C3 collisions S1/S2 | 10 | 6 | 3 |" in text
+
+
+def test_per_run_counts_with_few_pairs_are_not_tested():
+    kin = suite_of(c3_runs(6, 2, range(1, 6)), "k")
+    dyn = suite_of(c3_runs(12, 2, range(1, 6)), "d", drive="dynamic")
+    compared = physics.count_comparisons(physics.conditions([kin, dyn]))
+    assert compared and {c.verdict for c in compared} == {physics.UNTESTED}
+    assert {c.n for c in compared} == {5}
