@@ -8,7 +8,12 @@ count. Then every condition is compared with its *baseline*, paired per claim:
 
 - the dynamic drive with no other change against the kinematic drive (the two drives);
 - any other condition against the same drive with no change (so the half time step against
-  the default step: time-step convergence).
+  the default step: time-step convergence);
+- a dynamic condition whose unchanged dynamic drive is not among the suites against the
+  kinematic drive with the same world config (a calibrated suite and its twin on wheels).
+
+Each condition's per-run counts are compared with its baseline's too (a description, not a
+claim).
 
 Runs are paired by system, seed and start (MODEL R10): the same run under two conditions.
 The rules are in docs/CLAIMS.md ("Physics validation").
@@ -92,6 +97,22 @@ class Condition:
         if self.drive == "dynamic":
             return Condition("kinematic", (), self.other)
         return None
+
+
+def baseline_among(condition: Condition, grouped) -> Condition | None:
+    """The baseline ``condition`` is compared with among ``grouped``, or None.
+
+    Its own :attr:`Condition.baseline` when present; else, for the dynamic drive, the
+    kinematic drive with the same world config (a calibrated suite and its twin on wheels
+    share a config that is no physics condition: the drives are what differs)."""
+    base = condition.baseline
+    if base is not None and base in grouped:
+        return base
+    if condition.drive == "dynamic" and condition.changes:
+        twin = Condition("kinematic", condition.changes, condition.other)
+        if twin in grouped:
+            return twin
+    return None
 
 
 def condition_of(suite: SuiteData) -> Condition:
@@ -304,8 +325,8 @@ def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
     """Every condition whose baseline is among the suites, against it, per measured column."""
     out = []
     for condition, group in grouped.items():
-        base = condition.baseline
-        if base is None or base not in grouped:
+        base = baseline_among(condition, grouped)
+        if base is None:
             continue
         for column in COLUMNS:
             if not (_measures(group, column) and _measures(grouped[base], column)):
@@ -349,8 +370,8 @@ def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Compari
     """
     out = []
     for condition, group in grouped.items():
-        base = condition.baseline
-        if base is None or base not in grouped:
+        base = baseline_among(condition, grouped)
+        if base is None:
             continue
         systems = sorted({sys for s in group for (_, sys) in s.runs})
         for system in systems:
@@ -533,9 +554,9 @@ def write_physics(suites: list[SuiteData], out_dir: Path, figure: bool = True) -
     atomic_write_text(table, buffer.getvalue())
     written = [md, table]
     for condition, group in grouped.items():
-        # the dynamic drive with no other change, and its kinematic baseline: one run overlaid
-        base = condition.baseline
-        if figure and condition.drive == "dynamic" and not condition.changes and base in grouped:
+        # the first dynamic condition compared with the kinematic drive: one run overlaid
+        base = baseline_among(condition, grouped)
+        if figure and condition.drive == "dynamic" and base is not None and base.drive != "dynamic":
             written += write_drives_figure(grouped[base], group, out_dir)
             break
     return written

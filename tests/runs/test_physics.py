@@ -258,3 +258,21 @@ def test_per_run_counts_with_few_pairs_are_not_tested():
     compared = physics.count_comparisons(physics.conditions([kin, dyn]))
     assert compared and {c.verdict for c in compared} == {physics.UNTESTED}
     assert {c.n for c in compared} == {5}
+
+
+def test_a_dynamic_twin_with_a_shared_config_is_compared_with_its_kinematic_suite():
+    """A calibrated suite and its twin on wheels share a world config that is no physics
+    condition: with no unchanged dynamic suite given, the drives are what is compared."""
+    config = {"sensor_range": 6.0}
+    kin = suite_of(c3_runs(6, 2), "k", world_config=config)
+    dyn = suite_of(c3_runs(2, 6), "d", drive="dynamic", world_config=config)
+    grouped = physics.conditions([kin, dyn])
+    compared = physics.comparisons(grouped)
+    assert {c.baseline for c in compared} == {"kinematic, sensor_range=6.0"}
+    [c] = [c for c in compared if "collisions" in c.column]
+    assert c.condition == "dynamic, sensor_range=6.0" and c.verdict == physics.DIFFERS
+    assert physics.count_comparisons(grouped)
+    # with the unchanged dynamic drive among the suites, the config is a condition of it
+    plain = suite_of(c3_runs(2, 6), "p", drive="dynamic")
+    compared = physics.comparisons(physics.conditions([kin, dyn, plain]))
+    assert {c.baseline for c in compared if c.condition.startswith("dynamic, ")} == {"dynamic"}
