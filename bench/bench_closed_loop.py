@@ -192,7 +192,8 @@ def main() -> None:
         variants[f"physics_timestep={step}"] = (runs, {})
     if "threads" in inspect.signature(run_batch).parameters:
         variants["threads=2"] = (dyn, {"threads": 2})
-        variants["threads=2, physics_timestep=0.02"] = (coarse[0.02], {"threads": 2})
+        # 0.01 s: the larger step the physics study allows for the claims (not for counts)
+        variants["threads=2, physics_timestep=0.01"] = (coarse[0.01], {"threads": 2})
     rates = {name: [] for name in variants}
     for _ in range(args.repeat):
         for name, (runs, kwargs) in variants.items():
