@@ -467,21 +467,7 @@ def physics_markdown(grouped: dict[Condition, list[SuiteData]]) -> tuple[str, li
             f"| {c.condition} | {c.baseline} | {c.column} | {c.n} | {_g(c.statistic)} | "
             f"{_g(c.baseline_statistic)} | {c.test} | {p} | {c.verdict} |"
         )
-        csv_rows.append(
-            [
-                "paired",
-                c.condition,
-                c.column,
-                c.baseline,
-                c.n,
-                c.statistic,
-                NAN,
-                NAN,
-                c.baseline_statistic,
-                "" if c.p is None else c.p,
-                c.verdict,
-            ]
-        )
+        csv_rows.append(_comparison_row("paired", c))
     if not compared:
         lines.append("| – | – | no condition has its baseline among the suites | | | | | | |")
     counted = count_comparisons(grouped)
@@ -505,22 +491,15 @@ def physics_markdown(grouped: dict[Condition, list[SuiteData]]) -> tuple[str, li
             f"| {c.condition} | {c.baseline} | {c.column} | {c.n} | {_g(c.statistic)} | "
             f"{_g(c.baseline_statistic)} | {_g(ratio)} | {p} | {c.verdict} |"
         )
-        csv_rows.append(
-            [
-                "counts",
-                c.condition,
-                c.column,
-                c.baseline,
-                c.n,
-                c.statistic,
-                NAN,
-                NAN,
-                c.baseline_statistic,
-                "" if c.p is None else c.p,
-                c.verdict,
-            ]
-        )
+        csv_rows.append(_comparison_row("counts", c))
     return "\n".join(lines) + "\n", csv_rows
+
+
+def _comparison_row(kind: str, c: Comparison) -> list:
+    """One physics.csv row of a comparison (kind "paired": a claim; "counts": a count)."""
+    p = "" if c.p is None else c.p
+    return [kind, c.condition, c.column, c.baseline, c.n, c.statistic, NAN, NAN,
+            c.baseline_statistic, p, c.verdict]  # fmt: skip
 
 
 CSV_HEADER = (
