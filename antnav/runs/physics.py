@@ -90,29 +90,30 @@ class Condition:
         return ", ".join(parts) + (f" ({self.other})" if self.other else "")
 
     @property
-    def baseline(self) -> Condition | None:
-        """What this condition is compared with (None: the kinematic drive, the reference)."""
-        if self.changes:
-            return Condition(self.drive, (), self.other)
+    def baselines(self) -> tuple[Condition, ...]:
+        """What this condition is compared with, in order of preference (the first present
+        among the suites): the same drive without the change; for the dynamic drive, then
+        the kinematic drive with the same world config (a calibrated suite and its twin on
+        wheels share a config that is no physics condition: the drives are what differs).
+        None for the kinematic drive without change, the reference."""
+        if self.drive == "dynamic" and not self.changes:
+            return (Condition("kinematic", (), self.other),)
+        if not self.changes:
+            return ()
+        own = Condition(self.drive, (), self.other)
         if self.drive == "dynamic":
-            return Condition("kinematic", (), self.other)
-        return None
+            return own, Condition("kinematic", self.changes, self.other)
+        return (own,)
+
+    @property
+    def baseline(self) -> Condition | None:
+        """The preferred baseline (None: the kinematic drive, the reference)."""
+        return self.baselines[0] if self.baselines else None
 
 
 def baseline_among(condition: Condition, grouped) -> Condition | None:
-    """The baseline ``condition`` is compared with among ``grouped``, or None.
-
-    Its own :attr:`Condition.baseline` when present; else, for the dynamic drive, the
-    kinematic drive with the same world config (a calibrated suite and its twin on wheels
-    share a config that is no physics condition: the drives are what differs)."""
-    base = condition.baseline
-    if base is not None and base in grouped:
-        return base
-    if condition.drive == "dynamic" and condition.changes:
-        twin = Condition("kinematic", condition.changes, condition.other)
-        if twin in grouped:
-            return twin
-    return None
+    """The first of ``condition``'s :attr:`~Condition.baselines` among ``grouped``, or None."""
+    return next((b for b in condition.baselines if b in grouped), None)
 
 
 def condition_of(suite: SuiteData) -> Condition:
@@ -332,26 +333,19 @@ def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
             if not (_measures(group, column) and _measures(grouped[base], column)):
                 continue
             n, stat_a, stat_b, test, p = compare(group, grouped[base], column)
-            if n < MIN_PAIRS:
-                verdict = UNTESTED
-            elif not math.isfinite(p):
-                verdict = AGREES  # every pair equal: no test applies, and none is needed
-            else:
-                verdict = DIFFERS if p < verdicts.ALPHA else AGREES
-            out.append(
-                Comparison(
-                    condition.label,
-                    base.label,
-                    column.title,
-                    n,
-                    stat_a,
-                    stat_b,
-                    test,
-                    None if not math.isfinite(p) else p,
-                    verdict,
-                )
-            )
+            out.append(_comparison(condition, base, column.title, n, stat_a, stat_b, test, p))
     return out
+
+
+def _comparison(condition, base, measure, n, stat_a, stat_b, test, p) -> Comparison:
+    """A Comparison with its verdict: not tested under MIN_PAIRS pairs; agrees when every
+    pair is equal (no test applies, and none is needed) or p ≥ ALPHA; differs below it."""
+    if n < MIN_PAIRS:
+        verdict = UNTESTED
+    else:
+        verdict = DIFFERS if math.isfinite(p) and p < verdicts.ALPHA else AGREES
+    p = None if not math.isfinite(p) else p
+    return Comparison(condition.label, base.label, measure, n, stat_a, stat_b, test, p, verdict)
 
 
 # -- per-run counts against the baseline ---------------------------------------------------
@@ -377,30 +371,14 @@ def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Compari
         for system in systems:
             pairs_ = _paired(group, grouped[base], system)
             for metric in COUNT_METRICS:
-                x = [math.log1p(a.counts[metric]) for a, _ in pairs_]
-                y = [math.log1p(b.counts[metric]) for _, b in pairs_]
-                p = _signed_rank(x, y) if pairs_ else NAN
-                if len(pairs_) < MIN_PAIRS:
-                    verdict = UNTESTED
-                else:
-                    verdict = DIFFERS if math.isfinite(p) and p < verdicts.ALPHA else AGREES
-                mean = [
-                    float(np.mean([r[i].counts[metric] for r in pairs_])) if pairs_ else NAN
-                    for i in (0, 1)
-                ]
-                out.append(
-                    Comparison(
-                        condition.label,
-                        base.label,
-                        f"{metric} per run ({system})",
-                        len(pairs_),
-                        mean[0],
-                        mean[1],
-                        "Wilcoxon signed-rank of log(count + 1) per run",
-                        None if not math.isfinite(p) else p,
-                        verdict,
-                    )
-                )
+                counts = [(a.counts[metric], b.counts[metric]) for a, b in pairs_]
+                # math.log1p, not numpy's: the exact bits decide which differences tie
+                logs = [[math.log1p(c) for c in pair] for pair in counts]
+                p = _signed_rank(*zip(*logs, strict=True)) if counts else NAN
+                mean = np.mean(counts, axis=0) if counts else (NAN, NAN)
+                test = "Wilcoxon signed-rank of log(count + 1) per run"
+                measure = f"{metric} per run ({system})"
+                out.append(_comparison(condition, base, measure, len(counts), *mean, test, p))
     return out
 
 

@@ -126,14 +126,9 @@ def test_cell_text_gives_verdict_statistic_interval_and_n():
 
 # -- the study's suite files -------------------------------------------------------------
 
-PLANNED_RATE = {
-    "kinematic": 20000.0,
-    "dynamic": 2800.0,
-    "dynamic_half": 2000.0,
-    "dynamic_double": 5000.0,
-    "dynamic_quad": 7000.0,
-}
-STEP_KINDS = {0.0025: "dynamic_half", 0.01: "dynamic_double", 0.02: "dynamic_quad"}
+KINEMATIC_RATE = 20000.0
+#: the dynamic drive's planned robot-iterations per CPU-second by physics step (None: 0.005 s)
+DYNAMIC_RATE = {None: 2800.0, 0.0025: 2000.0, 0.01: 5000.0, 0.02: 7000.0}
 
 
 def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
@@ -146,10 +141,8 @@ def test_physics_suites_load_share_their_runs_and_fit_four_cpu_hours():
         kind = "table1" if suite.name.startswith("physics_table1") else "cycles"
         plan = tuple((r.spec.seed, r.spec.start, r.spec.system) for r in suite.planned_runs())
         kinds.setdefault(kind, set()).add((plan, suite.iterations))
-        rate = PLANNED_RATE[suite.drive]
         step = suite.world_config.get("physics_timestep")
-        if step is not None:
-            rate = PLANNED_RATE[STEP_KINDS[step]]
+        rate = KINEMATIC_RATE if suite.drive == "kinematic" else DYNAMIC_RATE[step]
         seconds += len(suite.planned_runs()) * suite.iterations / rate
     # every suite of a kind runs the same seeds, starts and lengths: paired by run
     assert all(len(plans) == 1 for plans in kinds.values())
