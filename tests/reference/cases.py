@@ -4,6 +4,12 @@
 reading switches (MODEL R21-R24) and the world families (R25) existed; the saved file is the
 contract that every default stays bit for bit what it was. Regenerating it is only right
 when a change of default results is intended, and says so in the CHANGELOG.
+
+The suite cases (``SUITE_CASES``) run at the values of the committed calibrated and searched
+suites (``tasks/*_{calibrated,searched}.toml``: non-default readings, world values and family
+geometry), both drives; they were added before the round that packs strangers into one batch,
+so that the packed path is held to what the unpacked one gave. ``--write`` only adds cases
+the file lacks: a saved case is never rewritten.
 """
 
 from __future__ import annotations
@@ -11,9 +17,11 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
+import tomllib
 from pathlib import Path
 
 REFERENCE_FILE = Path(__file__).with_name("reference_runs.json")
+TASKS = Path(__file__).resolve().parents[2] / "tasks"
 
 #: (name, world, system, drive, seeds, iterations, overrides): lambda0 is lowered in the
 #: "quick" cases so that monotony events (and System 2's later adaptation) happen in a short
@@ -30,13 +38,66 @@ CASES = [
 ]
 
 
-def run_case(world, system, drive, seeds, iterations, overrides) -> list[dict]:
+def _suite_case(suite: str, system: str, drive: str, variant: str) -> tuple:
+    """A case at one committed suite's values for one system (read from its TOML file).
+
+    The "quick" variant lowers lambda0 as CASES do, so that monotony events and System 2's
+    adaptation happen within a short run.
+    """
+    data = tomllib.loads((TASKS / f"{suite}.toml").read_text())
+    seeds, iterations = ((5, 6), 2500) if drive == "kinematic" else ((7,), 1200)
+    overrides = dict(data.get("overrides", {}).get(system, {}))
+    if variant == "quick":
+        overrides["lambda0"] = 150.0
+    return (
+        f"{suite}-{system}-{drive}-{variant}",
+        data["world"],
+        system,
+        drive,
+        seeds,
+        iterations,
+        overrides,
+        data.get("world_config", {}),
+        data.get("world_params", {}),
+    )
+
+
+#: The committed calibrated and searched suites, every system they run, both drives.
+SUITE_CASES = [
+    _suite_case(f"{table}_{values}", system, drive, variant)
+    for values in ("calibrated", "searched")
+    for table, systems in (
+        ("cycles", ("system0",)),
+        ("table1", ("system1", "system2")),
+        ("table2", ("system1", "system2")),
+    )
+    for system in systems
+    for drive in ("kinematic", "dynamic")
+    for variant in ("values", "quick")
+    if not (variant == "quick" and system == "system0")
+]
+
+
+def run_case(
+    world, system, drive, seeds, iterations, overrides, world_config=None, world_params=None
+) -> list[dict]:
     """One lockstep batch of the case; per run its events (exact reprs) and a pose digest."""
     from antnav.runs.batch import run_batch
     from antnav.runs.spec import RunSpec
 
     specs = [
-        RunSpec(world, system, drive, seed, seed % 3, iterations, dict(overrides)) for seed in seeds
+        RunSpec(
+            world,
+            system,
+            drive,
+            seed,
+            seed % 3,
+            iterations,
+            dict(overrides),
+            dict(world_config or {}),
+            dict(world_params or {}),
+        )
+        for seed in seeds
     ]
     out = []
     for result in run_batch(specs):
@@ -58,9 +119,10 @@ def main(argv: list[str]) -> int:
     if argv != ["--write"]:
         print("usage: python -m tests.reference.cases --write", file=sys.stderr)
         return 2
-    saved = {name: run_case(*case) for name, *case in CASES}
-    REFERENCE_FILE.write_text(json.dumps(saved, indent=1) + "\n")
-    for name, runs in saved.items():
+    saved = json.loads(REFERENCE_FILE.read_text()) if REFERENCE_FILE.exists() else {}
+    added = {name: run_case(*case) for name, *case in CASES + SUITE_CASES if name not in saved}
+    REFERENCE_FILE.write_text(json.dumps(saved | added, indent=1) + "\n")
+    for name, runs in added.items():
         kinds = [e[1] for run in runs for e in run["events"]]
         print(name, {k: kinds.count(k) for k in ("collision", "capture", "monotony")})
     return 0

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from tests.reference.cases import CASES, REFERENCE_FILE, run_case
+from tests.reference.cases import CASES, REFERENCE_FILE, SUITE_CASES, run_case
 
 SAVED = json.loads(REFERENCE_FILE.read_text())
 
@@ -16,7 +16,14 @@ def test_the_saved_runs_contain_every_kind_of_event():
     assert kinds == {"collision", "capture", "monotony"}
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
+@pytest.mark.parametrize("case", CASES + SUITE_CASES, ids=[c[0] for c in CASES + SUITE_CASES])
 def test_run_equals_the_saved_reference(case):
     name, *args = case
     assert run_case(*args) == SAVED[name]
+
+
+def test_the_suite_cases_cover_non_default_values_and_both_drives():
+    drives = {case[3] for case in SUITE_CASES}
+    assert drives == {"kinematic", "dynamic"}
+    # every suite case runs at some world value and geometry the defaults do not have
+    assert all(case[7] and case[8] for case in SUITE_CASES)
