@@ -151,8 +151,8 @@ def cmd_run(args) -> int:
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
+    from antnav.report.video import run_video, video_path_from_args
     from antnav.runs.single import run_one
-    from antnav.runs.video import run_video, video_path_from_args
 
     # The video's flags are checked before the output folder is made, so a bad one leaves
     # nothing behind.
@@ -239,7 +239,7 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
         f"backend {args.backend})"
     )
     if not args.no_report and outcome.finished + outcome.skipped > 0:
-        from antnav.runs.report import report_many
+        from antnav.report.render import report_many
 
         (files,) = report_many([out_dir])
         print(f"  report: {files.markdown}")
@@ -259,7 +259,7 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
 
 
 def cmd_report(args) -> int:
-    from antnav.runs.report import ReportError, report_many
+    from antnav.report.render import ReportError, report_many
 
     try:
         results = report_many(
@@ -284,7 +284,7 @@ def cmd_report(args) -> int:
         for path in files.claims:
             print(f"claims: {path}")
     if args.video:
-        from antnav.runs.video import example_run_videos
+        from antnav.report.video import example_run_videos
 
         for directory in args.dir:
             for path in example_run_videos(Path(directory), args.example_run, args.video_every):
@@ -393,7 +393,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
     from antnav.brain.config import SYSTEMS
     from antnav.recording.cli import add_record_arguments, add_view_command
-    from antnav.runs.video import add_video_arguments
+    from antnav.report.video import add_video_arguments
 
     parser = argparse.ArgumentParser(
         prog="antnav",
@@ -717,10 +717,10 @@ def main(argv: list[str] | None = None) -> int:
 
 def _dispatch(args) -> int:
     from antnav.recording import RecordingError
+    from antnav.report.video import VideoError
     from antnav.runs.backends import RayUnavailable
     from antnav.runs.single import RunFailed
     from antnav.runs.suite import SuiteError
-    from antnav.runs.video import VideoError
 
     try:
         return args.func(args)

@@ -93,7 +93,7 @@ def main() -> None:
         f"{workers} workers in {wall:.1f} s ({wall / 60:.2f} min): {r:,.0f} robot-iterations/s "
         f"= {r / base:.2f} x baseline; {len(outcome.failures)} failed"
     )
-    from antnav.runs.report import suite_report
+    from antnav.report.render import suite_report
 
     started = time.perf_counter()
     files = suite_report(args.out)

@@ -434,7 +434,7 @@ def test_bad_world_param_exits_2_naming_the_key_and_writes_nothing(
 
 
 def test_report_exit_codes(tmp_path, capsys):
-    from tests.runs.synthetic import table_suite
+    from tests.synthetic import table_suite
 
     folder = table_suite(tmp_path / "s", "s", "empty", [3, 4, 5], [6, 8, 10])
     # a flag naming a run the suite does not have: exit 2, nothing written

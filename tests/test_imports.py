@@ -49,7 +49,7 @@ def run_isolated(body: str, tmp_path: Path) -> None:
         "antnav",
         "antnav.runs",
         "antnav.cli",
-        "antnav.runs.figures, antnav.runs.report, antnav.runs.schedule",
+        "antnav.report.figures, antnav.report.render, antnav.runs.schedule",
     ],
 )
 def test_importing_leaves_the_matplotlib_backend_alone(modules, tmp_path):
@@ -60,7 +60,7 @@ def test_drawing_a_figure_leaves_the_backend_and_pyplot_alone(tmp_path):
     body = f"""
 import numpy as np
 from pathlib import Path
-from antnav.runs import figures
+from antnav.report import figures
 from antnav.runs.results import EventTable
 events = EventTable(*(np.array(v) for v in ([7], ["monotony"], [0.0], [0.0], [""])))
 path = figures.learning_figure(Path({str(tmp_path / "l.png")!r}), events, 10)

@@ -7,11 +7,11 @@
 - :mod:`~antnav.runs.schedule` and :mod:`~antnav.runs.backends`: batches over local
   worker processes or a Ray cluster; resume.
 - :mod:`~antnav.runs.results`: a run's files, written atomically.
-- :mod:`~antnav.runs.statistics`, :mod:`~antnav.runs.tables`, :mod:`~antnav.runs.figures`,
-  :mod:`~antnav.runs.report`: the paper's tables and figures from saved results
+- :mod:`~antnav.claims.statistics`, :mod:`~antnav.report.tables`, :mod:`~antnav.report.figures`,
+  :mod:`~antnav.report.render`: the paper's tables and figures from saved results
   (:mod:`~antnav.runs.collect` reads and checks them).
-- :mod:`~antnav.runs.paper_claims`, :mod:`~antnav.runs.claims`, :mod:`~antnav.runs.verdicts`,
-  :mod:`~antnav.runs.claims_table`, :mod:`~antnav.runs.cycles`: the paper's claims C1–C5
+- :mod:`~antnav.claims.paper`, :mod:`~antnav.claims.measure`, :mod:`~antnav.claims.verdicts`,
+  :mod:`~antnav.claims.table`, :mod:`~antnav.claims.cycles`: the paper's claims C1–C5
   measured on saved suites, with verdicts (docs/CLAIMS.md).
 """
 
@@ -36,7 +36,7 @@ __all__ = [
 def __getattr__(name: str):
     # Reports and the scheduler pull in matplotlib and tqdm; workers need neither.
     if name == "report":
-        from antnav.runs.report import report
+        from antnav.report.render import report
 
         return report
     if name == "run_suite":

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.claims.paper import infer_claims
 from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
-from antnav.runs.paper_claims import infer_claims
 from antnav.runs.results import (
     EVENTS,
     SUMMARY,

@@ -14,7 +14,7 @@ def world_drawing(world_spec) -> dict:
 
     Returns {"name", "params", "bounds": [xmin, xmax, ymin, ymax] u, "objects": [{"name",
     "cls", "footprint": [[x, y], ...] u}, ...]}: the world from above, drawn from the built
-    world, as :func:`antnav.runs.figures.draw_world` draws it; "params" is a family world's
+    world, as :func:`antnav.report.figures.draw_world` draws it; "params" is a family world's
     parameters (MODEL R25), None for a world file.
     """
     return {

@@ -29,7 +29,7 @@ def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
     summary (``summary.json``). Raises :class:`RunFailed` when the run raised: the events
     and poses up to the error are written, with ``error.txt``, but no figures.
     """
-    from antnav.runs.report import run_figures  # matplotlib: only when a run is drawn
+    from antnav.report.render import run_figures  # matplotlib: only when a run is drawn
 
     (result,) = run_batch([spec], observer=observer)
     if result.error is not None:

@@ -20,7 +20,7 @@ Keys (all at the top level unless said)::
     batch_size = 16              # optional: runs stepped in lockstep per batch
     record = [0]                 # optional: run indices (per system) recorded to run.rrd
     claims = ["C3", "C2"]        # optional: the paper's claims this suite measures
-                                 # (antnav.runs.paper_claims), in every world; or a table
+                                 # (antnav.claims.paper), in every world; or a table
                                  # per world: claims = { empty = ["C3"], risky = ["C4"] }.
                                  # Without it the report infers them (docs/CLAIMS.md).
 
@@ -59,8 +59,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from antnav.claims.paper import CLAIM_IDS, CLAIMS
 from antnav.runs.layout import run_relpath
-from antnav.runs.paper_claims import CLAIM_IDS, CLAIMS
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 from antnav.world.vocabulary import COUNT_KEYS, is_world_path, start_problem
 

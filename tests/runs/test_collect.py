@@ -10,8 +10,7 @@ import pytest
 
 from antnav.runs.collect import ReportError, collect_suite, read_trajectory
 from antnav.runs.layout import run_dir_of
-
-from .synthetic import events_at, line_poses, suite_json, table_suite, write_one
+from tests.synthetic import events_at, line_poses, suite_json, table_suite, write_one
 
 COLLISIONS = [3, 4, 5]
 

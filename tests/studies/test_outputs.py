@@ -30,7 +30,7 @@ def test_outputs(write_study, tmp_path):
     assert "nothing: a test" in text and "trials/hour" in text and "robot-iterations/s" in text
     assert (out / "figures" / "history.png").stat().st_size > 1000
     # Each trial's suite is in the usual layout: `antnav report` reads it.
-    from antnav.runs.report import report
+    from antnav.report.render import report
 
     files = report(out / "trials" / "screen" / "0000" / "probe")
     assert files.markdown.is_file()

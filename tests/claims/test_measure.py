@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from antnav.runs import verdicts
-from antnav.runs.claims import (
+from antnav.claims import verdicts
+from antnav.claims.measure import (
     after_last_monotony,
     c1_rows,
     c2_rows,
@@ -21,8 +21,7 @@ from antnav.runs.claims import (
 )
 from antnav.runs.collect import RunData, SuiteData, collect_suite
 from antnav.runs.results import EventTable
-
-from .synthetic import circle_poses, events_at, suite_json, table_suite, write_suite
+from tests.synthetic import circle_poses, events_at, suite_json, table_suite, write_suite
 
 Z = 1.959963984540054  # the 97.5% normal quantile
 

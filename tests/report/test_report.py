@@ -6,8 +6,7 @@ import math
 
 import pytest
 
-from antnav.runs.collect import ReportError, collect_suite
-from antnav.runs.report import (
+from antnav.report.render import (
     compute_suite,
     levelling_off,
     levelling_row,
@@ -16,9 +15,9 @@ from antnav.runs.report import (
     seeds_text,
     suite_report,
 )
+from antnav.runs.collect import ReportError, collect_suite
 from antnav.runs.results import read_events, write_run
-
-from .synthetic import events_at, line_poses, suite_json, table_suite, write_suite
+from tests.synthetic import events_at, line_poses, suite_json, table_suite, write_suite
 
 
 def saved(tmp_path, make_result, events, name):
@@ -143,7 +142,7 @@ def test_skipped_runs_are_listed_in_the_reports(tmp_path):
 
 
 def test_a_corrupt_run_directory_is_an_error_naming_the_file(tmp_path, make_result, events):
-    from antnav.runs.report import report
+    from antnav.report.render import report
 
     run = tmp_path / "run"
     write_run(run, make_result(events))

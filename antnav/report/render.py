@@ -6,7 +6,7 @@ writes report.md, table.csv, comparisons.csv and figures/ beside them (or into a
 folder), in three steps: collect (:func:`antnav.runs.collect.collect_suite`: read and check
 the saved files), compute (:func:`compute_suite`: the numbers) and render
 (:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
-suites (claims.md, claims.csv; :mod:`antnav.runs.claims`).
+suites (claims.md, claims.csv; :mod:`antnav.claims.measure`).
 """
 
 from __future__ import annotations
@@ -18,7 +18,19 @@ from pathlib import Path
 
 import numpy as np
 
-from antnav.runs import figures
+from antnav.claims.statistics import compare, describe
+from antnav.report import figures
+from antnav.report.tables import (
+    METRICS,
+    Comparison,
+    Row,
+    cell,
+    comparisons_csv,
+    markdown_comparisons,
+    markdown_table,
+    paper_ratio,
+    table_csv,
+)
 from antnav.runs.collect import (
     ReportError,
     RunData,
@@ -35,18 +47,6 @@ from antnav.runs.results import (
     atomic_write_text,
     read_events,
     read_summary,
-)
-from antnav.runs.statistics import compare, describe
-from antnav.runs.tables import (
-    METRICS,
-    Comparison,
-    Row,
-    cell,
-    comparisons_csv,
-    markdown_comparisons,
-    markdown_table,
-    paper_ratio,
-    table_csv,
 )
 
 #: Points of the per-suite mean curves.
@@ -176,8 +176,8 @@ def _metric(runs: list[RunData], metric: str) -> list[float]:
 def world_comparisons(data: SuiteData, label: str) -> list[Comparison]:
     """Every pair of the suite's systems, every metric: ratio of means and Mann–Whitney U
     over all usable runs, and the Wilcoxon signed-rank test over the seed-matched pairs
-    (same seed and start, :func:`antnav.runs.claims.pairs`), never over run indices."""
-    from antnav.runs.claims import pairs
+    (same seed and start, :func:`antnav.claims.measure.pairs`), never over run indices."""
+    from antnav.claims.measure import pairs
 
     reference = data.suite.get("reference", {}).get(label, {})
     comparisons = []
@@ -403,9 +403,9 @@ def report_many(
     goes into out/<D's name>/ and the claims into out/. Every directory is read and checked
     before anything is written (ReportError: exit code 2 at the CLI).
     """
-    from antnav.runs.claims import compute_claims
-    from antnav.runs.claims_table import write_claims
-    from antnav.runs.physics import wants_physics_table, write_physics
+    from antnav.claims.measure import compute_claims
+    from antnav.claims.physics import wants_physics_table, write_physics
+    from antnav.claims.table import write_claims
 
     directories = [Path(d) for d in directories]
     if not directories:

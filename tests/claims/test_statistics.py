@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from antnav.runs.statistics import compare, describe, mean_band, ratio_of
+from antnav.claims.statistics import compare, describe, mean_band, ratio_of
 
 
 def test_mean_and_sample_sd_by_hand():

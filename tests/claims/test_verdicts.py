@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from antnav.runs.verdicts import (
+from antnav.claims.verdicts import (
     DIRECTION_ONLY,
     NOT_MEASURED,
     NOT_REPRODUCED,

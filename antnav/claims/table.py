@@ -10,10 +10,10 @@ import io
 import math
 from pathlib import Path
 
-from antnav.runs.claims import ClaimRow
+from antnav.claims.measure import ClaimRow
+from antnav.claims.verdicts import VERDICTS
 from antnav.runs.collect import SuiteData
 from antnav.runs.results import atomic_write_text
-from antnav.runs.verdicts import VERDICTS
 
 CLAIMS_MD = "claims.md"
 CLAIMS_CSV = "claims.csv"

@@ -21,8 +21,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
 from antnav import colour_key as key
+from antnav.claims.statistics import mean_band
 from antnav.runs.results import EventTable, atomic_write_bytes
-from antnav.runs.statistics import mean_band
 
 # The paper's key, shared with the recordings (antnav/colour_key.py).
 REPULSIVE = key.mpl(key.REPULSIVE)

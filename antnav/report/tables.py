@@ -8,7 +8,7 @@ import io
 import math
 from dataclasses import dataclass
 
-from antnav.runs.statistics import Compared, Described, ratio_of
+from antnav.claims.statistics import Compared, Described, ratio_of
 from antnav.world.vocabulary import COUNT_KEYS
 
 METRICS = tuple(COUNT_KEYS.values())  # collisions, captures, monotonies

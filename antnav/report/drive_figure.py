@@ -13,8 +13,8 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
+from antnav.report.figures import COLLISION, draw_world
 from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.figures import COLLISION, draw_world
 from antnav.runs.results import atomic_write_bytes
 
 DRIVES_PNG = "drives_trajectory.png"

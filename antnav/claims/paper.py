@@ -3,7 +3,7 @@
 One place for the claim identifiers (C1–C5), what each says, which systems and world it
 needs, and the numbers the paper gives. Suite files name their claims with these ids
 (``claims = ["C3", "C2"]``, validated in :mod:`antnav.runs.suite`); the report
-(:mod:`antnav.runs.claims`) measures them. Plain data: no numpy, no scipy.
+(:mod:`antnav.claims.measure`) measures them. Plain data: no numpy, no scipy.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ import matplotlib.colors as mcolors
 import numpy as np
 from matplotlib.figure import Figure
 
-from antnav.runs import figures
+from antnav.report import figures
 from antnav.runs.results import read_events, write_run
 
 WORLD = {

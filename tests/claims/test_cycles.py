@@ -5,10 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from antnav.runs.cycles import find_cycle
+from antnav.claims.cycles import find_cycle
 from antnav.world import Event
-
-from .synthetic import circle_poses
+from tests.synthetic import circle_poses
 
 
 def polygon_poses(iterations: int, side_steps: int = 25, speed: float = 0.28) -> np.ndarray:

@@ -2,7 +2,7 @@
 
 The compute step of the claims: :class:`~antnav.runs.collect.SuiteData` in (saved files
 only), one :class:`ClaimRow` per claim, suite, world and measure out, each with its
-statistic, 95% CI, test, the paper's value and a verdict (:mod:`antnav.runs.verdicts`).
+statistic, 95% CI, test, the paper's value and a verdict (:mod:`antnav.claims.verdicts`).
 Claims no suite given can measure get one "not measured" row each.
 """
 
@@ -15,17 +15,17 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from antnav.runs import verdicts
-from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.cycles import find_cycle
-from antnav.runs.paper_claims import (
+from antnav.claims import verdicts
+from antnav.claims.cycles import find_cycle
+from antnav.claims.paper import (
     CLAIM_IDS,
     CLAIMS,
     CYCLE_CAPTURES,
     LEVEL_OFF_ITERATION,
     PAPER_TABLES,
 )
-from antnav.runs.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
+from antnav.claims.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
+from antnav.runs.collect import RunData, SuiteData
 
 #: C2: runs whose last monotony event leaves fewer iterations than this are left out (too
 #: little time after it to tell whether collisions stopped).

@@ -10,8 +10,8 @@ import pytest
 
 from antnav.brain import make_brain
 from antnav.cli import main
+from antnav.report.video import consumed_targets, run_video
 from antnav.runs.results import EventTable
-from antnav.runs.video import consumed_targets, run_video
 from antnav.world import Simulation, load_world
 
 VIEW = (400, 400)  # antnav.world.render.VIEW_SIZE, two of them side by side
@@ -121,7 +121,7 @@ def test_suite_report_video_is_of_the_example_run(tmp_path):
 
 
 def test_a_run_directory_with_unreadable_files_is_a_clear_error(tmp_path):
-    from antnav.runs.video import VideoError
+    from antnav.report.video import VideoError
 
     with pytest.raises(VideoError, match="cannot read"):
         run_video(tmp_path)

@@ -2,7 +2,7 @@
 
 Suites that differ only by drive and world config (``[world_config]``: the conditions of
 antnav.world.conditions, the physics time step) are the rows' *conditions*. For each
-condition, the claims of its suites are computed as in claims.md (antnav.runs.claims) and
+condition, the claims of its suites are computed as in claims.md (antnav.claims.measure) and
 the *key measure* of each claim becomes one cell: its verdict with the statistic, CI and run
 count. Then every condition is compared with its *baseline*, paired per claim:
 
@@ -30,18 +30,18 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from antnav.runs import verdicts
-from antnav.runs.claims import (
+from antnav.claims import verdicts
+from antnav.claims.cycles import find_cycle
+from antnav.claims.measure import (
     MIN_TAIL,
     ClaimRow,
     after_last_monotony,
     levels_off,
     suite_claim_rows,
 )
+from antnav.claims.paper import LEVEL_OFF_ITERATION
+from antnav.report.drive_figure import write_drives_figure
 from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.cycles import find_cycle
-from antnav.runs.drive_figure import write_drives_figure
-from antnav.runs.paper_claims import LEVEL_OFF_ITERATION
 from antnav.runs.results import atomic_write_text
 
 PHYSICS_MD, PHYSICS_CSV = "physics.md", "physics.csv"
@@ -497,7 +497,7 @@ CSV_HEADER = (
 
 def write_physics(suites: list[SuiteData], out_dir: Path, figure: bool = True) -> list[Path]:
     """Write physics.md and physics.csv into ``out_dir`` and, when both drives are among the
-    suites, drives_trajectory.png (one run under both, antnav.runs.drive_figure); returns
+    suites, drives_trajectory.png (one run under both, antnav.report.drive_figure); returns
     the paths written."""
     grouped = conditions(suites)
     text, rows = physics_markdown(grouped)

@@ -7,8 +7,8 @@ import io
 
 import pytest
 
-from antnav.runs.statistics import compare, describe
-from antnav.runs.tables import (
+from antnav.claims.statistics import compare, describe
+from antnav.report.tables import (
     Comparison,
     Row,
     comparisons_csv,

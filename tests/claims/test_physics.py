@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from antnav.runs import physics
+from antnav.claims import physics
 from antnav.runs.suite import load_suite
 
-from .test_claims import in_memory, run
+from .test_measure import in_memory, run
 
 TASKS = Path(__file__).resolve().parents[2] / "tasks"
 
@@ -171,8 +171,7 @@ def write_drive_suite(out, drive, poses_of, runs=8, iterations=1200, collisions=
     from antnav.runs.layout import run_dir_of
     from antnav.runs.results import write_run
     from antnav.runs.spec import RunResult, RunSpec, count_events
-
-    from .synthetic import events_at, suite_json, write_suite
+    from tests.synthetic import events_at, suite_json, write_suite
 
     suite = suite_json(f"c_{drive}", "empty", ["system0"], runs, iterations, claims=["C1"])
     suite["drive"] = drive
@@ -188,9 +187,8 @@ def write_drive_suite(out, drive, poses_of, runs=8, iterations=1200, collisions=
 def test_report_over_both_drives_writes_the_table_and_the_overlay(tmp_path):
     from matplotlib.image import imread
 
-    from antnav.runs.report import report_many
-
-    from .synthetic import circle_poses, line_poses
+    from antnav.report.render import report_many
+    from tests.synthetic import circle_poses, line_poses
 
     kin = write_drive_suite(tmp_path / "kin", "kinematic", lambda i: circle_poses(1200, 40))
     dyn = write_drive_suite(tmp_path / "dyn", "dynamic", lambda i: line_poses(1200))
