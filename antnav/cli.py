@@ -151,6 +151,7 @@ def cmd_run(args) -> int:
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
+    from antnav.report.render import report
     from antnav.report.video import run_video, video_path_from_args
     from antnav.runs.single import run_one
 
@@ -165,6 +166,7 @@ def cmd_run(args) -> int:
     out_dir = _out_dir(args.out, default)
     recorder = recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
+    report(out_dir)  # the run's figures
     _print_run(summary, out_dir)
     if video is not None:
         print(f"  {run_video(out_dir, video, every=args.video_every)}")
@@ -172,6 +174,7 @@ def cmd_run(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    from antnav.report.render import report
     from antnav.runs import RunSpec
     from antnav.runs.single import run_one
     from antnav.world import load_world
@@ -186,6 +189,7 @@ def cmd_demo(args) -> int:
         flush=True,
     )
     summary = run_one(spec, world_spec, out_dir)
+    report(out_dir)  # the run's figures
     _print_run(summary, out_dir)
     return EXIT_OK
 

@@ -40,7 +40,6 @@ from antnav.claims.measure import (
     suite_claim_rows,
 )
 from antnav.claims.paper import LEVEL_OFF_ITERATION
-from antnav.report.drive_figure import write_drives_figure
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.results import atomic_write_text
 
@@ -495,10 +494,21 @@ CSV_HEADER = (
 )
 
 
-def write_physics(suites: list[SuiteData], out_dir: Path, figure: bool = True) -> list[Path]:
-    """Write physics.md and physics.csv into ``out_dir`` and, when both drives are among the
-    suites, drives_trajectory.png (one run under both, antnav.report.drive_figure); returns
-    the paths written."""
+def drives_overlaid(suites: list[SuiteData]) -> tuple[list[SuiteData], list[SuiteData]] | None:
+    """The suites of the first dynamic condition and of the kinematic drive it is compared
+    with (their runs are drawn overlaid in drives_trajectory.png by the report), or None when
+    the suites do not hold both drives."""
+    grouped = conditions(suites)
+    for condition, group in grouped.items():
+        base = baseline_among(condition, grouped)
+        if condition.drive == "dynamic" and base is not None and base.drive != "dynamic":
+            return grouped[base], group
+    return None
+
+
+def write_physics(suites: list[SuiteData], out_dir: Path) -> list[Path]:
+    """Write physics.md and physics.csv into ``out_dir``; returns the paths written (the
+    report adds the drives figure, :func:`drives_overlaid`)."""
     grouped = conditions(suites)
     text, rows = physics_markdown(grouped)
     buffer = io.StringIO()
@@ -509,11 +519,4 @@ def write_physics(suites: list[SuiteData], out_dir: Path, figure: bool = True) -
     md, table = Path(out_dir) / PHYSICS_MD, Path(out_dir) / PHYSICS_CSV
     atomic_write_text(md, text)
     atomic_write_text(table, buffer.getvalue())
-    written = [md, table]
-    for condition, group in grouped.items():
-        # the first dynamic condition compared with the kinematic drive: one run overlaid
-        base = baseline_among(condition, grouped)
-        if figure and condition.drive == "dynamic" and base is not None and base.drive != "dynamic":
-            written += write_drives_figure(grouped[base], group, out_dir)
-            break
-    return written
+    return [md, table]

@@ -9,3 +9,16 @@
 It reads what :mod:`antnav.runs` wrote and the claims of :mod:`antnav.claims`; it never
 starts a run.
 """
+
+from __future__ import annotations
+
+__all__ = ["report", "report_many"]
+
+
+def __getattr__(name: str):
+    # matplotlib loads only when a report is drawn.
+    if name in __all__:
+        from antnav.report import render
+
+        return getattr(render, name)
+    raise AttributeError(f"module 'antnav.report' has no attribute {name!r}")

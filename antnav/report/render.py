@@ -404,8 +404,9 @@ def report_many(
     before anything is written (ReportError: exit code 2 at the CLI).
     """
     from antnav.claims.measure import compute_claims
-    from antnav.claims.physics import wants_physics_table, write_physics
+    from antnav.claims.physics import drives_overlaid, wants_physics_table, write_physics
     from antnav.claims.table import write_claims
+    from antnav.report.drive_figure import write_drives_figure
 
     directories = [Path(d) for d in directories]
     if not directories:
@@ -447,5 +448,8 @@ def report_many(
         if wants_physics_table(suites):
             # suites of several drives / conditions: the physics-validation table (R26)
             written += write_physics(suites, claims_dir)
+            overlaid = drives_overlaid(suites)
+            if overlaid is not None:
+                written += write_drives_figure(*overlaid, claims_dir)
         results[collected.index(suites[0])].claims = written
     return results

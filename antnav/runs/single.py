@@ -1,6 +1,7 @@
-"""One run on its own: run it, write its files and figures, read its summary (MODEL §9–10).
+"""One run on its own: run it, write its files, read its summary (MODEL §9–10).
 
-What ``antnav run`` and ``antnav demo`` do, as a function of the runs layer.
+What ``antnav run`` and ``antnav demo`` do, as a function of the runs layer; their figures
+are the report's (:func:`antnav.report.render.report` of the run's folder).
 """
 
 from __future__ import annotations
@@ -21,16 +22,14 @@ class RunFailed(Exception):
 
 
 def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
-    """Run ``spec`` alone and write its files and figures into ``out_dir``.
+    """Run ``spec`` alone and write its files into ``out_dir``.
 
     spec: a :class:`~antnav.runs.spec.RunSpec`; world_spec: its loaded
     :class:`~antnav.world.WorldSpec` (drawn into ``world.json`` and the figures); observer:
     an optional recorder (see :func:`~antnav.runs.batch.run_batch`). Returns the run's
     summary (``summary.json``). Raises :class:`RunFailed` when the run raised: the events
-    and poses up to the error are written, with ``error.txt``, but no figures.
+    and poses up to the error are written, with ``error.txt``, but no world.json.
     """
-    from antnav.report.render import run_figures  # matplotlib: only when a run is drawn
-
     (result,) = run_batch([spec], observer=observer)
     if result.error is not None:
         write_run(out_dir, result)
@@ -38,5 +37,4 @@ def run_one(spec, world_spec, out_dir: Path, observer=None) -> dict:
     world = world_drawing(world_spec)
     atomic_write_text(out_dir / WORLD_JSON, json.dumps(world, indent=1) + "\n")
     write_run(out_dir, result)
-    run_figures(out_dir, world)
     return read_summary(out_dir)

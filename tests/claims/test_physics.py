@@ -105,7 +105,7 @@ def test_unpaired_runs_are_not_tested():
 def test_physics_files_have_one_row_per_condition_and_the_cells(tmp_path):
     kin = suite_of(c3_runs(6, 2), "k")
     dyn = suite_of(c3_runs(2, 6), "d", drive="dynamic")
-    md, table = physics.write_physics([kin, dyn], tmp_path, figure=False)
+    md, table = physics.write_physics([kin, dyn], tmp_path)
     text = md.read_text()
     lines = [line for line in text.splitlines() if line.startswith("| kinematic")]
     assert len(lines) == 1 and "C3 collisions S1/S2" in text
@@ -237,7 +237,7 @@ def test_per_run_counts_a_doubled_count_differs_and_an_equal_one_agrees(tmp_path
     assert doubled.p == pytest.approx(2 / 2**10) and doubled.verdict == physics.DIFFERS
     same = found["collisions per run (system2)"]
     assert same.p is None and same.verdict == physics.AGREES and same.statistic == 2.0
-    text = physics.write_physics([kin, dyn], tmp_path, figure=False)[0].read_text()
+    text = physics.write_physics([kin, dyn], tmp_path)[0].read_text()
     assert "| dynamic | kinematic | collisions per run (system1) | 10 | 12 | 6 | 2 |" in text
     # the claim's ratio moved too (3 → 6), so the claims table says so independently
     assert "| dynamic | kinematic | C3 collisions S1/S2 | 10 | 6 | 3 |" in text

@@ -1,4 +1,5 @@
-"""One run on its own (antnav run / demo): files, figures and the summary; a failing run."""
+"""One run on its own (antnav run / demo): files and the summary, figures by the report; a
+failing run."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import json
 import numpy as np
 import pytest
 
+from antnav.report.render import report
 from antnav.runs import RunSpec, run_batch, single
 from antnav.runs.layout import WORLD_JSON
 from antnav.runs.results import ERROR, SUMMARY
@@ -16,7 +18,7 @@ from antnav.world import load_world
 SPEC = RunSpec("empty", "system1", "kinematic", 3, 1, 600, {})  # collisions and captures
 
 
-def test_run_one_writes_the_run_its_world_and_figures(tmp_path):
+def test_run_one_writes_the_run_and_its_world_and_the_report_draws_it(tmp_path):
     summary = single.run_one(SPEC, load_world("empty"), tmp_path)
     assert json.loads((tmp_path / SUMMARY).read_text()) == summary
     (alone,) = run_batch([SPEC])  # the same spec, run without the files around it
@@ -25,6 +27,8 @@ def test_run_one_writes_the_run_its_world_and_figures(tmp_path):
         assert summary[kind] == count, kind
     assert summary["iterations"] == 600 and summary["seed"] == 3 and summary["start"] == 1
     assert json.loads((tmp_path / WORLD_JSON).read_text())["name"] == "empty"
+    assert not list(tmp_path.glob("*.png"))  # figures are the report's
+    report(tmp_path)
     assert {p.name for p in tmp_path.glob("*.png")} == {"trajectory.png", "learning.png"}
     assert not (tmp_path / ERROR).exists()
 
