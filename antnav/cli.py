@@ -313,7 +313,7 @@ def _hours(text: str) -> float:
 
 def cmd_calibrate(args) -> int:
     from antnav.studies import StudyError, load_study
-    from antnav.studies.engine import StudyStateError, run_study
+    from antnav.studies.calibration.search import StudyStateError, run_study
 
     try:
         study = load_study(args.file)  # StudyError -> exit 2 before anything is written
@@ -354,9 +354,9 @@ def cmd_calibrate(args) -> int:
 
 def cmd_sensitivity(args) -> int:
     from antnav.studies import StudyError
-    from antnav.studies.engine import StudyStateError
-    from antnav.studies.sensitivity import run_sensitivity
-    from antnav.studies.sensitivity_file import load_sensitivity
+    from antnav.studies.calibration.search import StudyStateError
+    from antnav.studies.sensitivity.run import run_sensitivity
+    from antnav.studies.sensitivity.study import load_sensitivity
 
     try:
         study = load_sensitivity(args.file)  # StudyError -> exit 2 before anything is written

@@ -2,19 +2,19 @@
 
 One concept per module:
 
-- :mod:`~antnav.studies.study_file`: the study file (TOML), validated at the edge.
+- :mod:`~antnav.studies.calibration.study`: the study file (TOML), validated at the edge.
 - :mod:`~antnav.studies.space`: the parameters searched and their ranges.
 - :mod:`~antnav.studies.trial_suites`: a trial's values -> the suites it runs.
 - :mod:`~antnav.studies.run_cache`: a content-addressed store of runs, never recomputed.
 - :mod:`~antnav.studies.objective`: cells of the paper's tables and claim terms.
-- :mod:`~antnav.studies.engine`: Optuna ask/tell over fidelity stages, resume, budgets.
-- :mod:`~antnav.studies.outputs`: study.md, best.toml and the figures.
+- :mod:`~antnav.studies.calibration.search`: Optuna ask/tell over fidelity stages, resume, budgets.
+- :mod:`~antnav.studies.calibration.outputs`: study.md, best.toml and the figures.
 - :mod:`~antnav.studies.toml_text`: writing the TOML files the engine makes.
-- :mod:`~antnav.studies.sensitivity` (issue 10): ``antnav sensitivity``, SALib designs on
-  the same engine, with :mod:`~antnav.studies.sensitivity_file` (the study file),
-  :mod:`~antnav.studies.sensitivity_space` (the constants and ranges),
-  :mod:`~antnav.studies.sensitivity_design`, :mod:`~antnav.studies.sensitivity_metrics`,
-  :mod:`~antnav.studies.sensitivity_analysis` and :mod:`~antnav.studies.sensitivity_outputs`.
+- :mod:`~antnav.studies.sensitivity.run` (issue 10): ``antnav sensitivity``, SALib designs on
+  the same engine, with :mod:`~antnav.studies.sensitivity.study` (the study file),
+  :mod:`~antnav.studies.sensitivity.space` (the constants and ranges),
+  :mod:`~antnav.studies.sensitivity.design`, :mod:`~antnav.studies.sensitivity.metrics`,
+  :mod:`~antnav.studies.sensitivity.analysis` and :mod:`~antnav.studies.sensitivity.outputs`.
 
 ``antnav calibrate STUDY.toml`` (docs/STUDIES.md) runs one; ``antnav sensitivity`` reuses
 the trial, cache and engine modules.
@@ -22,6 +22,6 @@ the trial, cache and engine modules.
 
 from __future__ import annotations
 
-from antnav.studies.study_file import Study, StudyError, load_study
+from antnav.studies.calibration.study import Study, StudyError, load_study
 
 __all__ = ["Study", "StudyError", "load_study"]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from antnav.brain.config import BrainConfig
-from antnav.studies.sensitivity_space import (
+from antnav.studies.sensitivity.space import (
     EXCLUDED,
     P_CONSTANTS,
     Constant,

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from antnav.studies.sensitivity_design import make_design
-from antnav.studies.sensitivity_file import Method
+from antnav.studies.sensitivity.design import make_design
+from antnav.studies.sensitivity.study import Method
 
 
 def test_morris_trajectories_step_one_constant_at_a_time():
@@ -58,7 +58,7 @@ def test_one_at_a_time_sweeps_each_constant_over_its_range_with_the_others_at_ba
 
 
 def test_nan_is_the_base_value():
-    from antnav.studies.sensitivity_space import Constant
+    from antnav.studies.sensitivity.space import Constant
 
     assert Constant("phi", 0.25, 1.0, 0.5).value(float("nan")) == 0.5
     assert Constant("delta_t", 5, 20, 10, log=False, kind="int").value(float("nan")) == 10

@@ -35,10 +35,10 @@ from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
+from antnav.studies.calibration.study import Study
 from antnav.studies.objective import TrialResults
 from antnav.studies.pool import StudyWorkers
 from antnav.studies.run_cache import RunCache, run_key
-from antnav.studies.study_file import Study
 from antnav.studies.trial_suites import Stage, build_suite
 
 JOURNAL = "journal.log"  # Optuna's journal file (JournalStorage)
@@ -556,7 +556,7 @@ def run_study(
         _log_session(out_dir, session, backend, engine.workers, outcome)
     outcome.best = engine.best()
     if write_outputs:
-        from antnav.studies.outputs import write_outputs as write
+        from antnav.studies.calibration.outputs import write_outputs as write
 
         write(engine)
     return outcome

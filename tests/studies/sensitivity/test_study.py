@@ -8,10 +8,10 @@ from pathlib import Path
 import pytest
 
 from antnav.studies import StudyError
-from antnav.studies.sensitivity_file import load_sensitivity
-from tests.studies.test_sensitivity import CONSTANTS, SYNTHETIC
+from antnav.studies.sensitivity.study import load_sensitivity
+from tests.studies.sensitivity.test_run import CONSTANTS, SYNTHETIC
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def text(constants=CONSTANTS) -> str:

@@ -13,7 +13,7 @@ Indices, per metric, over the whole groups only (a group with a failed sample is
   neighbouring levels), in the metric's units; ``curve`` holds the sweep itself.
 
 Claim verdicts (the rule, documented in docs/STUDIES.md): a claim holds at a sample when its
-metric satisfies the claim's comparison (:class:`~antnav.studies.sensitivity_metrics.
+metric satisfies the claim's comparison (:class:`~antnav.studies.sensitivity.metrics.
 ClaimRule`). A constant *can vary over its whole range without changing the claim's verdict*
 when no step of that constant (two samples differing in it alone, both in whole groups)
 flips the verdict. Otherwise it *changes the verdict*, and the range where the claim holds
@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from antnav.studies.sensitivity_design import Design, problem
+from antnav.studies.sensitivity.design import Design, problem
 
 CONFIDENCE = 0.95
 RESAMPLES = 1000

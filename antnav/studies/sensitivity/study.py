@@ -1,6 +1,6 @@
 """Sensitivity study files (``tasks/studies/sensitivity_*.toml``), validated once (issue 10).
 
-Every problem is one :class:`~antnav.studies.study_file.StudyError` naming the file and the
+Every problem is one :class:`~antnav.studies.calibration.study.StudyError` naming the file and the
 key, before anything runs or is written. Keys::
 
     name = "sensitivity_p"           # optional, default: the file's stem
@@ -44,7 +44,7 @@ key, before anything runs or is written. Keys::
     runs = 10
     iterations = 3000
 
-    [metrics.t1_collisions_s1_minus_s2]   # antnav.studies.sensitivity_metrics
+    [metrics.t1_collisions_s1_minus_s2]   # antnav.studies.sensitivity.metrics
     kind = "difference"
     suite = "table1"
     systems = ["system1", "system2"]
@@ -66,9 +66,17 @@ from pathlib import Path
 
 from antnav.brain.config import BrainConfig
 from antnav.runs.suite import SuiteError
+from antnav.studies.calibration.study import (
+    Search,
+    Study,
+    StudyError,
+    _is_type,
+    _typed_table,
+    read_top_table,
+)
 from antnav.studies.objective import Objective
-from antnav.studies.sensitivity_metrics import ClaimRule, Metric, parse_claim, parse_metric
-from antnav.studies.sensitivity_space import (
+from antnav.studies.sensitivity.metrics import ClaimRule, Metric, parse_claim, parse_metric
+from antnav.studies.sensitivity.space import (
     P_CONSTANTS,
     Constant,
     base_values,
@@ -77,14 +85,6 @@ from antnav.studies.sensitivity_space import (
     field_kind,
 )
 from antnav.studies.space import Parameter
-from antnav.studies.study_file import (
-    Search,
-    Study,
-    StudyError,
-    _is_type,
-    _typed_table,
-    read_top_table,
-)
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
 
 METHODS = ("morris", "sobol", "oat")

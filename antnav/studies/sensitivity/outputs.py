@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
-from antnav.studies import sensitivity_analysis as analysis
-from antnav.studies.sensitivity import MEASURED_RATE, planned_iterations, sessions
-from antnav.studies.sensitivity_file import RANKING_JSON
+from antnav.studies.sensitivity import analysis
+from antnav.studies.sensitivity.run import MEASURED_RATE, planned_iterations, sessions
+from antnav.studies.sensitivity.study import RANKING_JSON
 
 MARKDOWN = "sensitivity.md"
 CSV = "sensitivity.csv"

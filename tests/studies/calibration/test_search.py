@@ -18,10 +18,10 @@ from optuna.trial import TrialState
 
 from antnav.runs.results import read_summary
 from antnav.studies import load_study
-from antnav.studies.engine import JOURNAL, StudyStateError, open_storage, run_study
+from antnav.studies.calibration.search import JOURNAL, StudyStateError, open_storage, run_study
 from tests.studies.conftest import synthetic_text
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def trials_of(out: Path, name: str) -> list[tuple]:
@@ -218,7 +218,7 @@ def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
 def test_evaluate_points_without_a_search(write_study, tmp_path):
     """Points chosen by another engine (issue 10's sensitivity study) are evaluated with the
     same suites, cache and objective; a repeated point reads its runs back."""
-    from antnav.studies.engine import Engine
+    from antnav.studies.calibration.search import Engine
 
     study = load_study(write_study(synthetic_text(runs=2)))
     engine = Engine(study, tmp_path / "out", workers=1, show_progress=False)

@@ -6,8 +6,8 @@ import tomllib
 
 from antnav.runs.suite import suite_from_data
 from antnav.studies import load_study
-from antnav.studies.engine import run_study
-from antnav.studies.outputs import best_tables
+from antnav.studies.calibration.outputs import best_tables
+from antnav.studies.calibration.search import run_study
 from tests.studies.conftest import synthetic_text
 
 

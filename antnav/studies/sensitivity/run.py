@@ -2,12 +2,12 @@
 
 The paper says its constants "can vary over a wide range without degrading the system
 performance" (MODEL §10) and shows nothing. A sensitivity study varies the constants
-(:mod:`~antnav.studies.sensitivity_space`) over a SALib design
-(:mod:`~antnav.studies.sensitivity_design`), evaluates every sample's suites on the study
-engine (:class:`~antnav.studies.engine.Engine`: the same suites, run cache, backends), reads
-its metrics (:mod:`~antnav.studies.sensitivity_metrics`), and writes the indices and claim
-verdicts (:mod:`~antnav.studies.sensitivity_analysis`, :mod:`~antnav.studies.
-sensitivity_outputs`).
+(:mod:`~antnav.studies.sensitivity.space`) over a SALib design
+(:mod:`~antnav.studies.sensitivity.design`), evaluates every sample's suites on the study
+engine (:class:`~antnav.studies.calibration.search.Engine`: the same suites, run cache,
+backends), reads its metrics (:mod:`~antnav.studies.sensitivity.metrics`), and writes the
+indices and claim verdicts (:mod:`~antnav.studies.sensitivity.analysis`,
+:mod:`~antnav.studies.sensitivity.outputs`).
 
 Resume: samples are evaluated ``chunk`` at a time; each sample's values, metrics or error
 go to ``samples/sample/NNNN/sample.json``, written atomically once its chunk is done, and
@@ -32,10 +32,10 @@ from pathlib import Path
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds, prepare_folder
+from antnav.studies.calibration.search import Engine, StudyStateError, _cpu_seconds, prepare_folder
 from antnav.studies.objective import TrialResults
-from antnav.studies.sensitivity_design import Design, make_design
-from antnav.studies.sensitivity_file import SensitivityStudy
+from antnav.studies.sensitivity.design import Design, make_design
+from antnav.studies.sensitivity.study import SensitivityStudy
 
 STATE_JSON = "sensitivity.json"  # what must not change for --resume
 STUDY_TOML = "study.toml"
@@ -216,7 +216,7 @@ def run_sensitivity(
         outcome.cpu_seconds = _cpu_seconds() - cpu_started
         _log_session(out_dir, session, backend, engine.workers, outcome)
     if write_outputs:
-        from antnav.studies.sensitivity_outputs import write_outputs as write
+        from antnav.studies.sensitivity.outputs import write_outputs as write
 
         write(study, outcome)
     return outcome

@@ -15,10 +15,10 @@ from pathlib import Path
 
 import pytest
 
-from antnav.studies.sensitivity import SAMPLE_JSON, SAMPLES, run_sensitivity
-from antnav.studies.sensitivity_file import load_sensitivity
+from antnav.studies.sensitivity.run import SAMPLE_JSON, SAMPLES, run_sensitivity
+from antnav.studies.sensitivity.study import load_sensitivity
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 #: One constant matters (eta_r: the metric is (eta_r - 0.4)², read back from the runs'
 #: saved config by the engine's synthetic term), one does not (beta_a).
@@ -208,7 +208,7 @@ def test_a_failing_run_is_reported_and_excluded(tmp_path, monkeypatch):
         def act(self, delta):
             raise RuntimeError("wheel fell off")
 
-    from antnav.studies import sensitivity
+    from antnav.studies.sensitivity import run as sensitivity
 
     original = sensitivity._invalid
 
@@ -303,7 +303,7 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
 
 
 def test_an_occupied_folder_needs_resume(tmp_path):
-    from antnav.studies.engine import StudyStateError
+    from antnav.studies.calibration.search import StudyStateError
 
     path = synthetic(tmp_path, trajectories=2)
     run(path, tmp_path / "out")
@@ -342,7 +342,7 @@ def test_hours_stops_between_chunks_and_resume_finishes(tmp_path, monkeypatch):
     evaluated, the second is not started; the report covers trajectory 0 (samples 0-2), the
     only whole one, and says the study is unfinished. --resume then gives the uninterrupted
     study's results, and --report rewrites them without evaluating anything."""
-    import antnav.studies.sensitivity as sensitivity
+    import antnav.studies.sensitivity.run as sensitivity
 
     path = synthetic(tmp_path, trajectories=6, chunk=4)
     out = tmp_path / "out"

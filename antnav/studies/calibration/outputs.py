@@ -17,7 +17,7 @@ from typing import Any
 
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.studies import toml_text
-from antnav.studies.study_file import Study
+from antnav.studies.calibration.study import Study
 from antnav.studies.trial_suites import world_labels
 
 STUDY_MD = "study.md"

@@ -10,7 +10,7 @@ import pytest
 from antnav.studies import StudyError, load_study
 from tests.studies.conftest import synthetic_text
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def test_synthetic_study_loads(write_study):
