@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.claims.paper import infer_claims
-from antnav.runs.layout import SESSIONS, SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
+from antnav.runs.layout import SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
 from antnav.runs.results import (
     EVENTS,
     SUMMARY,
@@ -28,6 +28,7 @@ from antnav.runs.results import (
     is_done,
     read_events,
 )
+from antnav.runs.sessions import read_sessions
 from antnav.runs.spec import COUNTED_KINDS
 
 #: suite.json keys the report reads.
@@ -223,19 +224,6 @@ def _problem_file(run_dir: Path, message: str) -> Path:
     return run_dir
 
 
-def _sessions(out_dir: Path) -> list[dict]:
-    path = Path(out_dir) / SESSIONS
-    if not path.exists():
-        return []
-    sessions = []
-    for line in path.read_text().splitlines():
-        try:
-            sessions.append(json.loads(line))
-        except ValueError:
-            continue  # a line cut by a kill: the wall-time line is informative only
-    return [s for s in sessions if isinstance(s, dict)]
-
-
 def collect_suite(out_dir: Path) -> SuiteData:
     """Every run of a suite's output directory, checked (see the module docstring)."""
     out_dir = Path(out_dir)
@@ -249,7 +237,7 @@ def collect_suite(out_dir: Path) -> SuiteData:
         suite=suite,
         runs={},
         worlds={},
-        sessions=_sessions(out_dir),
+        sessions=read_sessions(out_dir),
         claims=claims,
         claims_inferred=inferred,
     )

@@ -26,9 +26,10 @@ from tqdm import tqdm
 
 from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
-from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
+from antnav.runs.layout import FAILURES, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.outdir import folder_lock
 from antnav.runs.results import atomic_write_text, is_done, write_run
+from antnav.runs.sessions import append_session
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
 
@@ -195,9 +196,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_failed": len(outcome.failures),
         "robot_iterations": outcome.robot_iterations,
     }
-    path = out_dir / SESSIONS
-    previous = path.read_text() if path.exists() else ""
-    atomic_write_text(path, previous + json.dumps(record) + "\n")
+    append_session(out_dir, record)
 
 
 def _write_batch(

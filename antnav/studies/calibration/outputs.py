@@ -9,13 +9,13 @@ matplotlib backend.
 from __future__ import annotations
 
 import io
-import json
 import math
 import warnings
 from pathlib import Path
 from typing import Any
 
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
+from antnav.runs.sessions import read_sessions
 from antnav.studies import toml_text
 from antnav.studies.calibration.study import Study
 from antnav.studies.trial_suites import world_labels
@@ -68,7 +68,7 @@ def write_outputs(engine) -> list[Path]:
         written.append(out / BEST_TOML)
     importance = _importance(study, stages[0])
     figures = _figures(study, stages[0], out / FIGURES)
-    sessions = _sessions(out / "sessions.jsonl")
+    sessions = read_sessions(out)
     text = _markdown(study, stages, best, importance, figures, sessions, engine.cache)
     atomic_write_text(out / STUDY_MD, text)
     written.append(out / STUDY_MD)
@@ -132,12 +132,6 @@ def _figures(study: Study, ostudy, folder: Path) -> list[Path]:
         atomic_write_bytes(folder / name, buffer.getvalue())
         written.append(folder / name)
     return written
-
-
-def _sessions(path: Path) -> list[dict]:
-    if not path.exists():
-        return []
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
 
 
 def _fmt(value: Any) -> str:

@@ -1,4 +1,5 @@
-"""The study engine: Optuna ask/tell over fidelity stages, every trial a set of suites.
+"""The calibration's search: Optuna ask/tell over fidelity stages, every trial a set of suites
+evaluated by :class:`~antnav.studies.evaluator.Evaluator`.
 
 The first stage searches: trials are asked ``parallel`` at a time (a *wave*), all their
 runs go to the backend together (both workers stay busy), and they are told in number order
@@ -23,33 +24,26 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from antnav.runs import backends
-from antnav.runs.results import atomic_write_text
-from antnav.runs.suite import Suite
-from antnav.studies import toml_text
+from antnav.runs.sessions import append_session
 from antnav.studies.calibration.study import Study
-from antnav.studies.objective import TrialResults
-from antnav.studies.pool import StudyWorkers
-from antnav.studies.run_cache import RunCache, run_key
-from antnav.studies.trial_suites import Stage, build_suite
+from antnav.studies.evaluator import (
+    Evaluator,
+    StudyStateError,
+    TrialEvaluation,
+    cpu_seconds,
+    prepare_folder,
+)
+from antnav.studies.trial_suites import Stage
 
 JOURNAL = "journal.log"  # Optuna's journal file (JournalStorage)
 STUDY_JSON = "study.json"  # the validated study file's data, compared on --resume
-STUDY_TOML = "study.toml"  # the file it came from
-SESSIONS = "sessions.jsonl"  # one line per session: wall time, trials, runs computed/reused
-TRIALS_DIR = "trials"  # trials/<stage>/<NNNN>/<suite>/: each suite in the usual layout
-
-
-class StudyStateError(RuntimeError):
-    """The study folder holds another study, or a study without --resume."""
 
 
 @dataclass
@@ -70,29 +64,6 @@ class StudyOutcome:
     wall_seconds: float = 0.0
     stopped_by: str = "trials"  # "trials" | "hours"
     best: dict | None = None  # {"stage", "number", "value", "params"}
-
-
-@dataclass
-class TrialEvaluation:
-    """One trial (a set of parameter values) evaluated in one stage: its suites, where its
-    results are, its objective terms (label -> value) and cell means, or why it stopped."""
-
-    number: int
-    values: dict[str, Any]
-    trial_dir: Path
-    suites: dict[str, Suite]
-    data: dict[str, dict]
-    trial: Any = None  # the Optuna Trial (first stage), else None
-    from_trial: int | None = None
-    terms: dict[str, float] = field(default_factory=dict)
-    means: dict[str, float] = field(default_factory=dict)
-    pruned: bool = False
-    error: str | None = None
-
-    @property
-    def value(self) -> float:
-        """The objective (the sum of the terms); NaN when a run failed."""
-        return math.nan if self.error is not None else float(sum(self.terms.values()))
 
 
 def stage_study_name(study: Study, stage_index: int) -> str:
@@ -125,49 +96,15 @@ def make_sampler(study: Study, number: int):
     )
 
 
-def prepare_folder(
-    out_dir: Path,
-    state_path: Path,
-    state: dict,
-    study_file: Path,
-    resume: bool,
-    kind: str = "study",
-    changed: str = "its file changed beyond search.trials, description and held_out",
-    require_empty: bool = False,
-) -> None:
-    """Create a study folder holding ``state`` (JSON) and a copy of the study file, or, when
-    resuming, check that ``state_path`` holds this very ``state``. StudyStateError otherwise
-    (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
-    and no state is refused too."""
-    if state_path.exists():
-        if not resume:
-            raise StudyStateError(
-                f"{out_dir}: already holds a {kind}; pass --resume to continue it, "
-                "or choose another --out"
-            )
-        try:
-            stored = json.loads(state_path.read_text())
-        except ValueError as error:
-            raise StudyStateError(f"{state_path}: unreadable: {error}") from None
-        if stored != state:
-            raise StudyStateError(
-                f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
-            )
-    elif require_empty and out_dir.exists() and any(out_dir.glob("*")):
-        raise StudyStateError(f"{out_dir}: not empty and not a {kind} folder")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out_dir / STUDY_TOML, study_file.read_text())
-    atomic_write_text(state_path, json.dumps(state, indent=2, sort_keys=True) + "\n")
-
-
 def prepare_study_dir(study: Study, out_dir: Path, resume: bool) -> None:
     """Create the study folder, or check it holds this very study when resuming."""
     meta = {"name": study.name, "study": json.loads(json.dumps(study.comparable()))}
     prepare_folder(out_dir, out_dir / STUDY_JSON, meta, study.path, resume)
 
 
-class Engine:
-    """Runs one study in one study folder (see the module docstring)."""
+class Engine(Evaluator):
+    """Runs one study in one study folder (see the module docstring): the evaluator's
+    trials asked and told by Optuna."""
 
     def __init__(
         self,
@@ -182,20 +119,9 @@ class Engine:
         import optuna
 
         optuna.logging.set_verbosity(optuna.logging.WARNING)
-        self.study = study
-        self.out_dir = Path(out_dir)
-        self.backend = backend
-        self.workers = workers or backends.default_workers()
-        self.address = address
-        self.show_progress = show_progress
-        self.cache = RunCache(self.out_dir)
-        self.pool = StudyWorkers(backend, self.workers, address)
+        super().__init__(study, out_dir, backend, workers, address, show_progress)
         self._storage_url = storage
         self._storage = None
-        self._bar = None
-        self._bar_base = 0.0
-        self._bar_desc = ""
-        self._deadline = None
 
     @property
     def storage(self):
@@ -214,129 +140,6 @@ class Engine:
             direction="minimize",
             load_if_exists=True,
         )
-
-    # --- one trial's suites ----------------------------------------------------------------
-
-    def evaluate(
-        self,
-        points: list[dict],
-        stage_index: int = 0,
-        folder: str = "samples",
-        numbers: list[int] | None = None,
-    ) -> list[TrialEvaluation]:
-        """Evaluate value sets (parameter label -> value) outside any Optuna study, all
-        together over the workers, with the run cache; no pruning. Results go to
-        ``folder/<stage>/NNNN/`` in the study folder (NNNN: the point's entry of ``numbers``,
-        default its index in ``points``). For engines that choose their own points (the
-        sensitivity study of issue 10, which evaluates its design a chunk at a time)."""
-        numbers = list(range(len(points))) if numbers is None else list(numbers)
-        if len(numbers) != len(points):
-            raise ValueError(f"numbers: {len(numbers)} given for {len(points)} points")
-        works = [
-            self._work(stage_index, k, p, folder) for k, p in zip(numbers, points, strict=True)
-        ]
-        self._evaluate(works, stage_index, None)
-        return works
-
-    def _work(
-        self, stage_index: int, number: int, values: dict, folder: str = TRIALS_DIR
-    ) -> TrialEvaluation:
-        stage = self.study.stages[stage_index]
-        trial_dir = self.out_dir / folder / stage.name / f"{number:04d}"
-        data = self.study.suite_data(stage, values)
-        suites = {name: build_suite(d, self.study.path, check=False) for name, d in data.items()}
-        return TrialEvaluation(number, dict(values), trial_dir, suites, data)
-
-    def _write_suite_dir(self, work: TrialEvaluation, name: str) -> Path:
-        """The suite's folder in the usual layout (suite.toml, suite.json, world.json)."""
-        from antnav.runs.drawing import world_drawing
-        from antnav.runs.layout import SUITE_JSON, SUITE_TOML, WORLD_JSON
-        from antnav.world import load_world
-
-        suite = work.suites[name]
-        out = work.trial_dir / name
-        header = f"Suite {name!r} of trial {work.number} of study {self.study.name!r}."
-        atomic_write_text(out / SUITE_TOML, toml_text.dumps(work.data[name], header))
-        atomic_write_text(out / SUITE_JSON, json.dumps(suite.to_dict(), indent=2) + "\n")
-        # A family world (MODEL R25) is drawn with the trial's own geometry.
-        params = getattr(suite, "world_params", {})
-        for world, label in zip(suite.worlds, suite.world_labels, strict=True):
-            built = load_world(world, params[label]) if params.get(label) else load_world(world)
-            drawing = json.dumps(world_drawing(built), indent=1) + "\n"
-            atomic_write_text(out / label / WORLD_JSON, drawing)
-        return out
-
-    def _evaluate(
-        self, works: list[TrialEvaluation], stage_index: int, bound: float | None
-    ) -> None:
-        """Run the works' suites one suite at a time (all works together), scoring after each
-        and pruning (first stage) the works whose partial objective exceeds ``bound``."""
-        names = list(self.study.suites)
-        live = list(works)
-        for j, name in enumerate(names):
-            if not live:
-                return
-            specs = [run.spec for w in live for run in w.suites[name].planned_runs()]
-            count = len(live)
-
-            def progress(done, total, j=j, count=count):
-                self._advance(count * (j + done / max(total, 1)) / len(names))
-
-            failures = self.cache.ensure(
-                specs, self.study.search.batch_size, self.pool, on_progress=progress
-            )
-            for work in live:
-                out = self._write_suite_dir(work, name)
-                for run in work.suites[name].planned_runs():
-                    key = run_key(run.spec)
-                    if key in failures:
-                        work.error = f"{name}/{run.relpath}: {failures[key]}"
-                    else:
-                        self.cache.link(key, out / run.relpath)
-                if work.error is not None:
-                    atomic_write_text(work.trial_dir / "error.txt", work.error + "\n")
-                    continue
-                done = set(names[: j + 1])
-                results = TrialResults(
-                    {n: (work.suites[n], work.trial_dir / n) for n in names[: j + 1]}
-                )
-                work.terms = self.study.objective.terms(results, done)
-                work.means.update(
-                    {
-                        c.label: c.mean(results)
-                        for c in self.study.objective.cells
-                        if c.suite in done
-                    }
-                )
-                if work.trial is not None:
-                    work.trial.report(work.value, j)
-                if bound is not None and j < len(names) - 1 and work.value > bound:
-                    work.pruned = True
-            live = [w for w in live if w.error is None and not w.pruned]
-
-    # --- progress --------------------------------------------------------------------------
-
-    def _advance(self, trials: float) -> None:
-        if self._bar is not None:
-            # Never backwards (a pruned trial leaves the wave's later suites).
-            self._bar.n = max(self._bar.n, min(self._bar.total, self._bar_base + trials))
-            self._bar.refresh()
-
-    def _open_bar(self, total: int, initial: int, desc: str):
-        from tqdm import tqdm
-
-        show = sys.stderr.isatty() if self.show_progress is None else self.show_progress
-        self._bar = tqdm(
-            total=total,
-            initial=initial,
-            desc=desc,
-            unit="trial",
-            disable=not show,
-            file=sys.stderr,
-            bar_format="{desc}: {n:.1f}/{total} trials |{bar}| [{elapsed}<{remaining}]",
-        )
-        self._bar_desc = desc
-        self._bar_base = float(initial)
 
     # --- the stages ------------------------------------------------------------------------
 
@@ -535,7 +338,7 @@ def run_study(
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)
     started = time.monotonic()
-    cpu_started = _cpu_seconds()
+    cpu_started = cpu_seconds()
     deadline = None if hours is None else started + hours * 3600.0
     session = time.strftime("%Y%m%dT%H%M%S")
     try:
@@ -552,7 +355,7 @@ def run_study(
         outcome.robot_iterations = counts.robot_iterations
         outcome.worker_seconds = counts.worker_seconds
         outcome.wall_seconds = time.monotonic() - started
-        outcome.cpu_seconds = _cpu_seconds() - cpu_started
+        outcome.cpu_seconds = cpu_seconds() - cpu_started
         _log_session(out_dir, session, backend, engine.workers, outcome)
     outcome.best = engine.best()
     if write_outputs:
@@ -572,16 +375,6 @@ def _check_storage(url: str) -> None:
         raise StudyStateError(f"--storage {url!r}: cannot open: {error}") from None
 
 
-def _cpu_seconds() -> float:
-    """CPU time (user + system, s) of this process and of the children it has reaped: the
-    local workers, once the study's pool is closed."""
-    import resource
-
-    own = resource.getrusage(resource.RUSAGE_SELF)
-    children = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
-
-
 def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
     record = {
         "session": session,
@@ -598,6 +391,4 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "worker_seconds": round(outcome.worker_seconds, 3),
         "stopped_by": outcome.stopped_by,
     }
-    path = out_dir / SESSIONS
-    previous = path.read_text() if path.exists() else ""
-    atomic_write_text(path, previous + json.dumps(record) + "\n")
+    append_session(out_dir, record)

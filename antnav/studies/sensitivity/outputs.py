@@ -12,9 +12,12 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
+from antnav.runs.sessions import read_sessions
 from antnav.studies.sensitivity import analysis
-from antnav.studies.sensitivity.run import MEASURED_RATE, planned_iterations, sessions
-from antnav.studies.sensitivity.study import RANKING_JSON
+from antnav.studies.sensitivity.study import RANKING_JSON, planned_iterations
+
+#: robot-iterations per CPU-second measured on this machine (docs/STUDIES.md, 2026-12-16).
+MEASURED_RATE = 18_800.0
 
 MARKDOWN = "sensitivity.md"
 CSV = "sensitivity.csv"
@@ -306,7 +309,7 @@ def _markdown(study, outcome, result, figures) -> str:
             one = GROUP_WORDS[method.name][0]
             lines.append(f"- sample {row} ({one} {design.group_of(row)}): {error}")
     lines += ["", "## Cost", ""]
-    history = sessions(outcome.out_dir)
+    history = read_sessions(outcome.out_dir)
     cpu = sum(s["cpu_seconds"] for s in history)
     iterations = sum(s["robot_iterations"] for s in history)
     lines += [

@@ -1,10 +1,10 @@
-"""``antnav sensitivity``: global sensitivity of the claims to the paper's constants (issue 10).
+"""``antnav sensitivity``: global sensitivity of the claims to the paper's constants.
 
 The paper says its constants "can vary over a wide range without degrading the system
 performance" (MODEL §10) and shows nothing. A sensitivity study varies the constants
 (:mod:`~antnav.studies.sensitivity.space`) over a SALib design
 (:mod:`~antnav.studies.sensitivity.design`), evaluates every sample's suites on the study
-engine (:class:`~antnav.studies.calibration.search.Engine`: the same suites, run cache,
+evaluator (:class:`~antnav.studies.evaluator.Evaluator`: the same suites, run cache,
 backends), reads its metrics (:mod:`~antnav.studies.sensitivity.metrics`), and writes the
 indices and claim verdicts (:mod:`~antnav.studies.sensitivity.analysis`,
 :mod:`~antnav.studies.sensitivity.outputs`).
@@ -31,19 +31,17 @@ from pathlib import Path
 
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
+from antnav.runs.sessions import append_session
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.calibration.search import Engine, StudyStateError, _cpu_seconds, prepare_folder
+from antnav.studies.evaluator import Evaluator, StudyStateError, cpu_seconds, prepare_folder
 from antnav.studies.objective import TrialResults
 from antnav.studies.sensitivity.design import Design, make_design
 from antnav.studies.sensitivity.study import SensitivityStudy
 
 STATE_JSON = "sensitivity.json"  # what must not change for --resume
 STUDY_TOML = "study.toml"
-SESSIONS = "sessions.jsonl"
 SAMPLES = "samples"
 SAMPLE_JSON = "sample.json"
-#: robot-iterations per CPU-second measured on this machine (docs/STUDIES.md, 2026-12-16).
-MEASURED_RATE = 18_800.0
 
 
 @dataclass
@@ -69,17 +67,6 @@ class SensitivityOutcome:
 
 def sample_dir(out_dir: Path, row: int) -> Path:
     return Path(out_dir) / SAMPLES / "sample" / f"{row:04d}"
-
-
-def planned_iterations(study: SensitivityStudy) -> int:
-    """Robot-iterations of one sample: Σ over suites of worlds × systems × runs × iterations."""
-    total = 0
-    for name, template in study.engine_study.suites.items():
-        runs, iterations, _seed = study.stage.size(name)
-        worlds = template.get("world", [])
-        count = len(worlds) if isinstance(worlds, list) else 1
-        total += count * len(template.get("systems", [])) * runs * iterations
-    return total
 
 
 def _prepare(study: SensitivityStudy, out_dir: Path, resume: bool) -> None:
@@ -151,7 +138,7 @@ def run_sensitivity(
     design = make_design(study.method, [c.name for c in study.constants], study.seed)
     outcome = SensitivityOutcome(out_dir, design)
     outcome.records = _read_records(out_dir, study, design)
-    engine = Engine(
+    engine = Evaluator(
         study.engine_study,
         out_dir,
         backend=backend,
@@ -163,7 +150,7 @@ def run_sensitivity(
     if max_samples is not None and len(todo) > max_samples:
         todo = todo[:max_samples]
         outcome.stopped_by = "samples"
-    started, cpu_started = time.monotonic(), _cpu_seconds()
+    started, cpu_started = time.monotonic(), cpu_seconds()
     deadline = None if hours is None else started + hours * 3600.0
     session = time.strftime("%Y%m%dT%H%M%S")
     from tqdm import tqdm
@@ -213,7 +200,7 @@ def run_sensitivity(
         outcome.runs_failed = counts.failed
         outcome.robot_iterations = counts.robot_iterations
         outcome.wall_seconds = time.monotonic() - started
-        outcome.cpu_seconds = _cpu_seconds() - cpu_started
+        outcome.cpu_seconds = cpu_seconds() - cpu_started
         _log_session(out_dir, session, backend, engine.workers, outcome)
     if write_outputs:
         from antnav.studies.sensitivity.outputs import write_outputs as write
@@ -243,14 +230,4 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_failed": outcome.runs_failed,
         "robot_iterations": outcome.robot_iterations,
     }
-    path = out_dir / SESSIONS
-    previous = path.read_text() if path.exists() else ""
-    atomic_write_text(path, previous + json.dumps(record) + "\n")
-
-
-def sessions(out_dir: Path) -> list[dict]:
-    """Every session's record (sessions.jsonl)."""
-    path = Path(out_dir) / SESSIONS
-    if not path.exists():
-        return []
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    append_session(out_dir, record)

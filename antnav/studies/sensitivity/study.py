@@ -463,3 +463,14 @@ def _probe(study: SensitivityStudy, check: bool) -> None:
                         study.path, "size", f"suite {name!r}: {error.key}: {error.problem}"
                     ) from None
                 raise StudyError(study.path, f"suites.{name}.{error.key}", error.problem) from None
+
+
+def planned_iterations(study: SensitivityStudy) -> int:
+    """Robot-iterations of one sample: Σ over suites of worlds × systems × runs × iterations."""
+    total = 0
+    for name, template in study.engine_study.suites.items():
+        runs, iterations, _seed = study.stage.size(name)
+        worlds = template.get("world", [])
+        count = len(worlds) if isinstance(worlds, list) else 1
+        total += count * len(template.get("systems", [])) * runs * iterations
+    return total

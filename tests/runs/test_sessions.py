@@ -1,0 +1,32 @@
+"""sessions.jsonl: one writer, one reader that skips a line cut by a kill."""
+
+from __future__ import annotations
+
+import json
+
+from antnav.runs.sessions import SESSIONS, append_session, read_sessions
+
+
+def test_sessions_are_appended_in_order_and_read_back(tmp_path):
+    assert read_sessions(tmp_path) == []
+    append_session(tmp_path, {"session": "a", "wall_seconds": 1.5})
+    append_session(tmp_path, {"session": "b", "wall_seconds": 2.0})
+    assert read_sessions(tmp_path) == [
+        {"session": "a", "wall_seconds": 1.5},
+        {"session": "b", "wall_seconds": 2.0},
+    ]
+    lines = (tmp_path / SESSIONS).read_text().splitlines()
+    assert [json.loads(line)["session"] for line in lines] == ["a", "b"]
+
+
+def test_a_cut_last_line_is_skipped_and_the_next_session_starts_a_line_of_its_own(tmp_path):
+    (tmp_path / SESSIONS).write_text('{"session": "a"}\n{"session": "b", "wall_')
+    assert read_sessions(tmp_path) == [{"session": "a"}]
+    append_session(tmp_path, {"session": "c"})
+    assert read_sessions(tmp_path) == [{"session": "a"}, {"session": "c"}]
+    assert (tmp_path / SESSIONS).read_text().endswith('"wall_\n{"session": "c"}\n')
+
+
+def test_lines_that_are_not_objects_are_skipped(tmp_path):
+    (tmp_path / SESSIONS).write_text('[1, 2]\n\n{"session": "a"}\n')
+    assert read_sessions(tmp_path) == [{"session": "a"}]
