@@ -1,0 +1,98 @@
+"""``antnav calibrate``: an Optuna study of the model's unknowns against the paper."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from antnav.cli.common import (
+    EXIT_FAILED,
+    EXIT_OK,
+    UsageError,
+    add_backend_flags,
+    check_backend_flags,
+    hours,
+    positive,
+    show_progress,
+)
+
+
+def add_parser(commands) -> None:
+    cal = commands.add_parser(
+        "calibrate",
+        help="search the model's unknowns against the paper (a study file, tasks/studies/)",
+        description=(
+            "Run or continue a study: Optuna trials, each a set of suites run through the "
+            "usual backends, screened cheaply and the best confirmed at full size. Writes "
+            "journal.log (the Optuna storage), runs/ (every run once), trials/, study.md, "
+            "best.toml and figures/ in --out. A bad study file exits 2 before anything is "
+            "written. See docs/STUDIES.md."
+        ),
+    )
+    cal.add_argument("file", metavar="STUDY.toml", help="the study file")
+    cal.add_argument(
+        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    cal.add_argument(
+        "--trials",
+        type=positive,
+        default=None,
+        metavar="N",
+        help="first-stage trials in all, over every session (default: the file's search.trials)",
+    )
+    cal.add_argument(
+        "--hours",
+        type=hours,
+        default=None,
+        metavar="H",
+        help="ask no new trial after H hours of this session (resume later with --resume)",
+    )
+    cal.add_argument(
+        "--storage",
+        default=None,
+        metavar="URL",
+        help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
+    )
+    add_backend_flags(cal, "the study folder (default logs/STUDY_NAME)")
+    cal.set_defaults(func=handle)
+
+
+def handle(args) -> int:
+    from antnav.studies import StudyError, load_study
+    from antnav.studies.calibration.search import StudyStateError, run_study
+
+    check_backend_flags(args)
+    try:
+        study = load_study(args.file)  # StudyError -> exit 2 before anything is written
+    except StudyError as error:
+        raise UsageError(str(error)) from None
+    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    try:
+        outcome = run_study(
+            study,
+            out_dir,
+            resume=args.resume,
+            trials=args.trials,
+            hours=args.hours,
+            storage=args.storage,
+            backend=args.backend,
+            workers=args.workers,
+            address=args.address,
+            show_progress=show_progress(args),
+        )
+    except StudyStateError as error:
+        raise UsageError(str(error)) from None
+    rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
+    print(
+        f"study {study.name}: {outcome.trials_done}/{outcome.trials_budget} trials done "
+        f"({outcome.finished_here} this session, {outcome.confirmed_here} confirmed), "
+        f"runs computed {outcome.runs_computed}, reused {outcome.runs_reused}, failed "
+        f"{outcome.runs_failed}; {outcome.wall_seconds:.1f} s ({rate:.0f} robot-iterations/s)"
+    )
+    if outcome.stopped_by == "hours":
+        print(f"  stopped by --hours: continue with --resume --out {out_dir}")
+    if outcome.best is not None:
+        best = outcome.best
+        print(f"  best: trial {best['number']} ({best['stage']}), objective {best['value']:.6g}")
+        print(f"  values: {out_dir / 'best.toml'}")
+    print(f"  report: {out_dir / 'study.md'}")
+    return EXIT_OK if outcome.best is not None or outcome.trials_done == 0 else EXIT_FAILED

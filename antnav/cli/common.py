@@ -1,0 +1,136 @@
+"""What every command shares: the usage error, exit codes, flag types and flag groups.
+
+A flag group is declared once here and added by each command that takes it, so the flags
+of ``suite``, ``calibrate`` and ``sensitivity`` are spelled, typed and checked alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import tomllib
+from pathlib import Path
+
+from antnav.argtypes import whole_number
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM death
+
+positive = whole_number(1)
+non_negative = whole_number(0)
+
+
+class UsageError(Exception):
+    """Bad input from the command line; the message names the flag and value.
+
+    ``key``: the flag, config key or path at fault, when there is one.
+    """
+
+    def __init__(self, message: str, key: str | None = None):
+        self.key = key
+        super().__init__(message)
+
+
+def parse_set(items: list[str], flag: str = "--set") -> dict:
+    """``--set KEY=VALUE`` pairs as overrides; VALUE is read as a TOML value (0.4, true, 3),
+    else kept as a string."""
+    overrides = {}
+    for item in items or []:
+        key, sep, text = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise UsageError(f"{flag} {item!r}: expected KEY=VALUE")
+        try:
+            value = tomllib.loads(f"v = {text.strip()}")["v"]
+        except tomllib.TOMLDecodeError:
+            value = text.strip()
+        overrides[key] = value
+    return overrides
+
+
+def hours(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a number of hours > 0, got {text!r}")
+    return value
+
+
+def checked_out_dir(text, default: Path) -> Path:
+    """The checked output folder: ``--out`` if given (even ''), else ``default``."""
+    from antnav.runs.outdir import OutputDirError, check_out_dir
+
+    try:
+        return check_out_dir(default if text is None else text)
+    except OutputDirError as error:
+        raise UsageError(str(error), key="--out") from None
+
+
+def check_run_memory(system: str, overrides: dict, iterations: int) -> None:
+    """UsageError with the estimate when one run of these sizes cannot fit in memory here."""
+    from antnav.brain import preset
+    from antnav.runs import budget
+
+    n_neurons = preset(system, **overrides).n_neurons
+    needed = budget.batch_bytes(1, iterations, n_neurons)
+    # Blame the larger of the two parts: the poses (iterations) or the brain (neurons).
+    poses = needed - budget.run_bytes(0, n_neurons)
+    key = "--iterations" if poses >= needed - poses else "--set n_neurons"
+    try:
+        budget.check_fits(key, needed, f"a run of {iterations} iterations, {n_neurons} neurons")
+    except budget.TooBig as error:
+        raise UsageError(f"{key}: {error}", key=key) from None
+
+
+def add_backend_flags(parser: argparse.ArgumentParser, out_help: str) -> None:
+    """Where and how runs go (suite, calibrate, sensitivity): backend, address, workers, the
+    output folder (``out_help`` names its default) and the progress bar."""
+    parser.add_argument(
+        "--backend",
+        default="local",
+        choices=("local", "ray"),
+        help="local processes (default) or Ray (pip install 'antnav[ray]')",
+    )
+    parser.add_argument(
+        "--address",
+        default=None,
+        metavar="ADDR",
+        help="join this Ray cluster (with --backend ray; default: start a local Ray instance)",
+    )
+    parser.add_argument(
+        "--workers",
+        type=positive,
+        default=None,
+        metavar="N",
+        help="worker processes (local) or CPUs of a local Ray instance "
+        "(default: the number of cores)",
+    )
+    parser.add_argument("--out", default=None, metavar="DIR", help=out_help)
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def check_backend_flags(args) -> None:
+    """UsageError, before anything is written, for flags that the backend would ignore, or
+    a backend that is not installed."""
+    from antnav.runs.backends import check_backend
+
+    if args.address is not None and args.backend != "ray":
+        raise UsageError(
+            f"--address {args.address}: joins a Ray cluster, so it needs --backend ray "
+            f"(the {args.backend} backend would ignore it)",
+            key="--address",
+        )
+    if args.address is not None and args.workers is not None:
+        raise UsageError(
+            f"--workers {args.workers}: sizes a local Ray instance; a cluster joined with "
+            "--address uses its own CPUs",
+            key="--workers",
+        )
+    check_backend(args.backend)
+
+
+def show_progress(args) -> bool | None:
+    """The progress bar: None (on a terminal) unless --no-progress."""
+    return None if not args.no_progress else False

@@ -1,0 +1,63 @@
+"""``antnav demo``: a short run of System 2 in the empty world, with figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from antnav.cli.common import EXIT_OK, check_run_memory, checked_out_dir, non_negative, positive
+from antnav.cli.run import print_run
+
+#: The demo: one run of System 2 in the empty world, about a minute on one core.
+DEMO_ITERATIONS = 150_000
+DEMO_SEED = 1
+
+
+def add_parser(commands) -> None:
+    demo = commands.add_parser(
+        "demo",
+        help="a short run of System 2 in the empty world, with figures",
+        description=(
+            "One run of System 2 in the empty world (about a minute on one core). Writes the "
+            "trajectory figure, the learning-evolution figure and the run's results under "
+            "--out, and prints a summary with the paths."
+        ),
+    )
+    demo.add_argument(
+        "--out", default="logs/demo", metavar="DIR", help="output directory (default logs/demo)"
+    )
+    demo.add_argument(
+        "--iterations",
+        type=positive,
+        default=DEMO_ITERATIONS,
+        metavar="N",
+        help=f"iterations (default {DEMO_ITERATIONS}, one run of the paper)",
+    )
+    demo.add_argument(
+        "--seed",
+        type=non_negative,
+        default=DEMO_SEED,
+        metavar="S",
+        help=f"seed of the initial weights (default {DEMO_SEED})",
+    )
+    demo.set_defaults(func=handle)
+
+
+def handle(args) -> int:
+    from antnav.report.render import report
+    from antnav.runs import RunSpec
+    from antnav.runs.single import run_one
+    from antnav.world import load_world
+
+    world_spec = load_world("empty")
+    spec = RunSpec("empty", "system2", "kinematic", args.seed, 0, args.iterations, {})
+    check_run_memory("system2", {}, args.iterations)
+    out_dir = checked_out_dir(args.out, Path("logs/demo"))
+    print(
+        f"antnav demo: System 2 learns in the empty world, {spec.iterations} iterations "
+        f"(seed {spec.seed}); writing {out_dir}/ ...",
+        flush=True,
+    )
+    summary = run_one(spec, world_spec, out_dir)
+    report(out_dir)  # the run's figures
+    print_run(summary, out_dir)
+    return EXIT_OK

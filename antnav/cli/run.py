@@ -1,0 +1,196 @@
+"""``antnav run``: one run, its files and figures (and a recording, a video)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from antnav.cli.common import (
+    EXIT_OK,
+    UsageError,
+    check_run_memory,
+    checked_out_dir,
+    non_negative,
+    parse_set,
+    positive,
+)
+from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
+
+
+def add_parser(commands) -> None:
+    from antnav.brain.config import SYSTEMS
+    from antnav.recording.cli import add_record_arguments
+    from antnav.report.video import add_video_arguments
+
+    run = commands.add_parser(
+        "run",
+        help="one run",
+        description=(
+            "One run. Writes DIR/summary.json (counts, wall time, the full config), "
+            "DIR/events.csv (iteration, kind, x, y, object), DIR/trajectory.npz (poses) and "
+            "the figures DIR/trajectory.png and DIR/learning.png."
+        ),
+    )
+    run.add_argument(
+        "--world",
+        default="empty",
+        metavar="NAME|PATH",
+        help="world name (empty, risky, rich) or MJCF file (default empty)",
+    )
+    run.add_argument(
+        "--system",
+        default="system2",
+        choices=SYSTEMS,
+        help="the navigation system (default system2)",
+    )
+    run.add_argument(
+        "--iterations",
+        type=positive,
+        required=True,
+        metavar="N",
+        help="number of iterations (0.1 s of simulated time each)",
+    )
+    run.add_argument(
+        "--seed",
+        type=non_negative,
+        required=True,
+        metavar="S",
+        help="seed of the initial weights (the run's only randomness)",
+    )
+    run.add_argument(
+        "--drive",
+        default="kinematic",
+        choices=DRIVES,
+        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
+    )
+    run.add_argument(
+        "--start",
+        type=non_negative,
+        default=0,
+        metavar="K",
+        help="start pose index of the world (default 0)",
+    )
+    run.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a brain config value (repeatable), e.g. --set phi=0.4",
+    )
+    run.add_argument(
+        "--world-set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a world config value (repeatable), e.g. --world-set sensor_range=6",
+    )
+    run.add_argument(
+        "--world-param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a family world's geometry (repeatable; empty and risky only, MODEL R25), "
+        "e.g. --world-param arena_side=60 --world-param target_side=1",
+    )
+    run.add_argument(
+        "--out",
+        default=None,
+        metavar="DIR",
+        help="output directory (default logs/run-WORLD-SYSTEM-seedS)",
+    )
+    add_record_arguments(run)
+    add_video_arguments(run)
+    run.set_defaults(func=handle)
+
+
+def handle(args) -> int:
+    spec, world_spec = run_spec(
+        args,
+        parse_set(args.set, "--set"),
+        parse_set(args.world_set, "--world-set"),
+        parse_set(args.world_param, "--world-param"),
+    )
+    default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
+    from antnav.recording.cli import recorder_from_args
+    from antnav.report.render import report
+    from antnav.report.video import run_video, video_path_from_args
+    from antnav.runs.single import run_one
+
+    # The video's flags are checked before the output folder is made, so a bad one leaves
+    # nothing behind.
+    video = video_path_from_args(args, Path(default if args.out is None else args.out))
+    if video is not None and spec.world_config.get("target_return", "capture") != "capture":
+        raise UsageError(
+            "--video: a video replays only the default target return rule (capture), not "
+            f"--world-set target_return={spec.world_config['target_return']}"
+        )
+    out_dir = checked_out_dir(args.out, default)
+    recorder = recorder_from_args(args, out_dir)
+    summary = run_one(spec, world_spec, out_dir, observer=recorder)
+    report(out_dir)  # the run's figures
+    print_run(summary, out_dir)
+    if video is not None:
+        print(f"  {run_video(out_dir, video, every=args.video_every)}")
+    return EXIT_OK
+
+
+def run_spec(args, overrides, world_config, world_params=None):
+    from antnav.runs import RunSpec
+    from antnav.runs.suite import validate_overrides, validate_world_config
+
+    try:
+        validate_overrides(args.system, overrides)
+    except ValueError as error:
+        raise UsageError(f"--set {error.key}: {error}", key=error.key) from None
+    try:
+        validate_world_config(world_config)
+    except ValueError as error:
+        raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
+    check_run_memory(args.system, overrides, args.iterations)
+    world = args.world
+    if is_world_path(world):
+        world = str(Path(world).resolve())
+    from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
+
+    try:
+        world_spec = load_world(world, world_params)
+    except WorldParamError as error:
+        raise UsageError(f"--world-param {error}") from None
+    except Exception as error:
+        raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
+    problem = start_problem(args.start, len(world_spec.starts))
+    if problem:
+        raise UsageError(f"--start {args.start}: world {world_spec.name!r} {problem}")
+    spec = RunSpec(
+        world=world,
+        system=args.system,
+        drive=args.drive,
+        seed=args.seed,
+        start=args.start,
+        iterations=args.iterations,
+        overrides=overrides,
+        world_config=world_config,
+        world_params=world_params or {},
+    )
+    return spec, world_spec
+
+
+def print_run(summary: dict, out_dir: Path) -> None:
+    rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
+    print(
+        f"{summary['system']} in {summary['world']} (seed {summary['seed']}, start "
+        f"{summary['start']}, {summary['drive']}): {summary['iterations']} iterations in "
+        f"{summary['wall_seconds']:.1f} s ({rate:.0f} iterations/s)\n"
+        f"  collisions {summary['collisions']}, captures {summary['captures']}, "
+        f"monotony events {summary['monotonies']}"
+    )
+    for name in (
+        "summary.json",
+        "events.csv",
+        "trajectory.npz",
+        "trajectory.png",
+        "learning.png",
+        "run.rrd",
+    ):
+        if (out_dir / name).exists():
+            print(f"  {out_dir / name}")
