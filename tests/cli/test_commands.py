@@ -13,7 +13,7 @@ import pytest
 
 from antnav.cli import build_parser, main, parse_set
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TIMING = ("wall_seconds", "robot_iterations_per_second")
 
 
