@@ -24,7 +24,14 @@ from antnav.claims.paper import (
     LEVEL_OFF_ITERATION,
     PAPER_TABLES,
 )
-from antnav.claims.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
+from antnav.claims.statistics import (
+    BOOTSTRAP_SEED,
+    CONFIDENCE,
+    RESAMPLES,
+    describe,
+    ratio_of,
+    signed_rank_p,
+)
 from antnav.runs.collect import RunData, SuiteData
 
 #: C2: runs whose last monotony event leaves fewer iterations than this are left out (too
@@ -120,14 +127,6 @@ def ratio_ci(a, b) -> tuple[float, float]:
         if math.isfinite(low) and math.isfinite(high):
             return low, high
     return NAN, NAN
-
-
-def wilcoxon(a, b) -> float:
-    """Two-sided Wilcoxon signed-rank p of a − b (nan when every difference is zero)."""
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    if len(a) == 0 or np.all(a == b):
-        return NAN
-    return float(stats.wilcoxon(a, b).pvalue)
 
 
 def _row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
@@ -244,7 +243,7 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
         low, high = wilson(stop, n)
         before = [m.rate_before for m in measured]
         after = [m.rate_after for m in measured]
-        p = wilcoxon(after, before)
+        p = signed_rank_p(after, before)
         change = float(np.mean(after) - np.mean(before)) if n else NAN
         rate = (
             f"; collisions per 1000 iterations before {np.mean(before):.3g}, after "
@@ -315,7 +314,7 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
         paper = table["system1"][metric] / table["system2"][metric]
         ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
         low, high = ratio_ci(a, b)
-        p = wilcoxon(a, b) if len(matched) >= 2 else NAN
+        p = signed_rank_p(a, b)
         rows.append(
             _row(
                 suite,

@@ -40,6 +40,7 @@ from antnav.claims.measure import (
     suite_claim_rows,
 )
 from antnav.claims.paper import LEVEL_OFF_ITERATION
+from antnav.claims.statistics import signed_rank_p
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.results import atomic_write_text
 
@@ -226,13 +227,6 @@ def _mcnemar(x: list[bool], y: list[bool]) -> float:
     return float(stats.binomtest(only_x, only_x + only_y).pvalue)
 
 
-def _signed_rank(x, y) -> float:
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    if len(x) < 2 or np.all(x == y):
-        return NAN
-    return float(stats.wilcoxon(x, y).pvalue)
-
-
 def _binary_comparison(pairs_, measure) -> tuple[int, float, float, str, float]:
     """(n, fraction under A, under B, test, p) of a per-run yes/no measure (None: skip)."""
     values = [(measure(a), measure(b)) for a, b in pairs_]
@@ -277,7 +271,7 @@ def _ratio_comparison(a_suites, b_suites, metric):
         return float(np.mean(r[0]) / np.mean(r[1])) if np.mean(r[1]) > 0 else NAN
 
     test = "Wilcoxon signed-rank of log((S1+1)/(S2+1)) per seed"
-    return len(qa), ratio(ra), ratio(rb), test, _signed_rank(qa, qb)
+    return len(qa), ratio(ra), ratio(rb), test, signed_rank_p(qa, qb)
 
 
 def _levels_comparison(a_suites, b_suites):
@@ -301,7 +295,7 @@ def _levels_comparison(a_suites, b_suites):
         float(np.mean(x)),
         float(np.mean(y)),
         "Wilcoxon signed-rank",
-        _signed_rank(x, y),
+        signed_rank_p(x, y),
     )
 
 
@@ -373,7 +367,7 @@ def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Compari
                 counts = [(a.counts[metric], b.counts[metric]) for a, b in pairs_]
                 # math.log1p, not numpy's: the exact bits decide which differences tie
                 logs = [[math.log1p(c) for c in pair] for pair in counts]
-                p = _signed_rank(*zip(*logs, strict=True)) if counts else NAN
+                p = signed_rank_p(*zip(*logs, strict=True)) if counts else NAN
                 mean = np.mean(counts, axis=0) if counts else (NAN, NAN)
                 test = "Wilcoxon signed-rank of log(count + 1) per run"
                 measure = f"{metric} per run ({system})"

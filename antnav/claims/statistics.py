@@ -106,7 +106,7 @@ def compare(a, b, paired: bool = False) -> Compared:
     ratio: mean(a) / mean(b) (inf when mean(b) is 0 and mean(a) is not, nan when both are).
     u, p: Mann–Whitney U of a against b, two-sided (scipy); nan when a sample is empty.
     wilcoxon_p: the signed-rank test on a − b when ``paired`` (runs with the same seed and
-    start), nan when every difference is zero, None when not paired.
+    start; :func:`signed_rank_p`), None when not paired.
     """
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
@@ -122,11 +122,25 @@ def compare(a, b, paired: bool = False) -> Compared:
     if paired:
         if len(a) != len(b):
             raise ValueError(f"paired samples must have equal lengths, got {len(a)} and {len(b)}")
-        if len(a) == 0 or np.all(a == b):
-            wilcoxon_p = math.nan
-        else:
-            wilcoxon_p = float(stats.wilcoxon(a, b).pvalue)
+        wilcoxon_p = signed_rank_p(a, b)
     return Compared(ratio=ratio, u=u, p=p, wilcoxon_p=wilcoxon_p)
+
+
+#: The fewest seed-paired runs a paired test ranks; with fewer, the test is not made (p is
+#: nan), as when every difference is zero: there is nothing to rank.
+MIN_PAIRS = 2
+
+
+def signed_rank_p(a, b) -> float:
+    """Two-sided Wilcoxon signed-rank p of the paired differences a − b (scipy), the one
+    paired test of counts (COMPAT rule 6); nan under :data:`MIN_PAIRS` pairs or when every
+    difference is zero."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if len(a) != len(b):
+        raise ValueError(f"paired samples must have equal lengths, got {len(a)} and {len(b)}")
+    if len(a) < MIN_PAIRS or np.all(a == b):
+        return math.nan
+    return float(stats.wilcoxon(a, b).pvalue)
 
 
 def ratio_of(a: float, b: float) -> float:

@@ -76,3 +76,17 @@ def test_mean_band_contains_the_mean_and_collapses_where_runs_agree():
     assert np.all(low <= mean) and np.all(mean <= high)
     assert low[0] == high[0] == 0 and low[3] == high[3] == 10
     assert low[1] >= 1 and high[1] <= 5  # inside the sample's range
+
+
+def test_one_rule_for_too_few_pairs():
+    from antnav.claims.statistics import MIN_PAIRS, signed_rank_p
+
+    assert MIN_PAIRS == 2
+    assert math.isnan(signed_rank_p([3], [1]))  # one pair: nothing to rank
+    assert math.isnan(signed_rank_p([], []))
+    assert math.isnan(signed_rank_p([1, 4], [1, 4]))  # every difference zero
+    # two pairs, both a > b: the exact two-sided p is 2 / 2**2
+    assert signed_rank_p([3, 5], [1, 2]) == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="equal lengths"):
+        signed_rank_p([1, 2], [1])
+    assert math.isnan(compare([3], [1], paired=True).wilcoxon_p)
