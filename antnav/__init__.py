@@ -19,6 +19,10 @@ The entry points, each the real function (``help(antnav.make_env)`` shows its ma
 - ``antnav.make_gym_env(...)``: the same world as a Gymnasium environment, also registered
   as ``antnav/Navigation-v0`` (:func:`antnav.world.gym_env.make_gym_env`; the ``gym`` extra).
 
+``antnav.AntnavError`` is the base of every error raised for bad input (a file, a key or a
+value; :mod:`antnav.errors`): ``except antnav.AntnavError`` catches a bad suite file, world
+parameter, brain config or flag alike.
+
 They are imported on first use, so ``import antnav`` loads neither MuJoCo nor the brain.
 """
 
@@ -29,11 +33,12 @@ from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__", "make_brain", "make_env", "make_gym_env"]
+__all__ = ["AntnavError", "__version__", "make_brain", "make_env", "make_gym_env"]
 
 # name -> module defining it; imported on first access (PEP 562), so the attribute is the
 # real function, with its own signature and docstring.
 _LAZY = {
+    "AntnavError": "antnav.errors",
     "make_env": "antnav.world.task",
     "make_brain": "antnav.brain.brain",
     "make_gym_env": "antnav.world.gym_env",
@@ -41,6 +46,7 @@ _LAZY = {
 
 if TYPE_CHECKING:
     from antnav.brain.brain import make_brain
+    from antnav.errors import AntnavError
     from antnav.world.gym_env import make_gym_env
     from antnav.world.task import make_env
 

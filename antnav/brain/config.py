@@ -16,11 +16,12 @@ import sys
 from typing import Any
 
 from antnav.brain.second_layer import WIRINGS
+from antnav.errors import AntnavError
 
 __all__ = ["PRESETS", "SYSTEMS", "BrainConfig", "ConfigError", "preset"]
 
 
-class ConfigError(ValueError):
+class ConfigError(AntnavError, ValueError):
     """A brain configuration value or key is invalid; the message names the field.
 
     ``key``: the offending field (or argument) name, None when no single key is at fault.

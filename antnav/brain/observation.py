@@ -11,6 +11,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from antnav.brain.columns import N_SENSORS
+from antnav.errors import AntnavError
 
 __all__ = ["OBSERVATION_KEYS", "ObservationError", "load"]
 
@@ -20,7 +21,7 @@ OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attract
 _ONE_BITS = np.array(1.0).view(np.uint64)
 
 
-class ObservationError(ValueError):
+class ObservationError(AntnavError, ValueError):
     """An observation has a missing key, a wrong shape, NaN or a value outside [0, 1]."""
 
 

@@ -90,15 +90,12 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _dispatch(args) -> int:
-    from antnav.recording import RecordingError
-    from antnav.report.video import VideoError
-    from antnav.runs.backends import RayUnavailable
+    from antnav.errors import AntnavError
     from antnav.runs.single import RunFailed
-    from antnav.runs.suite import SuiteError
 
     try:
         return args.func(args)
-    except (UsageError, SuiteError, RecordingError, RayUnavailable, VideoError) as error:
+    except AntnavError as error:  # bad input, named in the message (a flag, file, key)
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except RunFailed as error:

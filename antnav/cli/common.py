@@ -12,6 +12,7 @@ import tomllib
 from pathlib import Path
 
 from antnav.argtypes import whole_number
+from antnav.errors import AntnavError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM death
@@ -20,7 +21,7 @@ positive = whole_number(1)
 non_negative = whole_number(0)
 
 
-class UsageError(Exception):
+class UsageError(AntnavError):
     """Bad input from the command line; the message names the flag and value.
 
     ``key``: the flag, config key or path at fault, when there is one.

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from antnav.errors import AntnavError
 
-class RecordingError(RuntimeError):
+
+class RecordingError(AntnavError, RuntimeError):
     """A recording could not be opened, written or finished; the message names the path."""

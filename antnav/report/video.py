@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.argtypes import whole_number
+from antnav.errors import AntnavError
 from antnav.runs.layout import SUITE_JSON, run_dir_of
 from antnav.runs.results import EventTable, read_events, read_poses, read_summary
 
@@ -35,7 +36,7 @@ FPS = 30
 _BESIDE_RESULTS = ""
 
 
-class VideoError(ValueError):
+class VideoError(AntnavError, ValueError):
     """A video that cannot be made; the message names the file or the flag."""
 
 

@@ -20,6 +20,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from antnav.errors import AntnavError
 from antnav.runs.batch import run_batch
 from antnav.runs.spec import RunResult, RunSpec
 
@@ -290,7 +291,7 @@ class LocalWorkers:
 # Ray ----------------------------------------------------------------------------------
 
 
-class RayUnavailable(RuntimeError):
+class RayUnavailable(AntnavError, RuntimeError):
     """Ray is not installed (``pip install antnav[ray]``)."""
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 
 from antnav.brain.columns import COLUMN_SIZE, N_COLUMNS
+from antnav.errors import AntnavError
 
 #: Bytes of one pose row in RunResult.poses: x, y, heading as float64.
 POSE_BYTES = 3 * 8
@@ -24,7 +25,7 @@ BRAIN_BYTES_PER_NEURON = 2 * (2 * COLUMN_SIZE * 8) + 2 * 13 * 8
 PLANNED_RUN_BYTES = 2_000
 
 
-class TooBig(ValueError):
+class TooBig(AntnavError, ValueError):
     """The sizes asked for need more memory than this machine has; ``key`` names the size."""
 
     def __init__(self, key: str, message: str, needed: int):

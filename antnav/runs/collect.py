@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.claims.paper import infer_claims
+from antnav.errors import AntnavError
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
 from antnav.runs.results import (
     EVENTS,
@@ -35,7 +36,7 @@ from antnav.runs.spec import COUNTED_KINDS
 SUITE_KEYS = ("name", "world_labels", "worlds", "systems", "runs", "iterations", "seeds")
 
 
-class ReportError(ValueError):
+class ReportError(AntnavError, ValueError):
     """The directory holds neither a suite's results nor a run's, or its suite.json is
     unreadable; the message names the file."""
 

@@ -16,12 +16,14 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from antnav.errors import AntnavError
+
 #: The lock file a running suite holds in its output folder (fcntl.flock, released when the
 #: process ends, however it ends).
 LOCK_FILE = ".antnav.lock"
 
 
-class OutputDirError(ValueError):
+class OutputDirError(AntnavError, ValueError):
     """The output folder cannot be used; ``path`` names it (or the part at fault)."""
 
     def __init__(self, path: str, message: str):
@@ -64,7 +66,7 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
     return path
 
 
-class FolderLocked(RuntimeError):
+class FolderLocked(AntnavError, RuntimeError):
     """Another process holds the output folder's lock; ``path`` names the folder."""
 
     def __init__(self, path: Path, message: str):

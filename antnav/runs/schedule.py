@@ -24,6 +24,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from antnav.errors import AntnavError
 from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SUITE_JSON, SUITE_TOML, WORLD_JSON
@@ -34,7 +35,7 @@ from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
 
 
-class SuiteStateError(RuntimeError):
+class SuiteStateError(AntnavError, RuntimeError):
     """The output directory holds another suite's results, or results without --resume."""
 
 

@@ -54,7 +54,6 @@ Keys (all at the top level unless said)::
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -62,6 +61,7 @@ from typing import Any
 from antnav.claims.paper import CLAIM_IDS, CLAIMS
 from antnav.runs.layout import run_relpath
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
+from antnav.toml_file import FileError, check_table, is_type, read_toml, type_name
 from antnav.world.vocabulary import COUNT_KEYS, is_world_path, start_problem
 
 DEFAULT_BATCH_SIZE = 16
@@ -92,14 +92,8 @@ _REFERENCE_METRICS = tuple(COUNT_KEYS.values())
 _REFERENCE_KEYS = {"runs": int, "note": str, **dict.fromkeys(_REFERENCE_METRICS, (int, float))}
 
 
-class SuiteError(ValueError):
+class SuiteError(FileError):
     """A suite file is invalid; the message names the file and the key."""
-
-    def __init__(self, path: Path | str, key: str, problem: str):
-        self.path = Path(path)
-        self.key = key
-        self.problem = problem
-        super().__init__(f"{path}: {key}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -200,19 +194,6 @@ class Suite:
                         )
                     )
         return planned
-
-
-def _type_name(expected) -> str:
-    types = expected if isinstance(expected, tuple) else (expected,)
-    names = {str: "a string", int: "an integer", float: "a number", list: "a list", dict: "a table"}
-    return " or ".join(names[t] for t in types)
-
-
-def _is_type(value, expected) -> bool:
-    types = expected if isinstance(expected, tuple) else (expected,)
-    if isinstance(value, bool):
-        return bool in types
-    return isinstance(value, types)
 
 
 def _int_list(path, key, values, minimum=None) -> tuple[int, ...]:
@@ -394,16 +375,7 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     overrides, so that an unknown world or bad override fails here, before anything runs.
     """
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_bytes().decode("utf-8"))
-    except OSError as error:
-        raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
-    except UnicodeDecodeError as error:
-        raise SuiteError(
-            path, "(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})"
-        ) from None
-    except tomllib.TOMLDecodeError as error:
-        raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
+    data = read_toml(path, SuiteError)
     return suite_from_data(data, path, check_worlds=check_worlds, check_brain=check_brain)
 
 
@@ -416,14 +388,11 @@ def suite_from_data(
     it). A study's trials are suites made as data (:mod:`antnav.studies.trial_suites`).
     """
     path = Path(path)
-    for key, value in data.items():
-        if key not in _TOP_KEYS:
-            raise SuiteError(path, key, f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
-        if not _is_type(value, _TOP_KEYS[key]):
-            raise SuiteError(path, key, f"expected {_type_name(_TOP_KEYS[key])}, got {value!r}")
-    for key in _REQUIRED:
-        if key not in data:
-            raise SuiteError(path, key, "missing (required)")
+
+    def fail(key, problem):
+        raise SuiteError(path, key, problem)
+
+    check_table(data, _TOP_KEYS, fail, required=_REQUIRED)
 
     for key in ("runs", "iterations"):
         if data[key] <= 0:
@@ -595,10 +564,10 @@ def _reference_entry(path, key, table) -> dict:
             raise SuiteError(
                 path, f"{key}.{name}", f"unknown key (known: {', '.join(_REFERENCE_KEYS)})"
             )
-        if not _is_type(value, _REFERENCE_KEYS[name]) or (
+        if not is_type(value, _REFERENCE_KEYS[name]) or (
             isinstance(value, int | float) and not math.isfinite(value)
         ):
-            problem = f"expected {_type_name(_REFERENCE_KEYS[name])}, got {value!r}"
+            problem = f"expected {type_name(_REFERENCE_KEYS[name])}, got {value!r}"
             raise SuiteError(path, f"{key}.{name}", problem)
     return dict(table)
 

@@ -22,6 +22,7 @@ the trial, cache and engine modules.
 
 from __future__ import annotations
 
-from antnav.studies.calibration.study import Study, StudyError, load_study
+from antnav.studies.calibration.study import Study, load_study
+from antnav.studies.files import StudyError
 
 __all__ = ["Study", "StudyError", "load_study"]

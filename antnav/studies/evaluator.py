@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from antnav.errors import AntnavError
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
@@ -32,7 +33,7 @@ STUDY_TOML = "study.toml"  # the study file, copied into its folder
 TRIALS_DIR = "trials"  # trials/<stage>/<NNNN>/<suite>/: each suite in the usual layout
 
 
-class StudyStateError(RuntimeError):
+class StudyStateError(AntnavError, RuntimeError):
     """The study folder holds another study, or a study without --resume."""
 
 

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from antnav.errors import AntnavError
 
-class WorldError(ValueError):
+
+class WorldError(AntnavError, ValueError):
     """A world that cannot be used; the message names the file and the problem."""
 
 
@@ -17,7 +19,7 @@ class WorldParamError(WorldError):
         super().__init__(f"{key}: {problem}")
 
 
-class WorldConfigError(ValueError):
+class WorldConfigError(AntnavError, ValueError):
     """A world config value or key is invalid; ``key`` names the field (MODEL §10)."""
 
     def __init__(self, key: str, message: str):

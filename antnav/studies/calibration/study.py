@@ -53,12 +53,12 @@ or is written. Keys::
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from antnav.runs.suite import SuiteError
+from antnav.studies.files import StudyError, read_top_table, typed_table
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.space import Parameter, parse_parameter
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, applies, build_suite, suite_data
@@ -88,16 +88,6 @@ _SEARCH_KEYS = {
 }
 _STAGE_KEYS = {"runs": int, "iterations": int, "top": int, "seed": int, "suites": dict}
 _STAGE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
-
-
-class StudyError(ValueError):
-    """A study file is invalid; the message names the file and the key."""
-
-    def __init__(self, path: Path | str, key: str, problem: str):
-        self.path = Path(path)
-        self.key = key
-        self.problem = problem
-        super().__init__(f"{path}: {key}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -140,47 +130,6 @@ class Study:
         data = {k: v for k, v in self.data.items() if k not in ("description", "held_out")}
         search = {k: v for k, v in data.get("search", {}).items() if k != "trials"}
         return {**data, "search": search}
-
-
-def _is_type(value, expected) -> bool:
-    expected = expected if isinstance(expected, tuple) else (expected,)
-    if isinstance(value, bool):
-        return bool in expected
-    return isinstance(value, expected)
-
-
-def _typed_table(path, where: str, table: dict, keys: dict) -> None:
-    def fail(key, problem):
-        raise StudyError(path, key, problem)
-
-    for key, value in table.items():
-        if key not in keys:
-            fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(keys))})")
-        if not _is_type(value, keys[key]):
-            fail(f"{where}.{key}", f"wrong type: {value!r}")
-
-
-def read_top_table(path: Path, fail, top_keys: dict, required: tuple[str, ...]) -> dict:
-    """A study file's TOML as a dict whose top-level keys are known, of their type, and the
-    required ones present; ``fail(key, problem)`` raises, naming the key (the file's own
-    problems under "(file)" and "(syntax)")."""
-    try:
-        data = tomllib.loads(path.read_bytes().decode("utf-8"))
-    except OSError as error:
-        fail("(file)", f"cannot read: {error.strerror or error}")
-    except UnicodeDecodeError as error:
-        fail("(file)", f"not a UTF-8 text file (byte {error.start}: {error.reason})")
-    except tomllib.TOMLDecodeError as error:
-        fail("(syntax)", f"not valid TOML: {error}")
-    for key, value in data.items():
-        if key not in top_keys:
-            fail(key, f"unknown key (known: {', '.join(sorted(top_keys))})")
-        if not _is_type(value, top_keys[key]):
-            fail(key, f"wrong type: {value!r}")
-    for key in required:
-        if key not in data:
-            fail(key, "missing (required)")
-    return data
 
 
 def load_study(path: Path | str, check: bool = True) -> Study:
@@ -251,7 +200,7 @@ def load_study(path: Path | str, check: bool = True) -> Study:
 
 
 def _search(path, table: dict) -> Search:
-    _typed_table(path, "search", table, _SEARCH_KEYS)
+    typed_table(path, "search", table, _SEARCH_KEYS)
     search = Search(**{k: v for k, v in table.items()})
     for key in ("trials", "parallel", "batch_size"):
         if getattr(search, key) <= 0:
@@ -275,7 +224,7 @@ def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
         where = f"stages.{name}"
         if not isinstance(entry, dict):
             raise StudyError(path, where, f"expected a table, got {entry!r}")
-        _typed_table(path, where, entry, _STAGE_KEYS)
+        typed_table(path, where, entry, _STAGE_KEYS)
         for key in ("runs", "iterations"):
             if key not in entry:
                 raise StudyError(path, f"{where}.{key}", "missing (required)")
@@ -293,7 +242,7 @@ def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
                 raise StudyError(path, f"{where}.suites.{suite}", "not a suite of the study")
             if not isinstance(sizes, dict):
                 raise StudyError(path, f"{where}.suites.{suite}", "expected a table")
-            _typed_table(path, f"{where}.suites.{suite}", sizes, _STAGE_SUITE_KEYS)
+            typed_table(path, f"{where}.suites.{suite}", sizes, _STAGE_SUITE_KEYS)
             for key, value in sizes.items():
                 if value < (0 if key == "seed" else 1):
                     raise StudyError(path, f"{where}.suites.{suite}.{key}", "out of range")

@@ -1,6 +1,6 @@
 """Sensitivity study files (``tasks/studies/sensitivity_*.toml``), validated once (issue 10).
 
-Every problem is one :class:`~antnav.studies.calibration.study.StudyError` naming the file and the
+Every problem is one :class:`~antnav.studies.files.StudyError` naming the file and the
 key, before anything runs or is written. Keys::
 
     name = "sensitivity_p"           # optional, default: the file's stem
@@ -66,14 +66,8 @@ from pathlib import Path
 
 from antnav.brain.config import BrainConfig
 from antnav.runs.suite import SuiteError
-from antnav.studies.calibration.study import (
-    Search,
-    Study,
-    StudyError,
-    _is_type,
-    _typed_table,
-    read_top_table,
-)
+from antnav.studies.calibration.study import Search, Study
+from antnav.studies.files import StudyError, read_top_table, typed_table
 from antnav.studies.objective import Objective
 from antnav.studies.sensitivity.metrics import ClaimRule, Metric, parse_claim, parse_metric
 from antnav.studies.sensitivity.space import (
@@ -86,6 +80,7 @@ from antnav.studies.sensitivity.space import (
 )
 from antnav.studies.space import Parameter
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
+from antnav.toml_file import is_type
 
 METHODS = ("morris", "sobol", "oat")
 RANKING_JSON = "ranking.json"  # a finished study's constants, most influential first
@@ -258,7 +253,7 @@ def _method(table: dict, fail) -> Method:
     for key, value in table.items():
         if key not in _METHOD_KEYS:
             fail(f"method.{key}", f"unknown key (known: {', '.join(sorted(_METHOD_KEYS))})")
-        if not _is_type(value, _METHOD_KEYS[key]):
+        if not is_type(value, _METHOD_KEYS[key]):
             fail(f"method.{key}", f"wrong type: {value!r}")
     method = Method(**table)
     if method.name not in METHODS:
@@ -334,7 +329,7 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
                 "unknown key (known: "
                 f"{', '.join(sorted(_CONSTANTS_KEYS))}, or a [constants.<field>] table)",
             )
-        if not _is_type(value, _CONSTANTS_KEYS[key]):
+        if not is_type(value, _CONSTANTS_KEYS[key]):
             fail(f"constants.{key}", f"wrong type: {value!r}")
     which = settings.get("set", "P")
     if which not in ("P", "none"):
@@ -342,7 +337,7 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
     factors = settings.get("factors", [0.5, 2.0])
     if (
         len(factors) != 2
-        or not all(_is_type(f, (int, float)) and math.isfinite(f) and f > 0 for f in factors)
+        or not all(is_type(f, (int, float)) and math.isfinite(f) and f > 0 for f in factors)
         or not factors[0] < factors[1]
     ):
         fail(
@@ -385,7 +380,7 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
         for key, value in entry.items():
             if key not in _CONSTANT_KEYS:
                 fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(_CONSTANT_KEYS))})")
-            if not _is_type(value, _CONSTANT_KEYS[key]) or not math.isfinite(value):
+            if not is_type(value, _CONSTANT_KEYS[key]) or not math.isfinite(value):
                 fail(f"{where}.{key}", f"wrong type: {value!r}")
         base = bases.get(name, getattr(BrainConfig(), name))
         low, high, why = default_range(name, float(base), tuple(factors), bases)
@@ -409,7 +404,7 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Constant, ..
 
 
 def _size(path: Path, table: dict, suites: dict, fail) -> Stage:
-    _typed_table(path, "size", table, _SIZE_KEYS)
+    typed_table(path, "size", table, _SIZE_KEYS)
     for key in ("runs", "iterations"):
         if key not in table:
             fail(f"size.{key}", "missing (required)")
@@ -423,7 +418,7 @@ def _size(path: Path, table: dict, suites: dict, fail) -> Stage:
             fail(f"size.suites.{suite}", "not a suite of the study")
         if not isinstance(sizes, dict):
             fail(f"size.suites.{suite}", "expected a table")
-        _typed_table(path, f"size.suites.{suite}", sizes, _SIZE_SUITE_KEYS)
+        typed_table(path, f"size.suites.{suite}", sizes, _SIZE_SUITE_KEYS)
         for key, value in sizes.items():
             if value < (0 if key == "seed" else 1):
                 fail(f"size.suites.{suite}.{key}", "out of range")

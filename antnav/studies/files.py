@@ -1,0 +1,33 @@
+"""What the two study files (a calibration's, a sensitivity study's) share: their error and
+the reading of their tables (:mod:`antnav.toml_file`'s one rule for keys and types)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from antnav.toml_file import FileError, check_table, read_toml
+
+__all__ = ["StudyError", "read_top_table", "typed_table"]
+
+
+class StudyError(FileError):
+    """A study file is invalid; the message names the file and the key."""
+
+
+def typed_table(path: Path, where: str, table: dict, keys: dict) -> None:
+    """StudyError unless every key of ``table`` (the table ``where`` of the file ``path``)
+    is one of ``keys`` (key -> type) and of its type."""
+
+    def fail(key, problem):
+        raise StudyError(path, key, problem)
+
+    check_table(table, keys, fail, where)
+
+
+def read_top_table(path: Path, fail, top_keys: dict, required: tuple[str, ...]) -> dict:
+    """A study file's TOML as a dict whose top-level keys are known, of their type, and the
+    required ones present; ``fail(key, problem)`` raises, naming the key (the file's own
+    problems under "(file)" and "(syntax)")."""
+    data = read_toml(path, StudyError)
+    check_table(data, top_keys, fail, required=required)
+    return data
