@@ -2,18 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from antnav.cli.common import (
-    EXIT_FAILED,
-    EXIT_OK,
-    UsageError,
-    add_backend_flags,
-    check_backend_flags,
-    hours,
-    positive,
-    show_progress,
-)
+from antnav.cli import common
 
 
 def add_parser(commands) -> None:
@@ -28,23 +17,17 @@ def add_parser(commands) -> None:
             "written. See docs/STUDIES.md."
         ),
     )
-    cal.add_argument("file", metavar="STUDY.toml", help="the study file")
-    cal.add_argument(
-        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    common.add_study_flags(
+        cal,
+        "the study file",
+        "ask no new trial after H hours of this session (resume later with --resume)",
     )
     cal.add_argument(
         "--trials",
-        type=positive,
+        type=common.positive,
         default=None,
         metavar="N",
         help="first-stage trials in all, over every session (default: the file's search.trials)",
-    )
-    cal.add_argument(
-        "--hours",
-        type=hours,
-        default=None,
-        metavar="H",
-        help="ask no new trial after H hours of this session (resume later with --resume)",
     )
     cal.add_argument(
         "--storage",
@@ -52,35 +35,25 @@ def add_parser(commands) -> None:
         metavar="URL",
         help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
     )
-    add_backend_flags(cal, "the study folder (default logs/STUDY_NAME)")
     cal.set_defaults(func=handle)
 
 
 def handle(args) -> int:
-    from antnav.studies import StudyError, load_study
-    from antnav.studies.calibration.search import StudyStateError, run_study
+    from antnav.studies import load_study
+    from antnav.studies.calibration.search import run_study
 
-    check_backend_flags(args)
-    try:
-        study = load_study(args.file)  # StudyError -> exit 2 before anything is written
-    except StudyError as error:
-        raise UsageError(str(error)) from None
-    out_dir = Path(args.out) if args.out else Path("logs") / study.name
-    try:
-        outcome = run_study(
-            study,
-            out_dir,
-            resume=args.resume,
-            trials=args.trials,
-            hours=args.hours,
-            storage=args.storage,
-            backend=args.backend,
-            workers=args.workers,
-            address=args.address,
-            show_progress=show_progress(args),
-        )
-    except StudyStateError as error:
-        raise UsageError(str(error)) from None
+    common.check_backend_flags(args)
+    study = load_study(args.file)  # a StudyError: exit 2 before anything is written
+    out_dir = common.study_folder(args, study.name)
+    outcome = run_study(
+        study,
+        out_dir,
+        resume=args.resume,
+        trials=args.trials,
+        hours=args.hours,
+        storage=args.storage,
+        **common.backend_options(args),
+    )
     rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
     print(
         f"study {study.name}: {outcome.trials_done}/{outcome.trials_budget} trials done "
@@ -95,4 +68,5 @@ def handle(args) -> int:
         print(f"  best: trial {best['number']} ({best['stage']}), objective {best['value']:.6g}")
         print(f"  values: {out_dir / 'best.toml'}")
     print(f"  report: {out_dir / 'study.md'}")
-    return EXIT_OK if outcome.best is not None or outcome.trials_done == 0 else EXIT_FAILED
+    done = outcome.best is not None or outcome.trials_done == 0
+    return common.EXIT_OK if done else common.EXIT_FAILED

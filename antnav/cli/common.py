@@ -135,3 +135,30 @@ def check_backend_flags(args) -> None:
 def show_progress(args) -> bool | None:
     """The progress bar: None (on a terminal) unless --no-progress."""
     return None if not args.no_progress else False
+
+
+def backend_options(args) -> dict:
+    """The keyword arguments of a run_suite / run_study / run_sensitivity call that say
+    where runs go, from the backend flags."""
+    return {
+        "backend": args.backend,
+        "workers": args.workers,
+        "address": args.address,
+        "show_progress": show_progress(args),
+    }
+
+
+def add_study_flags(parser: argparse.ArgumentParser, what: str, hours_help: str) -> None:
+    """The flags of a study (calibrate, sensitivity): its file (``what`` names it), --resume,
+    --hours, and the backend flags with the study folder as --out."""
+    parser.add_argument("file", metavar="STUDY.toml", help=what)
+    parser.add_argument(
+        "--resume", action="store_true", help="continue the study in --out (after a stop or kill)"
+    )
+    parser.add_argument("--hours", type=hours, default=None, metavar="H", help=hours_help)
+    add_backend_flags(parser, "the study folder (default logs/STUDY_NAME)")
+
+
+def study_folder(args, name: str) -> Path:
+    """A study's folder: --out, else logs/<the study's name>."""
+    return Path(args.out) if args.out else Path("logs") / name

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from antnav.cli.common import EXIT_OK, check_run_memory, checked_out_dir, non_negative, positive
+from antnav.cli import common
 from antnav.cli.run import print_run
 
 #: The demo: one run of System 2 in the empty world, about a minute on one core.
@@ -27,14 +27,14 @@ def add_parser(commands) -> None:
     )
     demo.add_argument(
         "--iterations",
-        type=positive,
+        type=common.positive,
         default=DEMO_ITERATIONS,
         metavar="N",
         help=f"iterations (default {DEMO_ITERATIONS}, one run of the paper)",
     )
     demo.add_argument(
         "--seed",
-        type=non_negative,
+        type=common.non_negative,
         default=DEMO_SEED,
         metavar="S",
         help=f"seed of the initial weights (default {DEMO_SEED})",
@@ -50,8 +50,8 @@ def handle(args) -> int:
 
     world_spec = load_world("empty")
     spec = RunSpec("empty", "system2", "kinematic", args.seed, 0, args.iterations, {})
-    check_run_memory("system2", {}, args.iterations)
-    out_dir = checked_out_dir(args.out, Path("logs/demo"))
+    common.check_run_memory("system2", {}, args.iterations)
+    out_dir = common.checked_out_dir(args.out, Path("logs/demo"))
     print(
         f"antnav demo: System 2 learns in the empty world, {spec.iterations} iterations "
         f"(seed {spec.seed}); writing {out_dir}/ ...",
@@ -60,4 +60,4 @@ def handle(args) -> int:
     summary = run_one(spec, world_spec, out_dir)
     report(out_dir)  # the run's figures
     print_run(summary, out_dir)
-    return EXIT_OK
+    return common.EXIT_OK

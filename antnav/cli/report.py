@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from antnav.cli.common import EXIT_FAILED, EXIT_OK, UsageError, non_negative
+from antnav.cli import common
 
 
 def add_parser(commands) -> None:
@@ -29,7 +29,7 @@ def add_parser(commands) -> None:
     rep.add_argument("dir", nargs="+", metavar="DIR", help="a suite's or a run's output directory")
     rep.add_argument(
         "--example-run",
-        type=non_negative,
+        type=common.non_negative,
         default=0,
         metavar="K",
         help="run index drawn as each system's example (default 0); must be a run of "
@@ -57,8 +57,8 @@ def handle(args) -> int:
         )
     except ReportError as error:
         if str(error).startswith("example run"):
-            raise UsageError(f"--example-run {args.example_run}: {error}") from None
-        raise UsageError(str(error)) from None
+            raise common.UsageError(f"--example-run {args.example_run}: {error}") from None
+        raise common.UsageError(str(error)) from None
     skipped = []
     for files in results:
         if files.markdown:
@@ -81,5 +81,5 @@ def handle(args) -> int:
         print(f"{len(skipped)} runs skipped, their files are unusable:", file=sys.stderr)
         for entry in skipped:
             print(f"  {entry}", file=sys.stderr)
-        return EXIT_FAILED
-    return EXIT_OK
+        return common.EXIT_FAILED
+    return common.EXIT_OK

@@ -4,15 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from antnav.cli.common import (
-    EXIT_OK,
-    UsageError,
-    check_run_memory,
-    checked_out_dir,
-    non_negative,
-    parse_set,
-    positive,
-)
+from antnav.cli import common
 from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 
@@ -44,14 +36,14 @@ def add_parser(commands) -> None:
     )
     run.add_argument(
         "--iterations",
-        type=positive,
+        type=common.positive,
         required=True,
         metavar="N",
         help="number of iterations (0.1 s of simulated time each)",
     )
     run.add_argument(
         "--seed",
-        type=non_negative,
+        type=common.non_negative,
         required=True,
         metavar="S",
         help="seed of the initial weights (the run's only randomness)",
@@ -64,7 +56,7 @@ def add_parser(commands) -> None:
     )
     run.add_argument(
         "--start",
-        type=non_negative,
+        type=common.non_negative,
         default=0,
         metavar="K",
         help="start pose index of the world (default 0)",
@@ -105,9 +97,9 @@ def add_parser(commands) -> None:
 def handle(args) -> int:
     spec, world_spec = run_spec(
         args,
-        parse_set(args.set, "--set"),
-        parse_set(args.world_set, "--world-set"),
-        parse_set(args.world_param, "--world-param"),
+        common.parse_set(args.set, "--set"),
+        common.parse_set(args.world_set, "--world-set"),
+        common.parse_set(args.world_param, "--world-param"),
     )
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
@@ -119,18 +111,18 @@ def handle(args) -> int:
     # nothing behind.
     video = video_path_from_args(args, Path(default if args.out is None else args.out))
     if video is not None and spec.world_config.get("target_return", "capture") != "capture":
-        raise UsageError(
+        raise common.UsageError(
             "--video: a video replays only the default target return rule (capture), not "
             f"--world-set target_return={spec.world_config['target_return']}"
         )
-    out_dir = checked_out_dir(args.out, default)
+    out_dir = common.checked_out_dir(args.out, default)
     recorder = recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     report(out_dir)  # the run's figures
     print_run(summary, out_dir)
     if video is not None:
         print(f"  {run_video(out_dir, video, every=args.video_every)}")
-    return EXIT_OK
+    return common.EXIT_OK
 
 
 def run_spec(args, overrides, world_config, world_params=None):
@@ -140,12 +132,12 @@ def run_spec(args, overrides, world_config, world_params=None):
     try:
         validate_overrides(args.system, overrides)
     except ValueError as error:
-        raise UsageError(f"--set {error.key}: {error}", key=error.key) from None
+        raise common.UsageError(f"--set {error.key}: {error}", key=error.key) from None
     try:
         validate_world_config(world_config)
     except ValueError as error:
-        raise UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
-    check_run_memory(args.system, overrides, args.iterations)
+        raise common.UsageError(f"--world-set {error.key}: {error}", key=error.key) from None
+    common.check_run_memory(args.system, overrides, args.iterations)
     world = args.world
     if is_world_path(world):
         world = str(Path(world).resolve())
@@ -155,12 +147,14 @@ def run_spec(args, overrides, world_config, world_params=None):
     try:
         world_spec = load_world(world, world_params)
     except WorldParamError as error:
-        raise UsageError(f"--world-param {error}") from None
+        raise common.UsageError(f"--world-param {error}") from None
     except Exception as error:
-        raise UsageError(f"--world {args.world!r}: unknown or invalid world: {error}") from None
+        raise common.UsageError(
+            f"--world {args.world!r}: unknown or invalid world: {error}"
+        ) from None
     problem = start_problem(args.start, len(world_spec.starts))
     if problem:
-        raise UsageError(f"--start {args.start}: world {world_spec.name!r} {problem}")
+        raise common.UsageError(f"--start {args.start}: world {world_spec.name!r} {problem}")
     spec = RunSpec(
         world=world,
         system=args.system,

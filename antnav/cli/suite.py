@@ -6,15 +6,7 @@ import sys
 import time
 from pathlib import Path
 
-from antnav.cli.common import (
-    EXIT_FAILED,
-    EXIT_OK,
-    UsageError,
-    add_backend_flags,
-    check_backend_flags,
-    checked_out_dir,
-    show_progress,
-)
+from antnav.cli import common
 
 
 def add_parser(commands) -> None:
@@ -31,7 +23,7 @@ def add_parser(commands) -> None:
     suite.add_argument(
         "--resume", action="store_true", help="run only the runs whose results are missing in --out"
     )
-    add_backend_flags(suite, "output directory (default logs/SUITE_NAME)")
+    common.add_backend_flags(suite, "output directory (default logs/SUITE_NAME)")
     suite.add_argument(
         "--no-report", action="store_true", help="do not write the report at the end"
     )
@@ -39,29 +31,21 @@ def add_parser(commands) -> None:
 
 
 def handle(args) -> int:
-    from antnav.runs.outdir import FolderLocked, folder_lock
-    from antnav.runs.schedule import SuiteStateError, run_suite
+    from antnav.runs.outdir import folder_lock
+    from antnav.runs.schedule import run_suite
     from antnav.runs.suite import load_suite
 
-    suite = load_suite(args.file)  # SuiteError -> exit 2 before anything is written
-    check_backend_flags(args)
-    out_dir = checked_out_dir(args.out, Path("logs") / suite.name)
+    suite = load_suite(args.file)  # a SuiteError: exit 2 before anything is written
+    common.check_backend_flags(args)
+    out_dir = common.checked_out_dir(args.out, Path("logs") / suite.name)
     started = time.perf_counter()
-    try:
-        with folder_lock(out_dir):
-            outcome = run_suite(
-                suite,
-                out_dir,
-                workers=args.workers,
-                backend=args.backend,
-                address=args.address,
-                resume=args.resume,
-                show_progress=show_progress(args),
-                locked=True,
-            )
-            return _suite_summary(args, suite, out_dir, outcome, started)
-    except (SuiteStateError, FolderLocked) as error:
-        raise UsageError(str(error)) from None
+    # Another session on the folder (FolderLocked) or another suite's results in it
+    # (SuiteStateError): exit 2, the folder untouched.
+    with folder_lock(out_dir):
+        outcome = run_suite(
+            suite, out_dir, resume=args.resume, locked=True, **common.backend_options(args)
+        )
+        return _suite_summary(args, suite, out_dir, outcome, started)
 
 
 def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
@@ -89,5 +73,5 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
         for relpath, error in sorted(outcome.failures.items()):
             last = error.strip().splitlines()[-1] if error.strip() else "unknown error"
             print(f"  {relpath}: {last}", file=sys.stderr)
-        return EXIT_FAILED
-    return EXIT_OK
+        return common.EXIT_FAILED
+    return common.EXIT_OK
