@@ -1,9 +1,11 @@
 """The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view.
 
-One module per command, its arguments and its handler side by side (``add_parser``,
-``handle``); the flags several commands share are declared once in
-:mod:`antnav.cli.common`. Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite
-file, a flag, a world); 130 interrupted, 143 terminated.
+One module per command, its words, its arguments and its handler side by side (``NAME``,
+``HELP``, ``DESCRIPTION``, ``add_arguments(parser)``, ``handle(args) -> exit code``); the
+flags several commands share are declared once in :mod:`antnav.cli.common`.
+
+Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world); 130
+interrupted, 143 terminated.
 """
 
 from __future__ import annotations
@@ -56,7 +58,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"antnav {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for command in COMMANDS:
-        command.add_parser(commands)
+        sub = commands.add_parser(command.NAME, help=command.HELP, description=command.DESCRIPTION)
+        command.add_arguments(sub)
+        sub.set_defaults(func=command.handle)
     add_view_command(commands)
     return parser
 

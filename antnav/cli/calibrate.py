@@ -4,19 +4,19 @@ from __future__ import annotations
 
 from antnav.cli import common
 
+NAME = "calibrate"
+HELP = "search the model's unknowns against the paper (a study file, tasks/studies/)"
+DESCRIPTION = (
+    "Run or continue a study: Optuna trials, each a set of suites run through the "
+    "usual backends, screened cheaply and the best confirmed at full size. Writes "
+    "journal.log (the Optuna storage), runs/ (every run once), trials/, study.md, "
+    "best.toml and figures/ in --out. A bad study file exits 2 before anything is "
+    "written. See docs/STUDIES.md."
+)
 
-def add_parser(commands) -> None:
-    cal = commands.add_parser(
-        "calibrate",
-        help="search the model's unknowns against the paper (a study file, tasks/studies/)",
-        description=(
-            "Run or continue a study: Optuna trials, each a set of suites run through the "
-            "usual backends, screened cheaply and the best confirmed at full size. Writes "
-            "journal.log (the Optuna storage), runs/ (every run once), trials/, study.md, "
-            "best.toml and figures/ in --out. A bad study file exits 2 before anything is "
-            "written. See docs/STUDIES.md."
-        ),
-    )
+
+def add_arguments(cal) -> None:
+    """The command's flags, added to its parser."""
     common.add_study_flags(
         cal,
         "the study file",
@@ -35,7 +35,6 @@ def add_parser(commands) -> None:
         metavar="URL",
         help="an Optuna RDB URL (e.g. sqlite:///study.db) instead of the journal file",
     )
-    cal.set_defaults(func=handle)
 
 
 def handle(args) -> int:

@@ -12,16 +12,17 @@ DEMO_ITERATIONS = 150_000
 DEMO_SEED = 1
 
 
-def add_parser(commands) -> None:
-    demo = commands.add_parser(
-        "demo",
-        help="a short run of System 2 in the empty world, with figures",
-        description=(
-            "One run of System 2 in the empty world (about a minute on one core). Writes the "
-            "trajectory figure, the learning-evolution figure and the run's results under "
-            "--out, and prints a summary with the paths."
-        ),
-    )
+NAME = "demo"
+HELP = "a short run of System 2 in the empty world, with figures"
+DESCRIPTION = (
+    "One run of System 2 in the empty world (about a minute on one core). Writes the "
+    "trajectory figure, the learning-evolution figure and the run's results under "
+    "--out, and prints a summary with the paths."
+)
+
+
+def add_arguments(demo) -> None:
+    """The command's flags, added to its parser."""
     demo.add_argument(
         "--out", default="logs/demo", metavar="DIR", help="output directory (default logs/demo)"
     )
@@ -39,7 +40,6 @@ def add_parser(commands) -> None:
         metavar="S",
         help=f"seed of the initial weights (default {DEMO_SEED})",
     )
-    demo.set_defaults(func=handle)
 
 
 def handle(args) -> int:

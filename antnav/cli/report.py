@@ -7,25 +7,25 @@ from pathlib import Path
 
 from antnav.cli import common
 
+NAME = "report"
+HELP = "tables, figures and the paper's claims from saved results"
+DESCRIPTION = (
+    "From each suite's output directory: report.md and table.csv in the layout of the "
+    "paper's Tables I and II (mean, sd, 95% bootstrap CI, the paper's values beside, "
+    "ratios, Mann–Whitney U, seed-paired Wilcoxon), comparisons.csv, and figures/; "
+    "from a run's directory: its figures. Over all the suites given: claims.md and "
+    "claims.csv, the paper's claims C1–C5 with our statistic, 95% CI, test, the "
+    "paper's value and a verdict (rules in docs/CLAIMS.md), in the first suite's "
+    "directory or --out. Never re-runs anything. Exit code 1 when some runs' files "
+    "are unusable (each is named on stderr and in the reports, and left out), 2 on "
+    "bad input."
+)
 
-def add_parser(commands) -> None:
+
+def add_arguments(rep) -> None:
+    """The command's flags, added to its parser."""
     from antnav.report.video import add_video_arguments
 
-    rep = commands.add_parser(
-        "report",
-        help="tables, figures and the paper's claims from saved results",
-        description=(
-            "From each suite's output directory: report.md and table.csv in the layout of the "
-            "paper's Tables I and II (mean, sd, 95%% bootstrap CI, the paper's values beside, "
-            "ratios, Mann–Whitney U, seed-paired Wilcoxon), comparisons.csv, and figures/; "
-            "from a run's directory: its figures. Over all the suites given: claims.md and "
-            "claims.csv, the paper's claims C1–C5 with our statistic, 95%% CI, test, the "
-            "paper's value and a verdict (rules in docs/CLAIMS.md), in the first suite's "
-            "directory or --out. Never re-runs anything. Exit code 1 when some runs' files "
-            "are unusable (each is named on stderr and in the reports, and left out), 2 on "
-            "bad input."
-        ),
-    )
     rep.add_argument("dir", nargs="+", metavar="DIR", help="a suite's or a run's output directory")
     rep.add_argument(
         "--example-run",
@@ -43,7 +43,6 @@ def add_parser(commands) -> None:
         "claims.csv in OUT, the report of directory D in OUT/<D's name>/",
     )
     add_video_arguments(rep, report=True)
-    rep.set_defaults(func=handle)
 
 
 def handle(args) -> int:

@@ -7,21 +7,21 @@ from pathlib import Path
 from antnav.cli import common
 from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
+NAME = "run"
+HELP = "one run"
+DESCRIPTION = (
+    "One run. Writes DIR/summary.json (counts, wall time, the full config), "
+    "DIR/events.csv (iteration, kind, x, y, object), DIR/trajectory.npz (poses) and "
+    "the figures DIR/trajectory.png and DIR/learning.png."
+)
 
-def add_parser(commands) -> None:
+
+def add_arguments(run) -> None:
+    """The command's flags, added to its parser."""
     from antnav.brain.config import SYSTEMS
     from antnav.recording.cli import add_record_arguments
     from antnav.report.video import add_video_arguments
 
-    run = commands.add_parser(
-        "run",
-        help="one run",
-        description=(
-            "One run. Writes DIR/summary.json (counts, wall time, the full config), "
-            "DIR/events.csv (iteration, kind, x, y, object), DIR/trajectory.npz (poses) and "
-            "the figures DIR/trajectory.png and DIR/learning.png."
-        ),
-    )
     run.add_argument(
         "--world",
         default="empty",
@@ -91,7 +91,6 @@ def add_parser(commands) -> None:
     )
     add_record_arguments(run)
     add_video_arguments(run)
-    run.set_defaults(func=handle)
 
 
 def handle(args) -> int:

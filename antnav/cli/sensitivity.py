@@ -4,19 +4,19 @@ from __future__ import annotations
 
 from antnav.cli import common
 
+NAME = "sensitivity"
+HELP = "global sensitivity of the claims to the constants (SALib: Morris, Sobol)"
+DESCRIPTION = (
+    "Run or continue a sensitivity study: a SALib design (Morris elementary effects, "
+    "or Sobol indices) over the constants' ranges, every sample a set of suites run "
+    "through the usual backends and run cache. Writes samples/, runs/, "
+    "sensitivity.md, sensitivity.csv, ranking.json and figures/ in --out. A bad "
+    "study file exits 2 before anything is written. See docs/STUDIES.md."
+)
 
-def add_parser(commands) -> None:
-    sen = commands.add_parser(
-        "sensitivity",
-        help="global sensitivity of the claims to the constants (SALib: Morris, Sobol)",
-        description=(
-            "Run or continue a sensitivity study: a SALib design (Morris elementary effects, "
-            "or Sobol indices) over the constants' ranges, every sample a set of suites run "
-            "through the usual backends and run cache. Writes samples/, runs/, "
-            "sensitivity.md, sensitivity.csv, ranking.json and figures/ in --out. A bad "
-            "study file exits 2 before anything is written. See docs/STUDIES.md."
-        ),
-    )
+
+def add_arguments(sen) -> None:
+    """The command's flags, added to its parser."""
     common.add_study_flags(
         sen,
         "the sensitivity study file",
@@ -28,7 +28,6 @@ def add_parser(commands) -> None:
         action="store_true",
         help="evaluate nothing: write the report of the samples saved in --out (e.g. after a kill)",
     )
-    sen.set_defaults(func=handle)
 
 
 def handle(args) -> int:

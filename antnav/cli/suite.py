@@ -8,17 +8,17 @@ from pathlib import Path
 
 from antnav.cli import common
 
+NAME = "suite"
+HELP = "a whole experiment from a suite file (tasks/*.toml)"
+DESCRIPTION = (
+    "Run every run of a suite file in lockstep batches over worker processes or a "
+    "Ray cluster, write each run's results as it finishes, then the report. "
+    "A bad suite file exits 2 before anything is written."
+)
 
-def add_parser(commands) -> None:
-    suite = commands.add_parser(
-        "suite",
-        help="a whole experiment from a suite file (tasks/*.toml)",
-        description=(
-            "Run every run of a suite file in lockstep batches over worker processes or a "
-            "Ray cluster, write each run's results as it finishes, then the report. "
-            "A bad suite file exits 2 before anything is written."
-        ),
-    )
+
+def add_arguments(suite) -> None:
+    """The command's flags, added to its parser."""
     suite.add_argument("file", metavar="FILE.toml", help="the suite file")
     suite.add_argument(
         "--resume", action="store_true", help="run only the runs whose results are missing in --out"
@@ -27,7 +27,6 @@ def add_parser(commands) -> None:
     suite.add_argument(
         "--no-report", action="store_true", help="do not write the report at the end"
     )
-    suite.set_defaults(func=handle)
 
 
 def handle(args) -> int:
