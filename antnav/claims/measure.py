@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from scipy import stats
@@ -61,15 +62,15 @@ class ClaimRow:
     world: str
     systems: str
     measure: str
-    n: int
-    statistic: float
-    ci_low: float
-    ci_high: float
-    test: str
-    p: float | None
-    paper: str
-    paper_value: float | None
-    verdict: str
+    n: int = 0
+    statistic: float = NAN
+    ci_low: float = NAN
+    ci_high: float = NAN
+    test: str = ""
+    p: float | None = None
+    paper: str = ""
+    paper_value: float | None = None
+    verdict: str = verdicts.NOT_MEASURED
     note: str = ""
     ratio_to_paper: float = NAN
     ratio_low: float = NAN
@@ -130,7 +131,27 @@ def ratio_ci(a, b) -> tuple[float, float]:
 
 
 def _row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
+    """A row of ``claim`` measured on ``world`` of ``suite`` (the other fields as given)."""
     return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
+
+
+def _fraction_row(suite, world, claim, system, measure, k, n, verdict, **values) -> ClaimRow:
+    """A row whose statistic is the fraction k / n of runs with a property, with its 95%
+    Wilson interval; ``verdict(n, low, high)`` gives its verdict."""
+    low, high = wilson(k, n)
+    return _row(
+        suite,
+        world,
+        claim,
+        systems=system,
+        measure=measure,
+        n=n,
+        statistic=k / n if n else NAN,
+        ci_low=low,
+        ci_high=high,
+        verdict=verdict(n, low, high),
+        **values,
+    )
 
 
 # C1 ----------------------------------------------------------------------------------------
@@ -148,27 +169,21 @@ def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     # a run shorter than the window cannot say whether it ends in a cycle
     found = [c for c in tried if c.reason != "too short"]
     k, n = sum(c.cyclic for c in found), len(found)
-    low, high = wilson(k, n)
     periods = sorted(c.period for c in found if c.cyclic)
     note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
     if periods:
         note += f"; periods {periods[0]}…{periods[-1]} iterations"
     rows = [
-        _row(
+        _fraction_row(
             suite,
             world,
             "C1",
-            systems="system0",
-            measure="fraction of runs ending in a cycle",
-            n=n,
-            statistic=k / n if n else NAN,
-            ci_low=low,
-            ci_high=high,
-            test="",
-            p=None,
+            "system0",
+            "fraction of runs ending in a cycle",
+            k,
+            n,
+            verdicts.fraction_verdict,
             paper="ends in an endless cycle (Fig. 1)",
-            paper_value=None,
-            verdict=verdicts.fraction_verdict(n, low, high),
             note=note,
         )
     ]
@@ -240,7 +255,6 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
             f"{n} of {len(runs)} runs have a monotony event with ≥ {min_tail} iterations after it"
         )
         stop = sum(m.collisions_after == 0 for m in measured)
-        low, high = wilson(stop, n)
         before = [m.rate_before for m in measured]
         after = [m.rate_after for m in measured]
         p = signed_rank_p(after, before)
@@ -252,46 +266,37 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
             else ""
         )
         rows.append(
-            _row(
+            _fraction_row(
                 suite,
                 world,
                 "C2",
-                systems=system,
-                measure="fraction of runs whose collisions stop after the last monotony event",
-                n=n,
-                statistic=stop / n if n else NAN,
-                ci_low=low,
-                ci_high=high,
+                system,
+                "fraction of runs whose collisions stop after the last monotony event",
+                stop,
+                n,
+                partial(verdicts.fraction_or_direction, sign=change, paper_sign=-1.0, p=p),
                 test="Wilcoxon signed-rank, collision rate after vs before (paired by run)",
                 p=p,
                 paper="collisions stop (Figs. 5–8)",
-                paper_value=None,
-                verdict=verdicts.fraction_or_direction(n, low, high, change, -1.0, p),
                 note=base + rate,
             )
         )
         linear = sum(m.linear for m in measured)
-        low, high = wilson(linear, n)
         r2 = [m.r2 for m in measured if math.isfinite(m.r2)]
         rows.append(
-            _row(
+            _fraction_row(
                 suite,
                 world,
                 "C2",
-                systems=system,
-                measure=(
+                system,
+                (
                     f"fraction of runs whose captures grow linearly after the last monotony "
                     f"event (≥ {MIN_CAPTURES} captures, R² ≥ {MIN_R2})"
                 ),
-                n=n,
-                statistic=linear / n if n else NAN,
-                ci_low=low,
-                ci_high=high,
-                test="",
-                p=None,
+                linear,
+                n,
+                verdicts.fraction_verdict,
                 paper="captures grow linearly (Fig. 6)",
-                paper_value=None,
-                verdict=verdicts.fraction_verdict(n, low, high),
                 note=base + (f"; median R² {np.median(r2):.3f}" if r2 else ""),
             )
         )
@@ -356,8 +361,6 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
         statistic=sample.mean,
         ci_low=sample.ci_low,
         ci_high=sample.ci_high,
-        test="",
-        p=None,
         paper=f"{paper:g}",
         paper_value=float(paper),
         verdict=verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper),
@@ -390,15 +393,7 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
                 "C5",
                 systems="system1 / system2",
                 measure=f"fraction of runs with no collision after {after} iterations",
-                n=0,
-                statistic=NAN,
-                ci_low=NAN,
-                ci_high=NAN,
-                test="",
-                p=None,
                 paper="System 2 levels off, System 1 never",
-                paper_value=None,
-                verdict=verdicts.NOT_MEASURED,
                 note=reason,
             )
         ]
@@ -409,26 +404,19 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
     ):
         runs = suite.of(world, system)
         k, n = sum(levels_off(r, after) for r in runs), len(runs)
-        low, high = wilson(k, n)
-        per_system[system] = verdicts.fraction_verdict(n, low, high, most=most)
-        rows.append(
-            _row(
-                suite,
-                world,
-                "C5",
-                systems=system,
-                measure=f"fraction of runs with no collision after {after} iterations",
-                n=n,
-                statistic=k / n if n else NAN,
-                ci_low=low,
-                ci_high=high,
-                test="",
-                p=None,
-                paper=paper,
-                paper_value=None,
-                verdict=per_system[system],
-            )
+        row = _fraction_row(
+            suite,
+            world,
+            "C5",
+            system,
+            f"fraction of runs with no collision after {after} iterations",
+            k,
+            n,
+            partial(verdicts.fraction_verdict, most=most),
+            paper=paper,
         )
+        per_system[system] = row.verdict
+        rows.append(row)
     matched = pairs(suite.of(world, "system2"), suite.of(world, "system1"))
     only2 = sum(levels_off(a, after) and not levels_off(b, after) for a, b in matched)
     only1 = sum(levels_off(b, after) and not levels_off(a, after) for a, b in matched)
@@ -457,7 +445,6 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
             test="exact McNemar (seed-matched pairs)",
             p=p,
             paper="System 2 levels off, System 1 never",
-            paper_value=None,
             verdict=verdict,
             note=f"pairs where only System 2 levels off: {only2}, only System 1: {only1}",
         )
@@ -502,15 +489,7 @@ def compute_claims(suites: list[SuiteData]) -> list[ClaimRow]:
                     world=c.world,
                     systems=" / ".join(needs),
                     measure=c.text,
-                    n=0,
-                    statistic=NAN,
-                    ci_low=NAN,
-                    ci_high=NAN,
-                    test="",
-                    p=None,
                     paper=c.source,
-                    paper_value=None,
-                    verdict=verdicts.NOT_MEASURED,
                     note="no suite given measures this claim",
                 )
             )

@@ -21,8 +21,6 @@ The rules are in docs/CLAIMS.md ("Physics validation").
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,7 +40,7 @@ from antnav.claims.measure import (
 from antnav.claims.paper import LEVEL_OFF_ITERATION
 from antnav.claims.statistics import signed_rank_p
 from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.results import atomic_write_text
+from antnav.runs.results import atomic_write_text, csv_text
 
 PHYSICS_MD, PHYSICS_CSV = "physics.md", "physics.csv"
 NAN = math.nan
@@ -505,12 +503,7 @@ def write_physics(suites: list[SuiteData], out_dir: Path) -> list[Path]:
     report adds the drives figure, :func:`drives_overlaid`)."""
     grouped = conditions(suites)
     text, rows = physics_markdown(grouped)
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(CSV_HEADER)
-    for row in rows:
-        writer.writerow(["" if isinstance(v, float) and math.isnan(v) else v for v in row])
     md, table = Path(out_dir) / PHYSICS_MD, Path(out_dir) / PHYSICS_CSV
     atomic_write_text(md, text)
-    atomic_write_text(table, buffer.getvalue())
+    atomic_write_text(table, csv_text(CSV_HEADER, rows))
     return [md, table]

@@ -5,15 +5,13 @@ The render step of the claims (docs/CLAIMS.md gives the rules behind the verdict
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 from pathlib import Path
 
 from antnav.claims.measure import ClaimRow
 from antnav.claims.verdicts import VERDICTS
 from antnav.runs.collect import SuiteData
-from antnav.runs.results import atomic_write_text
+from antnav.runs.results import atomic_write_text, csv_text
 
 CLAIMS_MD = "claims.md"
 CLAIMS_CSV = "claims.csv"
@@ -117,42 +115,34 @@ def claims_markdown(rows: list[ClaimRow], suites: list[SuiteData]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _csv_value(value) -> str:
-    if value is None:
-        return ""
-    if isinstance(value, float):
-        return "" if math.isnan(value) else repr(value)
-    return str(value)
-
-
 def claims_csv(rows: list[ClaimRow]) -> str:
     """One line per row of :func:`claims_markdown`, full precision."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(CSV_COLUMNS)
-    for r in rows:
-        values = (
-            r.claim,
-            r.suite,
-            r.world,
-            r.systems,
-            r.measure,
-            r.n,
-            r.statistic,
-            r.ci_low,
-            r.ci_high,
-            r.test,
-            r.p,
-            r.paper,
-            r.paper_value,
-            r.ratio_to_paper,
-            r.ratio_low,
-            r.ratio_high,
-            r.verdict,
-            r.note,
-        )
-        writer.writerow([_csv_value(v) for v in values])
-    return buffer.getvalue()
+    return csv_text(
+        CSV_COLUMNS,
+        (
+            (
+                r.claim,
+                r.suite,
+                r.world,
+                r.systems,
+                r.measure,
+                r.n,
+                r.statistic,
+                r.ci_low,
+                r.ci_high,
+                r.test,
+                r.p,
+                r.paper,
+                r.paper_value,
+                r.ratio_to_paper,
+                r.ratio_low,
+                r.ratio_high,
+                r.verdict,
+                r.note,
+            )
+            for r in rows
+        ),
+    )
 
 
 def write_claims(rows: list[ClaimRow], suites: list[SuiteData], out_dir: Path) -> list[Path]:

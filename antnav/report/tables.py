@@ -3,12 +3,11 @@ the paper's value beside it, then the comparison between systems (MODEL §10).""
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 from dataclasses import dataclass
 
 from antnav.claims.statistics import Compared, Described, ratio_of
+from antnav.runs.results import csv_text
 from antnav.world.vocabulary import COUNT_KEYS
 
 METRICS = tuple(COUNT_KEYS.values())  # collisions, captures, monotonies
@@ -119,89 +118,71 @@ def markdown_comparisons(comparisons: list[Comparison]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _csv_value(value) -> str:
-    if value is None:
-        return ""
-    if isinstance(value, float):
-        return "" if math.isnan(value) else repr(value)
-    return str(value)
-
-
 def table_csv(rows: list[Row], metrics=METRICS) -> str:
     """Long-format CSV: one line per world, system and metric."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(
-        [
-            "world",
-            "system",
-            "metric",
-            "runs",
-            "runs_planned",
-            "mean",
-            "sd",
-            "ci_low",
-            "ci_high",
-            "paper_mean",
-            "paper_runs",
-        ]
+    header = (
+        "world",
+        "system",
+        "metric",
+        "runs",
+        "runs_planned",
+        "mean",
+        "sd",
+        "ci_low",
+        "ci_high",
+        "paper_mean",
+        "paper_runs",
     )
-    for row in rows:
-        for metric in metrics:
-            s = row.stats[metric]
-            writer.writerow(
-                [
-                    _csv_value(v)
-                    for v in (
-                        row.world,
-                        row.system,
-                        metric,
-                        s.n,
-                        row.runs_planned,
-                        s.mean,
-                        s.sd,
-                        s.ci_low,
-                        s.ci_high,
-                        row.paper.get(metric),
-                        row.paper.get("runs"),
-                    )
-                ]
+    return csv_text(
+        header,
+        (
+            (
+                row.world,
+                row.system,
+                metric,
+                s.n,
+                row.runs_planned,
+                s.mean,
+                s.sd,
+                s.ci_low,
+                s.ci_high,
+                row.paper.get(metric),
+                row.paper.get("runs"),
             )
-    return buffer.getvalue()
+            for row in rows
+            for metric in metrics
+            for s in (row.stats[metric],)
+        ),
+    )
 
 
 def comparisons_csv(comparisons: list[Comparison]) -> str:
     """One line per world, metric and pair of systems."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(
-        [
-            "world",
-            "metric",
-            "system_a",
-            "system_b",
-            "ratio",
-            "paper_ratio",
-            "mannwhitney_u",
-            "mannwhitney_p",
-            "wilcoxon_p",
-        ]
+    header = (
+        "world",
+        "metric",
+        "system_a",
+        "system_b",
+        "ratio",
+        "paper_ratio",
+        "mannwhitney_u",
+        "mannwhitney_p",
+        "wilcoxon_p",
     )
-    for c in comparisons:
-        writer.writerow(
-            [
-                _csv_value(v)
-                for v in (
-                    c.world,
-                    c.metric,
-                    c.system_a,
-                    c.system_b,
-                    c.result.ratio,
-                    c.paper_ratio,
-                    c.result.u,
-                    c.result.p,
-                    c.result.wilcoxon_p,
-                )
-            ]
-        )
-    return buffer.getvalue()
+    return csv_text(
+        header,
+        (
+            (
+                c.world,
+                c.metric,
+                c.system_a,
+                c.system_b,
+                c.result.ratio,
+                c.paper_ratio,
+                c.result.u,
+                c.result.p,
+                c.result.wilcoxon_p,
+            )
+            for c in comparisons
+        ),
+    )

@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import os
 import secrets
 from dataclasses import dataclass
@@ -189,3 +190,24 @@ def read_poses(run_dir: Path) -> np.ndarray:
     """Read a run's poses (iterations + 1, 3): x u, y u, heading rad."""
     with np.load(Path(run_dir) / TRAJECTORY, allow_pickle=False) as data:
         return data["poses"]
+
+
+def csv_value(value) -> str:
+    """A CSV cell of a results table: full precision (repr) for floats, empty for nan and
+    None."""
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    return str(value)
+
+
+def csv_text(header, rows) -> str:
+    """The CSV text (``\n`` line ends) of ``header`` and ``rows`` (iterables of cells,
+    written by :func:`csv_value`): one rule for every table antnav writes."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    for row in rows:
+        writer.writerow([csv_value(v) for v in row])
+    return buffer.getvalue()
