@@ -45,7 +45,7 @@ def test_runs_use_the_owning_layers_names():
 
 def test_every_event_kind_has_one_count():
     assert tuple(world.COUNT_KEYS) == world.EVENT_KINDS
-    assert spec.COUNTED_KINDS is world.COUNT_KEYS
+    assert world.COUNTS == tuple(world.COUNT_KEYS.values())
     assert sorted(world.COUNT_KEYS.values()) == ["captures", "collisions", "monotonies"]
 
 

@@ -21,7 +21,7 @@ import numpy as np
 from antnav.claims.statistics import compare, describe
 from antnav.report import figures
 from antnav.report.tables import (
-    METRICS,
+    COUNTS,
     Comparison,
     Row,
     cell,
@@ -184,7 +184,7 @@ def world_comparisons(data: SuiteData, label: str) -> list[Comparison]:
     for a, b in itertools.combinations(data.suite["systems"], 2):
         runs_a, runs_b = data.of(label, a), data.of(label, b)
         matched = pairs(runs_a, runs_b)
-        for metric in METRICS:
+        for metric in COUNTS:
             result = compare(_metric(runs_a, metric), _metric(runs_b, metric))
             paired = compare(
                 [ra.counts[metric] for ra, _ in matched],
@@ -220,7 +220,7 @@ def compute_suite(data: SuiteData) -> list[WorldTables]:
                     world=label,
                     system=system,
                     runs_planned=suite["runs"],
-                    stats={m: describe(_metric(runs, m)) for m in METRICS},
+                    stats={m: describe(_metric(runs, m)) for m in COUNTS},
                     paper=reference.get(system, {}),
                 )
             )

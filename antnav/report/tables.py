@@ -8,9 +8,7 @@ from dataclasses import dataclass
 
 from antnav.claims.statistics import Compared, Described, ratio_of
 from antnav.runs.results import csv_text
-from antnav.world.vocabulary import COUNT_KEYS
-
-METRICS = tuple(COUNT_KEYS.values())  # collisions, captures, monotonies
+from antnav.world.vocabulary import COUNTS
 
 
 @dataclass(frozen=True)
@@ -67,7 +65,7 @@ def paper_ratio(paper_a: dict, paper_b: dict, metric: str) -> float | None:
     return None
 
 
-def markdown_table(rows: list[Row], metrics=METRICS) -> str:
+def markdown_table(rows: list[Row], metrics=COUNTS) -> str:
     """Per system: runs, then for each metric ours (mean ± sd [95% CI]) and the paper's mean
     (MODEL §10, the layout of the paper's Tables I and II)."""
     header = ["system", "runs (paper)"]
@@ -118,7 +116,7 @@ def markdown_comparisons(comparisons: list[Comparison]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def table_csv(rows: list[Row], metrics=METRICS) -> str:
+def table_csv(rows: list[Row], metrics=COUNTS) -> str:
     """Long-format CSV: one line per world, system and metric."""
     header = (
         "world",

@@ -30,7 +30,7 @@ from antnav.runs.results import (
     read_events,
 )
 from antnav.runs.sessions import read_sessions
-from antnav.runs.spec import COUNTED_KINDS
+from antnav.world.vocabulary import COUNT_KEYS, COUNTS
 
 #: suite.json keys the report reads.
 SUITE_KEYS = ("name", "world_labels", "worlds", "systems", "runs", "iterations", "seeds")
@@ -190,12 +190,12 @@ def check_run(run_dir: Path, suite: dict, label: str, system: str, index: int) -
                 f"{path}: {key} is {summary[key]!r}, the suite's {SUITE_JSON} says {want!r} "
                 "(a run of another suite?)"
             )
-    for key in ("start", *COUNTED_KINDS.values()):
+    for key in ("start", *COUNTS):
         value = summary.get(key)
         if not _is_int(value) or value < 0:
             raise ValueError(f"{path}: {key}: expected a whole number >= 0, got {value!r}")
     events = read_events(run_dir / EVENTS)
-    for kind, key in COUNTED_KINDS.items():
+    for kind, key in COUNT_KEYS.items():
         n = int(np.sum(events.of_kind(kind)))
         if n != summary[key]:
             problem = f"{key} is {summary[key]}, but {EVENTS} has {n} {kind} events"
@@ -211,7 +211,7 @@ def check_run(run_dir: Path, suite: dict, label: str, system: str, index: int) -
         seed=summary["seed"],
         start=summary["start"],
         iterations=summary["iterations"],
-        counts={key: summary[key] for key in COUNTED_KINDS.values()},
+        counts={key: summary[key] for key in COUNTS},
         events=events,
         path=run_dir,
         summary=summary,

@@ -19,7 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from antnav import __version__
-from antnav.runs.spec import COUNTED_KINDS, RunResult
+from antnav.runs.spec import RunResult
+from antnav.world.vocabulary import COUNT_KEYS, COUNTS
 
 SUMMARY = "summary.json"
 EVENTS = "events.csv"
@@ -82,7 +83,7 @@ def summary_dict(result: RunResult, extra: dict | None = None) -> dict:
     spec = result.spec
     summary = {
         **spec.to_dict(),
-        **{key: int(result.counts[key]) for key in COUNTED_KINDS.values()},
+        **{key: int(result.counts[key]) for key in COUNTS},
         "wall_seconds": float(result.wall_seconds),
         "batch_size": int(result.batch_size),
         "robot_iterations_per_second": float(result.robot_iterations_per_second),
@@ -161,7 +162,7 @@ def read_events(path: Path) -> EventTable:
         if tuple(header or ()) != EVENT_COLUMNS:
             raise ValueError(f"{path}: header must be {','.join(EVENT_COLUMNS)}, got {header}")
         for line, row in enumerate(reader, start=2):
-            if len(row) != len(EVENT_COLUMNS) or row[1] not in COUNTED_KINDS:
+            if len(row) != len(EVENT_COLUMNS) or row[1] not in COUNT_KEYS:
                 raise ValueError(f"{path}:{line}: bad event row {row}")
             try:
                 rows.append((int(row[0]), row[1], float(row[2]), float(row[3]), row[4]))

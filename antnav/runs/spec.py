@@ -9,13 +9,12 @@ from typing import Any
 import numpy as np
 
 from antnav.brain.config import SYSTEMS
-from antnav.world.vocabulary import COUNT_KEYS, DRIVES
+from antnav.world.vocabulary import COUNT_KEYS, COUNTS, DRIVES
 
 __all__ = ["DRIVES", "SYSTEMS", "RunResult", "RunSpec"]
 
 #: What a run counts, in the paper's words (MODEL §10): collisions (R7), captures (R7),
 #: monotony events (MODEL P §6).
-COUNTED_KINDS = COUNT_KEYS
 
 
 @dataclass(frozen=True)
@@ -143,7 +142,7 @@ class RunResult:
 
 def count_events(events) -> dict[str, int]:
     """Counts per kind (MODEL R7, P §6) of a list of events."""
-    counts = dict.fromkeys(COUNTED_KINDS.values(), 0)
+    counts = dict.fromkeys(COUNTS, 0)
     for event in events:
-        counts[COUNTED_KINDS[event.kind]] += 1
+        counts[COUNT_KEYS[event.kind]] += 1
     return counts

@@ -62,7 +62,7 @@ from antnav.claims.paper import CLAIM_IDS, CLAIMS
 from antnav.runs.layout import run_relpath
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
 from antnav.toml_file import FileError, check_table, is_type, read_toml, type_name
-from antnav.world.vocabulary import COUNT_KEYS, is_world_path, start_problem
+from antnav.world.vocabulary import COUNTS, is_world_path, start_problem
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
@@ -88,8 +88,7 @@ _TOP_KEYS = {
     "reference": dict,
 }
 _REQUIRED = ("world", "systems", "runs", "iterations")
-_REFERENCE_METRICS = tuple(COUNT_KEYS.values())
-_REFERENCE_KEYS = {"runs": int, "note": str, **dict.fromkeys(_REFERENCE_METRICS, (int, float))}
+_REFERENCE_KEYS = {"runs": int, "note": str, **dict.fromkeys(COUNTS, (int, float))}
 
 
 class SuiteError(FileError):

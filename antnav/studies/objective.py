@@ -28,10 +28,9 @@ from typing import Any
 import numpy as np
 
 from antnav.runs.results import read_summary
-from antnav.runs.spec import COUNTED_KINDS
 from antnav.runs.suite import Suite
+from antnav.world.vocabulary import COUNTS
 
-METRICS = tuple(COUNTED_KINDS.values())  # collisions, captures, monotonies
 DEFAULT_PSEUDO_COUNT = 0.5
 
 
@@ -173,8 +172,8 @@ def _check_ratio(options: dict, template: dict) -> tuple[str, str] | None:
     for system in systems:
         if system not in template.get("systems", []):
             return "systems", f"{system!r} is not a system of that suite"
-    if options["metric"] not in METRICS:
-        return "metric", f"unknown metric {options['metric']!r}; one of {METRICS}"
+    if options["metric"] not in COUNTS:
+        return "metric", f"unknown metric {options['metric']!r}; one of {COUNTS}"
     paper = options["paper"]
     if not (math.isfinite(paper) and paper > 0):
         return "paper", f"must be a ratio > 0, got {paper!r}"
@@ -311,8 +310,8 @@ def parse_objective(table: Any, suites: dict[str, dict], fail) -> Objective:
         template = suites[entry["suite"]]
         if entry["system"] not in template.get("systems", []):
             fail(f"{where}.system", f"{entry['system']!r} is not a system of that suite")
-        if entry["metric"] not in METRICS:
-            fail(f"{where}.metric", f"unknown metric {entry['metric']!r}; one of {METRICS}")
+        if entry["metric"] not in COUNTS:
+            fail(f"{where}.metric", f"unknown metric {entry['metric']!r}; one of {COUNTS}")
         if not (math.isfinite(entry["paper"]) and entry["paper"] >= 0):
             fail(f"{where}.paper", f"must be a count >= 0, got {entry['paper']!r}")
         weight = entry.get("weight", 1.0)

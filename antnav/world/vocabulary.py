@@ -11,6 +11,7 @@ import numbers
 from pathlib import Path
 
 __all__ = [
+    "COUNTS",
     "COUNT_KEYS",
     "DRIVES",
     "EVENT_KINDS",
@@ -32,6 +33,8 @@ EVENT_KINDS = ("collision", "capture", "monotony")
 the brain's (MODEL §6)."""
 
 COUNT_KEYS = {"collision": "collisions", "capture": "captures", "monotony": "monotonies"}
+#: A run's counts (summary.json keys, the tables' metrics), in one order everywhere.
+COUNTS = tuple(COUNT_KEYS.values())
 """Event kind -> the name of its count in a run's results (MODEL §10)."""
 
 N_STARTS = 3

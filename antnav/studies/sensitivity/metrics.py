@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from antnav.studies.objective import CLAIMS, METRICS, TrialResults
+from antnav.studies.objective import CLAIMS, COUNTS, TrialResults
 
 KINDS = ("count", "difference", "c1_fraction", "term")
 COMPARISONS = {
@@ -155,8 +155,8 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
             key = "system" if kind == "count" else "systems"
             fail(f"{where}.{key}", f"{system!r} is not a system of suite {suite!r} ({have})")
     metric = table.get("metric", "")
-    if kind in ("count", "difference") and metric not in METRICS:
-        fail(f"{where}.metric", f"{metric!r}: one of {', '.join(METRICS)}")
+    if kind in ("count", "difference") and metric not in COUNTS:
+        fail(f"{where}.metric", f"{metric!r}: one of {', '.join(COUNTS)}")
     if table.get("paper_iterations", 1) <= 0:
         fail(f"{where}.paper_iterations", "must be > 0")
     if table.get("window", 1) <= 0:
