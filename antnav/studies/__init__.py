@@ -1,23 +1,20 @@
 """Studies: searches over the model's unknowns, each trial a set of suites (MODEL §11).
 
-One concept per module:
+What both drivers share:
 
-- :mod:`~antnav.studies.calibration.study`: the study file (TOML), validated at the edge.
-- :mod:`~antnav.studies.space`: the parameters searched and their ranges.
+- :mod:`~antnav.studies.evaluator`: these runs at these values -> these metrics: a trial's
+  suites run through the run cache and the workers, read back as objective terms.
 - :mod:`~antnav.studies.trial_suites`: a trial's values -> the suites it runs.
-- :mod:`~antnav.studies.run_cache`: a content-addressed store of runs, never recomputed.
+- :mod:`~antnav.studies.run_cache`: a content-addressed store of runs, never recomputed;
+  :mod:`~antnav.studies.pool`: the workers, kept across the study's batches.
 - :mod:`~antnav.studies.objective`: cells of the paper's tables and claim terms.
-- :mod:`~antnav.studies.calibration.search`: Optuna ask/tell over fidelity stages, resume, budgets.
-- :mod:`~antnav.studies.calibration.outputs`: study.md, best.toml and the figures.
-- :mod:`~antnav.studies.toml_text`: writing the TOML files the engine makes.
-- :mod:`~antnav.studies.sensitivity.run` (issue 10): ``antnav sensitivity``, SALib designs on
-  the same engine, with :mod:`~antnav.studies.sensitivity.study` (the study file),
-  :mod:`~antnav.studies.sensitivity.space` (the constants and ranges),
-  :mod:`~antnav.studies.sensitivity.design`, :mod:`~antnav.studies.sensitivity.metrics`,
-  :mod:`~antnav.studies.sensitivity.analysis` and :mod:`~antnav.studies.sensitivity.outputs`.
+- :mod:`~antnav.studies.space`: a parameter searched and its range.
+- :mod:`~antnav.studies.files`: the study files' error and table reading;
+  :mod:`~antnav.studies.toml_text`: writing the TOML files a study makes.
 
-``antnav calibrate STUDY.toml`` (docs/STUDIES.md) runs one; ``antnav sensitivity`` reuses
-the trial, cache and engine modules.
+The two drivers: :mod:`antnav.studies.calibration` (``antnav calibrate``: Optuna's sampler
+chooses the values, over fidelity stages) and :mod:`antnav.studies.sensitivity`
+(``antnav sensitivity``: a SALib design chooses them, SALib analyses the metrics).
 """
 
 from __future__ import annotations

@@ -139,7 +139,7 @@ class Evaluator:
         together over the workers, with the run cache; no pruning. Results go to
         ``folder/<stage>/NNNN/`` in the study folder (NNNN: the point's entry of ``numbers``,
         default its index in ``points``). For engines that choose their own points (the
-        sensitivity study of issue 10, which evaluates its design a chunk at a time)."""
+        sensitivity study, which evaluates its design a chunk at a time)."""
         numbers = list(range(len(points))) if numbers is None else list(numbers)
         if len(numbers) != len(points):
             raise ValueError(f"numbers: {len(numbers)} given for {len(points)} points")

@@ -10,7 +10,6 @@ objective = Σ_cells w · ln((m + c) / (p + c))² + Σ_claims w · term
   default 0.5 events) keeps a mean of zero finite.
 - a claim term is a function of a trial's saved results, from the registry :data:`CLAIMS`
   (``register_claim``), with its own options from the study file, ≥ 0, 0 at the claim.
-  The C1 cycle fraction (antnav/runs/cycles.py, issue 8) is one entry to add.
 
 Every term is ≥ 0, so a partial sum over the suites done is a lower bound of the whole:
 the engine prunes a trial whose partial sum already exceeds a bound (engine).

@@ -1,4 +1,4 @@
-"""The world as a Gymnasium environment, ``antnav/Navigation-v0`` (MODEL §1, §9; issue 13).
+"""The world as a Gymnasium environment, ``antnav/Navigation-v0`` (MODEL §1, §9).
 
 A thin wrapper of :func:`antnav.world.task.make_env`: the same options, the same
 trajectory for the same actions (the dm-control environment does every step), with

@@ -1,4 +1,4 @@
-"""The analysis of a sensitivity study: SALib's indices and the claim verdicts (issue 10).
+"""The analysis of a sensitivity study: SALib's indices and the claim verdicts.
 
 Indices, per metric, over the whole groups only (a group with a failed sample is dropped):
 

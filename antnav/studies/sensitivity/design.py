@@ -1,4 +1,4 @@
-"""The design of a sensitivity study (SALib): which samples, in which groups (issue 10).
+"""The design of a sensitivity study (SALib): which samples, in which groups.
 
 The design lives in unit coordinates (each constant's range mapped to [0, 1];
 :meth:`~antnav.studies.sensitivity.space.Constant.value` maps back, log or linear), so the

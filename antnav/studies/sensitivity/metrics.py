@@ -1,4 +1,4 @@
-"""What a sensitivity study measures per sample, and the claim verdicts read from it (issue 10).
+"""What a sensitivity study measures per sample, and the claim verdicts read from it.
 
 A metric is one number of a sample's saved results (:class:`~antnav.studies.objective.
 TrialResults`), one of:

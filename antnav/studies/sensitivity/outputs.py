@@ -1,5 +1,5 @@
 """The outputs of a sensitivity study: sensitivity.md, sensitivity.csv, ranking.json and a
-figure per metric (issue 10; matplotlib's object-oriented API, no pyplot state)."""
+figure per metric (matplotlib's object-oriented API, no pyplot state)."""
 
 from __future__ import annotations
 

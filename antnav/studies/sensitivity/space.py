@@ -1,4 +1,4 @@
-"""The constants a sensitivity study varies, and their default ranges (MODEL §8, issue 10).
+"""The constants a sensitivity study varies, and their default ranges (MODEL §8).
 
 The paper claims its constants "can vary over a wide range without degrading the system
 performance" (MODEL §10). The default space is every P constant of MODEL §8 that is a

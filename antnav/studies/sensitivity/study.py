@@ -1,4 +1,4 @@
-"""Sensitivity study files (``tasks/studies/sensitivity_*.toml``), validated once (issue 10).
+"""Sensitivity study files (``tasks/studies/sensitivity_*.toml``), validated once.
 
 Every problem is one :class:`~antnav.studies.files.StudyError` naming the file and the
 key, before anything runs or is written. Keys::
