@@ -126,7 +126,7 @@ def handle(args) -> int:
 
 def run_spec(args, overrides, world_config, world_params=None):
     from antnav.runs import RunSpec
-    from antnav.runs.suite import validate_overrides, validate_world_config
+    from antnav.runs.checks import validate_overrides, validate_world_config
 
     try:
         validate_overrides(args.system, overrides)

@@ -58,15 +58,26 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from antnav.claims.paper import CLAIM_IDS, CLAIMS
+from antnav.runs.checks import (
+    DEFAULT_NEURONS,
+    check_memory,
+    check_name,
+    check_params,
+    check_world,
+    int_list,
+    resolve_world,
+    validate_overrides,
+    validate_world_config,
+    world_params,
+)
 from antnav.runs.layout import run_relpath
+from antnav.runs.paper_keys import claims_table, reference_table
 from antnav.runs.spec import DRIVES, SYSTEMS, RunSpec
-from antnav.toml_file import FileError, check_table, is_type, read_toml, type_name
-from antnav.world.vocabulary import COUNTS, is_world_path, start_problem
+from antnav.toml_file import FileError, check_table, read_toml
+from antnav.world.vocabulary import start_problem
 
 DEFAULT_BATCH_SIZE = 16
 DEFAULT_SEED = 1
-DEFAULT_NEURONS = 12  # BrainConfig.n_neurons, l (MODEL P)
 
 _TOP_KEYS = {
     "name": str,
@@ -88,7 +99,6 @@ _TOP_KEYS = {
     "reference": dict,
 }
 _REQUIRED = ("world", "systems", "runs", "iterations")
-_REFERENCE_KEYS = {"runs": int, "note": str, **dict.fromkeys(COUNTS, (int, float))}
 
 
 class SuiteError(FileError):
@@ -195,178 +205,6 @@ class Suite:
         return planned
 
 
-def _int_list(path, key, values, minimum=None) -> tuple[int, ...]:
-    for j, value in enumerate(values):
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise SuiteError(path, f"{key}[{j}]", f"expected an integer, got {value!r}")
-        if minimum is not None and value < minimum:
-            raise SuiteError(path, f"{key}[{j}]", f"must be >= {minimum}, got {value}")
-    return tuple(values)
-
-
-def resolve_world(path: Path, value: str) -> tuple[str, str]:
-    """(RunSpec.world, label) of a suite's world entry: a name, or a path beside the file."""
-    if is_world_path(value):
-        world = Path(value)
-        if not world.is_absolute():
-            world = (path.parent / world).resolve()
-        return str(world), world.stem
-    return value, value
-
-
-def _check_world(path: Path, key: str, world: str, params=None, params_key="") -> int:
-    """Load the world (with its family parameters) to check it; returns its start poses."""
-    from antnav.world import load_world
-    from antnav.world.errors import WorldParamError
-
-    try:
-        spec = load_world(world, params)
-    except WorldParamError as error:
-        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
-    except Exception as error:  # any failure to load is the suite's problem, named
-        raise SuiteError(path, key, f"unknown or invalid world {world!r}: {error}") from None
-    return len(spec.starts)
-
-
-def _check_params(path: Path, world: str, params: dict, params_key: str) -> None:
-    """Validate family parameters without building the world (``check_worlds=False``)."""
-    from antnav.world.errors import WorldParamError
-    from antnav.world.families import FAMILIES, family_params, no_params_error
-
-    try:
-        if world in FAMILIES:
-            family_params(world, params)
-        elif params:
-            raise no_params_error(world, params)
-    except WorldParamError as error:
-        raise SuiteError(path, f"{params_key}.{error.key}", error.problem) from None
-
-
-def _world_params(path: Path, table: dict, labels: list[str]) -> tuple[dict, dict]:
-    """The ``[world_params]`` table as (label -> params, label -> key prefix for errors).
-
-    One world: its keys directly (or a ``[world_params.<world>]`` table); several worlds:
-    one table per world (MODEL R25).
-    """
-    per_world = {k: v for k, v in table.items() if k in labels and isinstance(v, dict)}
-    flat = {k: v for k, v in table.items() if k not in per_world}
-    if per_world and flat:
-        key = sorted(flat)[0]
-        raise SuiteError(
-            path, f"world_params.{key}", "give either parameters or [world_params.<world>] tables"
-        )
-    if flat:
-        if len(labels) > 1:
-            raise SuiteError(
-                path,
-                f"world_params.{sorted(flat)[0]}",
-                f"with several worlds ({', '.join(labels)}), give [world_params.<world>]",
-            )
-        return {labels[0]: flat}, {labels[0]: "world_params"}
-    return (
-        {label: dict(values) for label, values in per_world.items()},
-        {label: f"world_params.{label}" for label in per_world},
-    )
-
-
-def validate_overrides(system: str, overrides: dict[str, Any]) -> None:
-    """Raise :class:`antnav.brain.ConfigError` (its ``key`` the offending field) unless
-    ``overrides`` are valid brain config for ``system``."""
-    import dataclasses
-
-    from antnav.brain import BrainConfig, ConfigError, preset
-
-    known = {f.name for f in dataclasses.fields(BrainConfig)}
-    for key in overrides:
-        if key not in known:
-            raise ConfigError(
-                f"unknown brain config key (known: {', '.join(sorted(known))})", key=key
-            )
-    try:
-        preset(system, **overrides)
-    except ConfigError as error:
-        if error.key is None:
-            raise ConfigError(str(error), key="overrides") from None
-        raise
-
-
-def validate_world_config(values: dict[str, Any]) -> None:
-    """Raise :class:`antnav.world.config.WorldConfigError` (its ``key`` the offending field)
-    unless ``values`` are valid world config overrides."""
-    import dataclasses
-
-    from antnav.world import WorldConfig
-    from antnav.world.config import WorldConfigError
-
-    known = {f.name for f in dataclasses.fields(WorldConfig)}
-    for key in values:
-        if key not in known:
-            raise WorldConfigError(
-                key, f"unknown world config key (known: {', '.join(sorted(known))})"
-            )
-    WorldConfig.from_dict(values)
-
-
-def _problem(check, *args) -> str | None:
-    try:
-        check(*args)
-    except ValueError as error:
-        return f"{getattr(error, 'key', None) or 'config'}: {error}"
-    return None
-
-
-def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
-    """Compatibility: :func:`validate_overrides` as None or "key: problem"."""
-    return _problem(validate_overrides, system, overrides)
-
-
-def check_world_config(values: dict[str, Any]) -> str | None:
-    """Compatibility: :func:`validate_world_config` as None or "key: problem"."""
-    return _problem(validate_world_config, values)
-
-
-def _check_name(path: Path, name: str) -> None:
-    """The name becomes the default output directory logs/NAME: one plain path component."""
-    if (
-        not name
-        or name in (".", "..")
-        or name.startswith(".")
-        or any(c in name for c in "/\\")
-        or not name.isprintable()
-    ):
-        raise SuiteError(
-            path,
-            "name",
-            f"must be a plain folder name (no '/', '\\', leading '.' or control characters), "
-            f"got {name!r}",
-        )
-
-
-def _check_memory(path, runs, iterations, n_worlds, neurons: dict, batch: int) -> None:
-    """SuiteError naming the size at fault when the suite cannot fit in memory here."""
-    from antnav.runs import budget
-
-    planned = runs * n_worlds * len(neurons)
-    for system, n_neurons in neurons.items():
-        if isinstance(n_neurons, bool) or not isinstance(n_neurons, int):
-            continue  # the brain's validation names it
-        needed = budget.suite_bytes(planned, batch, 1, iterations, n_neurons)
-        # Blame the size that contributes most.
-        parts = {
-            "runs": planned * budget.PLANNED_RUN_BYTES,
-            "iterations": batch * 2 * (iterations + 1) * budget.POSE_BYTES,
-            f"overrides.{system}.n_neurons": budget.run_bytes(0, n_neurons) * batch,
-        }
-        key = max(parts, key=parts.get)
-        what = f"runs = {runs}, iterations = {iterations}" + (
-            f", n_neurons = {n_neurons}" if n_neurons != DEFAULT_NEURONS else ""
-        )
-        try:
-            budget.check_fits(key, needed, f"the suite ({what})")
-        except budget.TooBig as error:
-            raise SuiteError(path, key, str(error)) from None
-
-
 def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = True) -> Suite:
     """Read and validate a suite file; raises :class:`SuiteError` (file and key named).
 
@@ -385,122 +223,49 @@ def suite_from_data(
 
     path: where the data comes from (named in errors; relative world paths resolve beside
     it). A study's trials are suites made as data (:mod:`antnav.studies.trial_suites`).
+    The keys are checked in the order of the module docstring, each by one step below.
     """
     path = Path(path)
 
     def fail(key, problem):
-        raise SuiteError(path, key, problem)
+        raise SuiteError(path, key, problem) from None
 
     check_table(data, _TOP_KEYS, fail, required=_REQUIRED)
-
     for key in ("runs", "iterations"):
         if data[key] <= 0:
-            raise SuiteError(path, key, f"must be > 0, got {data[key]}")
+            fail(key, f"must be > 0, got {data[key]}")
     runs, iterations = data["runs"], data["iterations"]
     # Before anything is built from them (a seed per run): sizes no machine can hold.
-    _check_memory(path, runs, iterations, 1, {"": 12}, 1)
+    check_memory(fail, runs, iterations, 1, {"": DEFAULT_NEURONS}, 1)
     if "name" in data:
-        _check_name(path, data["name"])
-
-    world_entries = data["world"] if isinstance(data["world"], list) else [data["world"]]
-    if not world_entries:
-        raise SuiteError(path, "world", "names no world")
-    worlds, labels, start_counts = [], [], []
-    for j, entry in enumerate(world_entries):
-        key = "world" if isinstance(data["world"], str) else f"world[{j}]"
-        if not isinstance(entry, str):
-            raise SuiteError(path, key, f"expected a string, got {entry!r}")
-        world, label = resolve_world(path, entry)
-        if label in labels:
-            raise SuiteError(path, key, f"world {label!r} listed twice")
-        worlds.append(world)
-        labels.append(label)
-    world_params, params_keys = _world_params(path, data.get("world_params", {}), labels)
-    for j, (world, label) in enumerate(zip(worlds, labels, strict=True)):
-        key = "world" if isinstance(data["world"], str) else f"world[{j}]"
-        params, params_key = world_params.get(label, {}), params_keys.get(label, "")
-        if check_worlds:
-            start_counts.append(_check_world(path, key, world, params, params_key))
-        else:
-            start_counts.append(3)
-            _check_params(path, world, params, params_key)
-
-    systems = data["systems"]
-    if not systems:
-        raise SuiteError(path, "systems", "names no system")
-    for j, system in enumerate(systems):
-        if system not in SYSTEMS:
-            raise SuiteError(path, f"systems[{j}]", f"unknown system {system!r}; one of {SYSTEMS}")
-    if len(set(systems)) != len(systems):
-        raise SuiteError(path, "systems", f"a system is listed twice: {systems}")
-
+        check_name(fail, data["name"])
+    worlds, labels, params, start_counts = _worlds(data, path, fail, check_worlds)
+    systems = _systems(data, fail)
     drive = data.get("drive", "kinematic")
     if drive not in DRIVES:
-        raise SuiteError(path, "drive", f"unknown drive {drive!r}; one of {DRIVES}")
-
-    starts = None
-    if "starts" in data:
-        starts = _int_list(path, "starts", data["starts"], minimum=0)
-        if not starts:
-            raise SuiteError(path, "starts", "is empty")
-        for j, start in enumerate(starts):
-            for label, count in zip(labels, start_counts, strict=True):
-                problem = start_problem(start, count)
-                if problem:
-                    raise SuiteError(path, f"starts[{j}]", f"world {label!r} {problem}")
-
-    if "seed" in data and "seeds" in data:
-        raise SuiteError(path, "seeds", "give either seed (a base) or seeds (a list), not both")
-    if "seeds" in data:
-        seeds = _int_list(path, "seeds", data["seeds"], minimum=0)
-        if len(seeds) != runs:
-            raise SuiteError(path, "seeds", f"lists {len(seeds)} seeds for runs = {runs}")
-        if len(set(seeds)) != len(seeds):
-            raise SuiteError(path, "seeds", "a seed is listed twice")
-    else:
-        base = data.get("seed", DEFAULT_SEED)
-        if base < 0:
-            raise SuiteError(path, "seed", f"must be >= 0, got {base}")
-        seeds = tuple(base + i for i in range(runs))
-
+        fail("drive", f"unknown drive {drive!r}; one of {DRIVES}")
+    starts = _starts(data, fail, labels, start_counts)
+    seeds = _seeds(data, fail, runs)
     batch_size = data.get("batch_size", DEFAULT_BATCH_SIZE)
     if batch_size <= 0:
-        raise SuiteError(path, "batch_size", f"must be > 0, got {batch_size}")
-
-    record = _int_list(path, "record", data.get("record", []), minimum=0)
+        fail("batch_size", f"must be > 0, got {batch_size}")
+    record = int_list(fail, "record", data.get("record", []), minimum=0)
     for j, index in enumerate(record):
         if index >= runs:
-            raise SuiteError(path, f"record[{j}]", f"run index {index} >= runs = {runs}")
-
-    overrides = {}
-    for system, table in data.get("overrides", {}).items():
-        if system not in systems:
-            raise SuiteError(
-                path, f"overrides.{system}", f"not one of this suite's systems {systems}"
-            )
-        if not isinstance(table, dict):
-            raise SuiteError(path, f"overrides.{system}", f"expected a table, got {table!r}")
-        if check_brain:
-            try:
-                validate_overrides(system, table)
-            except ValueError as error:
-                raise SuiteError(path, f"overrides.{system}.{error.key}", str(error)) from None
-        overrides[system] = dict(table)
-
+            fail(f"record[{j}]", f"run index {index} >= runs = {runs}")
+    overrides = _overrides(data, fail, systems, check_brain)
     world_config = dict(data.get("world_config", {}))
     if check_brain and world_config:
         try:
             validate_world_config(world_config)
         except ValueError as error:
-            raise SuiteError(path, f"world_config.{error.key}", str(error)) from None
-
-    reference, source = _reference(path, data.get("reference", {}), labels, systems)
-    claims = _claims(path, data["claims"], labels, systems) if "claims" in data else None
+            fail(f"world_config.{error.key}", str(error))
+    reference, source = reference_table(fail, data.get("reference", {}), labels, systems)
+    claims = claims_table(fail, data["claims"], labels, systems) if "claims" in data else None
     neurons = {
         system: overrides.get(system, {}).get("n_neurons", DEFAULT_NEURONS) for system in systems
     }
-    _check_memory(path, runs, iterations, len(worlds), neurons, min(batch_size, runs))
-
+    check_memory(fail, runs, iterations, len(worlds), neurons, min(batch_size, runs))
     return Suite(
         path=path,
         name=data.get("name", path.stem),
@@ -517,7 +282,7 @@ def suite_from_data(
         record=record,
         overrides=overrides,
         world_config=world_config,
-        world_params=world_params,
+        world_params=params,
         reference=reference,
         reference_source=source,
         world_start_counts=tuple(start_counts),
@@ -525,84 +290,96 @@ def suite_from_data(
     )
 
 
-def _claim_list(path, key, values, systems) -> tuple[str, ...]:
-    if not isinstance(values, list):
-        raise SuiteError(path, key, f"expected a list of claim ids, got {values!r}")
-    for j, claim in enumerate(values):
-        if claim not in CLAIM_IDS:
-            raise SuiteError(path, f"{key}[{j}]", f"unknown claim {claim!r}; one of {CLAIM_IDS}")
-        if not CLAIMS[claim].fits(systems):
-            needs = CLAIMS[claim].systems or CLAIMS[claim].any_of
-            word = "all" if CLAIMS[claim].systems else "one"
-            raise SuiteError(
-                path, f"{key}[{j}]", f"{claim} needs {word} of the systems {list(needs)}"
-            )
-    if len(set(values)) != len(values):
-        raise SuiteError(path, key, f"a claim is listed twice: {values}")
-    return tuple(values)
+def _worlds(data: dict, path: Path, fail, check_worlds: bool):
+    """``world`` and ``world_params``: (worlds as RunSpec.world, labels, label -> family
+    parameters, start poses per world); each world loaded when ``check_worlds``."""
+    entries = data["world"] if isinstance(data["world"], list) else [data["world"]]
+    if not entries:
+        fail("world", "names no world")
 
+    def key_of(j):
+        return "world" if isinstance(data["world"], str) else f"world[{j}]"
 
-def _claims(path, value, labels: list[str], systems: list[str]) -> dict[str, tuple[str, ...]]:
-    """The paper's claims a suite measures (MODEL §10): world label -> claim ids."""
-    if isinstance(value, list):
-        ids = _claim_list(path, "claims", value, systems)
-        return {label: ids for label in labels}
-    claims = {label: () for label in labels}
-    for label, ids in value.items():
-        if label not in labels:
-            raise SuiteError(path, f"claims.{label}", f"not one of this suite's worlds {labels}")
-        claims[label] = _claim_list(path, f"claims.{label}", ids, systems)
-    return claims
-
-
-def _reference_entry(path, key, table) -> dict:
-    if not isinstance(table, dict):
-        raise SuiteError(path, key, f"expected a table, got {table!r}")
-    for name, value in table.items():
-        if name not in _REFERENCE_KEYS:
-            raise SuiteError(
-                path, f"{key}.{name}", f"unknown key (known: {', '.join(_REFERENCE_KEYS)})"
-            )
-        if not is_type(value, _REFERENCE_KEYS[name]) or (
-            isinstance(value, int | float) and not math.isfinite(value)
-        ):
-            problem = f"expected {type_name(_REFERENCE_KEYS[name])}, got {value!r}"
-            raise SuiteError(path, f"{key}.{name}", problem)
-    return dict(table)
-
-
-def _reference(path, data: dict, labels: list[str], systems: list[str]) -> tuple[dict, str]:
-    """The paper's values keyed world label -> system -> metric."""
-    reference: dict[str, dict[str, dict]] = {label: {} for label in labels}
-    source = ""
-    for key, value in data.items():
-        if key == "source":
-            if not isinstance(value, str):
-                raise SuiteError(path, "reference.source", f"expected a string, got {value!r}")
-            source = value
-        elif key in systems:
-            entry = _reference_entry(path, f"reference.{key}", value)
-            if len(labels) > 1:
-                raise SuiteError(
-                    path,
-                    f"reference.{key}",
-                    "with several worlds, give [reference.<world>.<system>]",
-                )
-            reference[labels[0]][key] = entry
-        elif key in labels:
-            if not isinstance(value, dict):
-                raise SuiteError(path, f"reference.{key}", f"expected a table, got {value!r}")
-            for system, table in value.items():
-                if system not in systems:
-                    raise SuiteError(
-                        path, f"reference.{key}.{system}", "not one of this suite's systems"
-                    )
-                reference[key][system] = _reference_entry(path, f"reference.{key}.{system}", table)
+    worlds, labels, start_counts = [], [], []
+    for j, entry in enumerate(entries):
+        if not isinstance(entry, str):
+            fail(key_of(j), f"expected a string, got {entry!r}")
+        world, label = resolve_world(path, entry)
+        if label in labels:
+            fail(key_of(j), f"world {label!r} listed twice")
+        worlds.append(world)
+        labels.append(label)
+    params, params_keys = world_params(fail, data.get("world_params", {}), labels)
+    for j, (world, label) in enumerate(zip(worlds, labels, strict=True)):
+        these, params_key = params.get(label, {}), params_keys.get(label, "")
+        if check_worlds:
+            start_counts.append(check_world(fail, key_of(j), world, these, params_key))
         else:
-            raise SuiteError(
-                path, f"reference.{key}", "unknown key: expected source, a system or a world"
-            )
-    return reference, source
+            start_counts.append(3)
+            check_params(fail, world, these, params_key)
+    return worlds, labels, params, start_counts
+
+
+def _systems(data: dict, fail) -> list[str]:
+    systems = data["systems"]
+    if not systems:
+        fail("systems", "names no system")
+    for j, system in enumerate(systems):
+        if system not in SYSTEMS:
+            fail(f"systems[{j}]", f"unknown system {system!r}; one of {SYSTEMS}")
+    if len(set(systems)) != len(systems):
+        fail("systems", f"a system is listed twice: {systems}")
+    return systems
+
+
+def _starts(data: dict, fail, labels, start_counts) -> tuple[int, ...] | None:
+    """``starts``: start pose indices every world has, or None (each run its own)."""
+    if "starts" not in data:
+        return None
+    starts = int_list(fail, "starts", data["starts"], minimum=0)
+    if not starts:
+        fail("starts", "is empty")
+    for j, start in enumerate(starts):
+        for label, count in zip(labels, start_counts, strict=True):
+            problem = start_problem(start, count)
+            if problem:
+                fail(f"starts[{j}]", f"world {label!r} {problem}")
+    return starts
+
+
+def _seeds(data: dict, fail, runs: int) -> tuple[int, ...]:
+    """``seeds`` (one per run) or ``seed`` (the first of ``runs`` consecutive ones)."""
+    if "seed" in data and "seeds" in data:
+        fail("seeds", "give either seed (a base) or seeds (a list), not both")
+    if "seeds" in data:
+        seeds = int_list(fail, "seeds", data["seeds"], minimum=0)
+        if len(seeds) != runs:
+            fail("seeds", f"lists {len(seeds)} seeds for runs = {runs}")
+        if len(set(seeds)) != len(seeds):
+            fail("seeds", "a seed is listed twice")
+        return seeds
+    base = data.get("seed", DEFAULT_SEED)
+    if base < 0:
+        fail("seed", f"must be >= 0, got {base}")
+    return tuple(base + i for i in range(runs))
+
+
+def _overrides(data: dict, fail, systems, check_brain: bool) -> dict[str, dict]:
+    """``[overrides.<system>]``: each system's brain config values (checked when
+    ``check_brain``)."""
+    overrides = {}
+    for system, table in data.get("overrides", {}).items():
+        if system not in systems:
+            fail(f"overrides.{system}", f"not one of this suite's systems {systems}")
+        if not isinstance(table, dict):
+            fail(f"overrides.{system}", f"expected a table, got {table!r}")
+        if check_brain:
+            try:
+                validate_overrides(system, table)
+            except ValueError as error:
+                fail(f"overrides.{system}.{error.key}", str(error))
+        overrides[system] = dict(table)
+    return overrides
 
 
 def plan_batches(

@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from antnav.runs.suite import Suite, resolve_world, suite_from_data
+from antnav.runs.checks import resolve_world
+from antnav.runs.suite import Suite, suite_from_data
 from antnav.studies.space import Parameter
 
 #: Suite keys a study's template may not set: the stages and the engine set them.

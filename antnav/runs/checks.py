@@ -1,0 +1,186 @@
+"""A run's values checked at the edge, before anything runs: its world and the world's
+geometry, the brain's overrides, the world values, its size in memory.
+
+One place for a suite file's keys (:mod:`antnav.runs.suite`) and ``antnav run``'s flags
+(:mod:`antnav.cli.run`). A check that names a key takes ``fail(key, problem)``, which
+raises the caller's error (a SuiteError naming the file, a UsageError naming the flag).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from antnav.world.vocabulary import is_world_path
+
+#: BrainConfig.n_neurons, l (MODEL P): the size a suite is checked at before its overrides.
+DEFAULT_NEURONS = 12
+
+
+def int_list(fail, key: str, values, minimum: int | None = None) -> tuple[int, ...]:
+    """``values`` (a list of a file's key) as integers, each >= ``minimum``."""
+    for j, value in enumerate(values):
+        if isinstance(value, bool) or not isinstance(value, int):
+            fail(f"{key}[{j}]", f"expected an integer, got {value!r}")
+        if minimum is not None and value < minimum:
+            fail(f"{key}[{j}]", f"must be >= {minimum}, got {value}")
+    return tuple(values)
+
+
+def resolve_world(path: Path, value: str) -> tuple[str, str]:
+    """(RunSpec.world, label) of a suite's world entry: a name, or a path beside the file."""
+    if is_world_path(value):
+        world = Path(value)
+        if not world.is_absolute():
+            world = (path.parent / world).resolve()
+        return str(world), world.stem
+    return value, value
+
+
+def check_world(fail, key: str, world: str, params=None, params_key="") -> int:
+    """Load the world (with its family parameters) to check it; returns its start poses."""
+    from antnav.world import load_world
+    from antnav.world.errors import WorldParamError
+
+    try:
+        spec = load_world(world, params)
+    except WorldParamError as error:
+        fail(f"{params_key}.{error.key}", error.problem)
+    except Exception as error:  # any failure to load is the suite's problem, named
+        fail(key, f"unknown or invalid world {world!r}: {error}")
+    return len(spec.starts)
+
+
+def check_params(fail, world: str, params: dict, params_key: str) -> None:
+    """Validate family parameters without building the world (``check_worlds=False``)."""
+    from antnav.world.errors import WorldParamError
+    from antnav.world.families import FAMILIES, family_params, no_params_error
+
+    try:
+        if world in FAMILIES:
+            family_params(world, params)
+        elif params:
+            raise no_params_error(world, params)
+    except WorldParamError as error:
+        fail(f"{params_key}.{error.key}", error.problem)
+
+
+def world_params(fail, table: dict, labels: list[str]) -> tuple[dict, dict]:
+    """The ``[world_params]`` table as (label -> params, label -> key prefix for errors).
+
+    One world: its keys directly (or a ``[world_params.<world>]`` table); several worlds:
+    one table per world (MODEL R25).
+    """
+    per_world = {k: v for k, v in table.items() if k in labels and isinstance(v, dict)}
+    flat = {k: v for k, v in table.items() if k not in per_world}
+    if per_world and flat:
+        key = sorted(flat)[0]
+        fail(f"world_params.{key}", "give either parameters or [world_params.<world>] tables")
+    if flat:
+        if len(labels) > 1:
+            fail(
+                f"world_params.{sorted(flat)[0]}",
+                f"with several worlds ({', '.join(labels)}), give [world_params.<world>]",
+            )
+        return {labels[0]: flat}, {labels[0]: "world_params"}
+    return (
+        {label: dict(values) for label, values in per_world.items()},
+        {label: f"world_params.{label}" for label in per_world},
+    )
+
+
+def validate_overrides(system: str, overrides: dict[str, Any]) -> None:
+    """Raise :class:`antnav.brain.ConfigError` (its ``key`` the offending field) unless
+    ``overrides`` are valid brain config for ``system``."""
+    import dataclasses
+
+    from antnav.brain import BrainConfig, ConfigError, preset
+
+    known = {f.name for f in dataclasses.fields(BrainConfig)}
+    for key in overrides:
+        if key not in known:
+            raise ConfigError(
+                f"unknown brain config key (known: {', '.join(sorted(known))})", key=key
+            )
+    try:
+        preset(system, **overrides)
+    except ConfigError as error:
+        if error.key is None:
+            raise ConfigError(str(error), key="overrides") from None
+        raise
+
+
+def validate_world_config(values: dict[str, Any]) -> None:
+    """Raise :class:`antnav.world.config.WorldConfigError` (its ``key`` the offending field)
+    unless ``values`` are valid world config overrides."""
+    import dataclasses
+
+    from antnav.world import WorldConfig
+    from antnav.world.config import WorldConfigError
+
+    known = {f.name for f in dataclasses.fields(WorldConfig)}
+    for key in values:
+        if key not in known:
+            raise WorldConfigError(
+                key, f"unknown world config key (known: {', '.join(sorted(known))})"
+            )
+    WorldConfig.from_dict(values)
+
+
+def _problem(check, *args) -> str | None:
+    try:
+        check(*args)
+    except ValueError as error:
+        return f"{getattr(error, 'key', None) or 'config'}: {error}"
+    return None
+
+
+def check_overrides(system: str, overrides: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_overrides` as None or "key: problem"."""
+    return _problem(validate_overrides, system, overrides)
+
+
+def check_world_config(values: dict[str, Any]) -> str | None:
+    """Compatibility: :func:`validate_world_config` as None or "key: problem"."""
+    return _problem(validate_world_config, values)
+
+
+def check_name(fail, name: str) -> None:
+    """The name becomes the default output directory logs/NAME: one plain path component."""
+    if (
+        not name
+        or name in (".", "..")
+        or name.startswith(".")
+        or any(c in name for c in "/\\")
+        or not name.isprintable()
+    ):
+        fail(
+            "name",
+            f"must be a plain folder name (no '/', '\\', leading '.' or control characters), "
+            f"got {name!r}",
+        )
+
+
+def check_memory(fail, runs, iterations, n_worlds, neurons: dict, batch: int) -> None:
+    """``fail`` naming the size at fault when the suite cannot fit in memory here."""
+    from antnav.runs import budget
+
+    planned = runs * n_worlds * len(neurons)
+    for system, n_neurons in neurons.items():
+        if isinstance(n_neurons, bool) or not isinstance(n_neurons, int):
+            continue  # the brain's validation names it
+        needed = budget.suite_bytes(planned, batch, 1, iterations, n_neurons)
+        # Blame the size that contributes most.
+        parts = {
+            "runs": planned * budget.PLANNED_RUN_BYTES,
+            "iterations": batch * 2 * (iterations + 1) * budget.POSE_BYTES,
+            f"overrides.{system}.n_neurons": budget.run_bytes(0, n_neurons) * batch,
+        }
+        key = max(parts, key=parts.get)
+        what = f"runs = {runs}, iterations = {iterations}" + (
+            f", n_neurons = {n_neurons}" if n_neurons != DEFAULT_NEURONS else ""
+        )
+        try:
+            budget.check_fits(key, needed, f"the suite ({what})")
+        except budget.TooBig as error:
+            fail(key, str(error))
