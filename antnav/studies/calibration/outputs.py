@@ -141,9 +141,21 @@ def _fmt(value: Any) -> str:
 
 
 def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
-    from optuna.trial import TrialState
+    """study.md, one section after another."""
+    lines = _fitted(study)
+    lines += _parameters(study)
+    lines += _best(study, stages, best)
+    lines += _importance_section(importance)
+    lines += _trials(study, stages)
+    lines += _cost(sessions, cache)
+    if figures:
+        lines += ["", "## Figures", ""]
+        lines += [f"- [{p.name}](figures/{p.name})" for p in figures]
+    return "\n".join(lines) + "\n"
 
-    labels = [p.label for p in study.parameters]
+
+def _fitted(study) -> list[str]:
+    """The title, the search, and what is fitted and held out."""
     lines = [f"# Study {study.name}", ""]
     if study.description.strip():
         lines += [study.description.strip(), ""]
@@ -175,12 +187,25 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
         lines.append(f"| {claim.label} {claim.options or ''} | claim term | {_fmt(claim.weight)} |")
     lines += ["", "Held out (not in the objective):", ""]
     lines += [f"- {h}" for h in study.held_out] or ["- nothing named"]
+    return lines
+
+
+def _parameters(study) -> list[str]:
+    """The parameters searched and their ranges."""
+    lines: list[str] = []
     lines += ["", "## Parameters", "", "| parameter | sets | range |", "|---|---|---|"]
     for p in study.parameters:
         where = p.target + (f" {','.join(p.systems)}" if p.systems else "")
         where += f" {','.join(p.worlds)}" if p.worlds else ""
         lines.append(f"| {p.label} | {where}.{p.key} | {p.describe()} |")
+    return lines
 
+
+def _best(study, stages, best) -> list[str]:
+    """The best trial's values, and its terms in each stage."""
+    from optuna.trial import TrialState
+
+    lines: list[str] = []
     lines += ["", "## Best", ""]
     if best is None:
         lines += ["No trial has completed yet."]
@@ -216,7 +241,12 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
                 ours = _fmt(means[label]) if label in means else ""
                 paper = _fmt(papers[label]) if label in papers else ""
                 lines.append(f"| {label} | {ours} | {paper} | {term:.4g} |")
+    return lines
 
+
+def _importance_section(importance) -> list[str]:
+    """PED-ANOVA importance, or why there is none."""
+    lines: list[str] = []
     lines += ["", "## Parameter importance", ""]
     if isinstance(importance, dict):
         lines += ["PED-ANOVA importance over the first stage's completed trials:", ""]
@@ -224,7 +254,15 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
         lines += [f"| {k} | {v:.3f} |" for k, v in importance.items()]
     else:
         lines += [importance]
+    return lines
 
+
+def _trials(study, stages) -> list[str]:
+    """Every trial of every stage: state, objective, values."""
+    from optuna.trial import TrialState
+
+    lines: list[str] = []
+    labels = [p.label for p in study.parameters]
     for stage, ostudy in zip(study.stages, stages, strict=True):
         trials = ostudy.get_trials(deepcopy=False)
         lines += ["", f"## Trials, stage {stage.name} ({len(trials)})", ""]
@@ -240,7 +278,12 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
                 value = f"> {_fmt(max(t.intermediate_values.values()))}"
             params = " | ".join(_fmt(t.params.get(label, "")) for label in labels)
             lines.append(f"| {number} | {t.state.name.lower()} | {value} | {params} |")
+    return lines
 
+
+def _cost(sessions, cache) -> list[str]:
+    """CPU and wall time, trials and runs, over all sessions."""
+    lines: list[str] = []
     wall = sum(s["wall_seconds"] for s in sessions)
     finished = sum(s["trials_finished"] + s.get("trials_confirmed", 0) for s in sessions)
     iterations = sum(s["robot_iterations"] for s in sessions)
@@ -261,7 +304,4 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
         f"- Runs computed {computed}, read back from the cache {reused}; "
         f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
     ]
-    if figures:
-        lines += ["", "## Figures", ""]
-        lines += [f"- [{p.name}](figures/{p.name})" for p in figures]
-    return "\n".join(lines) + "\n"
+    return lines

@@ -188,6 +188,18 @@ def _g(x) -> str:
 
 
 def _markdown(study, outcome, result, figures) -> str:
+    """sensitivity.md, one section after another."""
+    lines = _method(study, outcome, result)
+    lines += _ranking(study, result)
+    lines += _per_metric(study, result, figures)
+    lines += _claim_verdicts(study, result)
+    lines += _failed(study, outcome)
+    lines += _cost(outcome)
+    return "\n".join(lines) + "\n"
+
+
+def _method(study, outcome, result) -> list[str]:
+    """The title, the design, its size and cost, the constants and their ranges."""
     design = outcome.design
     method = study.method
     n, k = design.units.shape
@@ -233,6 +245,13 @@ def _markdown(study, outcome, result, figures) -> str:
         lines.append(
             f"| `{c.name}` | {c.base:g} | {c.low:g} | {c.high:g} | {scale} | {c.clipped} |"
         )
+    return lines
+
+
+def _ranking(study, result) -> list[str]:
+    """The metrics, and the constants ranked over all of them."""
+    method = study.method
+    lines: list[str] = []
     lines += ["", "## Metrics", ""]
     for metric in study.metrics.values():
         lines.append(f"- `{metric.name}`: {_describe(metric)}")
@@ -247,6 +266,13 @@ def _markdown(study, outcome, result, figures) -> str:
     ]
     for rank, (name, score) in enumerate(result["ranking"], 1):
         lines.append(f"| {rank} | `{name}` | {score:.3f} |")
+    return lines
+
+
+def _per_metric(study, result, figures) -> list[str]:
+    """Each metric's indices per constant (and its figure; a one-at-a-time sweep's curve)."""
+    method = study.method
+    lines: list[str] = []
     columns = _columns(study)
     for metric, table in result["tables"].items():
         lines += ["", f"## `{metric}`", ""]
@@ -267,6 +293,12 @@ def _markdown(study, outcome, result, figures) -> str:
                 curve = table[name]["curve"]
                 cells.append("; ".join(f"{_g(c.value(u))}: {_g(y)}" for u, y in curve) or "–")
             lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def _claim_verdicts(study, result) -> list[str]:
+    """Per claim: where it holds, the constants that are free and those that change it."""
+    lines: list[str] = []
     lines += ["", "## Claims: verdicts per constant", ""]
     lines.append(
         "A claim holds at a sample when its rule holds for the sample's metric. A constant "
@@ -292,6 +324,13 @@ def _markdown(study, outcome, result, figures) -> str:
         for v in table:
             levels = "; ".join(f"{_g(a)}: {f:.2f} ({m})" for a, _b, m, f in v.levels)
             lines.append(f"| `{v.constant}` | {v.steps} | {v.flips} | {v.text()} | {levels} |")
+    return lines
+
+
+def _failed(study, outcome) -> list[str]:
+    """The samples that failed, and the groups left out with them."""
+    design, method = outcome.design, study.method
+    lines: list[str] = []
     lines += ["", "## Failed samples", ""]
     failed = sorted(outcome.failed)
     if not failed:
@@ -308,6 +347,12 @@ def _markdown(study, outcome, result, figures) -> str:
             error = _short(outcome.records[row]["error"])
             one = GROUP_WORDS[method.name][0]
             lines.append(f"- sample {row} ({one} {design.group_of(row)}): {error}")
+    return lines
+
+
+def _cost(outcome) -> list[str]:
+    """CPU time and robot-iterations over all sessions."""
+    lines: list[str] = []
     lines += ["", "## Cost", ""]
     history = read_sessions(outcome.out_dir)
     cpu = sum(s["cpu_seconds"] for s in history)
@@ -320,7 +365,7 @@ def _markdown(study, outcome, result, figures) -> str:
         + f"; runs computed {_total(history, 'runs_computed')}, read back "
         f"{_total(history, 'runs_reused')}, failed {_total(history, 'runs_failed')}.",
     ]
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def _short(error: str) -> str:
