@@ -77,7 +77,7 @@ def check_table(
     prefix = f"{where}." if where else ""
     for key, value in table.items():
         if key not in keys:
-            fail(f"{prefix}{key}", f"unknown key (known: {', '.join(sorted(keys))})")
+            fail(f"{prefix}{key}", f"unknown key (known: {', '.join(sorted(keys)) or 'none'})")
         if not is_type(value, keys[key]):
             fail(f"{prefix}{key}", f"expected {type_name(keys[key])}, got {value!r}")
     for key in required:

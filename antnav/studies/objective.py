@@ -8,7 +8,7 @@ objective = Σ_cells w · ln((m + c) / (p + c))² + Σ_claims w · term
   paper_iterations / iterations (a screening approximation: counts grow about linearly once
   learning settles; the confirmation stage runs the paper's length). c (``pseudo_count``,
   default 0.5 events) keeps a mean of zero finite.
-- a claim term is a function of a trial's saved results, from the registry :data:`CLAIMS`
+- a claim term is a function of a trial's saved results, from the registry :data:`CLAIM_TERMS`
   (``register_claim``), with its own options from the study file, ≥ 0, 0 at the claim.
 
 Every term is ≥ 0, so a partial sum over the suites done is a lower bound of the whole:
@@ -28,6 +28,7 @@ import numpy as np
 
 from antnav.runs.results import read_summary
 from antnav.runs.suite import Suite
+from antnav.toml_file import check_table, is_type
 from antnav.world.vocabulary import COUNTS
 
 DEFAULT_PSEUDO_COUNT = 0.5
@@ -90,7 +91,7 @@ class Cell:
 
 
 @dataclass(frozen=True)
-class ClaimEntry:
+class ClaimTermEntry:
     """A registered claim term: ``function(results, suite, **options) -> float ≥ 0``."""
 
     name: str
@@ -103,8 +104,8 @@ class ClaimEntry:
     check: Callable[[dict, dict], tuple[str, str] | None] | None = None
 
 
-#: name -> ClaimEntry; add one with :func:`register_claim`.
-CLAIMS: dict[str, ClaimEntry] = {}
+#: name -> ClaimTermEntry; add one with :func:`register_claim`.
+CLAIM_TERMS: dict[str, ClaimTermEntry] = {}
 
 
 def register_claim(
@@ -112,10 +113,10 @@ def register_claim(
 ):
     """Register ``function(results: TrialResults, suite: str, **options) -> float`` as the
     claim term ``name`` (decorator). ``options``: name -> type(s) the study file may give;
-    ``check``: see :class:`ClaimEntry`."""
+    ``check``: see :class:`ClaimTermEntry`."""
 
     def decorate(function):
-        CLAIMS[name] = ClaimEntry(
+        CLAIM_TERMS[name] = ClaimTermEntry(
             name,
             function,
             dict(options or {}),
@@ -199,7 +200,7 @@ def ratio(results: TrialResults, suite: str, systems, metric: str, paper) -> flo
 
 
 @dataclass(frozen=True)
-class Claim:
+class ClaimTerm:
     """A claim term of the objective: a registry entry applied to one suite, weighted."""
 
     name: str
@@ -215,7 +216,7 @@ class Claim:
 
     def term(self, results: TrialResults) -> float:
         """w · the entry's value (≥ 0)."""
-        value = float(CLAIMS[self.name].function(results, self.suite, **self.options))
+        value = float(CLAIM_TERMS[self.name].function(results, self.suite, **self.options))
         if not (math.isfinite(value) and value >= 0):
             raise ValueError(f"claim term {self.name}: got {value!r}, expected a number >= 0")
         return self.weight * value
@@ -226,7 +227,7 @@ class Objective:
     """The weighted sum of cell and claim terms (minimised)."""
 
     cells: tuple[Cell, ...]
-    claims: tuple[Claim, ...] = ()
+    claims: tuple[ClaimTerm, ...] = ()
     pseudo_count: float = DEFAULT_PSEUDO_COUNT
 
     def suites(self) -> set[str]:
@@ -260,118 +261,109 @@ _CELL_KEYS = {
 }
 
 
-def _check_type(value, expected) -> bool:
-    expected = expected if isinstance(expected, tuple) else (expected,)
-    if isinstance(value, bool):
-        return bool in expected
-    return isinstance(value, expected)
-
-
 def parse_objective(table: Any, suites: dict[str, dict], fail) -> Objective:
     """The Objective from the study file's ``[objective]`` table; ``suites``: the study's
     suite templates (name -> data), to check the suite, system and world each term names."""
-    from antnav.studies.trial_suites import world_labels
-
     if not isinstance(table, dict):
         fail("objective", f"expected a table, got {table!r}")
     for key in table:
         if key not in ("cells", "claims", "pseudo_count"):
             fail(f"objective.{key}", "unknown key (known: cells, claims, pseudo_count)")
     pseudo = table.get("pseudo_count", DEFAULT_PSEUDO_COUNT)
-    if not _check_type(pseudo, (int, float)) or not (math.isfinite(pseudo) and pseudo > 0):
+    if not is_type(pseudo, (int, float)) or not (math.isfinite(pseudo) and pseudo > 0):
         fail("objective.pseudo_count", f"expected a number > 0, got {pseudo!r}")
-
-    def check_suite(where, name):
-        if name not in suites:
-            fail(f"{where}.suite", f"unknown suite {name!r}; the study's suites: {list(suites)}")
-
-    def check_weight(where, weight):
-        if not math.isfinite(weight) or weight <= 0:
-            fail(f"{where}.weight", f"must be a number > 0, got {weight!r}")
-
-    cells = []
-    entries = table.get("cells", [])
-    if not isinstance(entries, list):
-        fail("objective.cells", "expected an array of tables ([[objective.cells]])")
-    for j, entry in enumerate(entries):
-        where = f"objective.cells[{j}]"
-        if not isinstance(entry, dict):
-            fail(where, f"expected a table, got {entry!r}")
-        for key, value in entry.items():
-            if key not in _CELL_KEYS:
-                fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(_CELL_KEYS))})")
-            if not _check_type(value, _CELL_KEYS[key]):
-                fail(f"{where}.{key}", f"wrong type: {value!r}")
-        for key in ("suite", "system", "metric", "paper"):
-            if key not in entry:
-                fail(f"{where}.{key}", "missing (required)")
-        check_suite(where, entry["suite"])
-        template = suites[entry["suite"]]
-        if entry["system"] not in template.get("systems", []):
-            fail(f"{where}.system", f"{entry['system']!r} is not a system of that suite")
-        if entry["metric"] not in COUNTS:
-            fail(f"{where}.metric", f"unknown metric {entry['metric']!r}; one of {COUNTS}")
-        if not (math.isfinite(entry["paper"]) and entry["paper"] >= 0):
-            fail(f"{where}.paper", f"must be a count >= 0, got {entry['paper']!r}")
-        weight = entry.get("weight", 1.0)
-        check_weight(where, weight)
-        labels = world_labels(template, Path("."))
-        world = entry.get("world")
-        if world is not None and world not in labels:
-            fail(f"{where}.world", f"{world!r} is not a world of that suite ({labels})")
-        if world is None and len(labels) > 1:
-            fail(f"{where}.world", "missing: the suite has several worlds")
-        if entry.get("paper_iterations", 1) <= 0:
-            fail(f"{where}.paper_iterations", "must be > 0")
-        cells.append(
-            Cell(
-                suite=entry["suite"],
-                system=entry["system"],
-                metric=entry["metric"],
-                paper=float(entry["paper"]),
-                weight=float(weight),
-                world=world,
-                paper_iterations=entry.get("paper_iterations"),
-            )
-        )
-
-    claims = []
-    entries = table.get("claims", [])
-    if not isinstance(entries, list):
-        fail("objective.claims", "expected an array of tables ([[objective.claims]])")
-    for j, entry in enumerate(entries):
+    cells = [
+        _parse_cell(entry, f"objective.cells[{j}]", suites, fail)
+        for j, entry in enumerate(_entries(table, "cells", fail))
+    ]
+    claims: list[ClaimTerm] = []
+    for j, entry in enumerate(_entries(table, "claims", fail)):
         where = f"objective.claims[{j}]"
-        if not isinstance(entry, dict):
-            fail(where, f"expected a table, got {entry!r}")
-        name = entry.get("name")
-        if name not in CLAIMS:
-            fail(f"{where}.name", f"unknown claim term {name!r}; registered: {sorted(CLAIMS)}")
-        registered = CLAIMS[name]
-        if "suite" not in entry:
-            fail(f"{where}.suite", "missing (required)")
-        check_suite(where, entry["suite"])
-        weight = entry.get("weight", 1.0)
-        if not _check_type(weight, (int, float)):
-            fail(f"{where}.weight", f"expected a number, got {weight!r}")
-        check_weight(where, weight)
-        options = {k: v for k, v in entry.items() if k not in ("name", "suite", "weight")}
-        for key, value in options.items():
-            if key not in registered.options:
-                known = ", ".join(sorted(registered.options)) or "none"
-                fail(f"{where}.{key}", f"unknown option of {name} (known: {known})")
-            if not _check_type(value, registered.options[key]):
-                fail(f"{where}.{key}", f"wrong type: {value!r}")
-        for key in registered.required:
-            if key not in options:
-                fail(f"{where}.{key}", f"missing (required by {name})")
-        if registered.check is not None:
-            problem = registered.check(options, suites[entry["suite"]])
-            if problem is not None:
-                fail(f"{where}.{problem[0]}", problem[1])
-        claim = Claim(name, entry["suite"], float(weight), options)
+        claim = _parse_claim_term(entry, where, suites, fail)
         if claim.label in {c.label for c in claims}:
             fail(where, f"a second claim term {claim.label!r}: the objective would count one")
         claims.append(claim)
     if not cells and not claims:
         fail("objective", "names no cell and no claim term")
     return Objective(tuple(cells), tuple(claims), float(pseudo))
+
+
+def _entries(table: dict, key: str, fail) -> list:
+    """The array of tables ``[[objective.<key>]]``, each entry a table."""
+    entries = table.get(key, [])
+    if not isinstance(entries, list):
+        fail(f"objective.{key}", f"expected an array of tables ([[objective.{key}]])")
+    for j, entry in enumerate(entries):
+        if not isinstance(entry, dict):
+            fail(f"objective.{key}[{j}]", f"expected a table, got {entry!r}")
+    return entries
+
+
+def _check_suite(where: str, name, suites: dict, fail) -> None:
+    if name not in suites:
+        fail(f"{where}.suite", f"unknown suite {name!r}; the study's suites: {list(suites)}")
+
+
+def _check_weight(where: str, weight, fail) -> None:
+    if not math.isfinite(weight) or weight <= 0:
+        fail(f"{where}.weight", f"must be a number > 0, got {weight!r}")
+
+
+def _parse_cell(entry: dict, where: str, suites: dict, fail) -> Cell:
+    """One ``[[objective.cells]]`` entry: a cell of the paper's tables, checked against its
+    suite (system, world)."""
+    from antnav.studies.trial_suites import world_labels
+
+    check_table(entry, _CELL_KEYS, fail, where, required=("suite", "system", "metric", "paper"))
+    _check_suite(where, entry["suite"], suites, fail)
+    template = suites[entry["suite"]]
+    if entry["system"] not in template.get("systems", []):
+        fail(f"{where}.system", f"{entry['system']!r} is not a system of that suite")
+    if entry["metric"] not in COUNTS:
+        fail(f"{where}.metric", f"unknown metric {entry['metric']!r}; one of {COUNTS}")
+    if not (math.isfinite(entry["paper"]) and entry["paper"] >= 0):
+        fail(f"{where}.paper", f"must be a count >= 0, got {entry['paper']!r}")
+    weight = entry.get("weight", 1.0)
+    _check_weight(where, weight, fail)
+    labels = world_labels(template, Path("."))
+    world = entry.get("world")
+    if world is not None and world not in labels:
+        fail(f"{where}.world", f"{world!r} is not a world of that suite ({labels})")
+    if world is None and len(labels) > 1:
+        fail(f"{where}.world", "missing: the suite has several worlds")
+    if entry.get("paper_iterations", 1) <= 0:
+        fail(f"{where}.paper_iterations", "must be > 0")
+    return Cell(
+        suite=entry["suite"],
+        system=entry["system"],
+        metric=entry["metric"],
+        paper=float(entry["paper"]),
+        weight=float(weight),
+        world=world,
+        paper_iterations=entry.get("paper_iterations"),
+    )
+
+
+def _parse_claim_term(entry: dict, where: str, suites: dict, fail) -> ClaimTerm:
+    """One ``[[objective.claims]]`` entry: a registered claim term with its options."""
+    name = entry.get("name")
+    if name not in CLAIM_TERMS:
+        fail(f"{where}.name", f"unknown claim term {name!r}; registered: {sorted(CLAIM_TERMS)}")
+    registered = CLAIM_TERMS[name]
+    if "suite" not in entry:
+        fail(f"{where}.suite", "missing (required)")
+    _check_suite(where, entry["suite"], suites, fail)
+    weight = entry.get("weight", 1.0)
+    if not is_type(weight, (int, float)):
+        fail(f"{where}.weight", f"expected a number, got {weight!r}")
+    _check_weight(where, weight, fail)
+    options = {k: v for k, v in entry.items() if k not in ("name", "suite", "weight")}
+    check_table(options, registered.options, fail, where)
+    for key in registered.required:
+        if key not in options:
+            fail(f"{where}.{key}", f"missing (required by {name})")
+    if registered.check is not None:
+        problem = registered.check(options, suites[entry["suite"]])
+        if problem is not None:
+            fail(f"{where}.{problem[0]}", problem[1])
+    return ClaimTerm(name, entry["suite"], float(weight), options)

@@ -9,9 +9,9 @@ import pytest
 
 from antnav.runs.suite import suite_from_data
 from antnav.studies.objective import (
-    CLAIMS,
+    CLAIM_TERMS,
     Cell,
-    Claim,
+    ClaimTerm,
     Objective,
     TrialResults,
     register_claim,
@@ -68,18 +68,18 @@ def test_objective_sums_the_terms_of_the_suites_done(results):
     try:
         objective = Objective(
             cells=(Cell("t", "system2", "captures", paper=3),),
-            claims=(Claim("test_constant", "t", 0.5, {"value": 4.0}),),
+            claims=(ClaimTerm("test_constant", "t", 0.5, {"value": 4.0}),),
             pseudo_count=0.5,
         )
         terms = objective.terms(results)
         assert terms == {"t:system2:captures": 0.0, "t:test_constant": 2.0}
         assert objective.terms(results, done=set()) == {}
     finally:
-        del CLAIMS["test_constant"]
+        del CLAIM_TERMS["test_constant"]
 
 
 def test_synthetic_distance_reads_the_saved_config(results):
-    claim = Claim(
+    claim = ClaimTerm(
         "synthetic_distance",
         "t",
         1.0,
@@ -89,14 +89,14 @@ def test_synthetic_distance_reads_the_saved_config(results):
 
 
 def test_a_negative_claim_value_is_an_error(results):
-    CLAIMS["test_negative"] = CLAIMS["synthetic_distance"].__class__(
+    CLAIM_TERMS["test_negative"] = CLAIM_TERMS["synthetic_distance"].__class__(
         "test_negative", lambda results, suite: -1.0, {}
     )
     try:
         with pytest.raises(ValueError, match="test_negative"):
-            Claim("test_negative", "t").term(results)
+            ClaimTerm("test_negative", "t").term(results)
     finally:
-        del CLAIMS["test_negative"]
+        del CLAIM_TERMS["test_negative"]
 
 
 def test_c1_cycles_is_the_squared_shortfall_of_the_cycle_fraction(tmp_path):
@@ -128,23 +128,23 @@ def test_c1_cycles_is_the_squared_shortfall_of_the_cycle_fraction(tmp_path):
         # a collision long before the final window does not matter
         (run_dir / EVENTS).write_text("iteration,kind,x,y,object\n5,collision,0.0,0.0,wall\n")
     results = TrialResults({"cycles": (suite, tmp_path / "out")})
-    assert Claim("c1_cycles", "cycles").term(results) == pytest.approx(1 / 16)
-    assert Claim("c1_cycles", "cycles", 1.0, {"target": 0.75}).term(results) == 0.0
+    assert ClaimTerm("c1_cycles", "cycles").term(results) == pytest.approx(1 / 16)
+    assert ClaimTerm("c1_cycles", "cycles", 1.0, {"target": 0.75}).term(results) == 0.0
     with pytest.raises(ValueError, match="as long as the window"):
-        Claim("c1_cycles", "cycles", 1.0, {"window": 5000}).term(results)
+        ClaimTerm("c1_cycles", "cycles", 1.0, {"window": 5000}).term(results)
 
 
 def test_ratio_is_the_squared_log_of_the_ratio_over_the_paper(results):
     # collisions: System 1 mean 4, System 2 mean 8: (4.5 / 8.5) against the paper's 0.5.
-    claim = Claim("ratio", "t", 1.0, {"systems": ["system1", "system2"], "metric": "collisions",
+    claim = ClaimTerm("ratio", "t", 1.0, {"systems": ["system1", "system2"], "metric": "collisions",
                                        "paper": 0.5})  # fmt: skip
     assert claim.term(results) == pytest.approx(math.log(4.5 / 8.5 / 0.5) ** 2, rel=1e-12)
     # at the paper's ratio exactly: captures 12 and 3, (12.5 / 3.5)
     exact = {"systems": ["system1", "system2"], "metric": "captures", "paper": 12.5 / 3.5}
-    assert Claim("ratio", "t", 1.0, exact).term(results) == pytest.approx(0.0, abs=1e-24)
+    assert ClaimTerm("ratio", "t", 1.0, exact).term(results) == pytest.approx(0.0, abs=1e-24)
     # the ratio is the first system's over the second's
     swapped = {"systems": ["system2", "system1"], "metric": "collisions", "paper": 2.0}
-    assert Claim("ratio", "t", 1.0, swapped).term(results) == pytest.approx(
+    assert ClaimTerm("ratio", "t", 1.0, swapped).term(results) == pytest.approx(
         math.log(8.5 / 4.5 / 2.0) ** 2, rel=1e-12
     )
 

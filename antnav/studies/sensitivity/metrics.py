@@ -10,7 +10,7 @@ TrialResults`), one of:
 - ``c1_fraction``: the fraction of System 0's runs of a suite that end in a cycle, runs
   shorter than ``window`` left out (claim C1; :func:`antnav.claims.cycles.find_cycle`);
 - ``term``: a registered claim term of the objective (:data:`antnav.studies.objective.
-  CLAIMS`) with its options, e.g. the engine's ``synthetic_distance`` (tests).
+  CLAIM_TERMS`) with its options, e.g. the engine's ``synthetic_distance`` (tests).
 
 A claim verdict is a rule on one metric (``holds = "< 0"``): the claim holds at a sample
 when its metric satisfies the comparison. E.g. "Table I: System 2 collides more than
@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from antnav.studies.objective import CLAIMS, COUNTS, TrialResults
+from antnav.studies.objective import CLAIM_TERMS, COUNTS, TrialResults
 
 KINDS = ("count", "difference", "c1_fraction", "term")
 COMPARISONS = {
@@ -83,7 +83,7 @@ class Metric:
                     f"the window {self.window}"
                 )
             return sum(c.cyclic for c in found) / len(found)
-        value = float(CLAIMS[self.term].function(results, self.suite, **self.options))
+        value = float(CLAIM_TERMS[self.term].function(results, self.suite, **self.options))
         if not math.isfinite(value):
             raise ValueError(f"metric {self.name}: term {self.term} gave {value!r}")
         return value
@@ -163,9 +163,9 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
         fail(f"{where}.window", "must be > 0")
     term = table.get("term", "")
     if kind == "term":
-        if term not in CLAIMS:
-            fail(f"{where}.term", f"unknown term {term!r}; registered: {sorted(CLAIMS)}")
-        entry = CLAIMS[term]
+        if term not in CLAIM_TERMS:
+            fail(f"{where}.term", f"unknown term {term!r}; registered: {sorted(CLAIM_TERMS)}")
+        entry = CLAIM_TERMS[term]
         for key in table.get("options", {}):
             if key not in entry.options:
                 fail(f"{where}.options.{key}", f"unknown option of {term}")
