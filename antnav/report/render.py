@@ -403,8 +403,9 @@ def report_many(
     goes into out/<D's name>/ and the claims into out/. Every directory is read and checked
     before anything is written (ReportError: exit code 2 at the CLI).
     """
+    from antnav.claims.condition import wants_physics_table
     from antnav.claims.measure import compute_claims
-    from antnav.claims.physics import drives_overlaid, wants_physics_table, write_physics
+    from antnav.claims.physics import drives_overlaid, write_physics
     from antnav.claims.table import write_claims
     from antnav.report.drive_figure import write_drives_figure
 

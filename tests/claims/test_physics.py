@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from antnav.claims import physics
+from antnav.claims import condition, physics
 from antnav.runs.suite import load_suite
 
 from .test_measure import in_memory, run
@@ -39,11 +39,11 @@ def test_conditions_are_drive_and_world_config_and_baselines_follow_the_rule():
     assert labels == ["kinematic", "dynamic", "dynamic, physics_timestep=0.0025"]
     baselines = [None if c.baseline is None else c.baseline.label for c in grouped]
     assert baselines == [None, "kinematic", "dynamic"]
-    assert physics.wants_physics_table([kin, dyn]) and not physics.wants_physics_table([kin])
+    assert condition.wants_physics_table([kin, dyn]) and not condition.wants_physics_table([kin])
     # suites that differ only by their systems' brain overrides are not physics conditions
     tuned = suite_of(c3_runs(6, 2), "t")
     tuned.suite["overrides"] = {"system1": {"eta_r": 0.5}, "system2": {"eta_r": 0.5}}
-    assert not physics.wants_physics_table([kin, tuned])
+    assert not condition.wants_physics_table([kin, tuned])
 
 
 def test_c3_same_runs_agree_and_a_reversed_ratio_differs():
