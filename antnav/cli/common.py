@@ -162,3 +162,26 @@ def add_study_flags(parser: argparse.ArgumentParser, what: str, hours_help: str)
 def study_folder(args, name: str) -> Path:
     """A study's folder: --out, else logs/<the study's name>."""
     return Path(args.out) if args.out else Path("logs") / name
+
+
+def add_size_flags(
+    parser: argparse.ArgumentParser,
+    iterations: int | None,
+    seed: int | None,
+    iterations_help: str,
+    seed_help: str,
+) -> None:
+    """A run's --iterations and --seed (``antnav run``, ``antnav demo``): required where no
+    default is given."""
+    for flag, kind, default, metavar, help_text in (
+        ("--iterations", positive, iterations, "N", iterations_help),
+        ("--seed", non_negative, seed, "S", seed_help),
+    ):
+        parser.add_argument(
+            flag,
+            type=kind,
+            default=default,
+            required=default is None,
+            metavar=metavar,
+            help=help_text,
+        )

@@ -26,19 +26,12 @@ def add_arguments(demo) -> None:
     demo.add_argument(
         "--out", default="logs/demo", metavar="DIR", help="output directory (default logs/demo)"
     )
-    demo.add_argument(
-        "--iterations",
-        type=common.positive,
-        default=DEMO_ITERATIONS,
-        metavar="N",
-        help=f"iterations (default {DEMO_ITERATIONS}, one run of the paper)",
-    )
-    demo.add_argument(
-        "--seed",
-        type=common.non_negative,
-        default=DEMO_SEED,
-        metavar="S",
-        help=f"seed of the initial weights (default {DEMO_SEED})",
+    common.add_size_flags(
+        demo,
+        DEMO_ITERATIONS,
+        DEMO_SEED,
+        f"iterations (default {DEMO_ITERATIONS}, one run of the paper)",
+        f"seed of the initial weights (default {DEMO_SEED})",
     )
 
 

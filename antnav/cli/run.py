@@ -34,19 +34,12 @@ def add_arguments(run) -> None:
         choices=SYSTEMS,
         help="the navigation system (default system2)",
     )
-    run.add_argument(
-        "--iterations",
-        type=common.positive,
-        required=True,
-        metavar="N",
-        help="number of iterations (0.1 s of simulated time each)",
-    )
-    run.add_argument(
-        "--seed",
-        type=common.non_negative,
-        required=True,
-        metavar="S",
-        help="seed of the initial weights (the run's only randomness)",
+    common.add_size_flags(
+        run,
+        None,
+        None,
+        "number of iterations (0.1 s of simulated time each)",
+        "seed of the initial weights (the run's only randomness)",
     )
     run.add_argument(
         "--drive",

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import sys
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -258,3 +259,30 @@ def cpu_seconds() -> float:
     own = resource.getrusage(resource.RUSAGE_SELF)
     children = resource.getrusage(resource.RUSAGE_CHILDREN)
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+class Session:
+    """One session of a study (a process from start to stop): its name, its wall and CPU
+    clocks; ``settle`` writes what it did into the driver's outcome."""
+
+    def __init__(self):
+        self.name = time.strftime("%Y%m%dT%H%M%S")
+        self.started = time.monotonic()
+        self.cpu_started = cpu_seconds()
+
+    def deadline(self, hours: float | None) -> float | None:
+        """The monotonic time at which ``hours`` of this session are over (None: none)."""
+        return None if hours is None else self.started + hours * 3600.0
+
+    def settle(self, outcome, cache: RunCache) -> None:
+        """The runs computed, reused and failed, robot-iterations and worker time from the
+        run cache's counts, and this session's wall and CPU time, into ``outcome``."""
+        counts = cache.counts
+        outcome.runs_computed = counts.computed
+        outcome.runs_reused = counts.reused
+        outcome.runs_failed = counts.failed
+        outcome.robot_iterations = counts.robot_iterations
+        if hasattr(outcome, "worker_seconds"):
+            outcome.worker_seconds = counts.worker_seconds
+        outcome.wall_seconds = time.monotonic() - self.started
+        outcome.cpu_seconds = cpu_seconds() - self.cpu_started

@@ -35,9 +35,9 @@ from antnav.runs.sessions import append_session
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
     Evaluator,
+    Session,
     StudyStateError,
     TrialEvaluation,
-    cpu_seconds,
     prepare_folder,
 )
 from antnav.studies.trial_suites import Stage
@@ -337,10 +337,8 @@ def run_study(
     engine = Engine(study, out_dir, storage, backend, workers, address, show_progress)
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)
-    started = time.monotonic()
-    cpu_started = cpu_seconds()
-    deadline = None if hours is None else started + hours * 3600.0
-    session = time.strftime("%Y%m%dT%H%M%S")
+    session = Session()
+    deadline = session.deadline(hours)
     try:
         with engine.pool:
             engine.search(budget, deadline, outcome)
@@ -348,15 +346,8 @@ def run_study(
                 for index in range(1, len(study.stages)):
                     engine.confirm(index, outcome)
     finally:
-        counts = engine.cache.counts
-        outcome.runs_computed = counts.computed
-        outcome.runs_reused = counts.reused
-        outcome.runs_failed = counts.failed
-        outcome.robot_iterations = counts.robot_iterations
-        outcome.worker_seconds = counts.worker_seconds
-        outcome.wall_seconds = time.monotonic() - started
-        outcome.cpu_seconds = cpu_seconds() - cpu_started
-        _log_session(out_dir, session, backend, engine.workers, outcome)
+        session.settle(outcome, engine.cache)
+        _log_session(out_dir, session.name, backend, engine.workers, outcome)
     outcome.best = engine.best()
     if write_outputs:
         from antnav.studies.calibration.outputs import write_outputs as write

@@ -58,7 +58,7 @@ from pathlib import Path
 from typing import Any
 
 from antnav.runs.suite import SuiteError
-from antnav.studies.files import StudyError, read_top_table, typed_table
+from antnav.studies.files import StudyError, StudyFile, read_top_table, typed_table
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.space import Parameter, parse_parameter
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, applies, build_suite, suite_data
@@ -103,13 +103,9 @@ class Search:
 
 
 @dataclass(frozen=True)
-class Study:
+class Study(StudyFile):
     """A validated study file (see the module docstring for the keys)."""
 
-    path: Path
-    name: str
-    description: str
-    seed: int
     search: Search
     parameters: tuple[Parameter, ...]
     suites: dict  # suite name -> template (suite-file data without runs / iterations)

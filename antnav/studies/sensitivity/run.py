@@ -33,7 +33,7 @@ from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.sessions import append_session
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.evaluator import Evaluator, StudyStateError, cpu_seconds, prepare_folder
+from antnav.studies.evaluator import Evaluator, Session, StudyStateError, prepare_folder
 from antnav.studies.objective import TrialResults
 from antnav.studies.sensitivity.design import Design, make_design
 from antnav.studies.sensitivity.study import SensitivityStudy
@@ -150,9 +150,8 @@ def run_sensitivity(
     if max_samples is not None and len(todo) > max_samples:
         todo = todo[:max_samples]
         outcome.stopped_by = "samples"
-    started, cpu_started = time.monotonic(), cpu_seconds()
-    deadline = None if hours is None else started + hours * 3600.0
-    session = time.strftime("%Y%m%dT%H%M%S")
+    session = Session()
+    deadline = session.deadline(hours)
     from tqdm import tqdm
 
     show = sys.stderr.isatty() if show_progress is None else show_progress
@@ -194,14 +193,8 @@ def run_sensitivity(
                 bar.update(len(chunk))
     finally:
         bar.close()
-        counts = engine.cache.counts
-        outcome.runs_computed = counts.computed
-        outcome.runs_reused = counts.reused
-        outcome.runs_failed = counts.failed
-        outcome.robot_iterations = counts.robot_iterations
-        outcome.wall_seconds = time.monotonic() - started
-        outcome.cpu_seconds = cpu_seconds() - cpu_started
-        _log_session(out_dir, session, backend, engine.workers, outcome)
+        session.settle(outcome, engine.cache)
+        _log_session(out_dir, session.name, backend, engine.workers, outcome)
     if write_outputs:
         from antnav.studies.sensitivity.outputs import write_outputs as write
 

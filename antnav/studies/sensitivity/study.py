@@ -67,7 +67,7 @@ from pathlib import Path
 from antnav.brain.config import BrainConfig
 from antnav.runs.suite import SuiteError
 from antnav.studies.calibration.study import Search, Study
-from antnav.studies.files import StudyError, read_top_table, typed_table
+from antnav.studies.files import StudyError, StudyFile, read_top_table, typed_table
 from antnav.studies.objective import Objective
 from antnav.studies.sensitivity.metrics import ClaimRule, Metric, parse_claim, parse_metric
 from antnav.studies.sensitivity.space import (
@@ -127,13 +127,9 @@ class Method:
 
 
 @dataclass(frozen=True)
-class SensitivityStudy:
+class SensitivityStudy(StudyFile):
     """A validated sensitivity study file (see the module docstring)."""
 
-    path: Path
-    name: str
-    description: str
-    seed: int
     method: Method
     constants: tuple[Constant, ...]
     metrics: dict[str, Metric]
