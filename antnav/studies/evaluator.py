@@ -263,11 +263,13 @@ def cpu_seconds() -> float:
 
 class Session:
     """One session of a study (a process from start to stop): its name, its wall and CPU
-    clocks; ``settle`` writes what it did into the driver's outcome."""
+    clocks; ``settle`` writes what it did into the driver's outcome. ``clock``: the wall
+    clock (s), the driver's own ``time.monotonic`` (so a test can drive it)."""
 
-    def __init__(self):
+    def __init__(self, clock=time.monotonic):
+        self.clock = clock
         self.name = time.strftime("%Y%m%dT%H%M%S")
-        self.started = time.monotonic()
+        self.started = clock()
         self.cpu_started = cpu_seconds()
 
     def deadline(self, hours: float | None) -> float | None:
@@ -284,5 +286,5 @@ class Session:
         outcome.robot_iterations = counts.robot_iterations
         if hasattr(outcome, "worker_seconds"):
             outcome.worker_seconds = counts.worker_seconds
-        outcome.wall_seconds = time.monotonic() - self.started
+        outcome.wall_seconds = self.clock() - self.started
         outcome.cpu_seconds = cpu_seconds() - self.cpu_started

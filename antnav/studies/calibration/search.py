@@ -337,7 +337,7 @@ def run_study(
     engine = Engine(study, out_dir, storage, backend, workers, address, show_progress)
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)
-    session = Session()
+    session = Session(clock=time.monotonic)
     deadline = session.deadline(hours)
     try:
         with engine.pool:

@@ -150,7 +150,7 @@ def run_sensitivity(
     if max_samples is not None and len(todo) > max_samples:
         todo = todo[:max_samples]
         outcome.stopped_by = "samples"
-    session = Session()
+    session = Session(clock=time.monotonic)
     deadline = session.deadline(hours)
     from tqdm import tqdm
 
