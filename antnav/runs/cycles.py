@@ -37,6 +37,10 @@ POSITION_TOL = 0.5  # u
 HEADING_TOL = 0.3  # rad
 MIN_PERIODS = 3
 MIN_PERIOD = 2  # iterations
+#: C1b's options of :func:`find_cycle` (docs/CLAIMS.md): a 2000-iteration window and two
+#: periods, so periods up to 1000 iterations are seen (C1's stop at 333, and System 0 under
+#: R21 ``both`` laps in about 850).
+LONG_CYCLE = {"window": 2000, "min_periods": 2}
 #: Event kinds that are contacts (MODEL R7); monotony events are the brain's, not contacts.
 CONTACT_KINDS = ("collision", "capture")
 

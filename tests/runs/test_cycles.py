@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from antnav.runs.cycles import find_cycle
+from antnav.runs.cycles import LONG_CYCLE, find_cycle
 from antnav.world import Event
 
 from .synthetic import circle_poses
@@ -112,3 +112,20 @@ def test_heading_matters():
     poses[:, 2] += np.pi * ((np.arange(3001) // 40) % 2)
     cycle = find_cycle(poses)
     assert cycle.cyclic and cycle.period == 80
+
+
+def test_c1b_sees_a_long_lap_that_c1_cannot():
+    # An 850-iteration lap (System 0's contact-free laps under R21 "both") at 0.28 u a step
+    # (radius 0.28 · 850 / 2π u): C1's window holds 1.2 laps, C1b's 2.4. At T = 849 the
+    # second period is two steps (0.56 u > 0.5) off, so only the whole lap repeats.
+    poses = circle_poses(3000, period=850, radius=0.28 * 850 / (2 * np.pi))
+    assert find_cycle(poses).reason == "no period"
+    cycle = find_cycle(poses, **LONG_CYCLE)
+    assert cycle.cyclic and cycle.period == 850 and cycle.error < 1e-9
+
+
+def test_c1b_wants_its_whole_longer_window_contact_free():
+    poses = circle_poses(3000, period=40)
+    hit = [Event(1500, "collision", 0.0, 0.0, "wall_north")]  # 1500 iterations before the end
+    assert find_cycle(poses, hit).cyclic  # outside C1's final 1000
+    assert find_cycle(poses, hit, **LONG_CYCLE).reason == "contact in the window"
