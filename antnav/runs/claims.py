@@ -17,7 +17,7 @@ from scipy import stats
 
 from antnav.runs import verdicts
 from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.cycles import find_cycle
+from antnav.runs.cycles import LONG_CYCLE, find_cycle
 from antnav.runs.paper_claims import (
     CLAIM_IDS,
     CLAIMS,
@@ -141,8 +141,22 @@ def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     """C1 (§II): the fraction of System 0's runs that end in a cycle (cycles.find_cycle),
     with a Wilson interval (runs shorter than the window left out), and captures per run
     against the paper's 2."""
+    rows = [_cycle_row(suite, world, "C1", "fraction of runs ending in a cycle", cycle_options)]
+    captures = describe([r.counts["captures"] for r in suite.of(world, "system0")])
+    rows.append(_cell_row(suite, world, "C1", "system0", "captures", captures, CYCLE_CAPTURES))
+    return rows
+
+
+def c1b_rows(suite: SuiteData, world: str) -> list[ClaimRow]:
+    """C1b (docs/CLAIMS.md), beside C1: the fraction of System 0's runs that end in a long
+    cycle (a period up to 1000 iterations: cycles.LONG_CYCLE), with a Wilson interval."""
+    measure = "fraction of runs ending in a long cycle (period ≤ 1000, C1b)"
+    return [_cycle_row(suite, world, "C1b", measure, LONG_CYCLE)]
+
+
+def _cycle_row(suite: SuiteData, world: str, claim: str, measure: str, options) -> ClaimRow:
     runs = suite.of(world, "system0")
-    tried = [find_cycle(r.poses(), r.events, **cycle_options) for r in runs]
+    tried = [find_cycle(r.poses(), r.events, **options) for r in runs]
     reasons = {}
     for c in tried:
         reasons[c.reason] = reasons.get(c.reason, 0) + 1
@@ -154,28 +168,23 @@ def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
     if periods:
         note += f"; periods {periods[0]}…{periods[-1]} iterations"
-    rows = [
-        _row(
-            suite,
-            world,
-            "C1",
-            systems="system0",
-            measure="fraction of runs ending in a cycle",
-            n=n,
-            statistic=k / n if n else NAN,
-            ci_low=low,
-            ci_high=high,
-            test="",
-            p=None,
-            paper="ends in an endless cycle (Fig. 1)",
-            paper_value=None,
-            verdict=verdicts.fraction_verdict(n, low, high),
-            note=note,
-        )
-    ]
-    captures = describe([r.counts["captures"] for r in runs])
-    rows.append(_cell_row(suite, world, "C1", "system0", "captures", captures, CYCLE_CAPTURES))
-    return rows
+    return _row(
+        suite,
+        world,
+        claim,
+        systems="system0",
+        measure=measure,
+        n=n,
+        statistic=k / n if n else NAN,
+        ci_low=low,
+        ci_high=high,
+        test="",
+        p=None,
+        paper="ends in an endless cycle (Fig. 1)",
+        paper_value=None,
+        verdict=verdicts.fraction_verdict(n, low, high),
+        note=note,
+    )
 
 
 # C2 ----------------------------------------------------------------------------------------
@@ -472,7 +481,8 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
 def suite_claim_rows(suite: SuiteData, claim: str, world: str) -> list[ClaimRow]:
     """The rows of one claim measured on one world of one suite."""
     if claim == "C1":
-        return c1_rows(suite, world)
+        # C1b is C1's second rule (docs/CLAIMS.md), measured on the same runs beside it
+        return c1_rows(suite, world) + c1b_rows(suite, world)
     if claim == "C2":
         return c2_rows(suite, world)
     if claim in ("C3", "C4"):

@@ -12,6 +12,7 @@ from antnav.runs import verdicts
 from antnav.runs.claims import (
     after_last_monotony,
     c1_rows,
+    c1b_rows,
     c2_rows,
     c5_rows,
     compute_claims,
@@ -217,6 +218,29 @@ def test_c1_reproduced_when_most_runs_cycle(tmp_path):
     assert fraction.statistic == 1.0 and fraction.verdict == verdicts.REPRODUCED
     # two captures in every run: the paper's "both targets only once", exactly
     assert captures.statistic == 2.0 and captures.verdict == verdicts.REPRODUCED
+
+
+def test_c1b_counts_the_long_laps_c1_cannot_see(tmp_path):
+    # three 850-iteration laps at 0.28 u a step (System 0's contact-free laps under R21
+    # "both"), one 40-iteration circle hit 1500 iterations before the end (inside C1b's
+    # 2000-iteration window, outside C1's 1000), one short 40-iteration cycle
+    long_lap = circle_poses(3000, period=850, radius=0.28 * 850 / (2 * np.pi))
+    suite = suite_json("cyc", "empty", ("system0",), 5, 3000, claims=["C1"])
+    runs = {("system0", i): (events_at(captures=[10, 20]), long_lap) for i in range(3)}
+    runs["system0", 3] = (events_at(captures=[10, 1500]), circle_poses(3000, 40))
+    runs["system0", 4] = (events_at(captures=[10, 20]), circle_poses(3000, 40))
+    data = collect_suite(write_suite(tmp_path / "c", suite, runs))
+    c1, _ = c1_rows(data, "empty")
+    (c1b,) = c1b_rows(data, "empty")
+    assert c1.claim == "C1" and c1.statistic == 2 / 5  # only the short circles
+    assert c1b.claim == "C1b" and c1b.statistic == 4 / 5  # the laps and the clean circle
+    assert "contact in the window: 1" in c1b.note and "periods 40…850" in c1b.note
+    # a C1 suite measures both rules, C1b beside C1's two rows
+    assert [r.claim for r in compute_claims([data]) if r.claim.startswith("C1")] == [
+        "C1",
+        "C1",
+        "C1b",
+    ]
 
 
 # C2 ----------------------------------------------------------------------------------------
