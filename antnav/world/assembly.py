@@ -120,6 +120,9 @@ def assemble(path, drive: str, config: WorldConfig | None = None) -> tuple[World
     arena = WorldArena(root)
     robot = Robot()
     apply_to_robot(robot.mjcf_model, config, dynamic)  # physics conditions hook (MODEL R26)
+    for rangefinder in robot.mjcf_model.find_all("sensor"):
+        if rangefinder.tag == "rangefinder":
+            rangefinder.cutoff = metres(config.sensor_range)  # R (MODEL R3)
     for geom in robot.mjcf_model.find_all("geom"):
         if geom is robot.disc:
             _set(geom, ROBOT_GEOM_GROUP, 0, REPULSIVE_BIT | ATTRACTIVE_BIT, 0.0, 0.0)
@@ -293,15 +296,26 @@ def build_model(
     return _build_model_cached(str(path), stamp, drive, config)
 
 
+def without_sensor_stage(model: mujoco.MjModel) -> mujoco.MjModel:
+    """``model`` with MuJoCo's sensor stage disabled: the fast path's model (MODEL R3, R5).
+
+    The fast path casts the 67 rays itself (antnav.world.sensors); the MJCF's rangefinders and
+    touch sensors would only cost time in every ``mj_step`` of the dynamic drive. Sensors never
+    act on the state, so the physics is the same with or without them.
+    """
+    model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_SENSOR)
+    return model
+
+
 @functools.lru_cache(maxsize=16)
 def _build_family_cached(params: FamilyParams, drive: str, config: WorldConfig):
     arena, _ = assemble(params, drive, config)
-    model = compile_model(arena, params)
+    model = without_sensor_stage(compile_model(arena, params))
     return model, index_model(model, params)
 
 
 @functools.lru_cache(maxsize=16)
 def _build_model_cached(path: str, stamp: int, drive: str, config: WorldConfig):
     arena, _ = assemble(Path(path), drive, config)
-    model = compile_model(arena, Path(path))
+    model = without_sensor_stage(compile_model(arena, Path(path)))
     return model, index_model(model, Path(path))

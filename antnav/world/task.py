@@ -1,7 +1,10 @@
 """The reward-free dm-control Task: the robot (an Entity) in a world (an Arena) (MODEL §1, §9).
 
 It drives the same :class:`~antnav.world.simulation.Simulation` code as the fast path, bound to
-the composer physics, so both give the same trajectory for the same commands.
+the composer physics, so both give the same trajectory for the same commands. Its readings are
+the MJCF's sensors (antnav.world.mjcf_sensors): distances from the 67 rangefinders in
+``physics.data.sensordata``, contacts with force from the touch sensors (dynamic drive); the
+colours come from the hit geoms of the same rays, cast by the fast path's code.
 """
 
 from __future__ import annotations
@@ -9,6 +12,7 @@ from __future__ import annotations
 import collections
 import math
 
+import mujoco
 import numpy as np
 from dm_control import composer
 from dm_control.composer.observation import observable
@@ -17,6 +21,7 @@ from dm_env import specs
 from antnav.world.assembly import assemble
 from antnav.world.config import WorldConfig
 from antnav.world.events import Event
+from antnav.world.mjcf_sensors import MjcfSensors, compute_sensors
 from antnav.world.scale import SECONDS_PER_ITERATION
 from antnav.world.sensors import N_SENSORS
 from antnav.world.simulation import Simulation
@@ -143,8 +148,13 @@ class NavigationTask(composer.Task):
         # Each composer substep must be a whole mj_step: the world's sensing calls
         # mj_collision between steps, which a split (legacy) step would not survive.
         physics.legacy_step = False
+        model = physics.model.ptr
+        # The sensors are read once per iteration, at the sense (compute_sensors), not in
+        # each of the dynamic drive's physics steps.
+        model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_SENSOR)
+        self.mjcf_sensors = MjcfSensors.of(model)
         self.sim = Simulation.bound_to(
-            self.spec, physics.model.ptr, physics.data.ptr, self.drive, self.start, self.config
+            self.spec, model, physics.data.ptr, self.drive, self.start, self.config
         )
         self.episode_events = []
         self._observe()
@@ -163,13 +173,46 @@ class NavigationTask(composer.Task):
         self._observe()
 
     def _observe(self) -> None:
-        self.sim.sense(out=self._obs)
+        self._sense()
         self._pose[...] = self.sim.pose
         self.events = list(self.sim.events)
         self.episode_events.extend(self.events)
         kinds = [event.kind for event in self.events]
         self._counts["collisions"][...] = kinds.count("collision")
         self._counts["captures"][...] = kinds.count("capture")
+
+    def _sense(self) -> None:
+        """The fast path's sense (:meth:`Simulation.sense`) with the MJCF's readings (R3, R5).
+
+        The rays of antnav.world.sensors still run: they find the colours and the events'
+        contacts. The proximities are then the rangefinders'; in the dynamic drive the
+        repulsive contact flags add the touch sensors' (each a contact with force, so one the
+        contact list has flagged already: MuJoCo's touch sensor cannot see a contact within the
+        margin that does not press). Noise and conditions act on the result as in the fast path.
+        """
+        sim = self.sim
+        sensors, arrays = sim.sensors, sim.sensors.arrays
+        if sensors.touched:
+            arrays.clear_contacts()
+            sensors.touched = False
+        arrays.point_rays()
+        sim.sense_world()
+        arrays.read_hits()
+        mjcf = self.mjcf_sensors
+        # The rangefinders on the geoms as the rays saw them: a target captured at this sense
+        # is already consumed in mocap_pos, but not yet in geom_xpos.
+        compute_sensors(sim.model, sim.data, forces=False)
+        mjcf.proximities(sim.data, sensors.hit_m, sensors.radius_m, out=sensors.proximity)
+        if self.drive == "dynamic":
+            compute_sensors(sim.model, sim.data, forces=True)  # touch: walls never move
+            np.maximum(
+                sensors.contact_repulsive,
+                mjcf.touch_flags(sim.data),
+                out=sensors.contact_repulsive,
+            )
+        sim.condition_readings()
+        for i, key in enumerate(OBSERVATION_KEYS):
+            self._obs[key][...] = arrays.readings[i, 0]
 
     def get_reward(self, physics) -> float:
         """Always 0: the world reports events, it gives no reward (MODEL R7)."""

@@ -68,7 +68,9 @@ def test_reward_zero_discount_one_and_episode_of_n_iterations():
 
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_task_and_fast_path_give_the_same_trajectory(shipped_worlds, drive):
-    """Same commands, same trajectory and events, bit for bit (MODEL R10)."""
+    """Same commands, same trajectory, events, colours and contacts, bit for bit (MODEL R10);
+    the Task's proximities are its rangefinders' (cast from the rim, the fast path's from the
+    centre), equal to rounding."""
     n = 150
     commands = np.random.default_rng(7).uniform(-20, 20, n)  # some beyond ±15: clipped
     env = antnav.make_env("risky", drive=drive, iterations=n, start=2)
@@ -89,7 +91,10 @@ def test_task_and_fast_path_give_the_same_trajectory(shipped_worlds, drive):
         fast_poses.append(sim.pose)
         fast_events += sim.events
         for key in obs:
-            assert np.array_equal(obs[key], observations[k][key])
+            if key == "proximity":
+                np.testing.assert_allclose(observations[k][key], obs[key], rtol=0, atol=1e-12)
+            else:
+                assert np.array_equal(obs[key], observations[k][key]), key
         if k < n:
             sim.act(commands[k])
     assert np.array_equal(np.array(poses), np.array(fast_poses))
