@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view, scene.
 
 Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world);
 130 interrupted.
@@ -74,6 +74,10 @@ def _run_spec(args, overrides, world_config, world_params=None):
 
     try:
         world_spec = load_world(world, world_params)
+        if is_world_path(world):  # a user's world file: the model test first (MODEL R9)
+            from antnav.world.model_check import check_world
+
+            check_world(world_spec, world_config)
     except WorldParamError as error:
         raise UsageError(f"--world-param {error}") from None
     except Exception as error:
@@ -660,6 +664,9 @@ def build_parser() -> argparse.ArgumentParser:
     sen.set_defaults(func=cmd_sensitivity)
 
     add_view_command(commands)
+    from antnav.scene_command import add_scene_parser
+
+    add_scene_parser(commands, parse_set)
     return parser
 
 

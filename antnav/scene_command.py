@@ -1,0 +1,143 @@
+"""``antnav scene``: write one self-contained MJCF scene a MuJoCo user can open (MODEL R9).
+
+    antnav scene --world risky --out scene.xml
+    python -m mujoco.viewer --mjcf scene.xml
+
+The scene is the world with the robot at a start pose, its 67 rangefinders and touch sensors,
+and two cameras (antnav.world.scene_file). The world must first pass the model test
+(antnav.world.model_check.check_world). Bad input (an unknown world, a bad --world-param or
+--world-set, an output in a folder that does not exist) is an error naming it, exit 2, and
+nothing is written.
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+from antnav.world.vocabulary import DRIVES, start_problem
+
+EXIT_OK, EXIT_USAGE = 0, 2
+
+
+def add_scene_parser(commands, parse_set) -> None:
+    """The ``scene`` subcommand on the CLI's subparsers; ``parse_set`` reads KEY=VALUE flags."""
+    scene = commands.add_parser(
+        "scene",
+        help="write an MJCF scene (world + robot + sensors + cameras) for MuJoCo's viewer",
+        description=(
+            "Writes one self-contained MJCF file: the world, the robot at a start pose with its "
+            "67 rangefinders (rays drawn by `python -m mujoco.viewer --mjcf FILE`) and touch "
+            "sensors, and two cameras (overview, robot/follow). The world first passes the "
+            "model test: every start pose clear of the walls, 1000 iterations of random "
+            "commands in each drive with no MuJoCo warning and no NaN."
+        ),
+    )
+    scene.add_argument(
+        "--world",
+        required=True,
+        metavar="NAME|PATH",
+        help="world name (empty, risky, rich) or MJCF world file",
+    )
+    scene.add_argument(
+        "--world-param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a family world's geometry (repeatable; empty and risky only, MODEL R25)",
+    )
+    scene.add_argument(
+        "--world-set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a world config value (repeatable), e.g. --world-set sensor_range=6 (the "
+        "rangefinders' cutoff)",
+    )
+    scene.add_argument(
+        "--drive",
+        default="dynamic",
+        choices=DRIVES,
+        help="the model's drive: dynamic (default: wheels, gravity; the viewer simulates it) "
+        "or kinematic (free joint, no gravity)",
+    )
+    scene.add_argument(
+        "--start", type=int, default=0, metavar="K", help="start pose of the robot (default 0)"
+    )
+    scene.add_argument("--out", required=True, metavar="FILE", help="the scene file to write")
+    scene.add_argument(
+        "--png", default=None, metavar="FILE", help="also an offscreen render of the scene"
+    )
+    scene.set_defaults(func=lambda args: cmd_scene(args, parse_set))
+
+
+def cmd_scene(args, parse_set) -> int:
+    """Check the world, write the scene (and the render); exit 2 naming what is wrong."""
+    try:
+        written = _scene(args, parse_set)
+    except _SceneError as error:
+        print(f"antnav scene: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    for path in written:
+        print(path)
+    return EXIT_OK
+
+
+class _SceneError(Exception):
+    pass
+
+
+def _scene(args, parse_set) -> list[Path]:
+    from antnav.world.config import WorldConfig
+    from antnav.world.errors import WorldConfigError, WorldError, WorldParamError
+    from antnav.world.model_check import check_world
+    from antnav.world.scene_file import render_scene, scene_mjcf, write_scene
+    from antnav.world.vocabulary import is_world_path
+    from antnav.world.worlds import load_world
+
+    out = Path(args.out)
+    png = None if args.png is None else Path(args.png)
+    for flag, path in (("--out", out), ("--png", png)):
+        if path is not None and not path.parent.is_dir():
+            raise _SceneError(f"{flag} {path}: folder {path.parent} does not exist")
+    # A malformed KEY=VALUE raises the CLI's own usage error (exit 2, naming the flag).
+    params = parse_set(args.world_param, "--world-param")
+    overrides = parse_set(args.world_set, "--world-set")
+    try:
+        config = WorldConfig.from_dict(overrides)
+    except WorldConfigError as error:
+        raise _SceneError(f"--world-set {error.key}: {error}") from None
+    world = str(Path(args.world).resolve()) if is_world_path(args.world) else args.world
+    try:
+        spec = load_world(world, params)
+    except WorldParamError as error:
+        raise _SceneError(f"--world-param {error}") from None
+    except WorldError as error:
+        raise _SceneError(f"--world {args.world!r}: {error}") from None
+    problem = start_problem(args.start, len(spec.starts))
+    if problem:
+        raise _SceneError(f"--start {args.start}: world {spec.name!r} {problem}")
+    try:
+        check_world(spec, config)
+    except WorldError as error:
+        raise _SceneError(f"--world {args.world!r} fails the model test: {error}") from None
+    command = shlex.join(["antnav", "scene", *_flags(args)])
+    written = write_scene(scene_mjcf(spec, args.drive, config, args.start), out, command)
+    if png is not None:
+        written.append(render_scene(out, png))
+    return written
+
+
+def _flags(args) -> list[str]:
+    """The command's flags as given, for the scene's header (paths as the user wrote them)."""
+    flags = ["--world", args.world]
+    for item in args.world_param:
+        flags += ["--world-param", item]
+    for item in args.world_set:
+        flags += ["--world-set", item]
+    if args.drive != "dynamic":
+        flags += ["--drive", args.drive]
+    if args.start:
+        flags += ["--start", str(args.start)]
+    return [*flags, "--out", str(args.out)]

@@ -1,0 +1,137 @@
+"""One self-contained MJCF scene: a world, the robot at a start pose, its sensors, cameras.
+
+What ``antnav scene`` writes, for a MuJoCo user to open (``python -m mujoco.viewer --mjcf
+scene.xml``), inspect and reuse: the model the dm-control Task compiles (antnav.world.assembly:
+the world's geoms with their roles, the robot with its 67 rangefinders and touch sensors,
+MODEL R3, R5, the drive's joints and options), plus
+
+- the robot placed at the world's start pose K (its attachment frame), at rest;
+- the robot's geoms in group 2, which MuJoCo's viewer draws by default (group 3 in runs);
+- two cameras: ``overview`` (the whole world, from above and behind) and ``robot/follow``
+  (behind the robot, tracking it);
+- the rangefinder rays' colour (``<visual><rgba rangefinder>``); MuJoCo's viewer draws the rays
+  (``mjVIS_RANGEFINDER``) by default.
+
+The world files hold no assets today; any asset a user's world has (a mesh, a texture) is
+written beside the scene by ``dm_control.mjcf.export_with_assets``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from dm_control import mjcf
+
+from antnav.world.assembly import assemble
+from antnav.world.config import WorldConfig
+from antnav.world.scale import metres
+from antnav.world.worlds import WorldSpec
+
+RAY_RGBA = (1.0, 0.75, 0.0, 0.45)
+"""Colour of the rangefinder rays in the viewer (yellow, half transparent)."""
+OVERVIEW_TILT_DEG = 30.0
+"""The overview camera looks down this far from the vertical."""
+FOV_DEG = 45.0
+VISIBLE_ROBOT_GROUP = 2
+"""The robot's geom group in a scene (group 3 in runs, which MuJoCo's viewer hides)."""
+"""MuJoCo's default vertical field of view of a camera."""
+
+
+def scene_mjcf(spec: WorldSpec, drive: str = "dynamic", config=None, start: int = 0):
+    """The scene's ``dm_control.mjcf`` root: world, robot at start pose ``start``, cameras."""
+    config = config or WorldConfig()
+    arena, robot = assemble(spec.source, drive, config)
+    root = arena.mjcf_model
+    root.model = f"antnav_{spec.name}"
+    x_u, y_u, heading_deg = spec.starts[start]
+    frame = mjcf.get_attachment_frame(robot.mjcf_model)
+    frame.pos = (metres(x_u), metres(y_u), 0.0)
+    half = math.radians(heading_deg) / 2.0
+    frame.quat = (math.cos(half), 0.0, 0.0, math.sin(half))
+
+    xmin, xmax, ymin, ymax = (metres(b) for b in spec.bounds)
+    cx, cy = (xmin + xmax) / 2.0, (ymin + ymax) / 2.0
+    extent = max(xmax - xmin, ymax - ymin) / 2.0
+    distance = 1.15 * extent / math.tan(math.radians(FOV_DEG / 2.0)) + extent * 0.3
+    tilt = math.radians(OVERVIEW_TILT_DEG)
+    # Looking along (0, sin t, −cos t): the camera's y axis is (0, cos t, sin t).
+    root.worldbody.add(
+        "camera",
+        name="overview",
+        pos=(cx, cy - distance * math.sin(tilt), distance * math.cos(tilt)),
+        xyaxes=(1.0, 0.0, 0.0, 0.0, math.cos(tilt), math.sin(tilt)),
+    )
+    robot.chassis.add(
+        "camera",
+        name="follow",
+        mode="trackcom",
+        pos=(-0.8, 0.0, 0.5),
+        xyaxes=(0.0, -1.0, 0.0, 0.5, 0.0, math.sqrt(0.75)),
+    )
+    for geom in robot.mjcf_model.find_all("geom"):
+        # Drawn by default in MuJoCo's viewer (groups 0-2); the rangefinders ignore the
+        # robot's geoms whatever their group (the site's body; the wheels lie inside the rim).
+        geom.group = VISIBLE_ROBOT_GROUP
+    root.visual.rgba.rangefinder = RAY_RGBA
+    return root
+
+
+def scene_header(command: str) -> str:
+    """The comment that opens a scene file: what it is and the command that wrote it."""
+    return (
+        "<!--\n"
+        "  antnav scene (MODEL R2, R3, R5, R9): the world, the robot at a start pose, its 67\n"
+        "  rangefinders (rays visible in `python -m mujoco.viewer --mjcf` this file) and touch\n"
+        "  sensors, two cameras. Generated; do not edit. Written by:\n"
+        f"    {command}\n"
+        "-->\n"
+    )
+
+
+def write_scene(root, out: Path, command: str) -> list[Path]:
+    """Write the scene ``out`` (and any asset beside it); returns the files written.
+
+    The XML goes to a temporary name first and is then renamed, so an existing scene is
+    never left half-written.
+    """
+    out = Path(out)
+    assets = root.get_assets()
+    xml = root.to_xml_string()
+    body = xml.split("\n", 1)[1] if xml.startswith("<?xml") else xml
+    written = []
+    for name, data in assets.items():
+        path = out.parent / name
+        path.write_bytes(data)
+        written.append(path)
+    partial = out.with_name(out.name + ".partial")
+    partial.write_text(scene_header(command) + body)
+    partial.replace(out)
+    return [out, *written]
+
+
+def render_scene(xml_path: Path, png_path: Path, size: tuple[int, int] = (560, 420)) -> Path:
+    """An offscreen render of a scene file: the overview and the follow camera side by side.
+
+    The rangefinder rays are drawn (``mjVIS_RANGEFINDER``, on by default), each from its rim
+    site to its reading (R where nothing is within range). ``size``: (width, height) in pixels
+    of each view. Headless: needs ``MUJOCO_GL=egl`` (antnav.world sets it) or ``osmesa``.
+    """
+    import matplotlib.image
+
+    model = mujoco.MjModel.from_xml_path(str(xml_path))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    option = mujoco.MjvOption()
+    option.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = True
+    width, height = size
+    with mujoco.Renderer(model, height, width) as renderer:
+        views = []
+        for camera in ("overview", "robot/follow"):
+            renderer.update_scene(data, camera=camera, scene_option=option)
+            views.append(renderer.render())
+    png_path = Path(png_path)
+    matplotlib.image.imsave(png_path, np.hstack(views))
+    return png_path
