@@ -1,0 +1,47 @@
+"""``antnav scene``: a loadable scene with the flags' values; bad input exits 2, writes nothing."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from antnav.cli import main
+
+
+def test_antnav_scene_writes_a_loadable_scene_with_the_sensor_range(tmp_path, capsys):
+    out = tmp_path / "scene.xml"
+    png = tmp_path / "scene.png"
+    args = ["scene", "--world", "risky", "--world-param", "arena_side=60"]
+    assert main([*args, "--world-set", "sensor_range=5", "--out", str(out), "--png", str(png)]) == 0
+    assert capsys.readouterr().out.split() == [str(out), str(png)]
+    model = mujoco.MjModel.from_xml_path(str(out))
+    ranges = [model.sensor(f"robot/range_{i}").id for i in range(67)]
+    assert np.all(model.sensor_cutoff[ranges] == 0.5)  # 5 u
+    assert png.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(
+    ("flags", "message"),
+    [
+        (["--world", "atlantis"], "--world 'atlantis'"),
+        (["--world", "rich", "--world-param", "arena_side=60"], "--world-param arena_side"),
+        (["--world", "risky", "--world-set", "sensor_range=-1"], "--world-set sensor_range"),
+        (["--world", "risky", "--world-set", "oops"], "--world-set 'oops'"),
+        (["--world", "risky", "--start", "7"], "--start 7"),
+    ],
+)
+def test_antnav_scene_bad_input_exits_2_naming_it_and_writes_nothing(
+    tmp_path, capsys, flags, message
+):
+    out = tmp_path / "scene.xml"
+    assert main(["scene", *flags, "--out", str(out)]) == 2
+    assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_antnav_scene_refuses_an_output_folder_that_does_not_exist(tmp_path, capsys):
+    out = tmp_path / "missing" / "scene.xml"
+    assert main(["scene", "--world", "empty", "--out", str(out)]) == 2
+    assert f"--out {out}" in capsys.readouterr().err
+    assert not out.parent.exists()
