@@ -14,8 +14,15 @@ programs on a shared machine only ever slow a run down):
 Prints iterations per second and the ratio step time / mj_forward time. The project's
 targets: kinematic ≥ 30 000 it/s and ≤ 2.5× the bare mj_forward time.
 
+Then, per world and drive, the dm-control Task's step (``env.step``: composer, the fast path's
+sense and act, and the MJCF's sensors read from ``physics.data.sensordata``: rangefinders, and
+in the dynamic drive the touch sensors after an ``mj_forward``) against the fast path's step
+(``sim.sense()`` + ``sim.act(δ)``) on the same commands: the ratio Task / fast path, and the
+cost of the sensordata part alone (``compute_sensors``) per step.
+
     python bench/bench_world.py                  # 20 000 iterations, 3 repeats, all worlds
     python bench/bench_world.py --iterations 5000 --repeat 5 --world risky
+    python bench/bench_world.py --task-iterations 1000   # the Task table with fewer steps
 """
 
 from __future__ import annotations
@@ -29,9 +36,10 @@ import time
 import mujoco
 import numpy as np
 
-from antnav.world import BEARINGS_DEG, Simulation, load_world
+import antnav
+from antnav.world import Simulation, load_world
 from antnav.world.assembly import assemble, compile_model
-from antnav.world.robot import SENSOR_SITE
+from antnav.world.mjcf_sensors import compute_sensors
 
 
 def pin_to_one_core() -> str:
@@ -44,17 +52,13 @@ def pin_to_one_core() -> str:
 
 
 def rangefinder_model(spec) -> tuple[mujoco.MjModel, mujoco.MjData]:
-    """The world with the robot, plus 67 rangefinders on the rim at the sensor bearings."""
-    arena, robot = assemble(spec.path, "kinematic")
-    r = robot.radius_m
-    z = robot.mjcf_model.find("site", SENSOR_SITE).pos[2]
-    for i, bearing in enumerate(np.radians(BEARINGS_DEG)):
-        c, s = math.cos(bearing), math.sin(bearing)
-        site = robot.chassis.add(
-            "site", name=f"rim_{i}", pos=[r * c, r * s, z], zaxis=[c, s, 0.0], size=[0.002]
-        )
-        robot.mjcf_model.sensor.add("rangefinder", name=f"range_{i}", site=site, cutoff=0.8)
-    model = compile_model(arena, spec.path)
+    """The world with the robot and its 67 rim rangefinders (robot.xml), the touch sensors
+    left out: what a plain MuJoCo model of the distance sensors costs."""
+    arena, robot = assemble(spec.source, "kinematic")
+    for sensor in list(robot.mjcf_model.find_all("sensor")):
+        if sensor.tag == "touch":
+            sensor.remove()
+    model = compile_model(arena, spec.source)
     data = mujoco.MjData(model)
     x, y, heading = spec.starts[0]
     data.qpos[:7] = [x / 10, y / 10, 0.0, math.cos(math.radians(heading) / 2), 0, 0, 0]
@@ -75,6 +79,53 @@ def time_world_step(spec, drive: str, commands: list[float]) -> float:
     return time.perf_counter() - started
 
 
+def time_task_step(spec, drive: str, commands: list[float]) -> tuple[float, float]:
+    """Seconds for len(commands) Task steps, and for the sensordata part of as many senses."""
+    env = antnav.make_env(spec, drive=drive, iterations=len(commands) + 1)
+    env.reset()
+    step = env.step
+    started = time.perf_counter()
+    for delta in commands:
+        step([delta])
+    elapsed = time.perf_counter() - started
+    sim = env.task.sim
+    forces = drive == "dynamic"
+    started = time.perf_counter()
+    for _ in commands:
+        compute_sensors(sim.model, sim.data, forces=False)
+        if forces:
+            compute_sensors(sim.model, sim.data, forces=True)
+    return elapsed, time.perf_counter() - started
+
+
+def task_table(names, commands: list[float], repeat: int) -> None:
+    """The Task's step against the fast path's, per world and drive (best of ``repeat``)."""
+    n = len(commands)
+    print(f"\nTask (dm-control, MJCF sensordata) vs fast path: {n} iterations, best of {repeat}")
+    print(
+        f"{'world':8} {'drive':9} {'fast it/s':>10} {'Task it/s':>10} {'Task/fast':>10} "
+        f"{'sensordata µs':>14}"
+    )
+    for name in names:
+        spec = load_world(name)
+        for drive in ("kinematic", "dynamic"):
+            fast, task, sensordata = [], [], []
+            for _ in range(repeat):
+                fast.append(time_world_step(spec, drive, commands))
+                task_s, sensordata_s = time_task_step(spec, drive, commands)
+                task.append(task_s)
+                sensordata.append(sensordata_s)
+            f, k = min(fast) / n, min(task) / n
+            print(
+                f"{name:8} {drive:9} {1 / f:10,.0f} {1 / k:10,.0f} {k / f:10.2f} "
+                f"{min(sensordata) / n * 1e6:14.1f}"
+            )
+    print(
+        "Task/fast = Task step time / fast path step time, measured in this run; sensordata µs "
+        "is compute_sensors per step (mj_sensorPos; dynamic: + mj_forward for the touch sensors)."
+    )
+
+
 def time_calls(function, n: int) -> float:
     started = time.perf_counter()
     for _ in range(n):
@@ -87,6 +138,7 @@ def main() -> None:
     parser.add_argument("--iterations", type=int, default=20_000)
     parser.add_argument("--dynamic-iterations", type=int, default=2_000)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--task-iterations", type=int, default=1_000)
     parser.add_argument("--world", action="append", help="world name (default: all three)")
     args = parser.parse_args()
     where = pin_to_one_core()
@@ -126,6 +178,8 @@ def main() -> None:
         "kinematic >= 30,000 it/s and ratio <= 2.5. 'multiRay µs' is the 67-ray cast "
         "(mj_multiRay and the point written; the rays pointed already)."
     )
+    names = args.world or ["empty", "risky", "rich"]
+    task_table(names, commands[: args.task_iterations], args.repeat)
 
 
 if __name__ == "__main__":

@@ -34,10 +34,8 @@ def test_an_unstable_model_fails_naming_the_mujoco_warning():
     # A stiff spring at a 1 s step: the integration blows up within a few steps.
     model = mujoco.MjModel.from_xml_string(
         '<mujoco><option timestep="1" integrator="Euler"/><worldbody><body>'
-        '<joint type="slide" stiffness="1e9"/><geom size="0.1" mass="0.001"/>'
-        "</body></worldbody><actuator><motor joint='' ctrlrange='-1 1'/></actuator></mujoco>".replace(
-            "<joint ", '<joint name="j" '
-        ).replace("joint=''", 'joint="j"')
+        '<joint name="j" type="slide" stiffness="1e9"/><geom size="0.1" mass="0.001"/>'
+        '</body></worldbody><actuator><motor joint="j" ctrlrange="-1 1"/></actuator></mujoco>'
     )
     data = mujoco.MjData(model)
     data.qpos[0] = 0.1
