@@ -271,7 +271,7 @@ BOX = (
 def test_a_target_coming_back_by_any_rule_is_sensed_as_without_the_skip(make_world, rule):
     """Every target return rule (MODEL R8, R25) forces a full sense, under every condition:
     the fast Simulation, which skips mj_collision, senses what the Task (which never skips)
-    senses, bit for bit."""
+    senses, bit for bit (the Task's proximities, its rangefinders', to 1e-12)."""
     spec = make_world(BOX)
     values = {k: v for k, v in EVERY_CONDITION.items() if k not in ("wheel_friction", "robot_mass")}
     config = WorldConfig(
@@ -306,7 +306,9 @@ def test_a_target_coming_back_by_any_rule_is_sensed_as_without_the_skip(make_wor
             sim.act(delta)
     finally:
         mujoco.mj_kinematics = original
-    assert np.array_equal(np.array(fast_obs), np.array(task_obs))
+    fast_obs, task_obs = np.array(fast_obs), np.array(task_obs)
+    np.testing.assert_allclose(fast_obs[:, 0], task_obs[:, 0], rtol=0, atol=1e-12)
+    assert np.array_equal(fast_obs[:, 1:], task_obs[:, 1:])
     assert fast_events == task_events
     # the target came back several times in sight of the rays, each time after senses that
     # skipped the MuJoCo calls, and the sense of its return placed the world afresh

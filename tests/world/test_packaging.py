@@ -40,7 +40,11 @@ def test_py_typed_exists_since_it_is_declared():
     assert (PACKAGE / "py.typed").is_file()
 
 
-def test_the_old_models_folder_points_to_the_package():
+def test_the_old_models_folder_points_to_the_package_and_holds_only_scenes():
     pointer = (REPO / "models" / "README.md").read_text()
     assert "antnav/models/robot.xml" in pointer
-    assert not list((REPO / "models").rglob("*.xml"))
+    # No source model lives there any more: only the generated scenes (antnav scene).
+    scenes = sorted(p.name for p in (REPO / "models").rglob("*.xml"))
+    assert scenes == ["empty.xml", "rich.xml", "risky.xml"]
+    for name in scenes:
+        assert "Generated; do not edit" in (REPO / "models" / name).read_text()[:400]
