@@ -52,12 +52,21 @@ def check_world(
 
     ``config``: the world config, or its overrides as a mapping (``--world-set``).
 
-    For each drive: at every start pose the disc overlaps no repulsive object; then from start
+    No visual geom (of no object class, not the floor) crosses the sensor plane, where
+    MuJoCo's rangefinders would see it. For each drive: at every start pose the disc overlaps
+    no repulsive object; then from start
     0, ``iterations`` random commands δ ∈ [−15°, 15°] (seeded) give no MuJoCo warning, a
     finite pose and finite readings.
     """
     if not isinstance(config, WorldConfig):
         config = WorldConfig.from_dict(dict(config or {}))
+    decoration = _visual_geom_on_the_sensor_plane(Simulation(spec, config=config))
+    if decoration is not None:
+        raise WorldError(
+            f"world {spec.name!r} ({spec.source}): visual geom {decoration!r} crosses the "
+            "robot's sensor plane: the MJCF's rangefinders would see it and antnav's rays "
+            "would not (MODEL R3); move it off the plane or make it an object"
+        )
     for drive in DRIVES:
         where = f"world {spec.name!r} ({spec.source}), {drive} drive"
         for start in range(len(spec.starts)):
@@ -78,6 +87,29 @@ def check_world(
                 raise WorldError(f"{where}, iteration {iteration}: pose or readings are NaN")
             if iteration < iterations:
                 sim.act(float(rng.uniform(-limit, limit)))
+
+
+def _visual_geom_on_the_sensor_plane(sim: Simulation) -> str | None:
+    """Name of a world geom of no class (not the floor) whose height spans the rays', or None.
+
+    The fast path's rays see geom groups 0 and 1 only (the objects); a rangefinder sees every
+    geom but its own body's, so such a geom would make the two disagree.
+    """
+    model, data, index = sim.model, sim.data, sim.index
+    mujoco.mj_kinematics(model, data)
+    z = float(data.site_xpos[index.sensor_site, 2])
+    robot_body = model.body_rootid[index.chassis_body]
+    for g in range(model.ngeom):
+        if index.geom_class[g] or model.body_rootid[model.geom_bodyid[g]] == robot_body:
+            continue
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
+            continue
+        rotation = data.geom_xmat[g].reshape(3, 3)
+        centre = data.geom_xpos[g] + rotation @ model.geom_aabb[g, :3]
+        half = np.abs(rotation) @ model.geom_aabb[g, 3:]
+        if centre[2] - half[2] <= z <= centre[2] + half[2]:
+            return index.geom_names[g]
+    return None
 
 
 def _wall_overlapping(sim: Simulation) -> str | None:
