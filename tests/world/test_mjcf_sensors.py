@@ -16,7 +16,7 @@ from antnav.world.mjcf_sensors import TOUCH_POSITIONS, MjcfSensors, compute_sens
 from antnav.world.scale import metres
 from antnav.world.sensors import Sensors, contact_position
 
-POSES = 2000
+POSES = 3000
 """Random poses per world and drive."""
 DEEPEST_M = 5e-4
 """Poses pressing a wall deeper than this (m) are left out: no drive reaches them."""
