@@ -1,11 +1,13 @@
 """The model test of a world, in the style of MuJoCo Menagerie's ``test/model_test.py`` (R9).
 
-Menagerie compiles each model, steps it with random controls and fails on any MuJoCo warning
-or NaN. :func:`check_world` does that for a world with the robot, in both drives, through the
-fast path that runs use: every start pose leaves the robot out of the walls, and
+Menagerie compiles each ``scene*.xml``, steps it for 1 s of simulated time with pseudorandom
+controls over the actuators' ranges and fails on any MuJoCo warning. :func:`check_world` does
+that for a world with the robot, in both drives, through the fast path that runs use: no
+visual geom on the sensor plane, every start pose leaves the robot out of the walls, and
 ``iterations`` iterations of random commands δ raise no MuJoCo warning and keep the pose and
-the readings finite. The shipped worlds pass it (tests/world/test_model_check.py); ``antnav
-scene`` and ``antnav run --world PATH`` run it on a user's world before using it.
+the readings finite. :func:`check_model` is Menagerie's test of a compiled scene. The shipped
+worlds and scenes pass them (tests/world/test_model_check.py, test_scene_file.py); ``antnav
+scene`` and ``antnav run --world PATH`` run :func:`check_world` on a user's world first.
 """
 
 from __future__ import annotations
@@ -23,7 +25,8 @@ from antnav.world.vocabulary import DRIVES
 from antnav.world.worlds import WorldSpec
 
 CHECK_ITERATIONS = 1000
-"""Iterations of random commands per drive (Menagerie steps its models 1000 times too)."""
+"""Iterations of random commands per drive (100 s of simulated time; Menagerie steps each
+model for 1 s with pseudorandom controls over their ranges)."""
 
 
 def check_model(model: mujoco.MjModel, data: mujoco.MjData, steps: int, seed: int = 0) -> None:

@@ -205,11 +205,10 @@ class NavigationTask(composer.Task):
         mjcf.proximities(sim.data, sensors.hit_m, sensors.radius_m, out=sensors.proximity)
         if self.drive == "dynamic":
             compute_sensors(sim.model, sim.data, forces=True)  # touch: walls never move
-            np.maximum(
-                sensors.contact_repulsive,
-                mjcf.touch_flags(sim.data),
-                out=sensors.contact_repulsive,
-            )
+            pushed = mjcf.touch_flags(sim.data)
+            if pushed.any():
+                np.maximum(sensors.contact_repulsive, pushed, out=sensors.contact_repulsive)
+                sensors.touched = True  # the next sense clears the flags
         sim.condition_readings()
         for i, key in enumerate(OBSERVATION_KEYS):
             self._obs[key][...] = arrays.readings[i, 0]
