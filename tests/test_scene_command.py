@@ -45,3 +45,16 @@ def test_antnav_scene_refuses_an_output_folder_that_does_not_exist(tmp_path, cap
     assert main(["scene", "--world", "empty", "--out", str(out)]) == 2
     assert f"--out {out}" in capsys.readouterr().err
     assert not out.parent.exists()
+
+
+def test_a_kinematic_scene_puts_the_free_robot_at_the_start_pose(tmp_path):
+    out = tmp_path / "scene.xml"
+    args = ["scene", "--world", "empty", "--drive", "kinematic", "--start", "1"]
+    assert main([*args, "--out", str(out)]) == 0
+    model = mujoco.MjModel.from_xml_path(str(out))
+    data = mujoco.MjData(model)
+    # The empty world's start 1 is (-12, -12) u heading 45 degrees (MODEL R9); no gravity.
+    half = np.radians(45.0) / 2
+    np.testing.assert_allclose(data.qpos[:7], [-1.2, -1.2, 0, np.cos(half), 0, 0, np.sin(half)])
+    assert np.all(model.opt.gravity == 0.0)
+    assert "--drive kinematic --start 1" in out.read_text()[:400]

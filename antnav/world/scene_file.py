@@ -117,21 +117,43 @@ def render_scene(xml_path: Path, png_path: Path, size: tuple[int, int] = (560, 4
 
     The rangefinder rays are drawn (``mjVIS_RANGEFINDER``, on by default), each from its rim
     site to its reading (R where nothing is within range). ``size``: (width, height) in pixels
-    of each view. Headless: needs ``MUJOCO_GL=egl`` (antnav.world sets it) or ``osmesa``.
+    of each view. Headless: the OpenGL context of ``MUJOCO_GL`` (egl unless the user chose
+    osmesa or glfw), chosen as antnav.world.render does.
     """
     import matplotlib.image
 
+    from antnav.world.render import _gl_context_class
+
     model = mujoco.MjModel.from_xml_path(str(xml_path))
+    width, height = size
+    model.vis.global_.offwidth = max(width, model.vis.global_.offwidth)
+    model.vis.global_.offheight = max(height, model.vis.global_.offheight)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     option = mujoco.MjvOption()
     option.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = True
-    width, height = size
-    with mujoco.Renderer(model, height, width) as renderer:
+    gl = _gl_context_class()(width, height)
+    gl.make_current()
+    try:
+        context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, context)
+        scene = mujoco.MjvScene(model, maxgeom=10_000)
+        rect = mujoco.MjrRect(0, 0, width, height)
+        camera = mujoco.MjvCamera()
+        camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
         views = []
-        for camera in ("overview", "robot/follow"):
-            renderer.update_scene(data, camera=camera, scene_option=option)
-            views.append(renderer.render())
+        for name in ("overview", "robot/follow"):
+            camera.fixedcamid = model.camera(name).id
+            mujoco.mjv_updateScene(
+                model, data, option, None, camera, mujoco.mjtCatBit.mjCAT_ALL, scene
+            )
+            mujoco.mjr_render(rect, scene, context)
+            pixels = np.empty((height, width, 3), dtype=np.uint8)
+            mujoco.mjr_readPixels(pixels, None, rect, context)
+            views.append(np.flipud(pixels))
+        context.free()
+    finally:
+        gl.free()
     png_path = Path(png_path)
     matplotlib.image.imsave(png_path, np.hstack(views))
     return png_path
