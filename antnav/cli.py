@@ -132,6 +132,7 @@ def _print_run(summary: dict, out_dir: Path) -> None:
     )
     for name in (
         "summary.json",
+        "world.json",
         "events.csv",
         "trajectory.npz",
         "trajectory.png",
@@ -142,13 +143,36 @@ def _print_run(summary: dict, out_dir: Path) -> None:
             print(f"  {out_dir / name}")
 
 
+def _run_values(args) -> tuple[dict, dict, dict]:
+    """``antnav run``'s flags, over ``--from SUITE``'s values when given: fills in
+    args.world, system, drive, iterations and seed; returns (overrides, world config,
+    world params)."""
+    sets = parse_set(args.set, "--set")
+    world_sets = parse_set(args.world_set, "--world-set")
+    params = parse_set(args.world_param, "--world-param")
+    if args.from_suite is None:
+        missing = [
+            f for f, v in (("--iterations", args.iterations), ("--seed", args.seed)) if v is None
+        ]
+        if missing:
+            raise UsageError(
+                f"the following arguments are required: {', '.join(missing)} (or --from SUITE)"
+            )
+        args.world = args.world or "empty"
+        args.system = args.system or "system2"
+        args.drive = args.drive or "kinematic"
+        return sets, world_sets, params
+    from antnav.runs.from_suite import merge_run_flags
+
+    flags = {k: getattr(args, k) for k in ("system", "world", "drive", "iterations", "seed")}
+    values = merge_run_flags(args.from_suite, flags, sets, world_sets, params)
+    for key in flags:
+        setattr(args, key, getattr(values, key))
+    return values.overrides, values.world_config, values.world_params
+
+
 def cmd_run(args) -> int:
-    spec, world_spec = _run_spec(
-        args,
-        parse_set(args.set, "--set"),
-        parse_set(args.world_set, "--world-set"),
-        parse_set(args.world_param, "--world-param"),
-    )
+    spec, world_spec = _run_spec(args, *_run_values(args))
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
     from antnav.runs.single import run_one
@@ -193,10 +217,17 @@ def cmd_demo(args) -> int:
 def cmd_suite(args) -> int:
     from antnav.runs.backends import check_backend
     from antnav.runs.outdir import FolderLocked, folder_lock
+    from antnav.runs.packaged_suites import packaged_suites, resolve_suite, suite_line
     from antnav.runs.schedule import SuiteStateError, run_suite
     from antnav.runs.suite import load_suite
 
-    suite = load_suite(args.file)  # SuiteError -> exit 2 before anything is written
+    if args.list:
+        for name, path in packaged_suites().items():
+            print(suite_line(name, path))
+        return EXIT_OK
+    if args.file is None:
+        raise UsageError("give a suite file or a shipped suite's name (antnav suite --list)")
+    suite = load_suite(resolve_suite(args.file))  # SuiteError -> exit 2 before anything is written
     if args.address is not None and args.backend != "ray":
         raise UsageError(
             f"--address {args.address}: joins a Ray cluster, so it needs --backend ray "
@@ -444,36 +475,48 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     run.add_argument(
+        "--from",
+        dest="from_suite",
+        default=None,
+        metavar="SUITE",
+        help="take a suite's values for one run of --system: its brain overrides, world "
+        "config, world and world parameters, drive, iterations and run 0's seed; a suite "
+        "file or a shipped suite's name (antnav suite --list). Flags given beside it "
+        "override the file's values",
+    )
+    run.add_argument(
         "--world",
-        default="empty",
+        default=None,
         metavar="NAME|PATH",
-        help="world name (empty, risky, rich) or MJCF file (default empty)",
+        help="world name (empty, risky, rich) or MJCF file (default empty, or the suite's)",
     )
     run.add_argument(
         "--system",
-        default="system2",
+        default=None,
         choices=SYSTEMS,
-        help="the navigation system (default system2)",
+        help="the navigation system (default system2, or the suite's only one)",
     )
     run.add_argument(
         "--iterations",
         type=_positive,
-        required=True,
+        default=None,
         metavar="N",
-        help="number of iterations (0.1 s of simulated time each)",
+        help="number of iterations (0.1 s of simulated time each); required unless --from",
     )
     run.add_argument(
         "--seed",
         type=_non_negative,
-        required=True,
+        default=None,
         metavar="S",
-        help="seed of the initial weights (the run's only randomness)",
+        help="seed of the initial weights (the run's only randomness); required unless "
+        "--from (default: the suite's first seed)",
     )
     run.add_argument(
         "--drive",
-        default="kinematic",
+        default=None,
         choices=DRIVES,
-        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
+        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics); with "
+        "--from, the suite's",
     )
     run.add_argument(
         "--start",
@@ -523,7 +566,15 @@ def build_parser() -> argparse.ArgumentParser:
             "A bad suite file exits 2 before anything is written."
         ),
     )
-    suite.add_argument("file", metavar="FILE.toml", help="the suite file")
+    suite.add_argument(
+        "file",
+        nargs="?",
+        metavar="FILE.toml|NAME",
+        help="the suite file, or the name of a suite shipped with antnav (e.g. table1)",
+    )
+    suite.add_argument(
+        "--list", action="store_true", help="list the shipped suites, one line each, and exit"
+    )
     suite.add_argument(
         "--workers",
         type=_positive,
@@ -561,10 +612,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="tables, figures and the paper's claims from saved results",
         description=(
             "From each suite's output directory: report.md and table.csv in the layout of the "
-            "paper's Tables I and II (mean, sd, 95%% bootstrap CI, the paper's values beside, "
+            "paper's Tables I and II (mean, sd, 95% bootstrap CI, the paper's values beside, "
             "ratios, Mann–Whitney U, seed-paired Wilcoxon), comparisons.csv, and figures/; "
             "from a run's directory: its figures. Over all the suites given: claims.md and "
-            "claims.csv, the paper's claims C1–C5 with our statistic, 95%% CI, test, the "
+            "claims.csv, the paper's claims C1–C5 with our statistic, 95% CI, test, the "
             "paper's value and a verdict (rules in docs/CLAIMS.md), in the first suite's "
             "directory or --out. Never re-runs anything. Exit code 1 when some runs' files "
             "are unusable (each is named on stderr and in the reports, and left out), 2 on "

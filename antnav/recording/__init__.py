@@ -15,12 +15,14 @@ What the viewer shows (the default blueprint, saved in the file), on the
 
 - left, two top views of the world (+y up, u): "World now", with the walls and
   obstacles in blue, the targets in yellow (grey while consumed), the robot as
-  a red disc with its heading, and its 67 rays every K iterations, each drawn
-  in the colour it senses (blue wall, yellow target, dark grey for nothing
-  within range, thicker where the position touches something); "Path and events
-  so far", the trajectory up to the time cursor with a mark where each
-  collision (red), capture (green) and monotony event (violet) happened;
-- middle, time series: cumulative collisions, captures and monotony events;
+  a green disc with its heading, and its 67 rays every 10·N iterations (N of
+  ``--record-every``), each drawn in the colour it senses (blue wall, yellow
+  target, dark grey for nothing within range, thicker where the position
+  touches something); "Path and events so far", the trajectory (black) up to
+  the time cursor with a mark where each collision (green), capture (red) and
+  monotony event (grey) happened: the paper's key, :mod:`antnav.colour_key`;
+- middle, time series: cumulative collisions (blue), captures (yellow) and
+  monotony events (grey);
   β, φ and Θ; λ and the monotony count; the learning flags and δ; and the event
   log, one text entry per event ("collision with wall_north at (0.00, 18.99)");
 - right, the network per column k (22 bars each): PI and CI winners and

@@ -36,7 +36,8 @@ def add_record_arguments(run_parser: argparse.ArgumentParser) -> None:
         type=_positive_int,
         default=1,
         metavar="N",
-        help="record the per-iteration data every N iterations (events are always kept; default 1)",
+        help="record the per-iteration data every N iterations, the 67 rays every 10·N and the "
+        "RR and AR weights every 500·N (events are always kept; default 1)",
     )
     group.add_argument(
         "--connect",

@@ -1,0 +1,126 @@
+"""One run at a suite's values: ``antnav run --from SUITE --system S`` (issue 22, item 12).
+
+The suite file is read and validated by the suite loader (:func:`antnav.runs.suite.load_suite`,
+one validation); this module picks out what a single run of one of its systems takes from
+it: the system's brain overrides, the world config, the world and its family geometry
+(MODEL R25), the drive, the run length and run 0's seed. Flags given beside ``--from``
+override these values (the command line merges them); the start pose is chosen as
+``antnav run`` chooses it (``--start``, default 0), not by the suite's rotation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from antnav.runs.suite import Suite, SuiteError
+
+
+@dataclass(frozen=True)
+class SuiteRunValues:
+    """What one run of ``system`` takes from a suite.
+
+    world: as RunSpec.world (a name or a resolved MJCF path); label: its name in the suite.
+    iterations: the suite's run length; seed: the suite's run 0 seed (MODEL R10).
+    """
+
+    system: str
+    world: str
+    label: str
+    drive: str
+    iterations: int
+    seed: int
+    overrides: dict = field(default_factory=dict)
+    world_config: dict = field(default_factory=dict)
+    world_params: dict = field(default_factory=dict)
+
+
+def suite_run_values(suite: Suite, system: str | None, world: str | None) -> SuiteRunValues:
+    """The values of one run of ``system`` in ``world`` of ``suite``.
+
+    system: one of the suite's systems; None is allowed when the suite has just one.
+    world: one of the suite's worlds (its label or its entry), None when it has just one;
+        another world is run with the suite's brain and world config but none of its
+        geometry (the suite's world parameters belong to its own worlds).
+    Raises :class:`SuiteError` naming the suite file and the key (``systems``, ``world``).
+    """
+    if system is None:
+        if len(suite.systems) != 1:
+            raise SuiteError(
+                suite.path,
+                "systems",
+                f"lists {', '.join(suite.systems)}: choose one with --system",
+            )
+        system = suite.systems[0]
+    elif system not in suite.systems:
+        raise SuiteError(
+            suite.path,
+            "systems",
+            f"has no {system} (--system {system}); it lists {', '.join(suite.systems)}",
+        )
+    if world is None:
+        if len(suite.worlds) != 1:
+            raise SuiteError(
+                suite.path,
+                "world",
+                f"lists {', '.join(suite.world_labels)}: choose one with --world",
+            )
+        index = 0
+    else:
+        matches = [
+            j
+            for j, (entry, label) in enumerate(zip(suite.worlds, suite.world_labels, strict=True))
+            if world in (entry, label)
+        ]
+        index = matches[0] if matches else None
+    if index is None:
+        label, params, world_value = world, {}, world
+    else:
+        label = suite.world_labels[index]
+        params, world_value = suite.world_params.get(label, {}), suite.worlds[index]
+    return SuiteRunValues(
+        system=system,
+        world=world_value,
+        label=label,
+        drive=suite.drive,
+        iterations=suite.iterations,
+        seed=suite.seeds[0],
+        overrides=dict(suite.overrides.get(system, {})),
+        world_config=dict(suite.world_config),
+        world_params=dict(params),
+    )
+
+
+def merge_run_flags(
+    suite_text: str,
+    flags: dict,
+    overrides: dict,
+    world_config: dict,
+    world_params: dict,
+) -> SuiteRunValues:
+    """``antnav run --from SUITE_TEXT``'s values: the suite's (:func:`suite_run_values`),
+    each overridden by the flag given beside ``--from``.
+
+    suite_text: a suite file or a shipped suite's name (:mod:`antnav.runs.packaged_suites`).
+    flags: ``system``, ``world``, ``drive``, ``iterations``, ``seed`` as given (None: not
+    given). overrides, world_config, world_params: ``--set``, ``--world-set`` and
+    ``--world-param`` pairs, merged key by key over the suite's.
+    Raises :class:`SuiteError` (a bad suite file, a system or world it lacks).
+    """
+    from antnav.runs.packaged_suites import resolve_suite
+    from antnav.runs.suite import load_suite
+
+    suite = load_suite(resolve_suite(suite_text))
+    base = suite_run_values(suite, flags.get("system"), flags.get("world"))
+    given = {k: v for k, v in flags.items() if v is not None and k in ("drive", "iterations")}
+    seed = base.seed if flags.get("seed") is None else flags["seed"]
+    return SuiteRunValues(
+        system=base.system,
+        world=base.world,
+        label=base.label,
+        drive=given.get("drive", base.drive),
+        iterations=given.get("iterations", base.iterations),
+        seed=seed,
+        overrides={**base.overrides, **overrides},
+        world_config={**base.world_config, **world_config},
+        world_params={**base.world_params, **world_params},
+    )
