@@ -1,8 +1,10 @@
 """CI: the wheel is a working install on its own (issue 13).
 
 Builds antnav's wheel from a copy of the checkout, installs it into a fresh venv and runs
-``antnav run`` (short) and ``antnav demo`` (short) from a folder outside the checkout, so
-the models must come from the wheel's package data. The fresh venv reuses the third-party
+``antnav run`` (short), ``antnav demo`` (short), ``antnav suite --list``, the shipped
+``smoke`` suite by name and ``antnav run --from`` a shipped suite from a folder outside the
+checkout, so the models and suites must come from the wheel (issue 22: the suites, copied
+from tasks/ by setup.py, and the LICENSE). The fresh venv reuses the third-party
 dependencies of the venv running this script (one ``.pth`` line, no second download); the
 checkout itself is not importable there. Everything is written into one temporary folder,
 removed at the end. Run it with the CI venv's Python: ``.venv/bin/python .ci/check_wheel.py``.
@@ -50,10 +52,17 @@ def main() -> int:
         _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", dist, src], tmp, env)
         (wheel,) = dist.glob("antnav-*.whl")
         names = set(zipfile.ZipFile(wheel).namelist())
-        # py.typed and every model file of the checkout, whatever worlds it holds.
+        # py.typed and every model file of the checkout, whatever worlds it holds; every
+        # suite of tasks/ (and tasks/physics/) as antnav/suites/.
         expected = ["antnav/py.typed"] + [
             p.relative_to(src).as_posix() for p in (src / "antnav" / "models").rglob("*.xml")
         ]
+        suites = [p.relative_to(src / "tasks") for p in (src / "tasks").glob("*.toml")]
+        suites += [p.relative_to(src / "tasks") for p in (src / "tasks").glob("physics/*.toml")]
+        expected += [f"antnav/suites/{p.as_posix()}" for p in suites]
+        licences = [n for n in names if n.split("/")[0].endswith(".dist-info")]
+        if not any(n.endswith("/LICENSE") for n in licences):
+            raise SystemExit(f"check_wheel: {wheel.name} has no LICENSE in its dist-info")
         missing = [n for n in expected if n not in names]
         if missing:
             raise SystemExit(f"check_wheel: {wheel.name} lacks {', '.join(missing)}")
@@ -83,6 +92,15 @@ def main() -> int:
         run = ["--world", "risky", "--iterations", "300", "--seed", "1", "--out", tmp / "run"]
         _run([antnav, "run", *run], work, env)
         _run([antnav, "demo", "--iterations", "1000", "--out", tmp / "demo"], work, env)
+        listed = _run([antnav, "suite", "--list"], work, env).splitlines()
+        shipped = sorted(p.with_suffix("").as_posix() for p in suites)
+        if sorted(line.split()[0] for line in listed) != shipped:
+            raise SystemExit(f"check_wheel: antnav suite --list does not list {shipped}")
+        smoke = ["suite", "smoke", "--workers", "2", "--no-progress", "--out", tmp / "smoke"]
+        if "9 runs done" not in _run([antnav, *smoke], work, env):
+            raise SystemExit("check_wheel: the shipped smoke suite did not run its 9 runs")
+        one = ["--from", "table1_calibrated", "--system", "system1", "--iterations", "300"]
+        _run([antnav, "run", *one, "--out", tmp / "from"], work, env)
         if sorted(p.name for p in work.iterdir()):
             raise SystemExit(f"check_wheel: antnav wrote into the working folder: {work}")
     print(f"check_wheel: ok in {time.perf_counter() - started:.1f} s", flush=True)

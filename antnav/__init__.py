@@ -17,7 +17,9 @@ The entry points, each the real function (``help(antnav.make_env)`` shows its ma
 - ``antnav.make_brain(system, batch, seeds, **overrides)``: B runs of the brain in lockstep
   (:func:`antnav.brain.brain.make_brain`).
 - ``antnav.make_gym_env(...)``: the same world as a Gymnasium environment, also registered
-  as ``antnav/Navigation-v0`` (:func:`antnav.world.gym_env.make_gym_env`; the ``gym`` extra).
+  as ``antnav/Navigation-v0`` when Gymnasium is installed, so that
+  ``gymnasium.make("antnav/Navigation-v0")`` works after ``import antnav``
+  (:func:`antnav.world.gym_env.make_gym_env`; the ``gym`` extra).
 
 They are imported on first use, so ``import antnav`` loads neither MuJoCo nor the brain.
 """
@@ -26,6 +28,8 @@ from __future__ import annotations
 
 import importlib
 from typing import TYPE_CHECKING
+
+from antnav import gym_registration as _gym_registration
 
 __version__ = "0.1.0"
 
@@ -55,3 +59,8 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     return sorted({*globals(), *_LAZY})
+
+
+# gymnasium.make("antnav/Navigation-v0") once antnav is imported; Gymnasium itself is not
+# imported for it (antnav.gym_registration).
+_gym_registration.register_when_available()

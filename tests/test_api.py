@@ -55,4 +55,4 @@ def test_importing_antnav_loads_neither_physics_nor_numpy():
         "if m.split('.')[0] in ('mujoco', 'dm_control', 'numpy', 'antnav'))))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert json.loads(out.stdout) == ["antnav"]
+    assert json.loads(out.stdout) == ["antnav", "antnav.gym_registration"]

@@ -2,9 +2,10 @@
 
 A thin wrapper of :func:`antnav.world.task.make_env`: the same options, the same
 trajectory for the same actions (the dm-control environment does every step), with
-Gymnasium's spaces and five-tuple. Importing this module registers the id, so
-``gymnasium.make("antnav.world.gym_env:antnav/Navigation-v0", world="risky")`` works
-without importing anything first. Needs the ``gym`` extra (``pip install 'antnav[gym]'``).
+Gymnasium's spaces and five-tuple. ``import antnav`` registers the id
+(:mod:`antnav.gym_registration`), so ``gymnasium.make("antnav/Navigation-v0",
+world="risky")`` works; so does ``"antnav.world.gym_env:antnav/Navigation-v0"`` without
+importing anything first. Needs the ``gym`` extra (``pip install 'antnav[gym]'``).
 """
 
 from __future__ import annotations
@@ -22,13 +23,14 @@ except ImportError as error:  # an optional extra
         "antnav's Gymnasium environment needs Gymnasium: pip install 'antnav[gym]'"
     ) from error
 
+from antnav.gym_registration import ENV_ID, register
 from antnav.world.config import WorldConfig
 from antnav.world.sensors import N_SENSORS
 from antnav.world.task import make_env
 from antnav.world.vocabulary import OBSERVATION_KEYS
 from antnav.world.worlds import WorldSpec
 
-ENV_ID = "antnav/Navigation-v0"
+__all__ = ["ENV_ID", "NavigationEnv", "make_gym_env"]
 
 
 class NavigationEnv(gymnasium.Env):
@@ -252,5 +254,4 @@ def make_gym_env(
 )  # fmt: skip
 
 
-if ENV_ID not in gymnasium.registry:
-    gymnasium.register(id=ENV_ID, entry_point="antnav.world.gym_env:NavigationEnv")
+register()  # the id, with its max_episode_steps (antnav.gym_registration)
