@@ -20,7 +20,8 @@ from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM death
-#: The demo: one run of System 2 in the empty world, about a minute on one core.
+#: The demo: one run of System 2 in the empty world (Table I's setting), about 30 s of CPU
+#: time on one core (README.md gives the same figure).
 DEMO_ITERATIONS = 150_000
 DEMO_SEED = 1
 
@@ -121,7 +122,7 @@ def _out_dir(text, default: Path) -> Path:
         raise UsageError(str(error), key="--out") from None
 
 
-def _print_run(summary: dict, out_dir: Path) -> None:
+def _print_run(summary: dict, out_dir: Path, after_counts: list[str] = ()) -> None:
     rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
     print(
         f"{summary['system']} in {summary['world']} (seed {summary['seed']}, start "
@@ -130,6 +131,8 @@ def _print_run(summary: dict, out_dir: Path) -> None:
         f"  collisions {summary['collisions']}, captures {summary['captures']}, "
         f"monotony events {summary['monotonies']}"
     )
+    for line in after_counts:
+        print(line)
     for name in (
         "summary.json",
         "world.json",
@@ -210,7 +213,9 @@ def cmd_demo(args) -> int:
         flush=True,
     )
     summary = run_one(spec, world_spec, out_dir)
-    _print_run(summary, out_dir)
+    from antnav.runs.demo import demo_lines
+
+    _print_run(summary, out_dir, after_counts=demo_lines(summary))
     return EXIT_OK
 
 
@@ -441,9 +446,11 @@ def build_parser() -> argparse.ArgumentParser:
         "demo",
         help="a short run of System 2 in the empty world, with figures",
         description=(
-            "One run of System 2 in the empty world (about a minute on one core). Writes the "
-            "trajectory figure, the learning-evolution figure and the run's results under "
-            "--out, and prints a summary with the paths."
+            "One run of System 2 in the empty world at the reconstruction's defaults (about "
+            "30 s of CPU time on one core). Writes the trajectory figure, the "
+            "learning-evolution figure and the run's results under --out, and prints its "
+            "counts beside the paper's Table I, the command for the values calibrated "
+            "against Table I, and the paths."
         ),
     )
     demo.add_argument(

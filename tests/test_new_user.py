@@ -221,3 +221,34 @@ def test_docs_cite_no_path_outside_the_repository(doc):
     for match in re.finditer(r"(?<![\w.])((?:\.\./)+[\w./-]+|/work/[\w./-]+)", text):
         target = (ROOT / doc).parent / match.group(1)
         assert ROOT in target.resolve().parents, f"{doc} cites {match.group(1)}"
+
+
+# Item 14: the demo says what it shows -----------------------------------------------------
+
+
+def test_the_demo_prints_table_i_and_the_calibrated_command(tmp_path, capsys):
+    out = tmp_path / "demo"
+    assert main(["demo", "--iterations", "40", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    # the paper's Table I, System 2 (Antonelo et al. 2006): 84 collisions, 44 captures, 7
+    # monotony events over 150 000 iterations
+    assert "collisions 84, captures 44, monotony events 7" in printed
+    assert "(this run: 40 iterations, the paper's: 150000)" in printed
+    assert "reconstruction's defaults" in printed
+    command = next(line for line in printed.splitlines() if "antnav run --from" in line)
+    args = command.split()[1:]
+    assert args[:3] == ["run", "--from", "table1_calibrated"]
+    # the command it prints runs (here into a folder of the test's)
+    assert main([*args, "--out", str(tmp_path / "calibrated")]) == 0
+    assert json.loads((tmp_path / "calibrated" / "summary.json").read_text())["overrides"]
+
+
+def test_readme_and_demo_help_give_one_time():
+    import re
+
+    help_text = " ".join(_help("demo").split())
+    readme = " ".join((ROOT / "README.md").read_text().split("## What it is")[0].split())
+    times = {
+        re.search(r"about (\d+) s of CPU time on one core", t).group(1) for t in (help_text, readme)
+    }
+    assert len(times) == 1, times
