@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav import __version__
+from antnav.runs.provenance import provenance
 from antnav.runs.spec import COUNTED_KINDS, RunResult
 
 SUMMARY = "summary.json"
@@ -87,6 +88,8 @@ def summary_dict(result: RunResult, extra: dict | None = None) -> dict:
         "robot_iterations_per_second": float(result.robot_iterations_per_second),
         "config": result.config,
         "antnav_version": __version__,
+        # where it was computed (never in the run cache key, COMPAT rule 2)
+        "provenance": provenance(),
     }
     world = (result.config or {}).get("world")
     if world and "noise_seed" in world:

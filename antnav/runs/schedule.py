@@ -28,6 +28,7 @@ from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.outdir import folder_lock
+from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, is_done, write_run
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
@@ -194,6 +195,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_skipped": outcome.skipped,
         "runs_failed": len(outcome.failures),
         "robot_iterations": outcome.robot_iterations,
+        "provenance": provenance(),
     }
     path = out_dir / SESSIONS
     previous = path.read_text() if path.exists() else ""

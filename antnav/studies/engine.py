@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from antnav.runs import backends
+from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
@@ -597,6 +598,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "cpu_seconds": round(outcome.cpu_seconds, 3),
         "worker_seconds": round(outcome.worker_seconds, 3),
         "stopped_by": outcome.stopped_by,
+        "provenance": provenance(),
     }
     path = out_dir / SESSIONS
     previous = path.read_text() if path.exists() else ""

@@ -15,6 +15,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.studies import toml_text
 from antnav.studies.study_file import Study
@@ -267,6 +268,7 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
         f"- Runs computed {computed}, read back from the cache {reused}; "
         f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
     ]
+    lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]
     if figures:
         lines += ["", "## Figures", ""]
         lines += [f"- [{p.name}](figures/{p.name})" for p in figures]

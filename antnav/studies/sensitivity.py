@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from antnav.runs import backends
+from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import SuiteError, suite_from_data
 from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds, prepare_folder
@@ -242,6 +243,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_reused": outcome.runs_reused,
         "runs_failed": outcome.runs_failed,
         "robot_iterations": outcome.robot_iterations,
+        "provenance": provenance(),
     }
     path = out_dir / SESSIONS
     previous = path.read_text() if path.exists() else ""

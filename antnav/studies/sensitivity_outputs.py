@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.studies import sensitivity_analysis as analysis
 from antnav.studies.sensitivity import MEASURED_RATE, planned_iterations, sessions
@@ -317,6 +318,7 @@ def _markdown(study, outcome, result, figures) -> str:
         + f"; runs computed {_total(history, 'runs_computed')}, read back "
         f"{_total(history, 'runs_reused')}, failed {_total(history, 'runs_failed')}.",
     ]
+    lines += ["", *provenance.section_lines([s.get("provenance") for s in history], "sessions")]
     return "\n".join(lines) + "\n"
 
 

@@ -28,6 +28,9 @@ def test_outputs(write_study, tmp_path):
     for heading in ("## Fitted and held out", "## Best", "## Parameter importance", "## Cost"):
         assert heading in text
     assert "nothing: a test" in text and "trials/hour" in text and "robot-iterations/s" in text
+    # provenance (issue 22): the session's, and the report writer's
+    assert "## Provenance" in text and "- 1 sessions: antnav " in text
+    assert "- this report: antnav " in text
     assert (out / "figures" / "history.png").stat().st_size > 1000
     # Each trial's suite is in the usual layout: `antnav report` reads it.
     from antnav.runs.report import report

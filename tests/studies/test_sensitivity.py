@@ -124,6 +124,7 @@ def test_ranks_the_constant_that_matters_first(tmp_path):
     line = next(x for x in text.splitlines() if x.startswith("| `eta_r` |") and "steps" in x)
     assert "holds in [0.4, 0.8]" in line or "holds in [0.4, 0.4]" in line
     assert (out / "figures" / "synth.png").stat().st_size > 1000
+    assert "## Provenance" in text and "- 1 sessions: antnav " in text  # issue 22
     # Each sample's value is the term of its own runs' saved config.
     for record in outcome.records.values():
         assert record["metrics"]["synth"] == pytest.approx((record["values"]["eta_r"] - 0.4) ** 2)
