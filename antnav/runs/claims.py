@@ -23,6 +23,8 @@ from antnav.runs.paper_claims import (
     CLAIMS,
     CYCLE_CAPTURES,
     LEVEL_OFF_ITERATION,
+    MIN_RATIO_ITERATIONS,
+    PAPER_ITERATIONS,
     PAPER_TABLES,
 )
 from antnav.runs.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
@@ -47,6 +49,8 @@ class ClaimRow:
     paper: the paper's value, as text; paper_value: as a number when it is one.
     ratio_to_paper, ratio_low, ratio_high: ours / paper with its CI, for cells with a
         paper value (the numbers a calibration aims at).
+    why_not: why a row that could have a verdict is "not measured" (runs shorter than the
+        paper's), shown beside the verdict; "" otherwise.
     """
 
     claim: str
@@ -67,6 +71,7 @@ class ClaimRow:
     ratio_to_paper: float = NAN
     ratio_low: float = NAN
     ratio_high: float = NAN
+    why_not: str = ""
 
 
 def wilson(k: int, n: int) -> tuple[float, float]:
@@ -316,6 +321,13 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
         ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
         low, high = ratio_ci(a, b)
         p = wilcoxon(a, b) if len(matched) >= 2 else NAN
+        iterations = suite.suite["iterations"]
+        why_not = (
+            f"runs shorter than a ratio needs: {iterations} < {MIN_RATIO_ITERATIONS} iterations"
+            if iterations < MIN_RATIO_ITERATIONS
+            else ""
+        )
+        verdict = verdicts.ratio_verdict(ratio, low, high, p, paper)
         rows.append(
             _row(
                 suite,
@@ -334,8 +346,9 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
                     f"({table_name})"
                 ),
                 paper_value=paper,
-                verdict=verdicts.ratio_verdict(ratio, low, high, p, paper),
+                verdict=verdicts.NOT_MEASURED if why_not else verdict,
                 note=f"{len(matched)} seed-matched pairs",
+                why_not=why_not,
             )
         )
     for system, values in table.items():
@@ -346,7 +359,10 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
 
 
 def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> ClaimRow:
-    """A cell with a paper value: our mean with its CI, and ours / paper with its CI."""
+    """A cell with a paper value: our mean with its CI, and ours / paper with its CI; its
+    verdict only on runs of the paper's length (PAPER_ITERATIONS), else "not measured"."""
+    why_not = verdicts.run_length_problem(suite.suite["iterations"], PAPER_ITERATIONS[claim])
+    verdict = verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper)
     return _row(
         suite,
         world,
@@ -361,10 +377,11 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
         p=None,
         paper=f"{paper:g}",
         paper_value=float(paper),
-        verdict=verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper),
+        verdict=verdicts.NOT_MEASURED if why_not else verdict,
         ratio_to_paper=sample.mean / paper,
         ratio_low=sample.ci_low / paper,
         ratio_high=sample.ci_high / paper,
+        why_not=why_not,
     )
 
 

@@ -96,7 +96,7 @@ def claims_markdown(rows: list[ClaimRow], suites: list[SuiteData]) -> str:
             test,
             r.paper,
             ratio,
-            f"**{r.verdict}**",
+            f"**{r.verdict}**" + (f" ({r.why_not})" if r.why_not else ""),
         ]
         lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     counts = {v: sum(r.verdict == v for r in rows) for v in VERDICTS}
@@ -149,7 +149,7 @@ def claims_csv(rows: list[ClaimRow]) -> str:
             r.ratio_low,
             r.ratio_high,
             r.verdict,
-            r.note,
+            "; ".join(filter(None, (r.why_not, r.note))),
         )
         writer.writerow([_csv_value(v) for v in values])
     return buffer.getvalue()

@@ -99,6 +99,13 @@ PAPER_TABLES = {"C3": ("Table I", TABLE_I), "C4": ("Table II", TABLE_II)}
 CYCLE_CAPTURES = 2
 #: §VI.D, Figs. 8 and 12: "collisions become constant after 80 000 iterations".
 LEVEL_OFF_ITERATION = 80_000
+#: The paper's run length behind each claim's counts: §II's 38 trials of 3000 iterations
+#: (C1's captures), Tables I and II's runs of 150 000 (C3, C4). A count is compared with the
+#: paper's only on runs of that length (a count grows with the run).
+PAPER_ITERATIONS = {"C1": 3000, "C3": 150_000, "C4": 150_000}
+#: A ratio of two systems' counts (C3, C4) needs runs of at least this many iterations:
+#: shorter, it measures the first minutes of learning, not the systems.
+MIN_RATIO_ITERATIONS = 20_000
 
 
 def infer_claims(world_labels, systems) -> dict[str, list[str]]:

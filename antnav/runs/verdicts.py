@@ -10,6 +10,10 @@ Fixed here, written in docs/CLAIMS.md; numbers in, one of :data:`VERDICTS` out (
   System 1): "reproduced" when the whole 95% Wilson interval is on the paper's side of 1/2.
 - A mean with a paper value (the table cells, C1's captures): "reproduced" when the paper's
   value lies in our 95% CI.
+- Run length: a mean compared with the paper's count needs runs of the paper's length
+  (:data:`~antnav.runs.paper_claims.PAPER_ITERATIONS`), a ratio at least
+  :data:`~antnav.runs.paper_claims.MIN_RATIO_ITERATIONS` iterations; else "not measured"
+  with the reason (:func:`run_length_problem`).
 - A change the paper gives a direction for (C2: fewer collisions after the last monotony
   event than before; C5: System 2 levels off more often than System 1), when the fraction
   rule is not met: "direction only" / "reversed" at p < ALPHA as for ratios.
@@ -73,6 +77,20 @@ def fraction_or_direction(
     if verdict != NOT_REPRODUCED:
         return verdict
     return direction(sign, paper_sign, p)
+
+
+SHORTER = "runs shorter than the paper's"
+LONGER = "runs longer than the paper's"
+
+
+def run_length_problem(iterations: int, paper: int, at_least: bool = False) -> str:
+    """Why runs of ``iterations`` cannot be compared with the paper's runs of ``paper``
+    iterations ("" when they can): they must be as long (``at_least``: at least as long)."""
+    if iterations < paper:
+        return f"{SHORTER}: {iterations} < {paper} iterations"
+    if iterations > paper and not at_least:
+        return f"{LONGER}: {iterations} > {paper} iterations"
+    return ""
 
 
 def contains_verdict(n: int, ci_low: float, ci_high: float, paper: float) -> str:

@@ -20,6 +20,7 @@ from antnav.runs.claims import (
     wilson,
 )
 from antnav.runs.collect import RunData, SuiteData, collect_suite
+from antnav.runs.paper_claims import MIN_RATIO_ITERATIONS
 from antnav.runs.results import EventTable
 
 from .synthetic import circle_poses, events_at, suite_json, table_suite, write_suite
@@ -92,8 +93,10 @@ S2 = [14, 21, 28, 35, 42, 49, 56, 63, 70, 77, 84, 91]
 NOISE = [1, -1] * 6
 
 
-def c3_rows(tmp_path, s1, s2, name="t"):
-    data = collect_suite(table_suite(tmp_path / name, name, "empty", s1, s2))
+def c3_rows(tmp_path, s1, s2, name="t", iterations=MIN_RATIO_ITERATIONS):
+    # runs long enough for a ratio's verdict (issue 22)
+    suite = table_suite(tmp_path / name, name, "empty", s1, s2, iterations=iterations)
+    data = collect_suite(suite)
     assert not data.skipped and not data.missing
     rows = ratio_rows(data, "empty", "C3")
     return {r.measure.split(":")[0]: r for r in rows if "ratio of means" in r.measure}, rows
@@ -126,8 +129,49 @@ def test_c3_reversed_when_the_opposite_holds(tmp_path):
     assert ratios["collisions"].verdict == verdicts.REVERSED
 
 
+def test_verdicts_only_on_runs_of_the_papers_length(tmp_path):
+    s1 = [c * 6 // 7 + e for c, e in zip(S2, NOISE, strict=True)]  # reproduced at 20 000
+    ratios, rows = c3_rows(tmp_path, s1, S2, name="short", iterations=19_999)
+    for ratio in ratios.values():
+        assert ratio.verdict == verdicts.NOT_MEASURED
+        assert ratio.why_not == "runs shorter than a ratio needs: 19999 < 20000 iterations"
+        assert math.isfinite(ratio.statistic)  # the numbers are still given
+    # Table I's cells (the paper's runs: 150 000 iterations) at 20 000: not measured
+    ratios, rows = c3_rows(tmp_path, s1, S2, name="ratio_only")
+    assert ratios["collisions"].verdict == verdicts.REPRODUCED
+    cells = [r for r in rows if "per run (mean)" in r.measure]
+    assert len(cells) == 6
+    for cell in cells:
+        assert cell.verdict == verdicts.NOT_MEASURED
+        assert cell.why_not == "runs shorter than the paper's: 20000 < 150000 iterations"
+    # at the paper's length the cells have verdicts (none of these means is the paper's)
+    _, rows = c3_rows(tmp_path, s1, S2, name="full", iterations=150_000)
+    cells = [r for r in rows if "per run (mean)" in r.measure]
+    assert {c.verdict for c in cells} == {verdicts.NOT_REPRODUCED} and not cells[0].why_not
+
+
+@pytest.mark.parametrize(
+    ("iterations", "why_not"),
+    [
+        (3000, ""),
+        (2999, "runs shorter than the paper's: 2999 < 3000 iterations"),
+        (6000, "runs longer than the paper's: 6000 > 3000 iterations"),
+    ],
+)
+def test_c1_captures_need_the_papers_3000_iterations(tmp_path, iterations, why_not):
+    # two captures in every run, the paper's value: reproduced only on runs of its length
+    suite = suite_json("cyc", "empty", ("system0",), 3, iterations)
+    runs = {
+        ("system0", i): (events_at(captures=[10, 20]), circle_poses(iterations, 40))
+        for i in range(3)
+    }
+    _, captures = c1_rows(collect_suite(write_suite(tmp_path / "c", suite, runs)), "empty")
+    assert captures.statistic == 2.0 and captures.why_not == why_not
+    assert captures.verdict == (verdicts.NOT_MEASURED if why_not else verdicts.REPRODUCED)
+
+
 def test_c3_not_reproduced_when_no_difference(tmp_path):
-    ratios, rows = c3_rows(tmp_path, S2, S2)
+    ratios, rows = c3_rows(tmp_path, S2, S2, iterations=150_000)  # Table I's run length
     assert ratios["collisions"].statistic == 1.0
     assert (ratios["collisions"].ci_low, ratios["collisions"].ci_high) == (1.0, 1.0)
     assert ratios["collisions"].verdict == verdicts.NOT_REPRODUCED
