@@ -469,8 +469,13 @@ def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
     assert f"claims: {out / 'claims.md'}" in printed
     with (out / "claims.csv").open() as handle:
         rows = list(csv.DictReader(handle))
-    # the suite names C3 only: every other claim is "not measured" by it
-    assert {r["claim"] for r in rows if r["verdict"] != "not measured"} == {"C3"}
+    # the suite names C3 only: every other claim is measured by no suite
+    assert {r["claim"] for r in rows if r["suite"] != "–"} == {"C3"}
+    assert {r["note"] for r in rows if r["suite"] == "–"} == {"no suite given measures this claim"}
+    # and its runs of 60 iterations are too short for C3's verdicts (issue 22)
+    c3 = [r for r in rows if r["claim"] == "C3"]
+    assert {r["verdict"] for r in c3} == {"not measured"}
+    assert all(r["note"].startswith("runs shorter than") for r in c3)
 
 
 @pytest.mark.parametrize(
