@@ -170,11 +170,12 @@ def test_smoke_suite_then_report(tmp_path):
     assert "empty_system2_run000_trajectory.png" in figures
     assert "empty_system2_run000_learning.png" in figures
     # the claims over this suite: smoke names none, so they are inferred from its world
-    # (empty) and systems (0, 1, 2): C1, C2, C3; C4 and C5 need the risky world
+    # (empty) and systems (0, 1, 2): C1 (and C1b beside it), C2, C3; C4 and C5 need the
+    # risky world
     assert f"claims: {out / 'claims.md'}" in report.stdout
     with (out / "claims.csv").open() as handle:
         claims = list(csv.DictReader(handle))
-    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C2", "C3"}
+    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C1b", "C2", "C3"}
     assert {r["verdict"] for r in claims if r["claim"] in ("C4", "C5")} == {"not measured"}
     assert "inferred from its world and systems" in (out / "claims.md").read_text()
 

@@ -112,11 +112,25 @@ def test_run_without_from_still_needs_iterations_and_seed(tmp_path, capsys):
     assert not (tmp_path / "x").exists()
 
 
+def test_run_from_a_suite_renders_its_video(tmp_path):
+    # smoke keeps the default target return rule (capture), which a video replays
+    out = tmp_path / "run"
+    code = main(
+        [
+            *("run", "--from", "smoke", "--system", "system2", "--iterations", "40"),
+            *("--video", "--video-every", "20", "--out", str(out)),
+        ]
+    )
+    assert code == 0
+    assert (out / "video.mp4").read_bytes()[4:8] == b"ftyp"  # an MP4 container
+
+
 def test_video_with_from_is_checked_before_the_run(tmp_path, capsys):
     # table1_calibrated returns targets after N iterations, a rule the video cannot replay:
     # refused before anything runs, as for the same flags typed by hand
     out = tmp_path / "run"
-    code = main(["run", "--from", "table1_calibrated", "--system", "system1", "--video"])
+    flags = ["--system", "system1", "--video", "--out", str(out)]
+    code = main(["run", "--from", "table1_calibrated", *flags])
     assert code == 2
     assert "--world-set target_return=iterations" in capsys.readouterr().err
     assert not out.exists()
