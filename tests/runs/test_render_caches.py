@@ -46,9 +46,15 @@ def test_the_shader_cache_is_a_temporary_folder_removed_at_exit(tmp_path):
 
 
 def test_a_users_own_cache_choice_is_kept(tmp_path):
-    run = tmp_path / "run"
-    assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(run)]) == 0
-    mine = tmp_path / "my_cache"
-    seen = _video(run, _env(MESA_SHADER_CACHE_DIR=str(mine)))
-    assert seen["folder"] == str(mine)
-    assert mine.is_dir() or seen["files"] == 0  # Mesa's to fill, and it stays
+    mine = str(tmp_path / "my_cache")
+    code = (
+        "import os; from antnav.runs.render_caches import private_shader_cache as p; "
+        "print(p(), os.environ.get('MESA_SHADER_CACHE_DIR'))"
+    )
+    for name, value in (("MESA_SHADER_CACHE_DIR", mine), ("MESA_SHADER_CACHE_DISABLE", "true")):
+        env = _env(**{name: value})
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        # theirs untouched; with the cache disabled, no folder is made or set
+        expected = mine if name == "MESA_SHADER_CACHE_DIR" else "None"
+        assert done.stdout.split() == ["None", expected]
