@@ -174,6 +174,11 @@ def test_an_unknown_suite_name_exits_2_listing_the_shipped_ones(tmp_path, capsys
     assert "missing.toml: (file): cannot read" in capsys.readouterr().err
 
 
+def test_suite_without_a_file_or_list_exits_2(capsys):
+    assert main(["suite"]) == 2
+    assert "give a suite file or a shipped suite's name" in capsys.readouterr().err
+
+
 # Item 18: the small things ----------------------------------------------------------------
 
 
