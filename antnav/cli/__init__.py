@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view, scene.
 
 One module per command, its words, its arguments and its handler side by side (``NAME``,
 ``HELP``, ``DESCRIPTION``, ``add_arguments(parser)``, ``handle(args) -> exit code``); the
@@ -45,6 +45,7 @@ COMMANDS = (demo, run, suite, report, calibrate, sensitivity)
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
+    from antnav.cli.scene import add_scene_parser
     from antnav.recording.cli import add_view_command
 
     parser = argparse.ArgumentParser(
@@ -62,6 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
         command.add_arguments(sub)
         sub.set_defaults(func=command.handle)
     add_view_command(commands)
+    add_scene_parser(commands, parse_set)
     return parser
 
 

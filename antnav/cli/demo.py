@@ -7,7 +7,8 @@ from pathlib import Path
 from antnav.cli import common
 from antnav.cli.run import print_run
 
-#: The demo: one run of System 2 in the empty world, about a minute on one core.
+#: The demo: one run of System 2 in the empty world (Table I's setting), about 30 s of CPU
+#: time on one core (README.md gives the same figure).
 DEMO_ITERATIONS = 150_000
 DEMO_SEED = 1
 
@@ -15,9 +16,11 @@ DEMO_SEED = 1
 NAME = "demo"
 HELP = "a short run of System 2 in the empty world, with figures"
 DESCRIPTION = (
-    "One run of System 2 in the empty world (about a minute on one core). Writes the "
-    "trajectory figure, the learning-evolution figure and the run's results under "
-    "--out, and prints a summary with the paths."
+    "One run of System 2 in the empty world at the reconstruction's defaults (about "
+    "30 s of CPU time on one core). Writes the trajectory figure, the "
+    "learning-evolution figure and the run's results under --out, and prints its "
+    "counts beside the paper's Table I, the command for the values calibrated "
+    "against Table I, and the paths."
 )
 
 
@@ -52,5 +55,7 @@ def handle(args) -> int:
     )
     summary = run_one(spec, world_spec, out_dir)
     report(out_dir)  # the run's figures
-    print_run(summary, out_dir)
+    from antnav.report.demo import demo_lines
+
+    print_run(summary, out_dir, after_counts=demo_lines(summary))
     return common.EXIT_OK

@@ -23,29 +23,48 @@ def add_arguments(run) -> None:
     from antnav.report.video import add_video_arguments
 
     run.add_argument(
+        "--from",
+        dest="from_suite",
+        default=None,
+        metavar="SUITE",
+        help="take a suite's values for one run of --system: its brain overrides, world "
+        "config, world and world parameters, drive, iterations and run 0's seed; a suite "
+        "file or a shipped suite's name (antnav suite --list). Flags given beside it "
+        "override the file's values",
+    )
+    run.add_argument(
         "--world",
-        default="empty",
+        default=None,
         metavar="NAME|PATH",
-        help="world name (empty, risky, rich) or MJCF file (default empty)",
+        help="world name (empty, risky, rich) or MJCF file (default empty, or the suite's)",
     )
     run.add_argument(
         "--system",
-        default="system2",
+        default=None,
         choices=SYSTEMS,
-        help="the navigation system (default system2)",
+        help="the navigation system (default system2, or the suite's only one)",
     )
-    common.add_size_flags(
-        run,
-        None,
-        None,
-        "number of iterations (0.1 s of simulated time each)",
-        "seed of the initial weights (the run's only randomness)",
+    run.add_argument(
+        "--iterations",
+        type=common.positive,
+        default=None,
+        metavar="N",
+        help="number of iterations (0.1 s of simulated time each); required unless --from",
+    )
+    run.add_argument(
+        "--seed",
+        type=common.non_negative,
+        default=None,
+        metavar="S",
+        help="seed of the initial weights (the run's only randomness); required unless "
+        "--from (default: the suite's first seed)",
     )
     run.add_argument(
         "--drive",
-        default="kinematic",
+        default=None,
         choices=DRIVES,
-        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
+        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics); with "
+        "--from, the suite's",
     )
     run.add_argument(
         "--start",
@@ -87,12 +106,7 @@ def add_arguments(run) -> None:
 
 
 def handle(args) -> int:
-    spec, world_spec = run_spec(
-        args,
-        common.parse_set(args.set, "--set"),
-        common.parse_set(args.world_set, "--world-set"),
-        common.parse_set(args.world_param, "--world-param"),
-    )
+    spec, world_spec = run_spec(args, *run_values(args))
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
     from antnav.report.render import report
@@ -117,6 +131,34 @@ def handle(args) -> int:
     return common.EXIT_OK
 
 
+def run_values(args) -> tuple[dict, dict, dict]:
+    """``antnav run``'s flags, over ``--from SUITE``'s values when given: fills in
+    args.world, system, drive, iterations and seed; returns (overrides, world config,
+    world params)."""
+    sets = common.parse_set(args.set, "--set")
+    world_sets = common.parse_set(args.world_set, "--world-set")
+    params = common.parse_set(args.world_param, "--world-param")
+    if args.from_suite is None:
+        missing = [
+            f for f, v in (("--iterations", args.iterations), ("--seed", args.seed)) if v is None
+        ]
+        if missing:
+            raise common.UsageError(
+                f"the following arguments are required: {', '.join(missing)} (or --from SUITE)"
+            )
+        args.world = args.world or "empty"
+        args.system = args.system or "system2"
+        args.drive = args.drive or "kinematic"
+        return sets, world_sets, params
+    from antnav.runs.from_suite import merge_run_flags
+
+    flags = {k: getattr(args, k) for k in ("system", "world", "drive", "iterations", "seed")}
+    values = merge_run_flags(args.from_suite, flags, sets, world_sets, params)
+    for key in flags:
+        setattr(args, key, getattr(values, key))
+    return values.overrides, values.world_config, values.world_params
+
+
 def run_spec(args, overrides, world_config, world_params=None):
     from antnav.runs import RunSpec
     from antnav.runs.checks import validate_overrides, validate_world_config
@@ -138,6 +180,10 @@ def run_spec(args, overrides, world_config, world_params=None):
 
     try:
         world_spec = load_world(world, world_params)
+        if is_world_path(world):  # a user's world file: the model test first (MODEL R9)
+            from antnav.world.model_check import check_world
+
+            check_world(world_spec, world_config)
     except WorldParamError as error:
         raise common.UsageError(f"--world-param {error}") from None
     except Exception as error:
@@ -161,7 +207,8 @@ def run_spec(args, overrides, world_config, world_params=None):
     return spec, world_spec
 
 
-def print_run(summary: dict, out_dir: Path) -> None:
+def print_run(summary: dict, out_dir: Path, after_counts: list[str] = ()) -> None:
+    """A run's counts, the lines ``after_counts`` (the demo's comparison) and its files."""
     rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
     print(
         f"{summary['system']} in {summary['world']} (seed {summary['seed']}, start "
@@ -170,8 +217,11 @@ def print_run(summary: dict, out_dir: Path) -> None:
         f"  collisions {summary['collisions']}, captures {summary['captures']}, "
         f"monotony events {summary['monotonies']}"
     )
+    for line in after_counts:
+        print(line)
     for name in (
         "summary.json",
+        "world.json",
         "events.csv",
         "trajectory.npz",
         "trajectory.png",

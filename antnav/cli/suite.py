@@ -19,7 +19,15 @@ DESCRIPTION = (
 
 def add_arguments(suite) -> None:
     """The command's flags, added to its parser."""
-    suite.add_argument("file", metavar="FILE.toml", help="the suite file")
+    suite.add_argument(
+        "file",
+        nargs="?",
+        metavar="FILE.toml|NAME",
+        help="the suite file, or the name of a suite shipped with antnav (e.g. table1)",
+    )
+    suite.add_argument(
+        "--list", action="store_true", help="list the shipped suites, one line each, and exit"
+    )
     suite.add_argument(
         "--resume", action="store_true", help="run only the runs whose results are missing in --out"
     )
@@ -31,10 +39,18 @@ def add_arguments(suite) -> None:
 
 def handle(args) -> int:
     from antnav.runs.outdir import folder_lock
+    from antnav.runs.packaged_suites import packaged_suites, resolve_suite, suite_line
     from antnav.runs.schedule import run_suite
     from antnav.runs.suite import load_suite
 
-    suite = load_suite(args.file)  # a SuiteError: exit 2 before anything is written
+    if args.list:
+        for name, path in packaged_suites().items():
+            print(suite_line(name, path))
+        return common.EXIT_OK
+    if args.file is None:
+        raise common.UsageError("give a suite file or a shipped suite's name (antnav suite --list)")
+    # a SuiteError: exit 2 before anything is written
+    suite = load_suite(resolve_suite(args.file))
     common.check_backend_flags(args)
     out_dir = common.checked_out_dir(args.out, Path("logs") / suite.name)
     started = time.perf_counter()

@@ -31,6 +31,7 @@ from antnav.report.tables import (
     paper_ratio,
     table_csv,
 )
+from antnav.runs import provenance
 from antnav.runs.collect import (
     ReportError,
     RunData,
@@ -349,6 +350,10 @@ def render_suite(
                 f"![{system} learning](figures/{learning.name})\n"
             )
 
+    runs = [
+        r for label in suite["world_labels"] for s in suite["systems"] for r in data.of(label, s)
+    ]
+    sections.append(provenance.markdown([r.summary.get("provenance") for r in runs]))
     if files.missing:
         sections.append(
             f"\nMissing runs ({len(files.missing)}): " + ", ".join(files.missing) + "\n"

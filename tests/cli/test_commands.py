@@ -170,11 +170,12 @@ def test_smoke_suite_then_report(tmp_path):
     assert "empty_system2_run000_trajectory.png" in figures
     assert "empty_system2_run000_learning.png" in figures
     # the claims over this suite: smoke names none, so they are inferred from its world
-    # (empty) and systems (0, 1, 2): C1, C2, C3; C4 and C5 need the risky world
+    # (empty) and systems (0, 1, 2): C1 (and C1b beside it), C2, C3; C4 and C5 need the
+    # risky world
     assert f"claims: {out / 'claims.md'}" in report.stdout
     with (out / "claims.csv").open() as handle:
         claims = list(csv.DictReader(handle))
-    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C2", "C3"}
+    assert {r["claim"] for r in claims if r["suite"] == "smoke"} == {"C1", "C1b", "C2", "C3"}
     assert {r["verdict"] for r in claims if r["claim"] in ("C4", "C5")} == {"not measured"}
     assert "inferred from its world and systems" in (out / "claims.md").read_text()
 
@@ -469,8 +470,13 @@ def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
     assert f"claims: {out / 'claims.md'}" in printed
     with (out / "claims.csv").open() as handle:
         rows = list(csv.DictReader(handle))
-    # the suite names C3 only: every other claim is "not measured" by it
-    assert {r["claim"] for r in rows if r["verdict"] != "not measured"} == {"C3"}
+    # the suite names C3 only: every other claim is measured by no suite
+    assert {r["claim"] for r in rows if r["suite"] != "–"} == {"C3"}
+    assert {r["note"] for r in rows if r["suite"] == "–"} == {"no suite given measures this claim"}
+    # and its runs of 60 iterations are too short for C3's verdicts (issue 22)
+    c3 = [r for r in rows if r["claim"] == "C3"]
+    assert {r["verdict"] for r in c3} == {"not measured"}
+    assert all(r["note"].startswith("runs shorter than") for r in c3)
 
 
 @pytest.mark.parametrize(

@@ -14,6 +14,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.runs.sessions import read_sessions
 from antnav.studies import toml_text
@@ -304,4 +305,5 @@ def _cost(sessions, cache) -> list[str]:
         f"- Runs computed {computed}, read back from the cache {reused}; "
         f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
     ]
+    lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]
     return lines

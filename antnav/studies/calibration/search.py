@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs import backends
+from antnav.runs.provenance import provenance
 from antnav.runs.sessions import append_session
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
@@ -381,5 +382,6 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "cpu_seconds": round(outcome.cpu_seconds, 3),
         "worker_seconds": round(outcome.worker_seconds, 3),
         "stopped_by": outcome.stopped_by,
+        "provenance": provenance(),
     }
     append_session(out_dir, record)

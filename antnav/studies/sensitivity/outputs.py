@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.runs.sessions import read_sessions
 from antnav.studies.sensitivity import analysis
@@ -365,6 +366,7 @@ def _cost(outcome) -> list[str]:
         + f"; runs computed {_total(history, 'runs_computed')}, read back "
         f"{_total(history, 'runs_reused')}, failed {_total(history, 'runs_failed')}.",
     ]
+    lines += ["", *provenance.section_lines([s.get("provenance") for s in history], "sessions")]
     return lines
 
 
