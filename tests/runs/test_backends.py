@@ -249,7 +249,7 @@ def test_killing_the_driver_ends_its_local_ray_instance_and_removes_its_files(tm
 def test_the_guardian_finds_a_process_by_a_file_open_in_the_session_folder(tmp_path):
     """Ray's agents may overwrite their environment (setproctitle): a process without the
     token but with a log file open in Ray's folder is the guardian's too; one elsewhere not."""
-    from antnav.runs.guardian import marked_processes
+    from antnav.runs.backends.guardian import marked_processes
 
     session, elsewhere = tmp_path / "session", tmp_path / "elsewhere"
     session.mkdir()

@@ -85,9 +85,9 @@ def _worker_main(conn, parent_pid: int) -> None:
     """A local worker: runs the batches sent on ``conn`` until told to stop (None).
 
     Messages back: ("start", batch_id, pid), ("progress", batch_id, done), ("done", outcome).
-    The worker ends with its parent (antnav.runs.lifeline), and when the pipe breaks.
+    The worker ends with its parent (antnav.runs.backends.lifeline), and when the pipe breaks.
     """
-    from antnav.runs.lifeline import die_with_parent
+    from antnav.runs.backends.lifeline import die_with_parent
 
     die_with_parent(parent_pid)
     try:
@@ -144,7 +144,7 @@ def run_local(
     dies (killed, out of memory), only the batch it held is affected. It is run again on a
     fresh worker, :data:`RETRIES` time(s); a batch whose workers keep dying is reported
     failed, naming how they died. The other batches go on. Workers end when this process
-    does, even by SIGKILL (antnav.runs.lifeline).
+    does, even by SIGKILL (antnav.runs.backends.lifeline).
     """
     if not tasks:
         return
@@ -401,7 +401,7 @@ def ray_instance(workers: int, address: str | None = None):
 
 
 class _RayGuard:
-    """A local Ray instance's temporary folder and guardian (antnav.runs.guardian).
+    """A local Ray instance's temporary folder and guardian (antnav.runs.backends.guardian).
 
     Every process Ray starts inherits a token in its environment; the guardian kills
     them all and removes the folder when this process ends, even by SIGKILL. The folder
@@ -413,7 +413,7 @@ class _RayGuard:
         import subprocess
         import tempfile
 
-        from antnav.runs.guardian import TOKEN_VARIABLE
+        from antnav.runs.backends.guardian import TOKEN_VARIABLE
 
         self.temp_dir = tempfile.mkdtemp(prefix="antnav-ray-")
         self.token = secrets.token_hex(8)
@@ -422,7 +422,7 @@ class _RayGuard:
             [
                 sys.executable,
                 "-m",
-                "antnav.runs.guardian",
+                "antnav.runs.backends.guardian",
                 self.token,
                 str(os.getpid()),
                 self.temp_dir,

@@ -6,7 +6,7 @@ marks the environment every Ray process inherits with a token, and starts this g
 with a pipe on its stdin. When the pipe closes (the driver ended, however it ended), the
 guardian kills every process whose environment holds the token, or that holds a file open
 in Ray's temporary folder (agents that renamed themselves), and removes that folder (its
-session files), then exits. Run as ``python -m antnav.runs.guardian TOKEN DRIVER_PID
+session files), then exits. Run as ``python -m antnav.runs.backends.guardian TOKEN DRIVER_PID
 TEMP_DIR``.
 """
 
