@@ -39,7 +39,7 @@ import numpy as np
 import antnav
 from antnav.world import Simulation, load_world
 from antnav.world.assembly import assemble, compile_model
-from antnav.world.mjcf_sensors import compute_sensors
+from antnav.world.mjcf.sensors import compute_sensors
 
 
 def pin_to_one_core() -> str:

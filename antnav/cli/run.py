@@ -181,7 +181,7 @@ def run_spec(args, overrides, world_config, world_params=None):
     try:
         world_spec = load_world(world, world_params)
         if is_world_path(world):  # a user's world file: the model test first (MODEL R9)
-            from antnav.world.model_check import check_world
+            from antnav.world.mjcf.check import check_world
 
             check_world(world_spec, world_config)
     except WorldParamError as error:

@@ -4,8 +4,8 @@
     python -m mujoco.viewer --mjcf scene.xml
 
 The scene is the world with the robot at a start pose, its 67 rangefinders and touch sensors,
-and two cameras (antnav.world.scene_file). The world must first pass the model test
-(antnav.world.model_check.check_world). Bad input (an unknown world, a bad --world-param or
+and two cameras (antnav.world.mjcf.scene). The world must first pass the model test
+(antnav.world.mjcf.check.check_world). Bad input (an unknown world, a bad --world-param or
 --world-set, an output in a folder that does not exist) is an error naming it, exit 2, and
 nothing is written.
 """
@@ -92,8 +92,8 @@ class _SceneError(AntnavError):
 def _scene(args, parse_set) -> list[Path]:
     from antnav.world.config import WorldConfig
     from antnav.world.errors import WorldConfigError, WorldError, WorldParamError
-    from antnav.world.model_check import check_world
-    from antnav.world.scene_file import render_scene, scene_mjcf, write_scene
+    from antnav.world.mjcf.check import check_world
+    from antnav.world.mjcf.scene import render_scene, scene_mjcf, write_scene
     from antnav.world.vocabulary import is_world_path
     from antnav.world.worlds import load_world
 

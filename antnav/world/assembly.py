@@ -34,7 +34,7 @@ from dm_control import composer
 from antnav.world.conditions import apply_to_robot
 from antnav.world.config import WorldConfig
 from antnav.world.families import FamilyParams
-from antnav.world.mjcf_conventions import (
+from antnav.world.mjcf.conventions import (
     ATTRACTIVE,
     REPULSIVE,
     WorldError,

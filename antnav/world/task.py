@@ -2,7 +2,7 @@
 
 It drives the same :class:`~antnav.world.simulation.Simulation` code as the fast path, bound to
 the composer physics, so both give the same trajectory for the same commands. Its readings are
-the MJCF's sensors (antnav.world.mjcf_sensors): distances from the 67 rangefinders in
+the MJCF's sensors (antnav.world.mjcf.sensors): distances from the 67 rangefinders in
 ``physics.data.sensordata``, contacts with force from the touch sensors (dynamic drive); the
 colours come from the hit geoms of the same rays, cast by the fast path's code.
 """
@@ -21,7 +21,7 @@ from dm_env import specs
 from antnav.world.assembly import assemble
 from antnav.world.config import WorldConfig
 from antnav.world.events import Event
-from antnav.world.mjcf_sensors import MjcfSensors, compute_sensors
+from antnav.world.mjcf.sensors import MjcfSensors, compute_sensors
 from antnav.world.scale import SECONDS_PER_ITERATION
 from antnav.world.sensors import N_SENSORS
 from antnav.world.simulation import Simulation

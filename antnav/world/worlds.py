@@ -1,7 +1,7 @@
 """Worlds: an MJCF file chosen by name or path, validated once, described for drawing (MODEL R9).
 
 The world-file conventions (object classes, floor, start poses) are in
-:mod:`antnav.world.mjcf_conventions`.
+:mod:`antnav.world.mjcf.conventions`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from scipy.spatial import ConvexHull
 from antnav.world.assembly import build_model
 from antnav.world.errors import WorldError, WorldParamError  # noqa: F401 (re-exported)
 from antnav.world.families import FAMILIES, FamilyParams, family_params, no_params_error
-from antnav.world.mjcf_conventions import ATTRACTIVE, REPULSIVE
+from antnav.world.mjcf.conventions import ATTRACTIVE, REPULSIVE
 from antnav.world.robot import MODELS_DIR
 from antnav.world.scale import metres, units
 from antnav.world.vocabulary import N_STARTS, is_world_path

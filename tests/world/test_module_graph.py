@@ -12,7 +12,7 @@ WORLD = Path(antnav.world.__file__).parent
 
 def _imports() -> dict[str, set[str]]:
     graph = {}
-    for path in WORLD.glob("*.py"):
+    for path in WORLD.rglob("*.py"):
         deps = set()
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom) and node.module:
@@ -22,7 +22,9 @@ def _imports() -> dict[str, set[str]]:
             else:
                 continue
             deps |= {n for n in names if n.startswith("antnav.world.")}
-        graph[f"antnav.world.{path.stem}"] = deps
+        parts = path.relative_to(WORLD).with_suffix("").parts
+        name = ".".join(("antnav.world", *parts)).removesuffix(".__init__")
+        graph[name] = deps
     return graph
 
 
@@ -56,5 +58,5 @@ def test_the_cycle_finder_finds_a_cycle():
 def test_world_modules_import_each_other_without_a_cycle():
     graph = _imports()
     assert {"antnav.world.assembly", "antnav.world.worlds"} <= set(graph)
-    assert "antnav.world.mjcf_conventions" in graph["antnav.world.assembly"]
+    assert "antnav.world.mjcf.conventions" in graph["antnav.world.assembly"]
     assert _cycle(graph) is None

@@ -1,4 +1,4 @@
-"""The Menagerie-style model test of a world (antnav.world.model_check, MODEL R9)."""
+"""The Menagerie-style model test of a world (antnav.world.mjcf.check, MODEL R9)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pytest
 
 from antnav.world import load_world
 from antnav.world.errors import WorldError
-from antnav.world.model_check import check_model, check_world
+from antnav.world.mjcf.check import check_model, check_world
 
 
 @pytest.mark.parametrize(

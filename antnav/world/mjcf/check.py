@@ -6,7 +6,7 @@ that for a world with the robot, in both drives, through the fast path that runs
 visual geom on the sensor plane, every start pose leaves the robot out of the walls, and
 ``iterations`` iterations of random commands δ raise no MuJoCo warning and keep the pose and
 the readings finite. :func:`check_model` is Menagerie's test of a compiled scene. The shipped
-worlds and scenes pass them (tests/world/test_model_check.py, test_scene_file.py); ``antnav
+worlds and scenes pass them (tests/world/mjcf/test_check.py, test_scene.py); ``antnav
 scene`` and ``antnav run --world PATH`` run :func:`check_world` on a user's world first.
 """
 
@@ -33,7 +33,7 @@ def check_model(model: mujoco.MjModel, data: mujoco.MjData, steps: int, seed: in
     """Step a compiled model ``steps`` times with random controls in their ranges (Menagerie).
 
     Raises WorldError naming the first MuJoCo warning or non-finite state. For an MJCF scene
-    (antnav.world.scene_file) as a MuJoCo user would simulate it.
+    (antnav.world.mjcf.scene) as a MuJoCo user would simulate it.
     """
     rng = np.random.default_rng(seed)
     low, high = model.actuator_ctrlrange.T

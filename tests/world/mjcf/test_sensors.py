@@ -12,7 +12,7 @@ import antnav
 from antnav.world.assembly import assemble, build_model, compile_model, index_model
 from antnav.world.config import WorldConfig
 from antnav.world.drive import place_robot
-from antnav.world.mjcf_sensors import TOUCH_POSITIONS, MjcfSensors, compute_sensors
+from antnav.world.mjcf.sensors import TOUCH_POSITIONS, MjcfSensors, compute_sensors
 from antnav.world.scale import metres
 from antnav.world.sensors import Sensors, contact_position
 

@@ -10,11 +10,11 @@ import pytest
 
 import antnav
 from antnav.world import load_world
-from antnav.world.mjcf_sensors import MjcfSensors
-from antnav.world.model_check import check_model
-from antnav.world.scene_file import scene_header, scene_mjcf, write_scene
+from antnav.world.mjcf.check import check_model
+from antnav.world.mjcf.scene import scene_header, scene_mjcf, write_scene
+from antnav.world.mjcf.sensors import MjcfSensors
 
-MODELS = Path(__file__).resolve().parents[2] / "models"
+MODELS = Path(__file__).resolve().parents[3] / "models"
 WORLDS = ("empty", "risky", "rich")
 
 
