@@ -9,7 +9,6 @@ Claims no suite given can measure get one "not measured" row each.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass
 from functools import partial
 
@@ -27,15 +26,13 @@ from antnav.claims.paper import (
     PAPER_ITERATIONS,
     PAPER_TABLES,
 )
+from antnav.claims.rows import ClaimRow, claim_row, fraction_row, ratio_ci
 from antnav.claims.statistics import (
-    BOOTSTRAP_SEED,
-    CONFIDENCE,
-    RESAMPLES,
     describe,
     ratio_of,
     signed_rank_p,
 )
-from antnav.runs.collect import RunData, SuiteData
+from antnav.runs.collect import RunData, SuiteData, pairs
 
 #: C2: runs whose last monotony event leaves fewer iterations than this are left out (too
 #: little time after it to tell whether collisions stopped).
@@ -45,118 +42,6 @@ MIN_TAIL = 10_000
 MIN_CAPTURES = 5
 MIN_R2 = 0.95
 NAN = math.nan
-
-
-@dataclass(frozen=True)
-class ClaimRow:
-    """One line of claims.md / claims.csv.
-
-    statistic, ci_low, ci_high: the measure's value and 95% CI (nan when none).
-    n: runs (or seed-matched pairs) it is computed from.
-    test, p: the test applied and its p-value ("" and None when none applies).
-    paper: the paper's value, as text; paper_value: as a number when it is one.
-    ratio_to_paper, ratio_low, ratio_high: ours / paper with its CI, for cells with a
-        paper value (the numbers a calibration aims at).
-    why_not: why a row that could have a verdict is "not measured" (runs shorter than the
-        paper's), shown beside the verdict; "" otherwise.
-    """
-
-    claim: str
-    suite: str
-    world: str
-    systems: str
-    measure: str
-    n: int = 0
-    statistic: float = NAN
-    ci_low: float = NAN
-    ci_high: float = NAN
-    test: str = ""
-    p: float | None = None
-    paper: str = ""
-    paper_value: float | None = None
-    verdict: str = verdicts.NOT_MEASURED
-    note: str = ""
-    ratio_to_paper: float = NAN
-    ratio_low: float = NAN
-    ratio_high: float = NAN
-    why_not: str = ""
-
-
-def wilson(k: int, n: int) -> tuple[float, float]:
-    """95% Wilson score interval of k successes in n (nan, nan when n = 0)."""
-    if n == 0:
-        return NAN, NAN
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
-    return float(ci.low), float(ci.high)
-
-
-def pairs(runs_a: list[RunData], runs_b: list[RunData]) -> list[tuple[RunData, RunData]]:
-    """Seed-matched pairs: runs of two systems with the same seed and start (MODEL R10), in
-    seed order; runs without a partner are left out."""
-    by_key = {(r.seed, r.start): r for r in runs_b}
-    matched = [(a, by_key[(a.seed, a.start)]) for a in runs_a if (a.seed, a.start) in by_key]
-    return sorted(matched, key=lambda pair: pair[0].seed)
-
-
-def _ratio_of_means(a, b, axis=-1):
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.mean(a, axis=axis) / np.mean(b, axis=axis)
-
-
-def ratio_ci(a, b) -> tuple[float, float]:
-    """95% CI of mean(a) / mean(b) over seed-matched pairs (a[i], b[i]): scipy's paired
-    bootstrap, BCa (percentile when BCa is undefined), fixed random state. A sample with no
-    spread in either system gives the point value; fewer than two pairs, none."""
-    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-    ratio = ratio_of(float(a.mean()), float(b.mean())) if len(a) else NAN
-    if len(a) < 2 or not math.isfinite(ratio):
-        return NAN, NAN
-    if (np.all(a == a[0]) and np.all(b == b[0])) or np.all(a == b):
-        # no spread, or every pair equal: every resample's ratio is this one (or 0 / 0)
-        return ratio, ratio
-    for method in ("BCa", "percentile"):
-        # BCa is undefined when the jackknife is degenerate; scipy warns and gives nan, and
-        # the percentile interval is used instead.
-        with np.errstate(divide="ignore", invalid="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", stats.DegenerateDataWarning)
-            result = stats.bootstrap(
-                (a, b),
-                _ratio_of_means,
-                paired=True,
-                vectorized=True,
-                confidence_level=CONFIDENCE,
-                n_resamples=RESAMPLES,
-                method=method,
-                rng=np.random.default_rng(BOOTSTRAP_SEED),
-            )
-        low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
-        if math.isfinite(low) and math.isfinite(high):
-            return low, high
-    return NAN, NAN
-
-
-def _row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
-    """A row of ``claim`` measured on ``world`` of ``suite`` (the other fields as given)."""
-    return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
-
-
-def _fraction_row(suite, world, claim, system, measure, k, n, verdict, **values) -> ClaimRow:
-    """A row whose statistic is the fraction k / n of runs with a property, with its 95%
-    Wilson interval; ``verdict(n, low, high)`` gives its verdict."""
-    low, high = wilson(k, n)
-    return _row(
-        suite,
-        world,
-        claim,
-        systems=system,
-        measure=measure,
-        n=n,
-        statistic=k / n if n else NAN,
-        ci_low=low,
-        ci_high=high,
-        verdict=verdict(n, low, high),
-        **values,
-    )
 
 
 # C1 ----------------------------------------------------------------------------------------
@@ -192,7 +77,7 @@ def _cycle_row(suite: SuiteData, world: str, claim: str, measure: str, options) 
     note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
     if periods:
         note += f"; periods {periods[0]}…{periods[-1]} iterations"
-    return _fraction_row(
+    return fraction_row(
         suite,
         world,
         claim,
@@ -280,7 +165,7 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
             else ""
         )
         rows.append(
-            _fraction_row(
+            fraction_row(
                 suite,
                 world,
                 "C2",
@@ -298,7 +183,7 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
         linear = sum(m.linear for m in measured)
         r2 = [m.r2 for m in measured if math.isfinite(m.r2)]
         rows.append(
-            _fraction_row(
+            fraction_row(
                 suite,
                 world,
                 "C2",
@@ -342,7 +227,7 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
         )
         verdict = verdicts.ratio_verdict(ratio, low, high, p, paper)
         rows.append(
-            _row(
+            claim_row(
                 suite,
                 world,
                 claim,
@@ -376,7 +261,7 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
     verdict only on runs of the paper's length (PAPER_ITERATIONS), else "not measured"."""
     why_not = verdicts.run_length_problem(suite.suite["iterations"], PAPER_ITERATIONS[claim])
     verdict = verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper)
-    return _row(
+    return claim_row(
         suite,
         world,
         claim,
@@ -413,7 +298,7 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
     if suite.suite["iterations"] <= after:
         reason = f"runs of {suite.suite['iterations']} iterations end before {after}"
         return [
-            _row(
+            claim_row(
                 suite,
                 world,
                 "C5",
@@ -430,7 +315,7 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
     ):
         runs = suite.of(world, system)
         k, n = sum(levels_off(r, after) for r in runs), len(runs)
-        row = _fraction_row(
+        row = fraction_row(
             suite,
             world,
             "C5",
@@ -458,7 +343,7 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
     else:
         verdict = verdicts.direction(difference, 1.0, p)
     rows.append(
-        _row(
+        claim_row(
             suite,
             world,
             "C5",

@@ -37,12 +37,12 @@ from antnav.claims.condition import (
 from antnav.claims.cycles import find_cycle
 from antnav.claims.measure import (
     MIN_TAIL,
-    ClaimRow,
     after_last_monotony,
     levels_off,
     suite_claim_rows,
 )
 from antnav.claims.paper import LEVEL_OFF_ITERATION
+from antnav.claims.rows import ClaimRow
 from antnav.claims.statistics import signed_rank_p
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.results import atomic_write_text, csv_text

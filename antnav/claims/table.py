@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from antnav.claims.measure import ClaimRow
+from antnav.claims.rows import ClaimRow
 from antnav.claims.verdicts import VERDICTS
 from antnav.runs.collect import SuiteData
 from antnav.runs.results import atomic_write_text, csv_text

@@ -178,7 +178,7 @@ def world_comparisons(data: SuiteData, label: str) -> list[Comparison]:
     """Every pair of the suite's systems, every metric: ratio of means and Mann–Whitney U
     over all usable runs, and the Wilcoxon signed-rank test over the seed-matched pairs
     (same seed and start, :func:`antnav.claims.measure.pairs`), never over run indices."""
-    from antnav.claims.measure import pairs
+    from antnav.runs.collect import pairs
 
     reference = data.suite.get("reference", {}).get(label, {})
     comparisons = []

@@ -260,3 +260,11 @@ def collect_suite(out_dir: Path) -> SuiteData:
                     data.skipped.append(Skipped(relpath, _problem_file(run_dir, message), message))
             data.runs[(label, system)] = runs
     return data
+
+
+def pairs(runs_a: list[RunData], runs_b: list[RunData]) -> list[tuple[RunData, RunData]]:
+    """Seed-matched pairs: runs of two systems with the same seed and start (MODEL R10), in
+    seed order; runs without a partner are left out."""
+    by_key = {(r.seed, r.start): r for r in runs_b}
+    matched = [(a, by_key[(a.seed, a.start)]) for a in runs_a if (a.seed, a.start) in by_key]
+    return sorted(matched, key=lambda pair: pair[0].seed)

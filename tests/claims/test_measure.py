@@ -16,12 +16,11 @@ from antnav.claims.measure import (
     c2_rows,
     c5_rows,
     compute_claims,
-    pairs,
     ratio_rows,
-    wilson,
 )
 from antnav.claims.paper import MIN_RATIO_ITERATIONS
-from antnav.runs.collect import RunData, SuiteData, collect_suite
+from antnav.claims.rows import wilson
+from antnav.runs.collect import RunData, SuiteData, collect_suite, pairs
 from antnav.runs.results import EventTable
 from tests.synthetic import circle_poses, events_at, suite_json, table_suite, write_suite
 
