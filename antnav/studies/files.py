@@ -6,9 +6,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from antnav.studies.trial_suites import ENGINE_KEYS
 from antnav.toml_file import FileError, check_table, read_toml
 
-__all__ = ["StudyError", "StudyFile", "read_top_table", "typed_table"]
+__all__ = ["StudyError", "StudyFile", "read_top_table", "suite_templates", "typed_table"]
 
 
 class StudyError(FileError):
@@ -43,3 +44,19 @@ def read_top_table(path: Path, fail, top_keys: dict, required: tuple[str, ...]) 
     data = read_toml(path, StudyError)
     check_table(data, top_keys, fail, required=required)
     return data
+
+
+def suite_templates(table: dict, fail, set_by: str) -> dict[str, dict]:
+    """A study file's ``[suites]``: name -> suite-file data without the keys the study sets
+    itself (runs, iterations, seed: ``set_by`` names where, for the message)."""
+    if not table:
+        fail("suites", "names no suite")
+    suites = {}
+    for name, template in table.items():
+        if not isinstance(template, dict):
+            fail(f"suites.{name}", f"expected a table, got {template!r}")
+        for key in ENGINE_KEYS:
+            if key in template:
+                fail(f"suites.{name}.{key}", f"set by the study ({set_by}), not here")
+        suites[name] = dict(template)
+    return suites

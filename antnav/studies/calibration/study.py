@@ -58,10 +58,16 @@ from pathlib import Path
 from typing import Any
 
 from antnav.runs.suite import SuiteError
-from antnav.studies.files import StudyError, StudyFile, read_top_table, typed_table
+from antnav.studies.files import (
+    StudyError,
+    StudyFile,
+    read_top_table,
+    suite_templates,
+    typed_table,
+)
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.space import Parameter, parse_parameter
-from antnav.studies.trial_suites import ENGINE_KEYS, Stage, applies, build_suite, suite_data
+from antnav.studies.trial_suites import Stage, applies, build_suite, suite_data
 
 SAMPLERS = ("tpe", "random")
 DEFAULT_SEED = 1
@@ -149,16 +155,7 @@ def load_study(path: Path | str, check: bool = True) -> Study:
 
     search = _search(path, data.get("search", {}))
 
-    suites = {}
-    if not data["suites"]:
-        fail("suites", "names no suite")
-    for name, template in data["suites"].items():
-        if not isinstance(template, dict):
-            fail(f"suites.{name}", f"expected a table, got {template!r}")
-        for key in ENGINE_KEYS:
-            if key in template:
-                fail(f"suites.{name}.{key}", "set by the study (stages, trials), not here")
-        suites[name] = dict(template)
+    suites = suite_templates(data["suites"], fail, "stages, trials")
 
     if not data["parameters"]:
         fail("parameters", "names no parameter")

@@ -67,7 +67,13 @@ from pathlib import Path
 from antnav.brain.config import BrainConfig
 from antnav.runs.suite import SuiteError
 from antnav.studies.calibration.study import Search, Study
-from antnav.studies.files import StudyError, StudyFile, read_top_table, typed_table
+from antnav.studies.files import (
+    StudyError,
+    StudyFile,
+    read_top_table,
+    suite_templates,
+    typed_table,
+)
 from antnav.studies.objective import Objective
 from antnav.studies.sensitivity.metrics import ClaimRule, Metric, parse_claim, parse_metric
 from antnav.studies.sensitivity.space import (
@@ -79,7 +85,7 @@ from antnav.studies.sensitivity.space import (
     field_kind,
 )
 from antnav.studies.space import Parameter
-from antnav.studies.trial_suites import ENGINE_KEYS, Stage, build_suite
+from antnav.studies.trial_suites import Stage, build_suite
 from antnav.toml_file import is_type
 
 METHODS = ("morris", "sobol", "oat")
@@ -170,16 +176,10 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
     method = _method(data.get("method", {}), fail)
     base_source, best = _base(path, data.get("base", "defaults"), fail)
 
-    suites = {}
-    if not data["suites"]:
-        fail("suites", "names no suite")
-    for name, template in data["suites"].items():
-        if not isinstance(template, dict):
-            fail(f"suites.{name}", f"expected a table, got {template!r}")
-        for key in ENGINE_KEYS:
-            if key in template:
-                fail(f"suites.{name}.{key}", "set by the study ([size]), not here")
-        suites[name] = _with_base(dict(template), best)
+    suites = {
+        name: _with_base(template, best)
+        for name, template in suite_templates(data["suites"], fail, "[size]").items()
+    }
 
     bases = base_values(_best_overrides(best))
     constants = _constants(path, data.get("constants", {}), bases, fail)
