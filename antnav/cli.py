@@ -261,6 +261,10 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
 def cmd_report(args) -> int:
     from antnav.runs.report import ReportError, report_many
 
+    if args.video:
+        from antnav.runs.video import check_renderer
+
+        check_renderer()  # before the report is written, not after
     try:
         results = report_many(
             [Path(d) for d in args.dir],

@@ -139,6 +139,17 @@ BAD_FLAGS = [
     ("demo_iterations_too_many", ["demo", "--iterations", str(10**12)], "--iterations:"),
     ("out_is_empty", [*RUN, "--out", ""], "--out '':"),
     ("out_is_unwritable", [*RUN, "--out", "/proc/x"], "--out /proc/x:"),
+    ("out_name_too_long", [*RUN, "--out", "d" * 300], "too long, a name of 300 bytes"),
+    (
+        "out_path_too_long",
+        [*RUN, "--out", "/".join(["d" * 200] * 25)],
+        "too long, a path of",
+    ),
+    (
+        "video_name_too_long",
+        [*RUN, "--video", "v" * 300 + ".mp4"],
+        "too long, a name of 304 bytes",
+    ),
     ("view_bind_without_web", ["view", "somewhere", "--bind", "0.0.0.0"], "--bind 0.0.0.0:"),
     (
         "view_bind_not_an_address",

@@ -509,3 +509,59 @@ def test_a_run_records_the_noise_seed_it_used(tmp_path):
     assert main([*args, "--world-set", "proximity_noise=0.1"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["noise_seed_used"] == run_noise_seed(0, 4) != 0
+
+
+# --- MUJOCO_GL (issue 22, item 1) -------------------------------------------------------
+
+
+def _with_gl(value: str, *args, cwd=None):
+    import os
+
+    unset = ("DISPLAY", "WAYLAND_DISPLAY", "PYOPENGL_PLATFORM")
+    env = {k: v for k, v in os.environ.items() if k not in unset}
+    env["MUJOCO_GL"] = value
+    return subprocess.run(
+        [sys.executable, "-m", "antnav.cli", *map(str, args)],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+def test_commands_that_do_not_render_work_whatever_mujoco_gl_says(tmp_path):
+    done = _with_gl("bogus", "--help")
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    out = tmp_path / "r"
+    done = _with_gl("bogus", "run", "--iterations", "5", "--seed", "1", "--out", out)
+    assert done.returncode == 0, done.stderr
+    assert (out / "summary.json").is_file()
+
+
+@pytest.mark.parametrize(
+    ("value", "named"),
+    [
+        ("bogus", "MUJOCO_GL='bogus' is not an OpenGL backend"),
+        ("glfw", "MUJOCO_GL='glfw' renders through a window system"),
+    ],
+)
+def test_video_refuses_a_mujoco_gl_that_cannot_render_naming_what_works(tmp_path, value, named):
+    out = tmp_path / "r"
+    done = _with_gl(value, "run", "--iterations", "5", "--seed", "1", "--out", out, "--video")
+    assert done.returncode == 2, done.stderr
+    assert named in done.stderr and "egl" in done.stderr
+    assert "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert not out.exists()  # refused before the run
+
+
+def test_osmesa_without_its_library_is_one_line(tmp_path):
+    import ctypes.util
+
+    if ctypes.util.find_library("OSMesa"):
+        pytest.skip("libOSMesa is installed here")
+    out = tmp_path / "r"
+    done = _with_gl("osmesa", "run", "--iterations", "5", "--seed", "1", "--out", out, "--video")
+    assert done.returncode == 2, done.stderr
+    assert "MUJOCO_GL=osmesa" in done.stderr and "OSMesa" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1, done.stderr

@@ -29,6 +29,36 @@ class OutputDirError(ValueError):
         super().__init__(message)
 
 
+def name_too_long(path: str | os.PathLike) -> str | None:
+    """Why the file system would refuse ``path`` as too long ("File name too long"), or
+    None: a name longer than NAME_MAX bytes, or the whole path longer than PATH_MAX, as the
+    nearest existing folder above it says (255 and 4096 on Linux)."""
+    text = os.fspath(path)
+    anchor = Path(os.path.abspath(text))
+    while not _exists(anchor):
+        anchor = anchor.parent
+    try:
+        name_max = os.pathconf(anchor, "PC_NAME_MAX")
+        path_max = os.pathconf(anchor, "PC_PATH_MAX")
+    except (OSError, ValueError):
+        name_max, path_max = 255, 4096
+    for part in Path(text).parts:
+        size = len(os.fsencode(part))
+        if size > name_max:
+            return f"a name of {size} bytes (the limit here is {name_max}): {part[:40]}..."
+    size = len(os.fsencode(os.path.abspath(text)))
+    if size >= path_max:
+        return f"a path of {size} bytes (the limit here is {path_max - 1})"
+    return None
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except OSError:  # too long itself
+        return False
+
+
 def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
     """The folder ``text`` names, created and shown writable, or :class:`OutputDirError`.
 
@@ -39,6 +69,9 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
     text = os.fspath(text)
     if not text.strip():
         raise OutputDirError(text, f"{flag} {text!r}: an empty folder name; give a folder")
+    too_long = name_too_long(text)
+    if too_long is not None:
+        raise OutputDirError(text, f"{flag} {shown_path(text)}: too long, {too_long}")
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise OutputDirError(text, f"{flag} {text}: is an existing file, not a folder")
@@ -62,6 +95,11 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
             text, f"{flag} {text}: cannot create or write the folder ({where}: {reason})"
         ) from None
     return path
+
+
+def shown_path(text: str, limit: int = 120) -> str:
+    """``text`` for a message: a path of thousands of characters is cut in the middle."""
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"
 
 
 class FolderLocked(RuntimeError):

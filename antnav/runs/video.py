@@ -16,13 +16,16 @@ upright"); its wheel angles are not saved and are drawn at rest.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from antnav.argtypes import whole_number
 from antnav.runs.layout import SUITE_JSON, run_dir_of
+from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import EventTable, read_events, read_poses, read_summary
 
 VIDEO_NAME = "video.mp4"
@@ -70,11 +73,41 @@ def consumed_targets(
 def write_mp4(path: Path, frames, fps: int = FPS) -> int:
     """Encode ``frames`` (an iterable of equal (H, W, 3) uint8 arrays) to ``path``; returns
     the number of frames. Written to a temporary name beside it and renamed when complete,
-    so an existing file is replaced only by a whole video."""
-    import imageio_ffmpeg
-
+    so an existing file is replaced only by a whole video. VideoError (one line naming
+    ``path``) when ffmpeg cannot write it."""
     path = Path(path)
     partial = path.with_name(f".{path.stem}.partial{path.suffix}")
+    try:
+        try:
+            # ffmpeg says on stderr, over several lines, why it cannot open a file, and
+            # imageio then raises a broken pipe: the file is tried here first.
+            partial.open("wb").close()
+        except OSError as error:
+            raise VideoError(f"{path}: cannot write the video: {error.strerror}") from None
+        try:
+            count = _encode(partial, frames, fps)
+        except (OSError, RuntimeError) as error:
+            # ffmpeg's own failures (a folder that refuses the file, a full disk) come back
+            # as its stderr dump; one line names the file.
+            raise VideoError(f"{path}: cannot write the video: {_first_line(error)}") from None
+        if count == 0:
+            raise VideoError(f"{path}: no frames to write")
+        os.replace(partial, path)
+    finally:
+        partial.unlink(missing_ok=True)
+    return count
+
+
+def _first_line(error: BaseException) -> str:
+    lines = [line.strip() for line in str(error).splitlines() if line.strip()]
+    useful = [line for line in lines if "error" in line.lower() or ":" in line]
+    return (useful or lines or [type(error).__name__])[-1][:300]
+
+
+def _encode(partial: Path, frames, fps: int) -> int:
+    """Encode ``frames`` into ``partial`` with ffmpeg; returns the number of frames."""
+    import imageio_ffmpeg
+
     writer = None
     count = 0
     try:
@@ -93,15 +126,13 @@ def write_mp4(path: Path, frames, fps: int = FPS) -> int:
                 writer.send(None)
             writer.send(np.ascontiguousarray(frame))
             count += 1
-        if writer is None:
-            raise VideoError(f"{path}: no frames to write")
-        writer.close()
-        writer = None
-        os.replace(partial, path)
-    finally:
         if writer is not None:
             writer.close()
-        partial.unlink(missing_ok=True)
+            writer = None
+    finally:
+        if writer is not None:
+            with contextlib.suppress(OSError, RuntimeError):
+                writer.close()
     return count
 
 
@@ -113,6 +144,7 @@ def run_video(run_dir: Path, path: Path | None = None, every: int = DEFAULT_EVER
     """
     from antnav.world import load_world
     from antnav.world.config import WorldConfig
+    from antnav.world.gl_backend import RenderError
     from antnav.world.render import SceneCamera
 
     run_dir = Path(run_dir)
@@ -134,7 +166,10 @@ def run_video(run_dir: Path, path: Path | None = None, every: int = DEFAULT_EVER
     spec = load_world(summary["world"], summary.get("world_params") or None)
     frames = np.arange(0, len(poses), every)
     consumed = consumed_targets(frames, events, spec.target_names, config.single_target_return)
-    camera = SceneCamera(spec, config)
+    try:
+        camera = SceneCamera(spec, config)
+    except RenderError as error:
+        raise VideoError(f"{path}: cannot render: {error}") from None
     try:
         write_mp4(path, (camera.frame(poses[n], c) for n, c in zip(frames, consumed, strict=True)))
     finally:
@@ -208,15 +243,38 @@ def video_path_from_args(args: argparse.Namespace, run_dir: Path) -> Path | None
     path = Path(run_dir) / VIDEO_NAME if video == _BESIDE_RESULTS else Path(video)
     if path.suffix.lower() != ".mp4":
         raise VideoError(f"--video {video}: the file must end in .mp4")
+    too_long = name_too_long(path)
+    if too_long is not None:
+        raise VideoError(f"--video {shown_path(str(path))}: too long, {too_long}")
     folder = path.parent
     if video != _BESIDE_RESULTS and not folder.is_dir():
         raise VideoError(f"--video {video}: folder {folder} does not exist")
     if path.is_dir():
         raise VideoError(f"--video {video}: {path} is a directory")
-    if folder.is_dir() and not os.access(folder, os.W_OK):
-        raise VideoError(f"--video {video}: folder {folder} is not writable")
+    if folder.is_dir():
+        try:
+            # As root, os.access says yes everywhere (even in /proc); only a write shows it.
+            fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", suffix=".mp4", dir=folder)
+            os.close(fd)
+            os.unlink(probe)
+        except OSError as error:
+            raise VideoError(
+                f"--video {video or path}: folder {folder} is not writable ({error.strerror})"
+            ) from None
     try:
         import imageio_ffmpeg  # noqa: F401
     except ImportError:
         raise VideoError("--video needs imageio-ffmpeg: pip install 'antnav[video]'") from None
+    check_renderer()
     return path
+
+
+def check_renderer() -> None:
+    """VideoError now, before a run or report, when MuJoCo cannot render here (MUJOCO_GL)."""
+    from antnav.world.gl_backend import RenderError
+    from antnav.world.render import check_can_render
+
+    try:
+        check_can_render()
+    except RenderError as error:
+        raise VideoError(f"--video: {error}") from None

@@ -11,10 +11,12 @@ Contract (docs/ARCHITECTURE.md)::
 """
 
 import importlib
-import os
 
-# No display on the project's machines; must be set before dm_control is first imported.
-os.environ.setdefault("MUJOCO_GL", "egl")
+from antnav.world import gl_backend
+
+# Before MuJoCo or dm_control is first imported: they refuse to load on a MUJOCO_GL they do
+# not know, and only rendering needs it (antnav.world.gl_backend).
+gl_backend.settle()
 
 # Where each name lives. Loaded on first use, so the plain-data modules (vocabulary, errors)
 # can be imported without MuJoCo, as the runs layer and the CLI do.

@@ -13,9 +13,11 @@ physics, so a run's saved trajectory can be rendered after the fact.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import math
 import os
+import warnings
 
 import mujoco
 import numpy as np
@@ -23,6 +25,7 @@ import numpy as np
 from antnav.world.config import WorldConfig
 from antnav.world.drive import place_robot
 from antnav.world.events import HIDDEN_DEPTH_M
+from antnav.world.gl_backend import RenderError, render_problem
 from antnav.world.robot import ROBOT_GEOM_GROUP
 from antnav.world.scale import metres
 from antnav.world.simulation import Simulation
@@ -71,9 +74,13 @@ class SceneCamera:
         self.data = mujoco.MjData(model)
         self.spec = spec
         self.size = (width, height)
-        self._gl = _gl_context_class()(width, height)
-        self._gl.make_current()
-        self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        self._gl = open_gl_context(width, height)
+        try:
+            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        except _gl_failures() as error:
+            self._gl.free()
+            backend = os.environ.get("MUJOCO_GL", "egl").strip().lower()
+            raise RenderError(_unavailable(backend, error)) from None
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
         self._scene = mujoco.MjvScene(model, maxgeom=10_000)
         self._rect = mujoco.MjrRect(0, 0, width, height)
@@ -153,17 +160,88 @@ def _gl_context_class():
     is first imported: a program that imported ``mujoco`` before antnav set
     ``MUJOCO_GL=egl`` would otherwise try a window system (glfw) and fail headless.
     """
+    problem = render_problem()
+    if problem is not None:
+        raise RenderError(problem)
     backend = os.environ.get("MUJOCO_GL", "egl").strip().lower()
     try:
         if backend == "osmesa":
             from mujoco.osmesa import GLContext
-        elif backend in ("glfw", "glx"):
+            from OpenGL import osmesa
+
+            # Without libOSMesa its functions are null, and mujoco.osmesa's context fails
+            # half made (its __del__ then prints a traceback of its own).
+            if not osmesa.OSMesaCreateContextExt:
+                raise ImportError("the OSMesa library (libOSMesa.so) was not found")
+        elif backend in ("glfw", "glx", "on", "enable", "enabled", "true", "1", ""):
             from mujoco.glfw import GLContext
         else:
             from mujoco.egl import GLContext
-    except ImportError as error:
-        raise RuntimeError(
-            f"MuJoCo's offscreen renderer (MUJOCO_GL={backend}) is not available: {error}. "
-            "Headless Linux: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri"
-        ) from error
+    except (ImportError, OSError, RuntimeError) as error:
+        raise RenderError(_unavailable(backend, error)) from None
     return GLContext
+
+
+#: What a backend whose library is missing or broken raises when its context is made:
+#: PyOpenGL's NullFunctionError (a function of a library that is not there), MuJoCo's
+#: FatalError (mjr_makeContext without a current context), ctypes' OSError, and the
+#: AttributeError of mujoco.osmesa's half-made context.
+_GL_FAILURES = (ImportError, OSError, RuntimeError, AttributeError, mujoco.FatalError)
+
+
+def _unavailable(backend: str, error: BaseException) -> str:
+    reason = " ".join(str(error).split())[:300] or type(error).__name__
+    return (
+        f"MuJoCo's offscreen renderer (MUJOCO_GL={backend}) is not available here: {reason}. "
+        "Headless Linux: MUJOCO_GL=egl with apt-get install libegl1 libegl-mesa0 "
+        "libgl1-mesa-dri, or MUJOCO_GL=osmesa with libosmesa6"
+    )
+
+
+def _gl_failures() -> tuple[type[BaseException], ...]:
+    try:
+        from OpenGL.error import Error as OpenGLError
+    except ImportError:
+        return _GL_FAILURES
+    return (*_GL_FAILURES, OpenGLError)
+
+
+def open_gl_context(width: int, height: int):
+    """A current OpenGL context of ``width`` × ``height`` pixels for ``MUJOCO_GL``'s backend,
+    or :class:`RenderError` (one line naming ``MUJOCO_GL``) when it cannot be made here."""
+    backend = os.environ.get("MUJOCO_GL", "egl").strip().lower()
+    context_class = _gl_context_class()
+    context = None
+    try:
+        with warnings.catch_warnings():
+            # glfw reports a missing display as a warning, then fails later; make it the error.
+            warnings.simplefilter("error")
+            # Made in two steps so that a context whose __init__ fails is still a whole
+            # object (``_context`` None): MuJoCo's classes free it in __del__, which would
+            # otherwise print a traceback of its own about the missing attribute.
+            context = context_class.__new__(context_class)
+            context._context = None
+            context.__init__(width, height)
+            context.make_current()
+    except (*_gl_failures(), Warning) as error:
+        if context is not None:
+            with contextlib.suppress(*_gl_failures()):
+                context.free()
+        raise RenderError(_unavailable(backend, error)) from None
+    return context
+
+
+def check_can_render() -> None:
+    """Raise :class:`RenderError` now, before any work, when MuJoCo cannot render here (a
+    16 × 16 context is made and freed, with a MuJoCo rendering context on an empty model)."""
+    gl = open_gl_context(16, 16)
+    try:
+        model = mujoco.MjModel.from_xml_string("<mujoco/>")
+        try:
+            mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100).free()
+        except _gl_failures() as error:
+            backend = os.environ.get("MUJOCO_GL", "egl").strip().lower()
+            raise RenderError(_unavailable(backend, error)) from None
+    finally:
+        with contextlib.suppress(*_gl_failures()):
+            gl.free()

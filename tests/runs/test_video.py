@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import imageio_ffmpeg
 import numpy as np
@@ -97,6 +98,8 @@ def test_video_to_a_named_file(tmp_path):
         (["--video", "no/such/folder/clip.mp4"], "does not exist"),
         (["--video-every", "3"], "needs --video"),
         (["--video", "--video-every", "0"], "--video-every"),
+        (["--video", "/proc/clip.mp4"], "--video /proc/clip.mp4: folder /proc is not writable"),
+        (["--video", "v" * 300 + ".mp4"], "too long, a name of 304 bytes"),
     ],
 )
 def test_bad_video_flags_exit_2_before_running(tmp_path, capsys, flags, message):
@@ -142,3 +145,25 @@ def test_another_target_return_rule_is_refused_before_the_run(tmp_path, capsys):
     assert main([*args, "--world-set", "target_return=iterations"]) == 2
     assert "target_return" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_a_video_that_cannot_be_written_is_one_line_naming_it():
+    from antnav.runs.video import VideoError, write_mp4
+
+    frames = [np.zeros((16, 16, 3), dtype=np.uint8)] * 3
+    with pytest.raises(VideoError, match=r"^/proc/clip.mp4: cannot write the video: ") as info:
+        write_mp4(Path("/proc/clip.mp4"), frames)
+    assert "\n" not in str(info.value)
+
+
+def test_a_renderer_failing_after_the_run_keeps_its_results(tmp_path, monkeypatch):
+    from antnav.runs.video import VideoError
+    from antnav.world import gl_backend
+
+    out = tmp_path / "run"
+    assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(out)]) == 0
+    before = sorted(p.name for p in out.iterdir())
+    monkeypatch.setattr(gl_backend, "refused", "bogus")  # as if MUJOCO_GL=bogus
+    with pytest.raises(VideoError, match="MUJOCO_GL='bogus' is not an OpenGL backend"):
+        run_video(out)
+    assert sorted(p.name for p in out.iterdir()) == before

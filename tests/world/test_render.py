@@ -71,3 +71,11 @@ def test_the_following_view_turns_with_the_robot(camera):
 def test_bad_size_is_refused():
     with pytest.raises(ValueError, match="even"):
         SceneCamera(load_world("empty"), size=(101, 100))
+
+
+def test_a_mujoco_gl_that_cannot_render_is_refused_naming_what_works(monkeypatch):
+    from antnav.world import gl_backend
+
+    monkeypatch.setattr(gl_backend, "refused", "bogus")  # MUJOCO_GL=bogus at import
+    with pytest.raises(gl_backend.RenderError, match=r"MUJOCO_GL='bogus'.*egl.*osmesa.*glfw"):
+        SceneCamera(load_world("empty"))
