@@ -35,6 +35,7 @@ from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
+from antnav.studies.journal import JournalError, check_journal
 from antnav.studies.objective import TrialResults
 from antnav.studies.pool import StudyWorkers
 from antnav.studies.run_cache import RunCache, run_key
@@ -531,6 +532,13 @@ def run_study(
     if storage is not None:
         _check_storage(storage)
     prepare_study_dir(study, out_dir, resume)
+    if storage is None:
+        try:
+            note = check_journal(out_dir / JOURNAL)
+        except JournalError as error:
+            raise StudyStateError(str(error)) from None
+        if note is not None:
+            print(f"antnav: {note}", file=sys.stderr)
     engine = Engine(study, out_dir, storage, backend, workers, address, show_progress)
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)
