@@ -111,12 +111,13 @@ def _check_run_memory(system: str, overrides: dict, iterations: int) -> None:
         raise UsageError(f"{key}: {error}", key=key) from None
 
 
-def _out_dir(text, default: Path) -> Path:
-    """The checked output folder: ``--out`` if given (even ''), else ``default``."""
+def _out_dir(text, default: Path, marker: str | None = None) -> Path:
+    """The checked output folder: ``--out`` if given (even ''), else ``default``; ``marker``:
+    the file marking the command's kind of folder (a folder of another kind is refused)."""
     from antnav.runs.outdir import OutputDirError, check_out_dir
 
     try:
-        return check_out_dir(default if text is None else text)
+        return check_out_dir(default if text is None else text, marker=marker)
     except OutputDirError as error:
         raise UsageError(str(error), key="--out") from None
 
@@ -162,7 +163,7 @@ def cmd_run(args) -> int:
             "--video: a video replays only the default target return rule (capture), not "
             f"--world-set target_return={spec.world_config['target_return']}"
         )
-    out_dir = _out_dir(args.out, default)
+    out_dir = _out_dir(args.out, default, "summary.json")
     recorder = recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     _print_run(summary, out_dir)
@@ -179,7 +180,7 @@ def cmd_demo(args) -> int:
     world_spec = load_world("empty")
     spec = RunSpec("empty", "system2", "kinematic", args.seed, 0, args.iterations, {})
     _check_run_memory("system2", {}, args.iterations)
-    out_dir = _out_dir(args.out, Path("logs/demo"))
+    out_dir = _out_dir(args.out, Path("logs/demo"), "summary.json")
     print(
         f"antnav demo: System 2 learns in the empty world, {spec.iterations} iterations "
         f"(seed {spec.seed}); writing {out_dir}/ ...",
@@ -210,7 +211,7 @@ def cmd_suite(args) -> int:
             key="--workers",
         )
     check_backend(args.backend)
-    out_dir = _out_dir(args.out, Path("logs") / suite.name)
+    out_dir = _out_dir(args.out, Path("logs") / suite.name, "suite.json")
     started = time.perf_counter()
     try:
         with folder_lock(out_dir):
@@ -319,7 +320,7 @@ def cmd_calibrate(args) -> int:
         study = load_study(args.file)  # StudyError -> exit 2 before anything is written
     except StudyError as error:
         raise UsageError(str(error)) from None
-    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    out_dir = _out_dir(args.out or None, Path("logs") / study.name, "study.json")
     try:
         outcome = run_study(
             study,
@@ -362,7 +363,7 @@ def cmd_sensitivity(args) -> int:
         study = load_sensitivity(args.file)  # StudyError -> exit 2 before anything is written
     except StudyError as error:
         raise UsageError(str(error)) from None
-    out_dir = Path(args.out) if args.out else Path("logs") / study.name
+    out_dir = _out_dir(args.out or None, Path("logs") / study.name, "sensitivity.json")
     try:
         outcome = run_sensitivity(
             study,

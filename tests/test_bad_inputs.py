@@ -6,7 +6,9 @@ fault, and nothing written anywhere under the working folder.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -308,3 +310,160 @@ def test_bad_api_call_raises_naming_the_key(call, error, key, words):
     if key is not None:
         assert caught.value.key == key
         assert key in str(caught.value)
+
+
+# --- folders of another kind, locks, read-only folders (issue 22, items 6-8) ------------
+
+
+def _study_file(workdir: Path) -> Path:
+    from tests.studies.conftest import synthetic_text
+
+    path = workdir / "study.toml"
+    path.write_text(synthetic_text(trials=2))
+    return path
+
+
+def _sensitivity_file(workdir: Path) -> Path:
+    from tests.studies.test_sensitivity import synthetic
+
+    return synthetic(workdir)
+
+
+def _folder_of(root: Path, marker: str) -> Path:
+    """A folder as the command owning ``marker`` leaves it (its marker and its study.toml
+    or suite.toml), with nothing else: the commands refuse it on the marker alone."""
+    folder = root / marker.removesuffix(".json")
+    folder.mkdir()
+    (folder / marker).write_text('{"name": "theirs"}\n')
+    (folder / ("suite.toml" if marker == "suite.json" else "study.toml")).write_text("keep\n")
+    return folder
+
+
+@pytest.mark.parametrize(
+    ("command", "marker"),
+    [
+        ("calibrate --resume", "suite.json"),
+        ("calibrate --resume", "sensitivity.json"),
+        ("calibrate", "summary.json"),
+        ("sensitivity --resume", "study.json"),
+        ("sensitivity --report", "suite.json"),
+        ("suite", "study.json"),
+        ("suite --resume", "sensitivity.json"),
+        ("run", "suite.json"),
+        ("run", "study.json"),
+    ],
+)
+def test_a_folder_of_another_command_is_refused_before_writing(workdir, capsys, command, marker):
+    from antnav.runs.outdir import FOLDER_KINDS
+
+    name, *flags = command.split()
+    folder = _folder_of(workdir, marker)
+    files = {
+        "calibrate": lambda: [_study_file(workdir)],
+        "sensitivity": lambda: [_sensitivity_file(workdir)],
+        "suite": lambda: [workdir / "ok.toml"],
+        "run": lambda: ["--iterations", "5", "--seed", "1"],
+    }
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    argv = [name, *files[name](), *flags, "--out", folder]
+    err = _exits_2_naming(argv, f"--out {folder}: holds {FOLDER_KINDS[marker]}", capsys, workdir)
+    assert f"({marker})" in err
+
+
+def _hold_lock(out: Path, what: str):
+    from antnav.runs.outdir import folder_lock
+
+    return folder_lock(out, what)
+
+
+@pytest.mark.parametrize("command", ["calibrate", "sensitivity"])
+def test_a_second_study_session_in_a_locked_folder_exits_2(workdir, capsys, command):
+    study = _study_file(workdir) if command == "calibrate" else _sensitivity_file(workdir)
+    out = workdir / "out"
+    what = "calibration study" if command == "calibrate" else "sensitivity study"
+    with _hold_lock(out, what):  # a first session is running there
+        err = _exits_2_naming(
+            [command, study, "--out", out, "--resume", "--workers", "1", "--no-progress"],
+            str(out),
+            capsys,
+            workdir,
+        )
+    assert f"another antnav {what} (pid {os.getpid()})" in err
+    assert sorted(p.name for p in out.iterdir()) == [".antnav.lock"]
+
+
+def test_a_suite_refuses_a_folder_a_study_is_running_in(workdir, capsys):
+    out = workdir / "out"
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    with _hold_lock(out, "calibration study"):
+        err = _exits_2_naming(
+            ["suite", workdir / "ok.toml", "--out", out, "--workers", "1"],
+            str(out),
+            capsys,
+            workdir,
+        )
+    assert "another antnav calibration study" in err
+
+
+@contextlib.contextmanager
+def _read_only(folder: Path):
+    """``folder`` read-only for this process: chmod, or as root (whom chmod does not stop) a
+    read-only bind mount; the test is skipped where neither can be made."""
+    folder.mkdir(exist_ok=True)
+    if os.geteuid() != 0:
+        folder.chmod(0o555)
+        try:
+            yield folder
+        finally:
+            folder.chmod(0o755)
+        return
+    mounted = subprocess.run(["mount", "--bind", folder, folder], capture_output=True)
+    if mounted.returncode != 0:
+        pytest.skip(f"as root, and cannot bind-mount {folder} read-only")
+    try:
+        remount = subprocess.run(
+            ["mount", "-o", "remount,bind,ro", folder], capture_output=True, text=True
+        )
+        if remount.returncode != 0:
+            pytest.skip(f"cannot remount {folder} read-only: {remount.stderr}")
+        yield folder
+    finally:
+        subprocess.run(["umount", folder], check=False)
+
+
+def _suite_folder(workdir: Path) -> Path:
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    out = workdir / "suite_out"
+    assert main(["suite", str(workdir / "ok.toml"), "--out", str(out), "--workers", "1"]) == 0
+    return out
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "calibrate new",
+        "calibrate --resume",
+        "sensitivity --resume",
+        "sensitivity --report",
+        "report",
+        "report --video",
+    ],
+)
+def test_a_read_only_folder_exits_2_naming_it(workdir, capsys, command):
+    name, *flags = command.split()
+    if name == "report":
+        folder = _suite_folder(workdir)
+        argv = ["report", folder, *flags]
+        named = f"{folder}: cannot create or write the folder"
+    elif flags == ["new"]:
+        folder = workdir / "parent"
+        argv = [name, _study_file(workdir), "--out", folder / "study"]
+        named = f"--out {folder / 'study'}: cannot create or write the folder"
+    else:
+        folder = workdir / "study"
+        study = _study_file(workdir) if name == "calibrate" else _sensitivity_file(workdir)
+        argv = [name, study, *flags, "--out", folder, "--workers", "1", "--no-progress"]
+        named = f"--out {folder}: cannot create or write the folder"
+    capsys.readouterr()
+    with _read_only(folder):
+        _exits_2_naming(argv, named, capsys, workdir)

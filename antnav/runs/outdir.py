@@ -21,6 +21,16 @@ from pathlib import Path
 LOCK_FILE = ".antnav.lock"
 
 
+#: The file that marks each kind of folder an antnav command writes, and what to call it.
+#: A command refuses a folder marked as another kind before it writes anything there.
+FOLDER_KINDS = {
+    "summary.json": "a run's results (antnav run or demo)",
+    "suite.json": "a suite's results (antnav suite)",
+    "study.json": "a calibration study (antnav calibrate)",
+    "sensitivity.json": "a sensitivity study (antnav sensitivity)",
+}
+
+
 class OutputDirError(ValueError):
     """The output folder cannot be used; ``path`` names it (or the part at fault)."""
 
@@ -59,12 +69,33 @@ def _exists(path: Path) -> bool:
         return False
 
 
-def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
+def folder_kind(path: str | os.PathLike) -> str | None:
+    """The marker file (a key of :data:`FOLDER_KINDS`) that ``path`` holds, or None."""
+    for marker in FOLDER_KINDS:
+        if (Path(path) / marker).is_file():
+            return marker
+    return None
+
+
+def check_folder_kind(path: str | os.PathLike, marker: str, flag: str = "--out") -> None:
+    """:class:`OutputDirError` when folder ``path`` holds another kind of antnav folder than
+    the one ``marker`` (a key of :data:`FOLDER_KINDS`) marks; nothing is written."""
+    found = folder_kind(path)
+    if found is not None and found != marker:
+        raise OutputDirError(
+            os.fspath(path),
+            f"{flag} {path}: holds {FOLDER_KINDS[found]} ({found}), not "
+            f"{FOLDER_KINDS[marker]}; choose another --out",
+        )
+
+
+def check_out_dir(text: str | os.PathLike, flag: str = "--out", marker: str | None = None) -> Path:
     """The folder ``text`` names, created and shown writable, or :class:`OutputDirError`.
 
     Refused: an empty name (it would be the current folder), an existing non-folder, a
-    place where the folder cannot be created or written. Nothing is left behind when the
-    check fails: folders it created are removed again.
+    place where the folder cannot be created or written, and (given ``marker``, the file
+    that marks the caller's kind of folder, see :data:`FOLDER_KINDS`) a folder of another
+    kind. Nothing is left behind when the check fails: folders it created are removed again.
     """
     text = os.fspath(text)
     if not text.strip():
@@ -75,6 +106,8 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise OutputDirError(text, f"{flag} {text}: is an existing file, not a folder")
+    if marker is not None:
+        check_folder_kind(path, marker, flag)
     created = []
     for parent in reversed((path, *path.parents)):
         if not parent.exists():
@@ -111,12 +144,14 @@ class FolderLocked(RuntimeError):
 
 
 @contextlib.contextmanager
-def folder_lock(out_dir: Path) -> Iterator[None]:
-    """Hold the exclusive lock of ``out_dir`` (created if missing), or raise FolderLocked.
+def folder_lock(out_dir: Path, what: str = "suite") -> Iterator[None]:
+    """Hold the exclusive lock of ``out_dir`` (created if missing), or raise FolderLocked
+    (``what`` holds it: a suite, a study; the same lock file for all, so that no two
+    commands ever write one folder at once).
 
     The lock is an ``fcntl.flock`` on ``out_dir/.antnav.lock``: the kernel drops it when the
-    holder dies, so a killed suite never leaves a stale lock. The holder's pid is written in
-    the file, for the message of the one refused.
+    holder dies, so a killed suite never leaves a stale lock. The holder's pid and ``what``
+    are written in the file, for the message of the one refused.
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -128,14 +163,16 @@ def folder_lock(out_dir: Path) -> Iterator[None]:
         except OSError as error:
             if error.errno not in (errno.EWOULDBLOCK, errno.EACCES):
                 raise
-            holder = os.pread(fd, 32, 0).decode("ascii", "replace").strip() or "?"
+            held = os.pread(fd, 64, 0).decode("ascii", "replace").split()
+            holder = held[0] if held else "?"
+            kind = " ".join(held[1:]) or "command"
             raise FolderLocked(
                 out_dir,
-                f"{out_dir}: another antnav suite (pid {holder}) is running in this folder; "
+                f"{out_dir}: another antnav {kind} (pid {holder}) is running in this folder; "
                 "wait for it to end, or choose another --out",
             ) from None
         os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        os.pwrite(fd, f"{os.getpid()} {what}\n".encode(), 0)
         yield
     finally:
         os.close(fd)

@@ -391,6 +391,18 @@ def suite_report(out_dir: Path, example_run: int = 0, dest: Path | None = None) 
     return render_suite(data, compute_suite(data), dest or out_dir, example_run)
 
 
+def _check_writable(folders: list[Path]) -> None:
+    """ReportError naming the first of ``folders`` that cannot be written (a read-only
+    folder), before any report is written."""
+    from antnav.runs.outdir import OutputDirError, check_out_dir
+
+    for folder in folders:
+        try:
+            check_out_dir(folder, flag="report into")
+        except OutputDirError as error:
+            raise ReportError(str(error)) from None
+
+
 def report_many(
     directories: list[Path], out: Path | None = None, example_run: int = 0
 ) -> list[ReportFiles]:
@@ -433,6 +445,7 @@ def report_many(
             raise ReportError(
                 f"{directory}: no {SUITE_JSON} (a suite's results) nor {SUMMARY} (a run's) here"
             )
+    _check_writable(directories if out is None else [out])
     results = []
     for directory, data in zip(directories, collected, strict=True):
         dest = directory if out is None else out / directory.resolve().name

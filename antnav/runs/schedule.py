@@ -27,7 +27,7 @@ from tqdm import tqdm
 from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
-from antnav.runs.outdir import folder_lock
+from antnav.runs.outdir import OutputDirError, check_folder_kind, folder_lock
 from antnav.runs.results import atomic_write_text, is_done, write_run
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
@@ -66,6 +66,10 @@ def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
     Raises SuiteStateError when it holds results and ``resume`` is False, or when it
     holds a different suite's results (the runs would not be comparable).
     """
+    try:
+        check_folder_kind(out_dir, SUITE_JSON)
+    except OutputDirError as error:
+        raise SuiteStateError(str(error)) from None
     meta_path = out_dir / SUITE_JSON
     meta = json.loads(json.dumps(suite.to_dict()))  # as it reads back from JSON
     if meta_path.exists():

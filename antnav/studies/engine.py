@@ -21,6 +21,7 @@ not run).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import sys
@@ -32,6 +33,13 @@ from typing import Any
 import numpy as np
 
 from antnav.runs import backends
+from antnav.runs.outdir import (
+    LOCK_FILE,
+    FolderLocked,
+    OutputDirError,
+    check_folder_kind,
+    folder_lock,
+)
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
@@ -44,6 +52,7 @@ from antnav.studies.trial_suites import Stage, build_suite
 
 JOURNAL = "journal.log"  # Optuna's journal file (JournalStorage)
 STUDY_JSON = "study.json"  # the validated study file's data, compared on --resume
+SENSITIVITY_JSON = "sensitivity.json"  # a sensitivity study's state (antnav.studies.sensitivity)
 STUDY_TOML = "study.toml"  # the file it came from
 SESSIONS = "sessions.jsonl"  # one line per session: wall time, trials, runs computed/reused
 TRIALS_DIR = "trials"  # trials/<stage>/<NNNN>/<suite>/: each suite in the usual layout
@@ -139,7 +148,12 @@ def prepare_folder(
     """Create a study folder holding ``state`` (JSON) and a copy of the study file, or, when
     resuming, check that ``state_path`` holds this very ``state``. StudyStateError otherwise
     (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
-    and no state is refused too."""
+    and no state is refused too. A folder of another antnav kind (a suite's, another kind
+    of study's: :data:`antnav.runs.outdir.FOLDER_KINDS`) is refused, before any write."""
+    try:
+        check_folder_kind(out_dir, state_path.name)
+    except OutputDirError as error:
+        raise StudyStateError(str(error)) from None
     if state_path.exists():
         if not resume:
             raise StudyStateError(
@@ -154,7 +168,7 @@ def prepare_folder(
             raise StudyStateError(
                 f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
             )
-    elif require_empty and out_dir.exists() and any(out_dir.glob("*")):
+    elif require_empty and out_dir.exists() and any(p.name != LOCK_FILE for p in out_dir.iterdir()):
         raise StudyStateError(f"{out_dir}: not empty and not a {kind} folder")
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / STUDY_TOML, study_file.read_text())
@@ -523,14 +537,65 @@ def run_study(
 
     trials: first-stage trials in all (default the file's search.trials).
     hours: stop asking new trials after this much wall time (h); the study can be resumed.
-    The later stages run once the first stage has all its trials.
+    The later stages run once the first stage has all its trials. The folder is locked
+    while the study runs (:func:`study_lock`): a second session there is refused.
     """
     backends.check_backend(backend)
-    out_dir = Path(out_dir)
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     if storage is not None:
         _check_storage(storage)
+    with study_lock(out_dir, "calibration study"):
+        return _run_study(
+            study,
+            out_dir,
+            resume,
+            trials,
+            hours,
+            storage,
+            backend,
+            workers,
+            address,
+            show_progress,
+            write_outputs,
+        )
+
+
+@contextlib.contextmanager
+def study_lock(out_dir: Path, what: str):
+    """Hold ``out_dir``'s lock (:func:`antnav.runs.outdir.folder_lock`, as a suite does), or
+    raise StudyStateError naming the process holding it. A folder that is another antnav
+    kind is refused before the lock file is made in it."""
+    try:
+        check_folder_kind(out_dir, SENSITIVITY_JSON if "sensitivity" in what else STUDY_JSON)
+    except OutputDirError as error:
+        raise StudyStateError(str(error)) from None
+    try:
+        lock = folder_lock(Path(out_dir), what)
+        lock.__enter__()
+    except FolderLocked as error:
+        raise StudyStateError(str(error)) from None
+    try:
+        yield
+    finally:
+        lock.__exit__(None, None, None)
+
+
+def _run_study(
+    study: Study,
+    out_dir: Path,
+    resume: bool,
+    trials: int | None,
+    hours: float | None,
+    storage: str | None,
+    backend: str,
+    workers: int | None,
+    address: str | None,
+    show_progress: bool | None,
+    write_outputs: bool,
+) -> StudyOutcome:
+    """:func:`run_study` once its arguments are checked and its folder locked."""
+    out_dir = Path(out_dir)
     prepare_study_dir(study, out_dir, resume)
     if storage is None:
         try:

@@ -32,12 +32,19 @@ from pathlib import Path
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.engine import Engine, StudyStateError, _cpu_seconds, prepare_folder
+from antnav.studies.engine import (
+    SENSITIVITY_JSON,
+    Engine,
+    StudyStateError,
+    _cpu_seconds,
+    prepare_folder,
+    study_lock,
+)
 from antnav.studies.objective import TrialResults
 from antnav.studies.sensitivity_design import Design, make_design
 from antnav.studies.sensitivity_file import SensitivityStudy
 
-STATE_JSON = "sensitivity.json"  # what must not change for --resume
+STATE_JSON = SENSITIVITY_JSON  # what must not change for --resume
 STUDY_TOML = "study.toml"
 SESSIONS = "sessions.jsonl"
 SAMPLES = "samples"
@@ -142,11 +149,39 @@ def run_sensitivity(
     max_samples: evaluate at most this many new samples in this session (0: none, only
     write the outputs of the samples saved); the study can be resumed.
     hours: start no new chunk of samples after this much wall time (h); the outputs then
-    analyse the whole groups evaluated so far, and ``resume`` continues the study."""
+    analyse the whole groups evaluated so far, and ``resume`` continues the study. The
+    folder is locked while the study runs: a second session there is refused."""
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     backends.check_backend(backend)
-    out_dir = Path(out_dir)
+    with study_lock(out_dir, "sensitivity study"):
+        return _run_sensitivity(
+            study,
+            Path(out_dir),
+            resume,
+            backend,
+            workers,
+            address,
+            show_progress,
+            write_outputs,
+            max_samples,
+            hours,
+        )
+
+
+def _run_sensitivity(
+    study,
+    out_dir,
+    resume,
+    backend,
+    workers,
+    address,
+    show_progress,
+    write_outputs,
+    max_samples,
+    hours,
+) -> SensitivityOutcome:
+    """:func:`run_sensitivity` once its arguments are checked and its folder locked."""
     _prepare(study, out_dir, resume)
     design = make_design(study.method, [c.name for c in study.constants], study.seed)
     outcome = SensitivityOutcome(out_dir, design)
