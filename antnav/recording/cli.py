@@ -11,13 +11,27 @@ from pathlib import Path
 
 from antnav.argtypes import whole_number
 from antnav.recording.recorder import DEFAULT_CONNECT_URL, Recorder
-from antnav.recording.viewer import DEFAULT_BIND, RUN_RECORDING_NAME, open_viewer
+from antnav.recording.viewer import (
+    DATA_PORT,
+    DEFAULT_BIND,
+    RUN_RECORDING_NAME,
+    WEB_PORT,
+    open_viewer,
+)
 
 #: Sentinel for ``--record`` given without a file: record to ``DIR/run.rrd``.
 _BESIDE_RESULTS = ""
 
 
 _positive_int = whole_number(1)
+
+
+def _port(text: str) -> int:
+    """A TCP port N with N + 1 one too (the web viewer's two ports)."""
+    value = whole_number(1)(text)
+    if value > 65534:
+        raise argparse.ArgumentTypeError(f"expected a port from 1 to 65534, got {value}")
+    return value
 
 
 def add_record_arguments(run_parser: argparse.ArgumentParser) -> None:
@@ -93,7 +107,13 @@ def _view_main(args: argparse.Namespace) -> int:
             raise RecordingError(
                 f"--bind {args.bind!r}: not an IP address (e.g. 127.0.0.1, 0.0.0.0, ::)"
             ) from None
-    return open_viewer(Path(args.target), web=args.web, bind=args.bind or DEFAULT_BIND)
+    if args.port is not None and not args.web:
+        from antnav.recording.errors import RecordingError
+
+        raise RecordingError(f"--port {args.port}: only the web viewer (--web) listens")
+    return open_viewer(
+        Path(args.target), web=args.web, bind=args.bind or DEFAULT_BIND, port=args.port
+    )
 
 
 def add_view_command(subparsers) -> argparse.ArgumentParser:
@@ -114,6 +134,14 @@ def add_view_command(subparsers) -> argparse.ArgumentParser:
         metavar="ADDR",
         help=f"with --web: the address to listen on (default {DEFAULT_BIND}, this machine "
         "only; 0.0.0.0 shares the recording with the whole network)",
+    )
+    parser.add_argument(
+        "--port",
+        type=_port,
+        default=None,
+        metavar="N",
+        help=f"with --web: serve the viewer on port N and the recording's data on N+1 "
+        f"(default {WEB_PORT} and {DATA_PORT})",
     )
     parser.set_defaults(func=_view_main)
     return parser

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 
 import pytest
@@ -13,7 +14,8 @@ from antnav.recording.viewer import has_display, resolve_recording
 @pytest.fixture
 def recording(tmp_path):
     path = tmp_path / "run.rrd"
-    path.write_bytes(b"stand-in: the viewer is not started in these tests")
+    # A rerun file's first bytes, then a stand-in: the viewer is not started in these tests.
+    path.write_bytes(b"RRF2 stand-in: the viewer is not started in these tests")
     return path
 
 
@@ -21,7 +23,7 @@ def recording(tmp_path):
 def calls(monkeypatch):
     seen = []
 
-    def fake_call(command, env):
+    def fake_call(command, env, preexec_fn=None):
         seen.append((command, env))
         return 0
 
@@ -99,3 +101,131 @@ def test_display_detection():
         assert has_display({"DISPLAY": ":1"})
         assert has_display({"WAYLAND_DISPLAY": "wayland-0"})
         assert not has_display({})
+
+
+def test_a_file_that_is_not_a_recording_exits_2_naming_it(tmp_path, capsys, calls):
+    path = tmp_path / "notes.rrd"
+    path.write_text("hello\n")
+    assert open_viewer(path, web=True) == 2
+    err = capsys.readouterr().err
+    assert f"{path}: not a rerun recording" in err
+    assert calls == []
+
+
+def _free_ports() -> int:
+    """A port N with N and N + 1 free on 127.0.0.1."""
+    import socket
+
+    for _ in range(50):
+        with socket.socket() as probe:
+            probe.bind(("127.0.0.1", 0))
+            port = probe.getsockname()[1]
+        if port < 65534 and viewer.taken_port("127.0.0.1", (port, port + 1)) is None:
+            return port
+    pytest.skip("no two free ports")
+
+
+def test_a_taken_port_is_named_before_the_viewer_starts(recording, capsys, calls):
+    import socket
+
+    port = _free_ports()
+    with socket.socket() as other:  # another program listens on N + 1
+        other.bind(("127.0.0.1", port + 1))
+        other.listen()
+        assert open_viewer(recording, web=True, port=port) == 2
+    err = capsys.readouterr().err
+    assert f"port {port + 1} on 127.0.0.1 is taken" in err and "--port" in err
+    assert calls == []
+
+
+def test_port_chooses_both_ports(recording, calls, capsys):
+    port = _free_ports()
+    assert open_viewer(recording, web=True, port=port) == 0
+    ((command, _),) = calls
+    assert command[command.index("--web-viewer-port") + 1] == str(port)
+    assert command[command.index("--port") + 1] == str(port + 1)
+    assert f"http://localhost:{port}/" in capsys.readouterr().err
+
+
+def test_port_without_web_exits_2(recording, capsys):
+    from antnav.cli import main
+
+    assert main(["view", str(recording), "--port", "9000"]) == 2
+    assert "--port 9000: only the web viewer" in capsys.readouterr().err
+
+
+def test_the_viewer_runs_the_binary_not_the_python_wrapper():
+    """The ``rerun`` console script is a Python wrapper that starts the binary as its own
+    child; killing the wrapper would leave the binary serving."""
+    path = viewer.rerun_executable()
+    if path is None:
+        pytest.skip("rerun is not installed")
+    with open(path, "rb") as handle:
+        assert not handle.read(2) == b"#!", f"{path} is a script"
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for name in os.listdir("/proc"):
+        if name.isdigit():
+            try:
+                with open(f"/proc/{name}/stat") as stat:
+                    fields = stat.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                found.append(int(name))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    """Whether ``pid`` runs (a zombie, dead but not yet reaped, does not)."""
+    try:
+        with open(f"/proc/{pid}/stat") as stat:
+            return stat.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM", "SIGINT"])
+def test_the_web_viewer_dies_with_antnav_view(tmp_path, sig):
+    """A real ``antnav view --web``: after kill -9 (or kill, or a SIGINT to it alone) its
+    rerun child is gone within seconds, and its ports with it."""
+    import signal
+    import subprocess
+    import time
+
+    from antnav.cli import main
+
+    if viewer.rerun_executable() is None:
+        pytest.skip("rerun is not installed")
+    run = tmp_path / "run"
+    assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(run), "--record"]) == 0
+    port = _free_ports()
+    children = []
+    parent = subprocess.Popen(
+        [sys.executable, "-m", "antnav.cli", "view", str(run), "--web", "--port", str(port)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not children:
+            children = _children(parent.pid)
+            time.sleep(0.1)
+        assert children, "antnav view started no viewer"
+        while time.monotonic() < deadline and viewer.taken_port("127.0.0.1", (port,)) is None:
+            time.sleep(0.1)  # serving
+        parent.send_signal(getattr(signal, sig))
+        parent.wait(timeout=30)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and any(_alive(c) for c in children):
+            time.sleep(0.1)
+        assert not any(_alive(c) for c in children), f"the viewer outlived a {sig}"
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+        for child in children:  # re-parented by now: only their pids find them
+            if _alive(child):
+                os.kill(child, signal.SIGKILL)
