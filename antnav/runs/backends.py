@@ -291,7 +291,42 @@ class LocalWorkers:
 
 
 class RayUnavailable(RuntimeError):
-    """Ray is not installed (``pip install antnav[ray]``)."""
+    """Ray is not installed (``pip install antnav[ray]``), or cannot start a local instance
+    here; the message says why."""
+
+
+#: Ray's longest socket path below its temporary folder,
+#: ``/session_<date>_<time>_<µs>_<pid>/sockets/plasma_store``: 62 bytes with a 5-digit pid,
+#: 64 with the longest pids (7 digits).
+RAY_SOCKET_SUFFIX = 64
+#: The longest AF_UNIX socket path Ray accepts (bytes; 108 less the terminating NUL).
+AF_UNIX_MAX = 107
+#: Where a local Ray instance's folder goes when the user's TMPDIR is too long for it.
+SHORT_TEMP_ROOTS = ("/tmp",)
+_RAY_FOLDER = "antnav-ray-xxxxxxxx"  # the shape of tempfile.mkdtemp(prefix="antnav-ray-")
+
+
+def ray_temp_root() -> str:
+    """The folder a local Ray instance's temporary folder goes under: TMPDIR when Ray's
+    socket paths fit below it (:data:`AF_UNIX_MAX`), else the first short, writable one of
+    :data:`SHORT_TEMP_ROOTS` (the instance's folder is removed when it ends, see
+    :class:`_RayGuard`); RayUnavailable naming TMPDIR when there is none."""
+    import tempfile
+
+    def fits(root: str) -> bool:
+        folder = os.path.join(root, _RAY_FOLDER)
+        return len(os.fsencode(folder)) + RAY_SOCKET_SUFFIX <= AF_UNIX_MAX
+
+    user = tempfile.gettempdir()
+    for root in (user, *SHORT_TEMP_ROOTS):
+        if fits(root) and os.path.isdir(root) and os.access(root, os.W_OK | os.X_OK):
+            return root
+    room = AF_UNIX_MAX - RAY_SOCKET_SUFFIX - len(_RAY_FOLDER) - 1
+    raise RayUnavailable(
+        f"--backend ray: TMPDIR {user} is too long for Ray's socket paths (at most "
+        f"{AF_UNIX_MAX} bytes, so a temporary folder of at most {room} characters) and "
+        f"{', '.join(SHORT_TEMP_ROOTS)} cannot be used; set TMPDIR to a short folder"
+    )
 
 
 def check_backend(backend: str) -> None:
@@ -305,6 +340,7 @@ def check_backend(backend: str) -> None:
             raise RayUnavailable(
                 f"--backend ray needs Ray: pip install 'antnav[ray]' ({error})"
             ) from None
+        ray_temp_root()  # refused here, before anything is written, not when Ray starts
 
 
 def _ray_task(task: BatchTask, progress_queue) -> BatchOutcome:
@@ -404,7 +440,8 @@ class _RayGuard:
 
     Every process Ray starts inherits a token in its environment; the guardian kills
     them all and removes the folder when this process ends, even by SIGKILL. The folder
-    is short (Ray's socket paths must stay under 108 characters), under TMPDIR.
+    is short (Ray's socket paths must stay under 108 characters): under TMPDIR, or under
+    /tmp when TMPDIR is too long for them (:func:`ray_temp_root`).
     """
 
     def __init__(self):
@@ -414,7 +451,7 @@ class _RayGuard:
 
         from antnav.runs.guardian import TOKEN_VARIABLE
 
-        self.temp_dir = tempfile.mkdtemp(prefix="antnav-ray-")
+        self.temp_dir = tempfile.mkdtemp(prefix="antnav-ray-", dir=ray_temp_root())
         self.token = secrets.token_hex(8)
         self._variable = TOKEN_VARIABLE
         self._process = subprocess.Popen(

@@ -88,6 +88,23 @@ def run_figures(
     ]
 
 
+def run_world_json(run_dir: Path) -> Path:
+    """The world drawing of a run: ``run_dir/world.json`` (``antnav run``), or, for a run of
+    a suite (``SUITE/WORLD/SYSTEM/run_NNN``), its world's ``SUITE/WORLD/world.json``.
+    ReportError saying what to pass when there is neither."""
+    run_dir = Path(run_dir)
+    for candidate in (run_dir / WORLD_JSON, run_dir.parent.parent / WORLD_JSON):
+        if candidate.is_file():
+            return candidate
+    suite = run_dir.parent.parent.parent
+    hint = (
+        f"; or pass the suite's folder {suite}"
+        if (suite / SUITE_JSON).is_file()
+        else " (a run's folder from `antnav run`, or a suite's folder)"
+    )
+    raise ReportError(f"{run_dir}: no {WORLD_JSON} here nor two levels up{hint}")
+
+
 def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> ReportFiles:
     """Write the report of a suite's output directory, or the figures of one run's, into
     ``dest`` (default: the directory itself)."""
@@ -95,7 +112,7 @@ def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> R
     if (directory / SUITE_JSON).is_file():
         return suite_report(directory, example_run=example_run, dest=dest)
     if (directory / SUMMARY).is_file():
-        world = read_json(directory / WORLD_JSON)
+        world = read_json(run_world_json(directory))
         try:
             return ReportFiles(figures=run_figures(directory, world, dest=dest))
         except (ValueError, KeyError) as error:

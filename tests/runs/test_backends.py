@@ -271,3 +271,51 @@ def test_the_guardian_finds_a_process_by_a_file_open_in_the_session_folder(tmp_p
         for process in (inside, outside):
             process.kill()
             process.wait()
+
+
+def test_a_long_tmpdir_puts_ray_under_a_short_root(tmp_path, monkeypatch):
+    """Ray's socket paths (AF_UNIX, at most 107 bytes) below a 60-character TMPDIR would
+    be 60 + 20 + 64 bytes long; its folder goes under /tmp instead."""
+    from antnav.runs import backends
+
+    long = tmp_path / ("t" * max(1, 60 - len(str(tmp_path))))
+    long.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(long))
+    assert backends.ray_temp_root() == "/tmp"
+    short = Path(tempfile.mkdtemp(prefix="an-", dir="/tmp"))
+    try:
+        monkeypatch.setattr(tempfile, "tempdir", str(short))
+        assert backends.ray_temp_root() == str(short)  # the user's, when it fits
+    finally:
+        short.rmdir()
+
+
+def test_no_short_root_is_refused_naming_tmpdir(tmp_path, monkeypatch):
+    from antnav.runs import backends
+
+    long = tmp_path / ("t" * 80)
+    long.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(long))
+    monkeypatch.setattr(backends, "SHORT_TEMP_ROOTS", (str(long),))
+    with pytest.raises(backends.RayUnavailable, match=f"TMPDIR {long} is too long"):
+        backends.check_backend("ray")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="Ray's AF_UNIX sockets")
+def test_a_ray_suite_runs_under_a_long_tmpdir(tmp_path):
+    pytest.importorskip("ray")
+    long = tmp_path / ("t" * 40)
+    long.mkdir()
+    suite = tmp_path / "s.toml"
+    suite.write_text('world = "empty"\nsystems = ["system1"]\nruns = 1\niterations = 10\n')
+    command = [sys.executable, "-m", "antnav.cli", "suite", str(suite)]
+    command += ["--out", str(tmp_path / "o"), "--backend", "ray", "--workers", "1"]
+    done = subprocess.run(
+        [*command, "--no-progress", "--no-report"],
+        env=dict(os.environ, PYTHONPATH=str(ROOT), TMPDIR=str(long)),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert (tmp_path / "o" / "empty" / "system1" / "run_000" / "summary.json").is_file()
