@@ -363,6 +363,12 @@ def cmd_sensitivity(args) -> int:
         study = load_sensitivity(args.file)  # StudyError -> exit 2 before anything is written
     except StudyError as error:
         raise UsageError(str(error)) from None
+    if args.report:
+        from antnav.studies.sensitivity import report_problem
+
+        problem = report_problem(Path(args.out or Path("logs") / study.name))
+        if problem is not None:
+            raise UsageError(problem)  # before the folder is made
     out_dir = _out_dir(args.out or None, Path("logs") / study.name, "sensitivity.json")
     try:
         outcome = run_sensitivity(
@@ -736,11 +742,22 @@ def _dispatch(args) -> int:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_FAILED
     except Terminated:
-        print(f"antnav {args.command}: terminated (SIGTERM)", file=sys.stderr)
+        print(f"antnav {args.command}: terminated (SIGTERM){_resume_hint(args)}", file=sys.stderr)
         return EXIT_TERMINATED
     except KeyboardInterrupt:
-        print(f"antnav {args.command}: interrupted", file=sys.stderr)
+        print(f"antnav {args.command}: interrupted{_resume_hint(args)}", file=sys.stderr)
         return EXIT_INTERRUPTED
+
+
+def _resume_hint(args) -> str:
+    """How to continue a stopped command that can be resumed (suite, calibrate, sensitivity)."""
+    if args.command not in ("suite", "calibrate", "sensitivity"):
+        return ""
+    out = f" --out {args.out}" if getattr(args, "out", None) else ""
+    return (
+        f"; the finished work is kept: continue with `antnav {args.command} {args.file} "
+        f"--resume{out}`"
+    )
 
 
 if __name__ == "__main__":

@@ -43,6 +43,11 @@ BAD_SUITES = [
         "overrides.system1.n_neurons: ",
     ),
     ("binary_file", bytes(range(256)) * 4, "(file): not a UTF-8 text file"),
+    (
+        "utf8_bom",
+        b"\xef\xbb\xbf" + GOOD_SUITE.encode(),
+        "(file): starts with a UTF-8 byte-order mark",
+    ),
     ("latin1_file", _suite('description = "caf\xe9"\n').encode("latin-1"), "(file)"),
     ("name_escapes_logs", _suite(name='"../../escape"'), "name: "),
     ("name_is_dotdot", _suite(name='".."'), "name: "),
@@ -249,6 +254,18 @@ def _brain_step(kind):
     make_brain().step({k: np.zeros(67, dtype=kind) for k in keys})
 
 
+def _make_gym_env(**kwargs):
+    from antnav.world.gym_env import make_gym_env
+
+    return make_gym_env(**kwargs)
+
+
+def _make_env(**kwargs):
+    from antnav.world.task import make_env
+
+    return make_env(**kwargs)
+
+
 #: (id, call, error type, the key the error must carry (or None), words of the message)
 API = [
     ("act_true", lambda: _simulation().act(True), ValueError, None, "real number"),
@@ -290,6 +307,20 @@ API = [
         "[0, 2**63)",
     ),
     ("world_tunnels", lambda: WorldConfig(speed=100.0), WorldConfigError, "speed", "diameter"),
+    (
+        "gym_config_is_a_string",
+        lambda: _make_gym_env(config="x"),
+        TypeError,
+        None,
+        "config: expected a WorldConfig (antnav.world.WorldConfig) or None, got str 'x'",
+    ),
+    (
+        "env_config_is_a_dict",
+        lambda: _make_env(config={"speed": 1.0}),
+        TypeError,
+        None,
+        "config: expected a WorldConfig",
+    ),
     (
         "world_unknown_key",
         lambda: WorldConfig.from_dict({"gravity": 0}),
@@ -467,3 +498,83 @@ def test_a_read_only_folder_exits_2_naming_it(workdir, capsys, command):
     capsys.readouterr()
     with _read_only(folder):
         _exits_2_naming(argv, named, capsys, workdir)
+
+
+# --- the minor ones (issue 22, item 11) -------------------------------------------------
+
+
+def test_a_study_file_with_a_bom_is_named_as_such(workdir, capsys):
+    path = _study_file(workdir)
+    path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
+    err = _exits_2_naming(
+        ["calibrate", path, "--out", workdir / "out"],
+        "(file): starts with a UTF-8 byte-order mark",
+        capsys,
+        workdir,
+    )
+    assert str(path) in err
+
+
+def test_the_dynamic_drive_speed_refusal_speaks_of_no_kinematic_move(workdir, capsys):
+    err = _exits_2_naming(
+        [*RUN, "--drive", "dynamic", "--world-set", "speed=3"],
+        "--world-set speed:",
+        capsys,
+        workdir,
+    )
+    assert "kinematic" not in err and "diameter" in err
+
+
+@pytest.mark.parametrize("where", ["empty", "missing"])
+def test_sensitivity_report_on_a_folder_without_a_study_exits_2(workdir, capsys, where):
+    out = workdir / "out"
+    if where == "empty":
+        out.mkdir()
+    err = _exits_2_naming(
+        ["sensitivity", _sensitivity_file(workdir), "--report", "--out", out],
+        f"--out {out}: holds no sensitivity study (sensitivity.json)",
+        capsys,
+        workdir,
+    )
+    assert "--report" in err
+
+
+@pytest.mark.parametrize(
+    ("command", "hint"),
+    [
+        (["suite", "s.toml", "--out", "o"], "continue with `antnav suite s.toml --resume --out o`"),
+        (["calibrate", "c.toml"], "continue with `antnav calibrate c.toml --resume`"),
+        (["run", "--iterations", "5", "--seed", "1"], None),
+    ],
+)
+def test_ctrl_c_says_how_to_resume(capsys, monkeypatch, command, hint):
+    from antnav import cli
+
+    def interrupted(_args):
+        raise KeyboardInterrupt
+
+    args = cli.build_parser().parse_args(command)
+    args.func = interrupted
+    assert cli._dispatch(args) == 130
+    err = capsys.readouterr().err
+    assert f"antnav {command[0]}: interrupted" in err
+    if hint is None:
+        assert "--resume" not in err
+    else:
+        assert hint in err
+
+
+def test_resume_removes_the_temporaries_of_a_killed_driver(workdir):
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    out = workdir / "out"
+    argv = ["suite", str(workdir / "ok.toml"), "--out", str(out), "--workers", "1", "--no-report"]
+    assert main(argv) == 0
+    run_dir = out / "empty" / "system1" / "run_000"
+    stale = [run_dir / ".events.csv.4242.tmp", run_dir / ".summary.json.4242.0a1b2c3d.tmp"]
+    for path in stale:
+        path.write_text("cut")
+    kept = run_dir / ".notes"  # not an atomic write's
+    kept.write_text("mine")
+    assert main([*argv, "--resume"]) == 0
+    assert not any(p.exists() for p in stale)
+    assert kept.read_text() == "mine"

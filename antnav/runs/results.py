@@ -11,6 +11,7 @@ import csv
 import io
 import json
 import os
+import re
 import secrets
 from dataclasses import dataclass
 from pathlib import Path
@@ -57,6 +58,25 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
+
+
+#: The temporary file an atomic write makes beside its target (``.NAME.PID.TOKEN.tmp``, and
+#: ``.NAME.PID.tmp`` of earlier versions), left behind when the writer is killed mid-write.
+_TEMPORARY = re.compile(r"^\..+\.\d+(\.[0-9a-f]+)?\.tmp$")
+
+
+def remove_stale_temporaries(folder: Path) -> list[Path]:
+    """Remove, under ``folder``, the temporary files of atomic writes whose process was
+    killed before it could rename them; returns them. Call it only while holding the
+    folder's lock (:func:`antnav.runs.outdir.folder_lock`): then nobody else is writing."""
+    removed = []
+    for root, _dirs, files in os.walk(folder):
+        for name in files:
+            if _TEMPORARY.match(name):
+                path = Path(root) / name
+                path.unlink(missing_ok=True)
+                removed.append(path)
+    return removed
 
 
 def atomic_write_text(path: Path, text: str) -> None:

@@ -28,7 +28,7 @@ from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SESSIONS, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.outdir import OutputDirError, check_folder_kind, folder_lock
-from antnav.runs.results import atomic_write_text, is_done, write_run
+from antnav.runs.results import atomic_write_text, is_done, remove_stale_temporaries, write_run
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
 
@@ -82,6 +82,8 @@ def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
             stored = json.loads(meta_path.read_text())
         except ValueError as error:
             raise SuiteStateError(f"{meta_path}: unreadable: {error}") from None
+        if _comparable(stored) == _comparable(meta):
+            remove_stale_temporaries(out_dir)  # of a driver killed mid-write
         if _comparable(stored) != _comparable(meta):
             differ = sorted(
                 k

@@ -53,6 +53,7 @@ Keys (all at the top level unless said)::
 
 from __future__ import annotations
 
+import codecs
 import math
 import tomllib
 from dataclasses import dataclass, field
@@ -395,7 +396,10 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_bytes().decode("utf-8"))
+        raw = path.read_bytes()
+        if raw.startswith(codecs.BOM_UTF8):
+            raise SuiteError(path, "(file)", BOM_PROBLEM)
+        data = tomllib.loads(raw.decode("utf-8"))
     except OSError as error:
         raise SuiteError(path, "(file)", f"cannot read: {error.strerror or error}") from None
     except UnicodeDecodeError as error:
@@ -405,6 +409,13 @@ def load_suite(path: Path | str, check_worlds: bool = True, check_brain: bool = 
     except tomllib.TOMLDecodeError as error:
         raise SuiteError(path, "(syntax)", f"not valid TOML: {error}") from None
     return suite_from_data(data, path, check_worlds=check_worlds, check_brain=check_brain)
+
+
+#: A TOML file that begins with a byte-order mark (some Windows editors write one).
+BOM_PROBLEM = (
+    "starts with a UTF-8 byte-order mark (BOM, bytes EF BB BF), which TOML does not allow; "
+    "save the file as UTF-8 without BOM"
+)
 
 
 def suite_from_data(

@@ -40,7 +40,7 @@ from antnav.runs.outdir import (
     check_folder_kind,
     folder_lock,
 )
-from antnav.runs.results import atomic_write_text
+from antnav.runs.results import atomic_write_text, remove_stale_temporaries
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
 from antnav.studies.journal import JournalError, check_journal
@@ -168,6 +168,7 @@ def prepare_folder(
             raise StudyStateError(
                 f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
             )
+        remove_stale_temporaries(out_dir)  # of a session killed mid-write (we hold the lock)
     elif require_empty and out_dir.exists() and any(p.name != LOCK_FILE for p in out_dir.iterdir()):
         raise StudyStateError(f"{out_dir}: not empty and not a {kind} folder")
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -89,6 +89,17 @@ def planned_iterations(study: SensitivityStudy) -> int:
     return total
 
 
+def report_problem(out_dir: Path) -> str | None:
+    """Why ``--report`` cannot write a report from ``out_dir`` (it holds no sensitivity
+    study), or None."""
+    if not (Path(out_dir) / STATE_JSON).is_file():
+        return (
+            f"--out {out_dir}: holds no sensitivity study ({STATE_JSON}); --report writes the "
+            "report of a study's saved samples (run the study first, or give its folder)"
+        )
+    return None
+
+
 def _prepare(study: SensitivityStudy, out_dir: Path, resume: bool) -> None:
     state = {"name": study.name, "study": study.comparable}
     prepare_folder(
@@ -154,6 +165,8 @@ def run_sensitivity(
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     backends.check_backend(backend)
+    if max_samples == 0 and report_problem(out_dir) is not None:
+        raise StudyStateError(report_problem(out_dir))
     with study_lock(out_dir, "sensitivity study"):
         return _run_sensitivity(
             study,

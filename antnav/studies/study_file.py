@@ -52,13 +52,14 @@ or is written. Keys::
 
 from __future__ import annotations
 
+import codecs
 import math
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from antnav.runs.suite import SuiteError
+from antnav.runs.suite import BOM_PROBLEM, SuiteError
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.space import Parameter, parse_parameter
 from antnav.studies.trial_suites import ENGINE_KEYS, Stage, applies, build_suite, suite_data
@@ -165,7 +166,10 @@ def read_top_table(path: Path, fail, top_keys: dict, required: tuple[str, ...]) 
     required ones present; ``fail(key, problem)`` raises, naming the key (the file's own
     problems under "(file)" and "(syntax)")."""
     try:
-        data = tomllib.loads(path.read_bytes().decode("utf-8"))
+        raw = path.read_bytes()
+        if raw.startswith(codecs.BOM_UTF8):
+            fail("(file)", BOM_PROBLEM)
+        data = tomllib.loads(raw.decode("utf-8"))
     except OSError as error:
         fail("(file)", f"cannot read: {error.strerror or error}")
     except UnicodeDecodeError as error:

@@ -129,8 +129,8 @@ class WorldConfig:
             raise WorldConfigError(
                 "speed",
                 f"world config: speed ({self.speed} u per iteration) must be at most the "
-                f"robot's diameter {MAX_SPEED_U} u: a longer kinematic move could jump over a "
-                "wall, since only the end of a move is checked for overlap (MODEL R6)",
+                f"robot's diameter {MAX_SPEED_U} u: in a longer move per iteration the robot "
+                "could pass through a wall between two checks for overlap (MODEL R6)",
             )
         if self.stop_short >= self.contact_margin:
             raise WorldConfigError(

@@ -261,6 +261,12 @@ def make_env(
         >>> float(timestep.reward), env.task.sim.iteration
         (0.0, 1)
     """
+    if config is not None and not isinstance(config, WorldConfig):
+        raise TypeError(
+            f"config: expected a WorldConfig (antnav.world.WorldConfig) or None, got "
+            f"{type(config).__name__} {config!r}; give world values as keyword arguments "
+            "(e.g. sensor_range=6) or WorldConfig(...)"
+        )
     if overrides:
         base = (config or WorldConfig()).to_dict()
         base.update(overrides)

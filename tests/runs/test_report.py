@@ -152,3 +152,20 @@ def test_a_corrupt_run_directory_is_an_error_naming_the_file(tmp_path, make_resu
     with pytest.raises(ReportError, match=r"trajectory\.npz: cannot read the poses"):
         report(run)
     assert not (run / "trajectory.png").exists()
+
+
+def test_report_on_a_suite_run_folder_finds_its_world_two_levels_up(tmp_path, capsys):
+    from antnav.cli import main
+
+    suite = tmp_path / "s.toml"
+    suite.write_text('world = "empty"\nsystems = ["system1"]\nruns = 1\niterations = 20\n')
+    out = tmp_path / "suite"
+    assert main(["suite", str(suite), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    run_dir = out / "empty" / "system1" / "run_000"
+    assert main(["report", str(run_dir)]) == 0
+    assert (run_dir / "trajectory.png").is_file() and (run_dir / "learning.png").is_file()
+    (out / "empty" / "world.json").unlink()  # no drawing anywhere: say what to pass
+    capsys.readouterr()
+    assert main(["report", str(run_dir)]) == 2
+    err = capsys.readouterr().err
+    assert f"{run_dir}: no world.json here nor two levels up; or pass the suite's folder" in err
