@@ -152,6 +152,12 @@ BAD_FLAGS = [
         [*RUN, "--out", "/".join(["d" * 200] * 25)],
         "too long, a path of",
     ),
+    ("report_dir_too_long", ["report", "d" * 300], "too long, a name of 300 bytes"),
+    (
+        "report_out_too_long",
+        ["report", "d", "--out", "/".join(["o" * 200] * 25)],
+        "--out ",
+    ),
     (
         "video_name_too_long",
         [*RUN, "--video", "v" * 300 + ".mp4"],
@@ -495,6 +501,9 @@ def test_a_read_only_folder_exits_2_naming_it(workdir, capsys, command):
         study = _study_file(workdir) if name == "calibrate" else _sensitivity_file(workdir)
         argv = [name, study, *flags, "--out", folder, "--workers", "1", "--no-progress"]
         named = f"--out {folder}: cannot create or write the folder"
+    if name == "sensitivity":
+        folder.mkdir()
+        (folder / "sensitivity.json").write_text("{}\n")  # a study's folder
     capsys.readouterr()
     with _read_only(folder):
         _exits_2_naming(argv, named, capsys, workdir)
@@ -578,3 +587,10 @@ def test_resume_removes_the_temporaries_of_a_killed_driver(workdir):
     assert main([*argv, "--resume"]) == 0
     assert not any(p.exists() for p in stale)
     assert kept.read_text() == "mine"
+
+
+def test_a_recording_name_too_long_exits_2(workdir, capsys):
+    assert main([*RUN, "--record", "r" * 300 + ".rrd", "--out", str(workdir / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write recording rrrr" in err and "File name too long" in err
+    assert "Traceback" not in err

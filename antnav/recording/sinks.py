@@ -40,9 +40,9 @@ def check_path(path: Path) -> None:
     written without truncating an existing file; a file that was not there is
     removed again.
     """
-    if path.is_dir():
-        raise RecordingError(f"cannot write recording {path}: it is a directory")
     try:
+        if path.is_dir():  # in the try: a name too long raises here (ENAMETOOLONG)
+            raise RecordingError(f"cannot write recording {path}: it is a directory")
         path.parent.mkdir(parents=True, exist_ok=True)
         existed = path.exists()
         with open(path, "ab"):

@@ -29,6 +29,7 @@ from antnav.runs.collect import (
     read_trajectory,
 )
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
+from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import (
     SUMMARY,
     EventTable,
@@ -439,6 +440,10 @@ def report_many(
     directories = [Path(d) for d in directories]
     if not directories:
         raise ReportError("no directory given")
+    for given, path in [("", d) for d in directories] + ([("--out ", out)] if out else []):
+        too_long = name_too_long(path)
+        if too_long is not None:
+            raise ReportError(f"{given}{shown_path(str(path))}: too long, {too_long}")
     if out is not None:
         out = Path(out)
         if out.exists() and not out.is_dir():

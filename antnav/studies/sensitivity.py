@@ -91,7 +91,13 @@ def planned_iterations(study: SensitivityStudy) -> int:
 
 def report_problem(out_dir: Path) -> str | None:
     """Why ``--report`` cannot write a report from ``out_dir`` (it holds no sensitivity
-    study), or None."""
+    study), or None. A folder of another antnav kind is named as such."""
+    from antnav.runs.outdir import OutputDirError, check_folder_kind
+
+    try:
+        check_folder_kind(out_dir, STATE_JSON)
+    except OutputDirError as error:
+        return str(error)
     if not (Path(out_dir) / STATE_JSON).is_file():
         return (
             f"--out {out_dir}: holds no sensitivity study ({STATE_JSON}); --report writes the "

@@ -57,7 +57,8 @@ def settle(environ=None) -> None:
     env = os.environ if environ is None else environ
     value = env.get(VARIABLE)
     if value is None:
-        env[VARIABLE] = "egl"
+        # egl, unless PyOpenGL was told osmesa (dm_control refuses the mismatch at import).
+        env[VARIABLE] = "osmesa" if env.get("PYOPENGL_PLATFORM") == "osmesa" else "egl"
         return
     plain = (
         value if value in _ACCEPTED else _ALIASES.get(value.strip().lower(), value.strip().lower())

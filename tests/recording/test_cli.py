@@ -65,7 +65,7 @@ def test_view_command_calls_the_viewer(tmp_path, monkeypatch):
     monkeypatch.setattr(
         recording_cli,
         "open_viewer",
-        lambda target, web, bind: seen.append((target, web, bind)) or 7,
+        lambda target, web, bind, port=None: seen.append((target, web, bind)) or 7,
     )
     parser = argparse.ArgumentParser(prog="antnav")
     add_view_command(parser.add_subparsers(dest="command"))

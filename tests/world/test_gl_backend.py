@@ -73,3 +73,9 @@ def test_a_pyopengl_platform_of_another_backend_is_named(fresh):
     assert env["MUJOCO_GL"] == "disabled"
     problem = fresh.render_problem(env)
     assert "MUJOCO_GL='osmesa'" in problem and "PYOPENGL_PLATFORM='egl'" in problem
+
+
+def test_unset_follows_a_pyopengl_platform_of_osmesa(fresh):
+    env = {"PYOPENGL_PLATFORM": "osmesa"}
+    fresh.settle(env)
+    assert env["MUJOCO_GL"] == "osmesa"
