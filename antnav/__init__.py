@@ -27,10 +27,6 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING
 
-# Settles MUJOCO_GL before any antnav module imports MuJoCo (antnav.world.gl_backend); the
-# world package itself loads nothing heavy.
-import antnav.world  # noqa: F401
-
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "make_brain", "make_env", "make_gym_env"]

@@ -539,6 +539,20 @@ def test_commands_that_do_not_render_work_whatever_mujoco_gl_says(tmp_path):
     assert (out / "summary.json").is_file()
 
 
+def test_the_api_imports_whatever_mujoco_gl_says():
+    import os
+
+    code = "import antnav.recording, antnav.world.task, antnav.world.render; print('ok')"
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        env={**os.environ, "MUJOCO_GL": "bogus"},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr
+
+
 @pytest.mark.parametrize(
     ("value", "named"),
     [

@@ -14,7 +14,13 @@ from __future__ import annotations
 import dataclasses
 import math
 
+# isort: off
+# antnav.world first: it settles MUJOCO_GL, on which MuJoCo's import can fail
+# (antnav.world.gl_backend); recording may be imported before anything of the world.
+import antnav.world  # noqa: F401
 import mujoco
+
+# isort: on
 import numpy as np
 import rerun as rr
 
