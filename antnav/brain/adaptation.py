@@ -30,13 +30,21 @@ CASE_NONE, CASE_NARROW, CASE_WIDEN, CASE_OTHER = 0, 1, 2, 3
 def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainConfig):
     """One adaptation of φ and Θ (MODEL P eq. 11, 12, R20).
 
-    phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20). Returns
+    phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20); config: a
+    BrainConfig, or any object with its fields as scalars or (B,) arrays, one per run
+    (:meth:`antnav.brain.constants.Constants.at`). Returns
     (phi, theta, case) with case (B,) int in {CASE_NARROW, CASE_WIDEN, CASE_OTHER}, and
     CASE_NONE where, under ``adaptation_cases = "as_written"`` (R24), no case holds and
     φ, Θ are returned unchanged.
     """
-    psi = (values > config.y_a).sum(axis=1)
-    nu = (values < config.y_b).sum(axis=1)
+    # Per-run thresholds (B,) compare against their own row of values (B, q).
+    y_a, y_b = config.y_a, config.y_b
+    if np.ndim(y_a):
+        y_a = np.asarray(y_a)[:, None]
+    if np.ndim(y_b):
+        y_b = np.asarray(y_b)[:, None]
+    psi = (values > y_a).sum(axis=1)
+    nu = (values < y_b).sum(axis=1)
     narrow = psi > config.psi_bar
     widen = ~narrow & (nu > config.nu_bar)
     case = np.where(narrow, CASE_NARROW, np.where(widen, CASE_WIDEN, CASE_OTHER))

@@ -31,6 +31,7 @@ from antnav.brain.columns import (
     columns_touched,
 )
 from antnav.brain.config import BrainConfig, ConfigError, preset
+from antnav.brain.constants import Constants
 from antnav.brain.observation import OBSERVATION_KEYS, ObservationError
 from antnav.brain.observation import load as load_observation
 from antnav.brain.snapshot import BrainSnapshot, build_snapshot, frozen_copy
@@ -51,8 +52,10 @@ assert np.array_equal(
 class Brain:
     """B runs of the neural navigation system in lockstep (MODEL §2–9).
 
-    config: the :class:`BrainConfig`; seeds: one int per run, drawing that run's initial
-    weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,). The other
+    config: the :class:`BrainConfig`, or one per run (a sequence as long as ``seeds``): runs
+    of one batch may differ in every numeric constant, and share the switches, the readings
+    R21–R24, l and the actuator's grid (:mod:`antnav.brain.constants`); each run steps as it
+    would alone. seeds: one int per run, drawing that run's initial weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,). The other
     readings of MODEL §11 (R21 wiring, R22 quiet, R23 proud, R24 cases) are config fields;
     their defaults take the same path as before they existed.
 
@@ -65,10 +68,14 @@ class Brain:
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
+        configs = None
         if not isinstance(config, BrainConfig):
-            raise ConfigError(
-                f"config must be a BrainConfig, got {type(config).__name__}", key="config"
-            )
+            if isinstance(config, str | bytes) or not isinstance(config, Sequence):
+                raise ConfigError(
+                    f"config must be a BrainConfig (or one per run), got {type(config).__name__}",
+                    key="config",
+                )
+            configs = list(config)
         seeds = _seed_list(seeds)
         if not seeds:
             raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
@@ -77,12 +84,25 @@ class Brain:
                 raise ConfigError(
                     f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds"
                 )
-        self.config = config
+        if configs is None:
+            configs = [config] * len(seeds)
+        elif len(configs) != len(seeds):
+            raise ConfigError(
+                f"config: {len(configs)} BrainConfigs for {len(seeds)} seeds; need one per run",
+                key="config",
+            )
+        # Per-run constants: scalars when the runs share them, else (B,) arrays; k1 views
+        # them as (B, 1) against (B, q) arrays, k0 as (B,).
+        self._k = k = Constants(configs)
+        self._k0, self._k1 = k.at(None, 0), k.at(None, 1)
+        self.config = k.first  # the batch-wide fields; run b's own config is configs[b]
+        self.configs = tuple(configs)
         self.seeds = tuple(int(s) for s in seeds)
         self.batch = b = len(seeds)
         self.iteration = 0
-        q, ll, m = N_COLUMNS, config.n_neurons, COLUMN_SIZE
-        c = config
+        q, ll, m = N_COLUMNS, self.config.n_neurons, COLUMN_SIZE
+        c = self.config
+        k0, k1 = self._k0, self._k1
 
         # Initial weights, per run from its own seed (R10), drawn in the contract's (q, l)
         # order so a run's weights do not depend on the internal layout.
@@ -94,6 +114,7 @@ class Brain:
         self._both = c.second_layer_wiring == "both"
         self._w2x = np.empty((ll, 2, b, q)) if self._both else None
         for i, seed in enumerate(self.seeds):
+            c = configs[i]
             rng = np.random.default_rng(seed)
             self._w[:, :, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
             self._w[:, :, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
@@ -103,29 +124,34 @@ class Brain:
                 # Drawn after the default's draws: the other weights are the same either way.
                 self._w2x[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
                 self._w2x[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+        c = self.config
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
-        self._u[:, _REPULSIVE_PATH] = c.u0
+        self._u[:, _REPULSIVE_PATH] = k1.u0
         self._eta = np.empty((ll, 2, b, q))
-        self._eta[:, _REPULSIVE_PATH] = c.pi_eta0
-        self._eta[:, _ATTRACTIVE_PATH] = c.ci_eta0
-        self._ci_m = np.full((ll, b, q), c.ci_m0)
+        self._eta[:, _REPULSIVE_PATH] = k1.pi_eta0
+        self._eta[:, _ATTRACTIVE_PATH] = k1.ci_eta0
+        self._ci_m = np.empty((ll, b, q))
+        self._ci_m[...] = k1.ci_m0
         self._proud = np.zeros((ll, 2, b, q), dtype=bool)  # W^k; the CI's stays empty
 
-        self._e = np.full((b, q), c.e0)
+        self._e = np.empty((b, q))
+        self._e[...] = k1.e0
         self._beta = np.empty((2, b, 1))  # β (RR), β_A (AR)
-        self._beta[_REPULSIVE_PATH] = c.beta_init
-        self._beta[_ATTRACTIVE_PATH] = c.beta_a
-        phi0 = c.phi_hat if c.adaptive_phi_theta else c.phi
-        theta0 = c.theta_hat if c.adaptive_phi_theta else c.theta
-        self._phi = np.full(b, phi0)
-        self._theta = np.full(b, theta0)
+        self._beta[_REPULSIVE_PATH] = k1.beta_init
+        self._beta[_ATTRACTIVE_PATH] = k1.beta_a
+        phi0 = k0.phi_hat if c.adaptive_phi_theta else k0.phi
+        theta0 = k0.theta_hat if c.adaptive_phi_theta else k0.theta
+        self._phi = np.empty(b)
+        self._phi[...] = phi0
+        self._theta = np.empty(b)
+        self._theta[...] = theta0
         self._neg_phi = np.empty((2, b, 1))  # −φ, −φ_C: exp(d2 / −φ) == exp(−d2 / φ)
-        self._neg_phi[_ATTRACTIVE_PATH] = -c.phi_c
+        self._neg_phi[_ATTRACTIVE_PATH] = -k1.phi_c
         self._radii = self._ranks = None
         self._phi_theta_changed()
         self._proud_changed()
 
-        self._clock = monotony.MonotonyClock(b, c)
+        self._clock = monotony.MonotonyClock(b, k0)
         self._quiet_no_contact = c.monotony_quiet == "no_contact"  # R22
         # W^k grows by PI learning winners: R12b's default, or R23 under the literal reading.
         self._learners_join = c.proud_neurons and (
@@ -146,8 +172,12 @@ class Brain:
         self._keys = np.empty(self._d2.shape, dtype=np.uint64)  # eq. (3)'s ranked distances
         self._inside = np.empty(self._radii.shape, dtype=bool)
         self._base = np.arange(2 * b * q).reshape(2, b, q)
-        self._actuator = Actuator(c)
-        self._acceptance2 = c.acceptance**2
+        self._actuator = Actuator(configs)
+        # O² per run, squared as a Python float like a batch of equals does.
+        if "acceptance" in k.varying:
+            self._acceptance2 = np.array([[cfg.acceptance**2] for cfg in configs])  # (B, 1)
+        else:
+            self._acceptance2 = c.acceptance**2
         self._no_event = np.zeros(b, dtype=bool)
         self._no_event.setflags(write=False)
         self.monotony_event = self._no_event
@@ -195,7 +225,7 @@ class Brain:
         s = y1 * self._w2.reshape(-1)[flat]
         if self._both:
             s += (y1 * self._w2x.reshape(-1)[flat])[::-1]
-        y2 = rr.output(s, self._beta, c.alpha)
+        y2 = rr.output(s, self._beta, self._k1.alpha)
         # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
         # no colour (R17; attraction_repertoire.output and sees_colour compute the same
         # unfused: colour codes are >= 0, so "some code non-zero" is their logical or).
@@ -214,9 +244,9 @@ class Brain:
 
         # Degree of activity (eq. 8) and β dynamics (R15).
         if c.degree_of_activity:
-            self._e = rr.activity_update(self._e, y2[_REPULSIVE_PATH], c)
+            self._e = rr.activity_update(self._e, y2[_REPULSIVE_PATH], self._k1)
         if c.beta_dynamics:
-            self._beta[_REPULSIVE_PATH] = rr.relax_beta(self._beta[_REPULSIVE_PATH], c)
+            self._beta[_REPULSIVE_PATH] = rr.relax_beta(self._beta[_REPULSIVE_PATH], self._k1)
 
         # Monotony module (§6, eq. 6, 9, 10).
         event = None
@@ -233,10 +263,19 @@ class Brain:
         self.monotony_event = self._no_event if event is None else event
 
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
-        if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
-            values = match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
-            self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
-            self._phi_theta_changed()
+        # δ_T per run: the runs due this iteration adapt, the others keep φ, Θ.
+        if c.adaptive_phi_theta:
+            due = self.iteration % self._k0.delta_t == 0  # a bool, or (B,) bool per run
+            if np.any(due):
+                values = (
+                    match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
+                )
+                phi, theta, _ = adaptation.adapt(self._phi, self._theta, values, self._k0)
+                if np.ndim(due) and not due.all():
+                    phi = np.where(due, phi, self._phi)
+                    theta = np.where(due, theta, self._theta)
+                self._phi, self._theta = phi, theta
+                self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
         # the learning winners already joined in _learn).
@@ -247,7 +286,10 @@ class Brain:
         # Innate override while a repulsive contact lasts (R19).
         if learned and onset[:, _REP].any():
             runs = onset[:, _REP]
-            self._innate[runs] = innate.innate_turn(obs[2, runs], obs[0, runs], c.innate_delta)
+            turn = self._k0.innate_delta
+            if np.ndim(turn):
+                turn = turn[runs]
+            self._innate[runs] = innate.innate_turn(obs[2, runs], obs[0, runs], turn)
         delta = np.where(present[:, _REP], self._innate, delta)
 
         self._last = (win, y1, y2, onset, self.monotony_event)
@@ -266,6 +308,7 @@ class Brain:
         (MODEL R23).
         """
         c = self.config
+        k = self._k
         touched = columns_touched(obs[2:]) & onset.T[:, :, None]  # (2, B, q), R11
         rep_cols = touched[_REP]
         # Weights are gathered as (m, n) and handed to the repertoires as (n, m).
@@ -273,15 +316,17 @@ class Brain:
             bi, ki = np.nonzero(rep_cols)
             d2_k = d2[:, _REPULSIVE_PATH, bi, ki].T  # (n, l): the touched columns only
             if c.proud_neurons:
-                j = pi.select_winner(
-                    d2_k, self._proud[:, _REPULSIVE_PATH, bi, ki].T, self._acceptance2
-                )
+                radius2 = self._acceptance2
+                if np.ndim(radius2):
+                    radius2 = radius2[bi]
+                j = pi.select_winner(d2_k, self._proud[:, _REPULSIVE_PATH, bi, ki].T, radius2)
             else:
                 j = d2_k.argmin(axis=1)
             xs = x[:, _REPULSIVE_PATH, bi, ki].T
             at = (j, _REPULSIVE_PATH, bi, ki)
             w_at = (slice(None), *at)
-            w_new, eta_new, u_new = pi.learn(xs, self._w[w_at].T, self._eta[at], self._u[at], c)
+            kb = k.at(bi)
+            w_new, eta_new, u_new = pi.learn(xs, self._w[w_at].T, self._eta[at], self._u[at], kb)
             self._w[w_at] = w_new.T
             self._eta[at] = eta_new
             self._u[at] = u_new
@@ -291,7 +336,7 @@ class Brain:
                 self._radii[j, bi, ki] = pi.radius_map(now_proud, self._theta2[bi, 0])
                 self._ranks[at] = pi.winner_ranks(now_proud)
             y_new = pi.winner_output(u_new, pi.squared_distances(xs, w_new), self._phi[bi])
-            self._w2[at] = rr.hebbian(self._w2[at], y_new, c)
+            self._w2[at] = rr.hebbian(self._w2[at], y_new, kb)
             self._w2_version += 1
 
         ci_cols = rep_cols | touched[_ATT]
@@ -310,8 +355,9 @@ class Brain:
             att = touched[_ATT, bi, ki]
             if att.any():
                 at = (j[att], _ATTRACTIVE_PATH, bi[att], ki[att])
-                y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), c)
-                self._w2[at] = ar.hebbian(self._w2[at], y_new, c)
+                ka = k.at(bi[att])
+                y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), ka)
+                self._w2[at] = ar.hebbian(self._w2[at], y_new, ka)
                 self._w2_version += 1
             if self._both:
                 self._learn_crossed(xs, w_new, j, bi, ki, touched, win, y1)
@@ -326,33 +372,35 @@ class Brain:
         reasoning winner with this iteration's output, since the PI does not learn on an
         attractive contact.
         """
-        c = self.config
+        k = self._k
         rep = touched[_REP, bi, ki]
         if rep.any():
             at = (j_ci[rep], _ATTRACTIVE_PATH, bi[rep], ki[rep])
-            y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), c)
-            self._w2x[at] = rr.hebbian(self._w2x[at], y_new, c)
+            kr = k.at(bi[rep])
+            y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), kr)
+            self._w2x[at] = rr.hebbian(self._w2x[at], y_new, kr)
         att = touched[_ATT, bi, ki]
         if att.any():
             ba, ka = bi[att], ki[att]
             at = (win[_REPULSIVE_PATH, ba, ka], _REPULSIVE_PATH, ba, ka)
-            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_REPULSIVE_PATH, ba, ka], c)
+            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_REPULSIVE_PATH, ba, ka], k.at(ba))
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
         c = self.config
+        kc = self._k.at(event, 1)  # (runs, 1) against the (runs, q) degrees of activity
         e = self._e[event]
         # The repertoires take (n, l, q); the state is (l, n, q) for these runs.
         u = self._u[:, _REPULSIVE_PATH, event].swapaxes(0, 1)
-        self._u[:, _REPULSIVE_PATH, event] = pi.monotony_decay(u, e, c).swapaxes(0, 1)
+        self._u[:, _REPULSIVE_PATH, event] = pi.monotony_decay(u, e, kc).swapaxes(0, 1)
         w2 = self._w2[:, _REPULSIVE_PATH, event].swapaxes(0, 1)
-        self._w2[:, _REPULSIVE_PATH, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
+        self._w2[:, _REPULSIVE_PATH, event] = rr.monotony_decay(w2, e, kc).swapaxes(0, 1)
         self._w2_version += 1
         if self._both:  # eq. (9) decays all of RR neuron k's weights, its CI ones too (R21)
             w2 = self._w2x[:, _ATTRACTIVE_PATH, event].swapaxes(0, 1)
-            self._w2x[:, _ATTRACTIVE_PATH, event] = rr.monotony_decay(w2, e, c).swapaxes(0, 1)
+            self._w2x[:, _ATTRACTIVE_PATH, event] = rr.monotony_decay(w2, e, kc).swapaxes(0, 1)
         if c.beta_dynamics:
-            self._beta[_REPULSIVE_PATH, event] = c.beta1
+            self._beta[_REPULSIVE_PATH, event] = kc.beta1
 
     def _monotony_count(self) -> np.ndarray:
         """(B,) quiet iterations counted by the monotony module (0 when it is switched off)."""

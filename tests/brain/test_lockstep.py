@@ -112,3 +112,97 @@ def test_tied_neurons_choose_the_first_in_a_large_batch_as_in_single_runs():
             assert single.step(stream.next())[0] == deltas[n][b], (b, n)
         for name, value in single.state_arrays().items():
             assert np.array_equal(value[0], final[name][b]), (b, name)
+
+
+def _strangers(n: int, system: str, **shared) -> list:
+    """``n`` configs of ``system``, each numeric constant of each drawn near its default.
+
+    Every field that may differ within a batch (not antnav.brain.constants.BATCH_WIDE) does
+    differ between these configs; the bounds of each field are kept.
+    """
+    import dataclasses
+
+    from antnav.brain.config import BrainConfig, preset
+    from antnav.brain.constants import BATCH_WIDE
+
+    rng = np.random.default_rng(23)
+    configs = []
+    for _ in range(n):
+        values = {}
+        for fld in dataclasses.fields(BrainConfig):
+            if fld.name in BATCH_WIDE or fld.name in shared:
+                continue
+            default = fld.default
+            hi = fld.metadata.get("hi")
+            if fld.type in ("int", int):
+                values[fld.name] = int(rng.integers(max(1, default - 8), default + 9))
+            elif fld.name == "delta_max":
+                values[fld.name] = float(rng.uniform(14.6, 15.4))  # one grid: round() = 15
+            else:
+                value = default * float(rng.uniform(0.8, 1.2))
+                values[fld.name] = min(value, hi) if hi is not None else value
+        values["lambda0"] = float(rng.uniform(40.0, 90.0))  # monotony events in 500 steps
+        values["gamma"] = min(values["gamma"], 1.0)
+        configs.append(preset(system, **values, **shared))
+    return configs
+
+
+@pytest.mark.parametrize(
+    ("system", "shared"),
+    [
+        ("system2", {}),
+        ("system1", {"second_layer_wiring": "both"}),
+        ("system2", {"adaptation_cases": "as_written", "proud_from_learning_only": False}),
+    ],
+)
+def test_a_packed_batch_of_strangers_equals_each_run_alone_and_among_equals(system, shared):
+    # Every numeric constant differs from run to run (δ_T, ψ̄, ν̄ included): each run's
+    # δ, events and final state are those of the run alone, and of the run in a batch of
+    # runs that share its constants.
+    from antnav.brain.brain import Brain
+
+    seeds = [3, 1, 4, 1, 5, 9]
+    steps = 500
+    configs = _strangers(len(seeds), system, **shared)
+    assert len({c.delta_t for c in configs}) > 1
+
+    def streams():
+        return [
+            Stream(300 + i, contact_rate=0.01 * (i + 1), quiet_after=150 + 40 * i)
+            for i in range(len(seeds))
+        ]
+
+    packed = Brain(configs, seeds)
+    assert set(packed._k.varying) >= {"delta_t", "psi_bar", "nu_bar", "alpha", "lambda0"}
+    packed_streams = streams()
+    deltas, events = [], []
+    for _ in range(steps):
+        deltas.append(packed.step(stack([s.next() for s in packed_streams])))
+        events.append(packed.monotony_event.copy())
+    deltas, events = np.array(deltas), np.array(events)
+    assert events.any(axis=0).sum() >= 4  # monotony events in most runs
+    final = packed.state_arrays()
+    for b, (seed, stream) in enumerate(zip(seeds, streams(), strict=True)):
+        alone = Brain(configs[b], [seed])
+        equals = Brain(configs[b], [seed, 77, 78])
+        other = Stream(999, contact_rate=0.05)
+        for n in range(steps):
+            obs = stream.next()
+            assert alone.step(obs)[0] == deltas[n, b], (b, n)
+            mates = stack([obs, other.next(), Stream(5, contact_rate=0.0).next()])
+            assert equals.step(mates)[0] == deltas[n, b], (b, n)
+        for name, value in alone.state_arrays().items():
+            assert np.array_equal(value[0], final[name][b]), (b, name)
+            assert np.array_equal(equals.state_arrays()[name][0], final[name][b]), (b, name)
+
+
+def test_runs_of_one_batch_must_share_the_switches_and_readings():
+    from antnav.brain.brain import Brain
+    from antnav.brain.config import ConfigError, preset
+
+    with pytest.raises(ConfigError, match="second_layer_wiring"):
+        Brain([preset("system2"), preset("system2", second_layer_wiring="both")], [1, 2])
+    with pytest.raises(ConfigError, match="delta_max"):
+        Brain([preset("system2"), preset("system2", delta_max=10.0)], [1, 2])
+    with pytest.raises(ConfigError, match="2 BrainConfigs for 3 seeds"):
+        Brain([preset("system2")] * 2, [1, 2, 3])
