@@ -55,7 +55,8 @@ class Brain:
     config: the :class:`BrainConfig`, or one per run (a sequence as long as ``seeds``): runs
     of one batch may differ in every numeric constant, and share the switches, the readings
     R21–R24, l and the actuator's grid (:mod:`antnav.brain.constants`); each run steps as it
-    would alone. seeds: one int per run, drawing that run's initial weights (MODEL R10). ``step(observation)`` returns δ in degrees, shape (B,). The other
+    would alone. seeds: one int per run, drawing that run's initial weights (MODEL R10).
+    ``step(observation)`` returns δ in degrees, shape (B,). The other
     readings of MODEL §11 (R21 wiring, R22 quiet, R23 proud, R24 cases) are config fields;
     their defaults take the same path as before they existed.
 

@@ -1,9 +1,11 @@
-"""Lockstep batches: B runs of one world and system stepped together (MODEL §9).
+"""Lockstep batches: B runs of one world family and system stepped together (MODEL §9).
 
 Each iteration, every Simulation senses into row b of preallocated (B, 67) arrays,
-one batched brain steps all rows, and each Simulation acts on its own δ. The brain
-steps every row exactly as it would step that run alone, so a run's result does not
-depend on the batch it was in.
+one batched brain steps all rows, and each Simulation acts on its own δ. The runs may differ
+in their brain constants, world config and a family's geometry (a *packed* batch, issue 23:
+each robot on its own model where the geometry differs, each run's constants an element of
+the brain's arrays). The brain and the world step every row exactly as they would step that
+run alone, so a run's result does not depend on the batch it was in.
 """
 
 from __future__ import annotations
@@ -22,16 +24,16 @@ PROGRESS_CALLS = 200
 
 
 def check_batch(specs: Sequence[RunSpec]) -> None:
-    """Raise ValueError unless ``specs`` can share a lockstep batch."""
+    """Raise ValueError unless ``specs`` can share a lockstep batch (RunSpec.lockstep_key)."""
     if not specs:
         raise ValueError("run_batch: no run specs given")
-    key = specs[0].batch_key()
+    key = specs[0].lockstep_key()
     for b, spec in enumerate(specs):
-        if spec.batch_key() != key:
+        if spec.lockstep_key() != key:
             raise ValueError(
-                f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations, "
-                f"overrides, world_config or world_params ({spec} vs {specs[0]}); a batch "
-                "shares all of them"
+                f"run_batch: spec {b} differs from spec 0 in world, system, drive, iterations "
+                "or a batch-wide brain reading (switches, R21-R24, n_neurons, round(delta_max)) "
+                f"({spec} vs {specs[0]}); a batch shares all of them"
             )
 
 
@@ -55,31 +57,56 @@ def run_batch(
     A run whose Simulation raises ends there with ``error`` set (its events and poses up to
     the failure are kept); the other runs go on. A brain failure ends the whole batch.
     """
-    from antnav.brain import make_brain
+    from antnav.brain import Brain, preset
     from antnav.world import Event, Simulation, WorldBatch, WorldConfig, load_world
 
     check_batch(specs)
     first = specs[0]
     started = time.perf_counter()
-    world_spec = load_world(first.world, first.world_params)
-    for spec in specs:
+    # Each run's own world geometry, world config and brain constants (a packed batch);
+    # runs that share them share the objects (and so the compiled model).
+    shared: dict[tuple, object] = {}
+
+    def once(key: tuple, make):
+        if key not in shared:
+            shared[key] = make()
+        return shared[key]
+
+    world_specs = [
+        once(
+            ("world", spec.world, repr(spec.world_params)),
+            lambda s=spec: load_world(s.world, s.world_params),
+        )
+        for spec in specs
+    ]
+    world_configs = [
+        once(
+            ("config", repr(spec.world_config)),
+            lambda s=spec: WorldConfig.from_dict(s.world_config),
+        )
+        for spec in specs
+    ]
+    for spec, world_spec in zip(specs, world_specs, strict=True):
         if spec.start >= len(world_spec.starts):
             raise ValueError(
                 f"RunSpec.start: world {world_spec.name!r} has {len(world_spec.starts)} start "
                 f"poses, got {spec.start}"
             )
-    world_config = WorldConfig.from_dict(first.world_config)
+    world_spec = world_specs[0]
     sims = [
         # physics conditions hook (MODEL R26): seed= gives each run its own noise
-        Simulation(
-            world_spec, drive=spec.drive, start=spec.start, config=world_config, seed=spec.seed
+        Simulation(ws, drive=spec.drive, start=spec.start, config=wc, seed=spec.seed)
+        for spec, ws, wc in zip(specs, world_specs, world_configs, strict=True)
+    ]
+    B, N = len(specs), first.iterations
+    brain_configs = [
+        once(
+            ("brain", spec.system, repr(spec.overrides)),
+            lambda s=spec: preset(s.system, **s.overrides),
         )
         for spec in specs
     ]
-    B, N = len(specs), first.iterations
-    brain = make_brain(
-        system=first.system, batch=B, seeds=[spec.seed for spec in specs], **first.overrides
-    )
+    brain = Brain(brain_configs, [spec.seed for spec in specs])
     world = WorldBatch(sims, threads=threads)
     obs = world.rows  # (B, 67) per key, rewritten by every sense
     poses = np.full((B, N + 1, 3), np.nan)
@@ -139,11 +166,14 @@ def run_batch(
         progress(N)
 
     wall = time.perf_counter() - started
-    config = {
-        "brain": brain.config.to_dict(),
-        "world": world_config.to_dict(),
-        "world_params": None if world_spec.params is None else world_spec.params.to_dict(),
-    }
+    configs = [
+        {
+            "brain": brain_configs[b].to_dict(),
+            "world": world_configs[b].to_dict(),
+            "world_params": None if ws.params is None else ws.params.to_dict(),
+        }
+        for b, ws in enumerate(world_specs)
+    ]
     results = [
         RunResult(
             spec=spec,
@@ -151,7 +181,7 @@ def run_batch(
             poses=poses[b],
             counts=count_events(events[b]),
             wall_seconds=wall,
-            config=config,
+            config=configs[b],
             batch_size=B,
             error=errors[b],
         )

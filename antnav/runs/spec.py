@@ -30,9 +30,9 @@ class RunSpec:
     iterations: number of iterations (one iteration = 0.1 s simulated, MODEL R1).
     overrides: brain config overrides (any R value is a default, MODEL intro).
     world_config: world config overrides (antnav.world.WorldConfig fields: R3, R5, R6, R8,
-        R10, R25 values), the same for every run of a batch.
+        R10, R25 values); runs of one batch may differ in them.
     world_params: a family world's parameter overrides (MODEL R25: ``empty`` and ``risky``,
-        antnav.world.families), the same for every run of a batch; empty for other worlds.
+        antnav.world.families), which may differ within a batch; empty for other worlds.
     """
 
     world: str
@@ -83,11 +83,22 @@ class RunSpec:
         )
 
     def batch_key(self) -> tuple:
-        """What runs must share to be stepped in one lockstep batch."""
+        """Every value of the run but its seed and start: runs equal in it are "equals"."""
         overrides = tuple((k, repr(v)) for k, v in self.overrides.items())
         world = tuple((k, repr(v)) for k, v in self.world_config.items())
         geometry = tuple((k, repr(v)) for k, v in self.world_params.items())
         return (self.world, self.system, self.drive, self.iterations, overrides, world, geometry)
+
+    def lockstep_key(self) -> tuple:
+        """What runs must share to be stepped in one lockstep batch (issue 23): the world (a
+        family, or one world file), system, drive, iterations and the brain's batch-wide
+        readings (:func:`antnav.brain.constants.lockstep_key`). Constants, world config and
+        a family's geometry may differ from run to run of a batch."""
+        from antnav.brain.config import preset
+        from antnav.brain.constants import lockstep_key
+
+        brain = lockstep_key(preset(self.system, **self.overrides))
+        return (self.world, self.system, self.drive, self.iterations, brain)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict (JSON-ready)."""

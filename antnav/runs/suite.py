@@ -640,7 +640,9 @@ def _reference(path, data: dict, labels: list[str], systems: list[str]) -> tuple
 def plan_batches(
     planned: list[PlannedRun], batch_size: int, workers: int
 ) -> list[list[PlannedRun]]:
-    """Split runs into lockstep batches: same world, system, drive, iterations and overrides.
+    """Split runs into lockstep batches: runs that may share one (RunSpec.lockstep_key: one
+    world family, system, drive, iteration count and batch-wide brain readings) are packed
+    together whatever their constants, world config and geometry (issue 23), in their order.
 
     Each group is cut into near-equal contiguous batches of at most ``batch_size``; groups
     are cut further while the batch count is not a multiple of ``workers`` (so no worker
@@ -654,7 +656,7 @@ def plan_batches(
         if run.record:
             singles.append([run])
         else:
-            groups.setdefault((run.world_label, *run.spec.batch_key()), []).append(run)
+            groups.setdefault(run.spec.lockstep_key(), []).append(run)
     members = list(groups.values())
     cuts = [math.ceil(len(group) / batch_size) for group in members]
     workers = max(1, workers)

@@ -26,9 +26,11 @@ class WorldBatch:
     """The world side of B lockstep runs: ``sense`` all, then ``act`` all (MODEL §9).
 
     Args:
-        sims: Simulations of one drive, robot and sensor range, usually of one world and
-            config, sharing the compiled model (robots on models of their own get one colour
-            table per row); from now on they sense only through this batch.
+        sims: Simulations of one drive, usually of one world family; they may differ in
+            world config (sensor range, target-return rule, ...) and geometry (arena side,
+            target size, the risky world's corridor), each robot on its MjData of its own
+            model then (one colour table and one sensor range per row); from now on they
+            sense only through this batch.
         threads: dynamic drive only: step the B MjData on this many threads (the caller's
             included), when they share one model; 1 steps them in turn on the caller's
             thread, as a lone Simulation does.
@@ -48,16 +50,12 @@ class WorldBatch:
                 raise ValueError(
                     f"WorldBatch: Simulation {b} drives {sim.drive}, not {first.drive}"
                 )
-            geometry = (sim.sensors.radius_m, sim.sensors.cutoff_m)
-            if geometry != (first.sensors.radius_m, first.sensors.cutoff_m):
-                raise ValueError(
-                    f"WorldBatch: Simulation {b} has another robot radius or sensor range "
-                    "than Simulation 0; a batch shares both"
-                )
         if not isinstance(threads, int) or isinstance(threads, bool) or threads < 1:
             raise ValueError(f"WorldBatch: threads must be a positive integer, got {threads!r}")
         shared = all(sim.model is first.model for sim in self.sims)
         self.arrays = first.sensors.own_arrays(len(self.sims))
+        # Robots may differ in sensor range (MODEL R3): each row is mapped with its own.
+        self.arrays.set_row_geometry([(s.sensors.radius_m, s.sensors.cutoff_m) for s in self.sims])
         if not shared:
             # Robots on models of their own (e.g. worlds drawn per run): one table per row.
             self.arrays.row_tables = [sim.index.colour_table for sim in self.sims]

@@ -77,6 +77,24 @@ class SensorArrays:
         self._colour_table = colour_table
         self.row_tables: list[np.ndarray] | None = None
         """One colour table per row, for robots on different models (else None: one table)."""
+        self._row_groups: list[tuple[np.ndarray, np.ndarray]] | None = None
+
+    def set_row_geometry(self, geometry) -> None:
+        """Each row's (robot radius r, ray cutoff r + R) in m, for robots whose sensor ranges
+        differ (MODEL R3): rows of one geometry are mapped together, each as it is alone."""
+        geometry = [(float(r), float(cutoff)) for r, cutoff in geometry]
+        if len(geometry) != self.batch:
+            raise ValueError(f"SensorArrays: {len(geometry)} geometries for {self.batch} rows")
+        if len(set(geometry)) == 1:
+            self._p_hit = np.array([-1.0, -0.5, 0.0, *geometry[0]])
+            self._row_groups = None
+            return
+        groups: dict[tuple[float, float], list[int]] = {}
+        for b, g in enumerate(geometry):
+            groups.setdefault(g, []).append(b)
+        self._row_groups = [
+            (np.array(rows), np.array([-1.0, -0.5, 0.0, *g])) for g, rows in groups.items()
+        ]
 
     def point_rays(self) -> None:
         """Turn every robot's fan of rays by its ``turn`` (MODEL P §1 bearings)."""
@@ -94,7 +112,14 @@ class SensorArrays:
         """
         # p(hit) as one piecewise-linear map: a miss (hit = −1) gives 0, a hit inside the disc
         # (0 ≤ hit ≤ r, only when overlapping) gives 1, then 1 − (hit − r)/R down to 0 at r + R.
-        p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
+        if self._row_groups is None:
+            p = np.interp(self.hit_m, self._p_hit, self._p_value, left=0.0, right=0.0)
+        else:
+            # Robots with sensor ranges of their own: the same map, row group by row group
+            # (np.interp is elementwise, so a row reads what it reads alone).
+            p = np.empty_like(self.hit_m)
+            for rows, p_hit in self._row_groups:
+                p[rows] = np.interp(self.hit_m[rows], p_hit, self._p_value, left=0.0, right=0.0)
         self.readings[0] = p
         # c = the hit geom's code where p > 0 (ceil(p) is 1 there, else 0); geom id −1 reads
         # the table's last entry, 0.

@@ -166,6 +166,10 @@ def test_a_failing_run_ends_alone(batch, monkeypatch):
 def test_specs_of_a_batch_must_match():
     with pytest.raises(ValueError, match="differs from spec 0"):
         run_batch([spec(1, 0), spec(2, 0, system="system1")])
+    with pytest.raises(ValueError, match="differs from spec 0"):  # a reading (R21)
+        run_batch([spec(1, 0), spec(2, 0, second_layer_wiring="both")])
+    with pytest.raises(ValueError, match="differs from spec 0"):
+        run_batch([spec(1, 0), spec(2, 0, iterations=N + 1)])
     with pytest.raises(ValueError, match="no run specs"):
         run_batch([])
 
@@ -247,3 +251,48 @@ def test_under_every_condition_a_run_is_the_same_in_any_batch(drive, n):
     clean = run_batch([RunSpec("risky", "system2", drive, 1, 1, n, {"lambda0": 20.0})])
     assert not np.array_equal(clean[0].poses, results[0].poses)  # the conditions act
     assert any(r.events for r in results)
+
+
+#: Strangers of one family (issue 23): constants (δ_T, ψ̄, ν̄ among them), sensor range,
+#: target-return rule and geometry (arena side, target size, the corridor) all differ.
+STRANGERS = [
+    ({"lambda0": 80.0}, {}, {}),
+    (
+        {"lambda0": 40.0, "delta_t": 3, "psi_bar": 5, "nu_bar": 12, "alpha": 1.1, "eta_r": 0.9},
+        {"sensor_range": 5.0, "target_return": "iterations", "target_return_after": 80},
+        {"arena_side": 32.0, "target_side": 2.6, "corridor_width": 7.0},
+    ),
+    (
+        {"lambda0": 60.0, "actuator_width": 1.5, "actuator_threshold": 0.02, "phi_hat": 0.3},
+        {"sensor_range": 12.0, "single_target_return": 90},
+        {"arena_side": 48.0, "gap_beside_block": 3.0, "corner_angle": 40.0},
+    ),
+    (
+        {"lambda0": 100.0, "delta_t": 7, "beta_a": 0.5, "acceptance": 0.3, "delta_max": 14.8},
+        {"sensor_range": 9.5},
+        {"target_side": 1.6, "corridor_width": 5.0},
+    ),
+]
+
+
+@pytest.mark.parametrize(("drive", "n"), [("kinematic", 1500), ("dynamic", 120)])
+def test_a_run_is_the_same_alone_among_equals_and_among_strangers(drive, n):
+    def stranger(seed, start, k):
+        overrides, world_config, world_params = STRANGERS[k]
+        return RunSpec(
+            "risky", "system2", drive, seed, start, n, overrides, world_config, world_params
+        )
+
+    packed = [stranger(seed, seed % 3, k) for k, seed in enumerate((2, 5, 8, 11))]
+    results = run_batch(packed, threads=2)
+    assert all(r.error is None for r in results), [r.error for r in results]
+    if drive == "kinematic":  # events of every kind to compare, in runs that differ
+        assert all(r.counts["collisions"] and r.counts["monotonies"] for r in results)
+        assert sum(r.counts["captures"] for r in results) >= 2
+    for k, (s, result) in enumerate(zip(packed, results, strict=True)):
+        (alone,) = run_batch([s])
+        same_run(result, alone)
+        assert result.config == alone.config
+        assert result.config["world"]["sensor_range"] == STRANGERS[k][1].get("sensor_range", 8.0)
+        equals = [s, stranger(s.seed + 100, (s.start + 1) % 3, k)]
+        same_run(run_batch(equals)[0], result)

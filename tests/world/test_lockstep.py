@@ -188,10 +188,58 @@ def test_robots_on_models_of_their_own_sense_what_they_sense_alone(shipped_world
     assert drive == "dynamic" or seen[:, 2].any()  # walls touched
 
 
-def test_a_batch_needs_one_drive_one_sensor_geometry_and_whole_threads(shipped_worlds):
+@pytest.mark.parametrize(
+    ("family", "drive", "n"), [("risky", "kinematic", 400), ("empty", "dynamic", 40)]
+)
+def test_strangers_sense_and_move_in_one_batch_as_they_do_alone(family, drive, n):
+    """Robots of one family with their own sensor range, target-return rule and geometry
+    (arena side, target size, the risky world's corridor) in one batch (issue 23)."""
+    from antnav.world import load_world
+
+    geometry = [
+        {"arena_side": 40.0},
+        {"arena_side": 30.0, "target_side": 2.5},
+        {"arena_side": 52.0, "target_side": 1.5},
+    ]
+    if family == "risky":
+        geometry[1].update(corridor_width=7.5, gap_beside_block=3.0, corner_angle=45.0)
+        geometry[2].update(corridor_width=5.0, corner_angle=80.0)
+    configs = [
+        WorldConfig(),
+        WorldConfig(sensor_range=5.0, target_return="iterations", target_return_after=40),
+        WorldConfig(sensor_range=12.5, single_target_return=60),
+    ]
+    specs = [load_world(family, g) for g in geometry]
+    deltas = commands(3, n, seed=11)
+    sims = [
+        Simulation(spec, drive=drive, start=b, config=config)
+        for b, (spec, config) in enumerate(zip(specs, configs, strict=True))
+    ]
+    world = WorldBatch(sims, threads=2)
+    seen = np.zeros((n, 4, 3, 67))
+    poses = np.zeros((n, 3, 3))
+    events = [[] for _ in range(3)]
+    for k in range(n):
+        rows = world.sense()
+        seen[k] = [rows[key] for key in OBSERVATION_KEYS]
+        poses[k] = [sim.pose for sim in sims]
+        for b, sim in enumerate(sims):
+            events[b] += sim.events
+        world.act(deltas[k].tolist())
+    for b, (spec, config) in enumerate(zip(specs, configs, strict=True)):
+        obs, pose_b, events_b = alone(spec, drive, [b], deltas[:, b : b + 1], config=config)
+        assert np.array_equal(seen[:, :, b : b + 1], obs), b
+        assert np.array_equal(poses[:, b : b + 1], pose_b), b
+        assert events[b] == events_b[0], b
+    if drive == "kinematic":  # every robot saw walls, and some touched or captured
+        assert seen[:, 0].any(axis=(0, 2)).all()
+        assert sum(len(e) for e in events) > 0
+
+
+def test_a_batch_needs_one_drive_and_whole_threads(shipped_worlds):
     empty = shipped_worlds["empty"]
-    with pytest.raises(ValueError, match="another robot radius or sensor range"):
-        WorldBatch([Simulation(empty), Simulation(empty, config=WorldConfig(sensor_range=6))])
+    # Sensor ranges may differ (issue 23): no error.
+    WorldBatch([Simulation(empty), Simulation(empty, config=WorldConfig(sensor_range=6))])
     with pytest.raises(ValueError, match="drives dynamic, not kinematic"):
         WorldBatch([Simulation(empty), Simulation(empty, drive="dynamic")])
     with pytest.raises(ValueError, match="threads must be a positive integer"):
