@@ -204,6 +204,33 @@ def test_batch_count_rounds_up_to_a_multiple_of_workers(tmp_path):
     assert [len(b) for b in single] == [1]  # cannot split one run
 
 
+def test_runs_of_different_values_are_packed_and_readings_are_not(tmp_path):
+    # 8 configurations of 4 runs (constants, sensor range, arena side differ): 32 runs in
+    # 2 batches of 16, not 8 of 4 (issue 23). A batch-wide reading (R21) stays apart.
+    from antnav.runs.spec import RunSpec
+    from antnav.runs.suite import PlannedRun
+
+    def run(k, i, **overrides):
+        spec = RunSpec(
+            "risky", "system2", "kinematic", 100 * k + i, i % 3, 10,
+            {"alpha": 1.0 + 0.1 * k, "delta_t": 1 + k, **overrides},
+            {"sensor_range": 6.0 + k}, {"arena_side": 40.0 + k},
+        )  # fmt: skip
+        return PlannedRun(spec=spec, world_label="risky", index=i, relpath=f"{k}/{i}")
+
+    planned = [run(k, i) for k in range(8) for i in range(4)]
+    batches = plan_batches(planned, batch_size=16, workers=2)
+    assert [len(b) for b in batches] == [16, 16]
+    assert sorted(r.relpath for b in batches for r in b) == sorted(r.relpath for r in planned)
+    both = [run(k, i, second_layer_wiring="both") for k in range(2) for i in range(4)]
+    batches = plan_batches(planned + both, batch_size=16, workers=2)
+    # 32 + 8 runs: 2 + 1 batches, and one cut more so that 2 workers end together
+    assert sorted(len(b) for b in batches) == [8, 10, 11, 11]
+    assert all(len({r.spec.overrides.get("second_layer_wiring") for r in b}) == 1 for b in batches)
+    # no worker idles at the end: 3 workers cut the 32 runs into 3 batches
+    assert sorted(len(b) for b in plan_batches(planned, 16, 3)) == [10, 11, 11]
+
+
 def test_recorded_runs_are_batches_of_one(tmp_path):
     batches = plan_batches(_runs(tmp_path, 6, record=(0, 4)), batch_size=16, workers=1)
     recorded = [b for b in batches if b[0].record]
