@@ -293,14 +293,16 @@ def build_model(
     return _build_model_cached(str(path), stamp, drive, config)
 
 
-@functools.lru_cache(maxsize=16)
+# 64: a packed batch of 16 runs, each with a geometry and world config of its own, holds up
+# to 32 models (load_world's and its Simulation's); fewer would recompile every batch.
+@functools.lru_cache(maxsize=64)
 def _build_family_cached(params: FamilyParams, drive: str, config: WorldConfig):
     arena, _ = assemble(params, drive, config)
     model = compile_model(arena, params)
     return model, index_model(model, params)
 
 
-@functools.lru_cache(maxsize=16)
+@functools.lru_cache(maxsize=64)
 def _build_model_cached(path: str, stamp: int, drive: str, config: WorldConfig):
     arena, _ = assemble(Path(path), drive, config)
     model = compile_model(arena, Path(path))
