@@ -78,14 +78,13 @@ SUITE_CASES = [
 ]
 
 
-def run_case(
+def case_specs(
     world, system, drive, seeds, iterations, overrides, world_config=None, world_params=None
-) -> list[dict]:
-    """One lockstep batch of the case; per run its events (exact reprs) and a pose digest."""
-    from antnav.runs.batch import run_batch
+) -> list:
+    """The RunSpecs of a case, one per seed (start = seed mod 3)."""
     from antnav.runs.spec import RunSpec
 
-    specs = [
+    return [
         RunSpec(
             world,
             system,
@@ -99,20 +98,66 @@ def run_case(
         )
         for seed in seeds
     ]
-    out = []
-    for result in run_batch(specs):
-        assert result.ok, result.error
-        out.append(
-            {
-                "seed": result.spec.seed,
-                "events": [
-                    [e.iteration, e.kind, repr(float(e.x)), repr(float(e.y)), e.object]
-                    for e in result.events
-                ],
-                "poses_sha256": hashlib.sha256(result.poses.tobytes()).hexdigest(),
-            }
-        )
-    return out
+
+
+def digest(result) -> dict:
+    """A run's saved form: its seed, events (exact reprs) and a digest of its poses."""
+    assert result.ok, result.error
+    return {
+        "seed": result.spec.seed,
+        "events": [
+            [e.iteration, e.kind, repr(float(e.x)), repr(float(e.y)), e.object]
+            for e in result.events
+        ],
+        "poses_sha256": hashlib.sha256(result.poses.tobytes()).hexdigest(),
+    }
+
+
+def run_case(*case) -> list[dict]:
+    """One lockstep batch of the case; per run its events (exact reprs) and a pose digest."""
+    from antnav.runs.batch import run_batch
+
+    return [digest(result) for result in run_batch(case_specs(*case))]
+
+
+def run_packed(cases: list[tuple]) -> tuple[dict[str, list[dict]], list[list[str]]]:
+    """Every run of ``cases`` (named cases), packed: the runs that may share a lockstep batch
+    (RunSpec.lockstep_key) are stepped in one, whatever their values. Returns each case's
+    runs in :func:`run_case`'s form, and the case names of each packed batch."""
+    from antnav.runs.batch import run_batch
+
+    groups: dict[tuple, list[tuple[str | None, object]]] = {}
+    for name, *case in cases:
+        for spec in case_specs(*case):
+            groups.setdefault(spec.lockstep_key(), []).append((name, spec))
+    for members in groups.values():
+        members.append((None, stranger(members[0][1])))
+    out: dict[str, list[dict]] = {name: [] for name, *_ in cases}
+    batches = []
+    for members in groups.values():
+        results = run_batch([spec for _, spec in members])
+        for (name, _), result in zip(members, results, strict=True):
+            if name is not None:
+                out[name].append(digest(result))
+        batches.append(sorted({name for name, _ in members if name is not None}))
+    return out, batches
+
+
+def stranger(spec):
+    """A run that may share ``spec``'s batch but differs in every kind of value a batch lets
+    differ: a brain constant, the sensor range and target-return rule, and (in a family
+    world) the arena side."""
+    import dataclasses
+
+    overrides = {**spec.overrides, "eta_r": 0.75, "lambda0": 333.0}
+    world_config = {**spec.world_config, "sensor_range": 6.5, "single_target_return": 77}
+    world_params = dict(spec.world_params)
+    if spec.world in ("empty", "risky"):
+        world_params["arena_side"] = 47.0
+    return dataclasses.replace(
+        spec, seed=spec.seed + 40, overrides=overrides, world_config=world_config,
+        world_params=world_params,
+    )  # fmt: skip
 
 
 def main(argv: list[str]) -> int:
