@@ -1,8 +1,10 @@
 """The study engine: Optuna ask/tell over fidelity stages, every trial a set of suites.
 
 The first stage searches: trials are asked ``parallel`` at a time (a *wave*), all their
-runs go to the backend together (both workers stay busy), and they are told in number order
-when the wave ends. Each later stage runs the ``top`` best trials of the stage before at its
+runs go to the backend together (both workers stay busy), packed into shared lockstep
+batches whatever their values (:func:`antnav.runs.suite.plan_batches`, issue 23), and they
+are told in number order when the wave ends. The wave size is part of the study: it shapes
+the sampler's sequence. Each later stage runs the ``top`` best trials of the stage before at its
 own size (confirmation), as trials of its own Optuna study in the same storage.
 
 Determinism: a trial's sampler is seeded from (study seed, trial number) and sees exactly

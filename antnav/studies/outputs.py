@@ -156,7 +156,9 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
     sampler = study.search.sampler.upper() if study.search.sampler == "tpe" else "random"
     lines += [
         f"Sampler {sampler} (seed {study.seed}, {study.search.startup_trials} random start "
-        f"trials), {study.search.parallel} trials at a time; stages: "
+        f"trials), waves of {study.search.parallel} trials asked together (TPE's constant "
+        "liar; the wave size shapes the sampler's sequence), their runs packed into shared "
+        "lockstep batches; stages: "
         + ", ".join(
             f"{s.name} ({s.runs} runs x {s.iterations} iterations"
             + (f", best {s.top}" if s.top else ", every trial")

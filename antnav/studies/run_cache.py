@@ -94,7 +94,8 @@ class RunCache:
         on_progress: Callable[[int, int], None] | None = None,
     ) -> dict[str, str]:
         """Make sure every spec's run is in the cache: compute the missing ones (each once,
-        in lockstep batches over the study's workers ``pool``), read back the others.
+        in lockstep batches over the study's workers ``pool``, runs of different trials or
+        samples packed together), read back the others.
 
         Returns key -> error for the runs that failed (they are not cached, so a later call
         tries them again). on_progress(robot_iterations_done, robot_iterations_total).
