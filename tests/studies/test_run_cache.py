@@ -75,3 +75,35 @@ def test_a_kept_pool_gives_the_serial_results(tmp_path):
         a = (serial.path(key) / "events.csv").read_bytes()
         b = (pooled.path(key) / "events.csv").read_bytes()
         assert a == b
+
+
+def test_runs_of_several_trials_are_packed_and_saved_as_computed_alone(tmp_path):
+    """Trials of one wave (other constants, sensor range, arena side) share batches of up
+    to batch_size; each saved run is the run computed alone (issue 23)."""
+    trials = [
+        ({"eta_r": 0.5 + k / 10, "delta_t": 1 + k}, {"sensor_range": 6 + k}, {"arena_side": 38 + k})
+        for k in range(3)
+    ]  # fmt: skip
+    specs = [
+        spec(system="system2", seed=s, start=s % 3, iterations=300, overrides=o,
+             world_config=w, world_params=p)
+        for o, w, p in trials
+        for s in (1, 2)
+    ]  # fmt: skip
+    sizes = []
+
+    class Counting(StudyWorkers):
+        def run(self, tasks, on_progress):
+            sizes.extend(len(task.specs) for task in tasks)
+            yield from super().run(tasks, on_progress)
+
+    packed, alone = RunCache(tmp_path / "packed"), RunCache(tmp_path / "alone")
+    assert packed.ensure(specs, batch_size=16, pool=Counting("local", 1)) == {}
+    assert sizes == [6]  # one batch for the three trials' runs
+    assert alone.ensure(specs, batch_size=1, pool=StudyWorkers("local", 1)) == {}
+    for one in specs:
+        key = run_key(one)
+        for name in ("events.csv", "trajectory.npz"):
+            a = (packed.path(key) / name).read_bytes()
+            assert a == (alone.path(key) / name).read_bytes(), (one, name)
+        assert read_summary(packed.path(key))["batch_size"] == 6
