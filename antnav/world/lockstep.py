@@ -58,7 +58,7 @@ class WorldBatch:
         self.arrays.set_row_geometry([(s.sensors.radius_m, s.sensors.cutoff_m) for s in self.sims])
         if not shared:
             # Robots on models of their own (e.g. worlds drawn per run): one table per row.
-            self.arrays.row_tables = [sim.index.colour_table for sim in self.sims]
+            self.arrays.set_row_tables([sim.index.colour_table for sim in self.sims])
         for b, sim in enumerate(self.sims):
             sim.sensors.bind(self.arrays, b)
             sim.sensors.set_heading(sim._heading)

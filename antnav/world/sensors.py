@@ -78,6 +78,20 @@ class SensorArrays:
         self.row_tables: list[np.ndarray] | None = None
         """One colour table per row, for robots on different models (else None: one table)."""
         self._row_groups: list[tuple[np.ndarray, np.ndarray]] | None = None
+        self._stacked: tuple[np.ndarray, np.ndarray] | None = None
+
+    def set_row_tables(self, tables: list[np.ndarray]) -> None:
+        """One colour table per row (robots on models of their own, MODEL R4)."""
+        if len(tables) != self.batch:
+            raise ValueError(f"SensorArrays: {len(tables)} colour tables for {self.batch} rows")
+        self.row_tables = list(tables)
+        self._stacked = None
+        if all(len(t) and t[-1] == 0.0 for t in tables):
+            # The tables end to end, each row's geom ids offset to its own: one take for the
+            # batch. Geom id −1 then reads the entry before the row's table (the previous
+            # table's last, or for row 0 the very last): 0 either way, as alone.
+            offsets = np.cumsum([0] + [len(t) for t in tables[:-1]])[:, None]
+            self._stacked = (np.concatenate(tables), offsets)
 
     def set_row_geometry(self, geometry) -> None:
         """Each row's (robot radius r, ray cutoff r + R) in m, for robots whose sensor ranges
@@ -126,6 +140,9 @@ class SensorArrays:
         colour = self.readings[1]
         if self.row_tables is None:
             self._colour_table.take(self.geom_id, out=colour)
+        elif self._stacked is not None:
+            table, offsets = self._stacked
+            table.take(self.geom_id + offsets, out=colour)
         else:
             for table, geoms, row in zip(self.row_tables, self.geom_id, colour, strict=True):
                 table.take(geoms, out=row)
