@@ -1,4 +1,4 @@
-"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view.
+"""The ``antnav`` console script: demo, run, suite, report, calibrate, sensitivity, view, scene.
 
 Exit codes: 0 done; 1 some runs failed; 2 bad input (a suite file, a flag, a world);
 130 interrupted.
@@ -20,7 +20,8 @@ from antnav.world.vocabulary import DRIVES, is_world_path, start_problem
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM death
-#: The demo: one run of System 2 in the empty world, about a minute on one core.
+#: The demo: one run of System 2 in the empty world (Table I's setting), about 30 s of CPU
+#: time on one core (README.md gives the same figure).
 DEMO_ITERATIONS = 150_000
 DEMO_SEED = 1
 
@@ -74,6 +75,10 @@ def _run_spec(args, overrides, world_config, world_params=None):
 
     try:
         world_spec = load_world(world, world_params)
+        if is_world_path(world):  # a user's world file: the model test first (MODEL R9)
+            from antnav.world.model_check import check_world
+
+            check_world(world_spec, world_config)
     except WorldParamError as error:
         raise UsageError(f"--world-param {error}") from None
     except Exception as error:
@@ -122,7 +127,7 @@ def _out_dir(text, default: Path, marker: str | None = None) -> Path:
         raise UsageError(str(error), key="--out") from None
 
 
-def _print_run(summary: dict, out_dir: Path) -> None:
+def _print_run(summary: dict, out_dir: Path, after_counts: list[str] = ()) -> None:
     rate = summary["iterations"] / max(summary["wall_seconds"], 1e-9)
     print(
         f"{summary['system']} in {summary['world']} (seed {summary['seed']}, start "
@@ -131,8 +136,11 @@ def _print_run(summary: dict, out_dir: Path) -> None:
         f"  collisions {summary['collisions']}, captures {summary['captures']}, "
         f"monotony events {summary['monotonies']}"
     )
+    for line in after_counts:
+        print(line)
     for name in (
         "summary.json",
+        "world.json",
         "events.csv",
         "trajectory.npz",
         "trajectory.png",
@@ -143,13 +151,36 @@ def _print_run(summary: dict, out_dir: Path) -> None:
             print(f"  {out_dir / name}")
 
 
+def _run_values(args) -> tuple[dict, dict, dict]:
+    """``antnav run``'s flags, over ``--from SUITE``'s values when given: fills in
+    args.world, system, drive, iterations and seed; returns (overrides, world config,
+    world params)."""
+    sets = parse_set(args.set, "--set")
+    world_sets = parse_set(args.world_set, "--world-set")
+    params = parse_set(args.world_param, "--world-param")
+    if args.from_suite is None:
+        missing = [
+            f for f, v in (("--iterations", args.iterations), ("--seed", args.seed)) if v is None
+        ]
+        if missing:
+            raise UsageError(
+                f"the following arguments are required: {', '.join(missing)} (or --from SUITE)"
+            )
+        args.world = args.world or "empty"
+        args.system = args.system or "system2"
+        args.drive = args.drive or "kinematic"
+        return sets, world_sets, params
+    from antnav.runs.from_suite import merge_run_flags
+
+    flags = {k: getattr(args, k) for k in ("system", "world", "drive", "iterations", "seed")}
+    values = merge_run_flags(args.from_suite, flags, sets, world_sets, params)
+    for key in flags:
+        setattr(args, key, getattr(values, key))
+    return values.overrides, values.world_config, values.world_params
+
+
 def cmd_run(args) -> int:
-    spec, world_spec = _run_spec(
-        args,
-        parse_set(args.set, "--set"),
-        parse_set(args.world_set, "--world-set"),
-        parse_set(args.world_param, "--world-param"),
-    )
+    spec, world_spec = _run_spec(args, *_run_values(args))
     default = Path("logs") / f"run-{world_spec.name}-{spec.system}-seed{spec.seed}"
     from antnav.recording.cli import recorder_from_args
     from antnav.runs.single import run_one
@@ -187,17 +218,26 @@ def cmd_demo(args) -> int:
         flush=True,
     )
     summary = run_one(spec, world_spec, out_dir)
-    _print_run(summary, out_dir)
+    from antnav.runs.demo import demo_lines
+
+    _print_run(summary, out_dir, after_counts=demo_lines(summary))
     return EXIT_OK
 
 
 def cmd_suite(args) -> int:
     from antnav.runs.backends import check_backend
     from antnav.runs.outdir import FolderLocked, folder_lock
+    from antnav.runs.packaged_suites import packaged_suites, resolve_suite, suite_line
     from antnav.runs.schedule import SuiteStateError, run_suite
     from antnav.runs.suite import load_suite
 
-    suite = load_suite(args.file)  # SuiteError -> exit 2 before anything is written
+    if args.list:
+        for name, path in packaged_suites().items():
+            print(suite_line(name, path))
+        return EXIT_OK
+    if args.file is None:
+        raise UsageError("give a suite file or a shipped suite's name (antnav suite --list)")
+    suite = load_suite(resolve_suite(args.file))  # SuiteError -> exit 2 before anything is written
     if args.address is not None and args.backend != "ray":
         raise UsageError(
             f"--address {args.address}: joins a Ray cluster, so it needs --backend ray "
@@ -421,9 +461,11 @@ def build_parser() -> argparse.ArgumentParser:
         "demo",
         help="a short run of System 2 in the empty world, with figures",
         description=(
-            "One run of System 2 in the empty world (about a minute on one core). Writes the "
-            "trajectory figure, the learning-evolution figure and the run's results under "
-            "--out, and prints a summary with the paths."
+            "One run of System 2 in the empty world at the reconstruction's defaults (about "
+            "30 s of CPU time on one core). Writes the trajectory figure, the "
+            "learning-evolution figure and the run's results under --out, and prints its "
+            "counts beside the paper's Table I, the command for the values calibrated "
+            "against Table I, and the paths."
         ),
     )
     demo.add_argument(
@@ -455,36 +497,48 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     run.add_argument(
+        "--from",
+        dest="from_suite",
+        default=None,
+        metavar="SUITE",
+        help="take a suite's values for one run of --system: its brain overrides, world "
+        "config, world and world parameters, drive, iterations and run 0's seed; a suite "
+        "file or a shipped suite's name (antnav suite --list). Flags given beside it "
+        "override the file's values",
+    )
+    run.add_argument(
         "--world",
-        default="empty",
+        default=None,
         metavar="NAME|PATH",
-        help="world name (empty, risky, rich) or MJCF file (default empty)",
+        help="world name (empty, risky, rich) or MJCF file (default empty, or the suite's)",
     )
     run.add_argument(
         "--system",
-        default="system2",
+        default=None,
         choices=SYSTEMS,
-        help="the navigation system (default system2)",
+        help="the navigation system (default system2, or the suite's only one)",
     )
     run.add_argument(
         "--iterations",
         type=_positive,
-        required=True,
+        default=None,
         metavar="N",
-        help="number of iterations (0.1 s of simulated time each)",
+        help="number of iterations (0.1 s of simulated time each); required unless --from",
     )
     run.add_argument(
         "--seed",
         type=_non_negative,
-        required=True,
+        default=None,
         metavar="S",
-        help="seed of the initial weights (the run's only randomness)",
+        help="seed of the initial weights (the run's only randomness); required unless "
+        "--from (default: the suite's first seed)",
     )
     run.add_argument(
         "--drive",
-        default="kinematic",
+        default=None,
         choices=DRIVES,
-        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics)",
+        help="kinematic (the paper's robot, default) or dynamic (MuJoCo physics); with "
+        "--from, the suite's",
     )
     run.add_argument(
         "--start",
@@ -534,7 +588,15 @@ def build_parser() -> argparse.ArgumentParser:
             "A bad suite file exits 2 before anything is written."
         ),
     )
-    suite.add_argument("file", metavar="FILE.toml", help="the suite file")
+    suite.add_argument(
+        "file",
+        nargs="?",
+        metavar="FILE.toml|NAME",
+        help="the suite file, or the name of a suite shipped with antnav (e.g. table1)",
+    )
+    suite.add_argument(
+        "--list", action="store_true", help="list the shipped suites, one line each, and exit"
+    )
     suite.add_argument(
         "--workers",
         type=_positive,
@@ -572,10 +634,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="tables, figures and the paper's claims from saved results",
         description=(
             "From each suite's output directory: report.md and table.csv in the layout of the "
-            "paper's Tables I and II (mean, sd, 95%% bootstrap CI, the paper's values beside, "
+            "paper's Tables I and II (mean, sd, 95% bootstrap CI, the paper's values beside, "
             "ratios, Mann–Whitney U, seed-paired Wilcoxon), comparisons.csv, and figures/; "
             "from a run's directory: its figures. Over all the suites given: claims.md and "
-            "claims.csv, the paper's claims C1–C5 with our statistic, 95%% CI, test, the "
+            "claims.csv, the paper's claims C1–C5 with our statistic, 95% CI, test, the "
             "paper's value and a verdict (rules in docs/CLAIMS.md), in the first suite's "
             "directory or --out. Never re-runs anything. Exit code 1 when some runs' files "
             "are unusable (each is named on stderr and in the reports, and left out), 2 on "
@@ -671,6 +733,9 @@ def build_parser() -> argparse.ArgumentParser:
     sen.set_defaults(func=cmd_sensitivity)
 
     add_view_command(commands)
+    from antnav.scene_command import add_scene_parser
+
+    add_scene_parser(commands, parse_set)
     return parser
 
 

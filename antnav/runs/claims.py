@@ -17,12 +17,14 @@ from scipy import stats
 
 from antnav.runs import verdicts
 from antnav.runs.collect import RunData, SuiteData
-from antnav.runs.cycles import find_cycle
+from antnav.runs.cycles import LONG_CYCLE, find_cycle
 from antnav.runs.paper_claims import (
     CLAIM_IDS,
     CLAIMS,
     CYCLE_CAPTURES,
     LEVEL_OFF_ITERATION,
+    MIN_RATIO_ITERATIONS,
+    PAPER_ITERATIONS,
     PAPER_TABLES,
 )
 from antnav.runs.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, describe, ratio_of
@@ -47,6 +49,8 @@ class ClaimRow:
     paper: the paper's value, as text; paper_value: as a number when it is one.
     ratio_to_paper, ratio_low, ratio_high: ours / paper with its CI, for cells with a
         paper value (the numbers a calibration aims at).
+    why_not: why a row that could have a verdict is "not measured" (runs shorter than the
+        paper's), shown beside the verdict; "" otherwise.
     """
 
     claim: str
@@ -67,6 +71,7 @@ class ClaimRow:
     ratio_to_paper: float = NAN
     ratio_low: float = NAN
     ratio_high: float = NAN
+    why_not: str = ""
 
 
 def wilson(k: int, n: int) -> tuple[float, float]:
@@ -141,8 +146,22 @@ def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     """C1 (§II): the fraction of System 0's runs that end in a cycle (cycles.find_cycle),
     with a Wilson interval (runs shorter than the window left out), and captures per run
     against the paper's 2."""
+    rows = [_cycle_row(suite, world, "C1", "fraction of runs ending in a cycle", cycle_options)]
+    captures = describe([r.counts["captures"] for r in suite.of(world, "system0")])
+    rows.append(_cell_row(suite, world, "C1", "system0", "captures", captures, CYCLE_CAPTURES))
+    return rows
+
+
+def c1b_rows(suite: SuiteData, world: str) -> list[ClaimRow]:
+    """C1b (docs/CLAIMS.md), beside C1: the fraction of System 0's runs that end in a long
+    cycle (a period up to 1000 iterations: cycles.LONG_CYCLE), with a Wilson interval."""
+    measure = "fraction of runs ending in a long cycle (period ≤ 1000, C1b)"
+    return [_cycle_row(suite, world, "C1b", measure, LONG_CYCLE)]
+
+
+def _cycle_row(suite: SuiteData, world: str, claim: str, measure: str, options) -> ClaimRow:
     runs = suite.of(world, "system0")
-    tried = [find_cycle(r.poses(), r.events, **cycle_options) for r in runs]
+    tried = [find_cycle(r.poses(), r.events, **options) for r in runs]
     reasons = {}
     for c in tried:
         reasons[c.reason] = reasons.get(c.reason, 0) + 1
@@ -154,28 +173,23 @@ def c1_rows(suite: SuiteData, world: str, **cycle_options) -> list[ClaimRow]:
     note = ", ".join(f"{reason}: {count}" for reason, count in sorted(reasons.items()))
     if periods:
         note += f"; periods {periods[0]}…{periods[-1]} iterations"
-    rows = [
-        _row(
-            suite,
-            world,
-            "C1",
-            systems="system0",
-            measure="fraction of runs ending in a cycle",
-            n=n,
-            statistic=k / n if n else NAN,
-            ci_low=low,
-            ci_high=high,
-            test="",
-            p=None,
-            paper="ends in an endless cycle (Fig. 1)",
-            paper_value=None,
-            verdict=verdicts.fraction_verdict(n, low, high),
-            note=note,
-        )
-    ]
-    captures = describe([r.counts["captures"] for r in runs])
-    rows.append(_cell_row(suite, world, "C1", "system0", "captures", captures, CYCLE_CAPTURES))
-    return rows
+    return _row(
+        suite,
+        world,
+        claim,
+        systems="system0",
+        measure=measure,
+        n=n,
+        statistic=k / n if n else NAN,
+        ci_low=low,
+        ci_high=high,
+        test="",
+        p=None,
+        paper="ends in an endless cycle (Fig. 1)",
+        paper_value=None,
+        verdict=verdicts.fraction_verdict(n, low, high),
+        note=note,
+    )
 
 
 # C2 ----------------------------------------------------------------------------------------
@@ -316,6 +330,13 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
         ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
         low, high = ratio_ci(a, b)
         p = wilcoxon(a, b) if len(matched) >= 2 else NAN
+        iterations = suite.suite["iterations"]
+        why_not = (
+            f"runs shorter than a ratio needs: {iterations} < {MIN_RATIO_ITERATIONS} iterations"
+            if iterations < MIN_RATIO_ITERATIONS
+            else ""
+        )
+        verdict = verdicts.ratio_verdict(ratio, low, high, p, paper)
         rows.append(
             _row(
                 suite,
@@ -334,8 +355,9 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
                     f"({table_name})"
                 ),
                 paper_value=paper,
-                verdict=verdicts.ratio_verdict(ratio, low, high, p, paper),
+                verdict=verdicts.NOT_MEASURED if why_not else verdict,
                 note=f"{len(matched)} seed-matched pairs",
+                why_not=why_not,
             )
         )
     for system, values in table.items():
@@ -346,7 +368,10 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
 
 
 def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> ClaimRow:
-    """A cell with a paper value: our mean with its CI, and ours / paper with its CI."""
+    """A cell with a paper value: our mean with its CI, and ours / paper with its CI; its
+    verdict only on runs of the paper's length (PAPER_ITERATIONS), else "not measured"."""
+    why_not = verdicts.run_length_problem(suite.suite["iterations"], PAPER_ITERATIONS[claim])
+    verdict = verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper)
     return _row(
         suite,
         world,
@@ -361,10 +386,11 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
         p=None,
         paper=f"{paper:g}",
         paper_value=float(paper),
-        verdict=verdicts.contains_verdict(sample.n, sample.ci_low, sample.ci_high, paper),
+        verdict=verdicts.NOT_MEASURED if why_not else verdict,
         ratio_to_paper=sample.mean / paper,
         ratio_low=sample.ci_low / paper,
         ratio_high=sample.ci_high / paper,
+        why_not=why_not,
     )
 
 
@@ -472,7 +498,8 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
 def suite_claim_rows(suite: SuiteData, claim: str, world: str) -> list[ClaimRow]:
     """The rows of one claim measured on one world of one suite."""
     if claim == "C1":
-        return c1_rows(suite, world)
+        # C1b is C1's second rule (docs/CLAIMS.md), measured on the same runs beside it
+        return c1_rows(suite, world) + c1b_rows(suite, world)
     if claim == "C2":
         return c2_rows(suite, world)
     if claim in ("C3", "C4"):

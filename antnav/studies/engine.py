@@ -1,8 +1,10 @@
 """The study engine: Optuna ask/tell over fidelity stages, every trial a set of suites.
 
 The first stage searches: trials are asked ``parallel`` at a time (a *wave*), all their
-runs go to the backend together (both workers stay busy), and they are told in number order
-when the wave ends. Each later stage runs the ``top`` best trials of the stage before at its
+runs go to the backend together (both workers stay busy), packed into shared lockstep
+batches whatever their values (:func:`antnav.runs.suite.plan_batches`, issue 23), and they
+are told in number order when the wave ends. The wave size is part of the study: it shapes
+the sampler's sequence. Each later stage runs the ``top`` best trials of the stage before at its
 own size (confirmation), as trials of its own Optuna study in the same storage.
 
 Determinism: a trial's sampler is seeded from (study seed, trial number) and sees exactly
@@ -40,6 +42,7 @@ from antnav.runs.outdir import (
     check_folder_kind,
     folder_lock,
 )
+from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, remove_stale_temporaries
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
@@ -671,6 +674,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "cpu_seconds": round(outcome.cpu_seconds, 3),
         "worker_seconds": round(outcome.worker_seconds, 3),
         "stopped_by": outcome.stopped_by,
+        "provenance": provenance(),
     }
     path = out_dir / SESSIONS
     previous = path.read_text() if path.exists() else ""

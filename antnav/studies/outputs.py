@@ -15,6 +15,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.studies import toml_text
 from antnav.studies.study_file import Study
@@ -156,7 +157,9 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
     sampler = study.search.sampler.upper() if study.search.sampler == "tpe" else "random"
     lines += [
         f"Sampler {sampler} (seed {study.seed}, {study.search.startup_trials} random start "
-        f"trials), {study.search.parallel} trials at a time; stages: "
+        f"trials), waves of {study.search.parallel} trials asked together (TPE's constant "
+        "liar; the wave size shapes the sampler's sequence), their runs packed into shared "
+        "lockstep batches; stages: "
         + ", ".join(
             f"{s.name} ({s.runs} runs x {s.iterations} iterations"
             + (f", best {s.top}" if s.top else ", every trial")
@@ -267,6 +270,7 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
         f"- Runs computed {computed}, read back from the cache {reused}; "
         f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
     ]
+    lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]
     if figures:
         lines += ["", "## Figures", ""]
         lines += [f"- [{p.name}](figures/{p.name})" for p in figures]
