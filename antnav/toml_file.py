@@ -7,12 +7,13 @@ when it is no TOML, else the dotted key (``search.trials``).
 
 from __future__ import annotations
 
+import codecs
 import tomllib
 from pathlib import Path
 
 from antnav.errors import AntnavError
 
-__all__ = ["FileError", "check_table", "is_type", "read_toml", "type_name"]
+__all__ = ["BOM_PROBLEM", "FileError", "check_table", "is_type", "read_toml", "type_name"]
 
 _TYPE_NAMES = {
     str: "a string",
@@ -22,6 +23,13 @@ _TYPE_NAMES = {
     dict: "a table",
     bool: "true or false",
 }
+
+
+#: TOML forbids a byte-order mark; editors on some systems add one.
+BOM_PROBLEM = (
+    "starts with a UTF-8 byte-order mark (BOM, bytes EF BB BF), which TOML does not allow; "
+    "save the file as UTF-8 without BOM"
+)
 
 
 class FileError(AntnavError, ValueError):
@@ -36,9 +44,12 @@ class FileError(AntnavError, ValueError):
 
 def read_toml(path: Path, error: type[FileError]) -> dict:
     """The parsed TOML of ``path``; ``error(path, "(file)" | "(syntax)", problem)`` when it
-    cannot be read, is no UTF-8 text, or is no valid TOML."""
+    cannot be read, starts with a byte-order mark, is no UTF-8 text, or is no valid TOML."""
     try:
-        return tomllib.loads(Path(path).read_bytes().decode("utf-8"))
+        raw = Path(path).read_bytes()
+        if raw.startswith(codecs.BOM_UTF8):
+            raise error(path, "(file)", BOM_PROBLEM)
+        return tomllib.loads(raw.decode("utf-8"))
     except OSError as problem:
         raise error(path, "(file)", f"cannot read: {problem.strerror or problem}") from None
     except UnicodeDecodeError as problem:

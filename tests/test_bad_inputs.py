@@ -6,7 +6,9 @@ fault, and nothing written anywhere under the working folder.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +43,11 @@ BAD_SUITES = [
         "overrides.system1.n_neurons: ",
     ),
     ("binary_file", bytes(range(256)) * 4, "(file): not a UTF-8 text file"),
+    (
+        "utf8_bom",
+        b"\xef\xbb\xbf" + GOOD_SUITE.encode(),
+        "(file): starts with a UTF-8 byte-order mark",
+    ),
     ("latin1_file", _suite('description = "caf\xe9"\n').encode("latin-1"), "(file)"),
     ("name_escapes_logs", _suite(name='"../../escape"'), "name: "),
     ("name_is_dotdot", _suite(name='".."'), "name: "),
@@ -139,6 +146,23 @@ BAD_FLAGS = [
     ("demo_iterations_too_many", ["demo", "--iterations", str(10**12)], "--iterations:"),
     ("out_is_empty", [*RUN, "--out", ""], "--out '':"),
     ("out_is_unwritable", [*RUN, "--out", "/proc/x"], "--out /proc/x:"),
+    ("out_name_too_long", [*RUN, "--out", "d" * 300], "too long, a name of 300 bytes"),
+    (
+        "out_path_too_long",
+        [*RUN, "--out", "/".join(["d" * 200] * 25)],
+        "too long, a path of",
+    ),
+    ("report_dir_too_long", ["report", "d" * 300], "too long, a name of 300 bytes"),
+    (
+        "report_out_too_long",
+        ["report", "d", "--out", "/".join(["o" * 200] * 25)],
+        "--out ",
+    ),
+    (
+        "video_name_too_long",
+        [*RUN, "--video", "v" * 300 + ".mp4"],
+        "too long, a name of 304 bytes",
+    ),
     ("view_bind_without_web", ["view", "somewhere", "--bind", "0.0.0.0"], "--bind 0.0.0.0:"),
     (
         "view_bind_not_an_address",
@@ -236,6 +260,18 @@ def _brain_step(kind):
     make_brain().step({k: np.zeros(67, dtype=kind) for k in keys})
 
 
+def _make_gym_env(**kwargs):
+    from antnav.world.gym_env import make_gym_env
+
+    return make_gym_env(**kwargs)
+
+
+def _make_env(**kwargs):
+    from antnav.world.task import make_env
+
+    return make_env(**kwargs)
+
+
 #: (id, call, error type, the key the error must carry (or None), words of the message)
 API = [
     ("act_true", lambda: _simulation().act(True), ValueError, None, "real number"),
@@ -278,6 +314,20 @@ API = [
     ),
     ("world_tunnels", lambda: WorldConfig(speed=100.0), WorldConfigError, "speed", "diameter"),
     (
+        "gym_config_is_a_string",
+        lambda: _make_gym_env(config="x"),
+        TypeError,
+        None,
+        "config: expected a WorldConfig (antnav.world.WorldConfig) or None, got str 'x'",
+    ),
+    (
+        "env_config_is_a_dict",
+        lambda: _make_env(config={"speed": 1.0}),
+        TypeError,
+        None,
+        "config: expected a WorldConfig",
+    ),
+    (
         "world_unknown_key",
         lambda: WorldConfig.from_dict({"gravity": 0}),
         WorldConfigError,
@@ -297,3 +347,250 @@ def test_bad_api_call_raises_naming_the_key(call, error, key, words):
     if key is not None:
         assert caught.value.key == key
         assert key in str(caught.value)
+
+
+# --- folders of another kind, locks, read-only folders (issue 22, items 6-8) ------------
+
+
+def _study_file(workdir: Path) -> Path:
+    from tests.studies.conftest import synthetic_text
+
+    path = workdir / "study.toml"
+    path.write_text(synthetic_text(trials=2))
+    return path
+
+
+def _sensitivity_file(workdir: Path) -> Path:
+    from tests.studies.test_sensitivity import synthetic
+
+    return synthetic(workdir)
+
+
+def _folder_of(root: Path, marker: str) -> Path:
+    """A folder as the command owning ``marker`` leaves it (its marker and its study.toml
+    or suite.toml), with nothing else: the commands refuse it on the marker alone."""
+    folder = root / marker.removesuffix(".json")
+    folder.mkdir()
+    (folder / marker).write_text('{"name": "theirs"}\n')
+    (folder / ("suite.toml" if marker == "suite.json" else "study.toml")).write_text("keep\n")
+    return folder
+
+
+@pytest.mark.parametrize(
+    ("command", "marker"),
+    [
+        ("calibrate --resume", "suite.json"),
+        ("calibrate --resume", "sensitivity.json"),
+        ("calibrate", "summary.json"),
+        ("sensitivity --resume", "study.json"),
+        ("sensitivity --report", "suite.json"),
+        ("suite", "study.json"),
+        ("suite --resume", "sensitivity.json"),
+        ("run", "suite.json"),
+        ("run", "study.json"),
+    ],
+)
+def test_a_folder_of_another_command_is_refused_before_writing(workdir, capsys, command, marker):
+    from antnav.runs.outdir import FOLDER_KINDS
+
+    name, *flags = command.split()
+    folder = _folder_of(workdir, marker)
+    files = {
+        "calibrate": lambda: [_study_file(workdir)],
+        "sensitivity": lambda: [_sensitivity_file(workdir)],
+        "suite": lambda: [workdir / "ok.toml"],
+        "run": lambda: ["--iterations", "5", "--seed", "1"],
+    }
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    argv = [name, *files[name](), *flags, "--out", folder]
+    err = _exits_2_naming(argv, f"--out {folder}: holds {FOLDER_KINDS[marker]}", capsys, workdir)
+    assert f"({marker})" in err
+
+
+def _hold_lock(out: Path, what: str):
+    from antnav.runs.outdir import folder_lock
+
+    return folder_lock(out, what)
+
+
+@pytest.mark.parametrize("command", ["calibrate", "sensitivity"])
+def test_a_second_study_session_in_a_locked_folder_exits_2(workdir, capsys, command):
+    study = _study_file(workdir) if command == "calibrate" else _sensitivity_file(workdir)
+    out = workdir / "out"
+    what = "calibration study" if command == "calibrate" else "sensitivity study"
+    with _hold_lock(out, what):  # a first session is running there
+        err = _exits_2_naming(
+            [command, study, "--out", out, "--resume", "--workers", "1", "--no-progress"],
+            str(out),
+            capsys,
+            workdir,
+        )
+    assert f"another antnav {what} (pid {os.getpid()})" in err
+    assert sorted(p.name for p in out.iterdir()) == [".antnav.lock"]
+
+
+def test_a_suite_refuses_a_folder_a_study_is_running_in(workdir, capsys):
+    out = workdir / "out"
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    with _hold_lock(out, "calibration study"):
+        err = _exits_2_naming(
+            ["suite", workdir / "ok.toml", "--out", out, "--workers", "1"],
+            str(out),
+            capsys,
+            workdir,
+        )
+    assert "another antnav calibration study" in err
+
+
+@contextlib.contextmanager
+def _read_only(folder: Path):
+    """``folder`` read-only for this process: chmod, or as root (whom chmod does not stop) a
+    read-only bind mount; the test is skipped where neither can be made."""
+    folder.mkdir(exist_ok=True)
+    if os.geteuid() != 0:
+        folder.chmod(0o555)
+        try:
+            yield folder
+        finally:
+            folder.chmod(0o755)
+        return
+    mounted = subprocess.run(["mount", "--bind", folder, folder], capture_output=True)
+    if mounted.returncode != 0:
+        pytest.skip(f"as root, and cannot bind-mount {folder} read-only")
+    try:
+        remount = subprocess.run(
+            ["mount", "-o", "remount,bind,ro", folder], capture_output=True, text=True
+        )
+        if remount.returncode != 0:
+            pytest.skip(f"cannot remount {folder} read-only: {remount.stderr}")
+        yield folder
+    finally:
+        subprocess.run(["umount", folder], check=False)
+
+
+def _suite_folder(workdir: Path) -> Path:
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    out = workdir / "suite_out"
+    assert main(["suite", str(workdir / "ok.toml"), "--out", str(out), "--workers", "1"]) == 0
+    return out
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "calibrate new",
+        "calibrate --resume",
+        "sensitivity --resume",
+        "sensitivity --report",
+        "report",
+        "report --video",
+    ],
+)
+def test_a_read_only_folder_exits_2_naming_it(workdir, capsys, command):
+    name, *flags = command.split()
+    if name == "report":
+        folder = _suite_folder(workdir)
+        argv = ["report", folder, *flags]
+        named = f"{folder}: cannot create or write the folder"
+    elif flags == ["new"]:
+        folder = workdir / "parent"
+        argv = [name, _study_file(workdir), "--out", folder / "study"]
+        named = f"--out {folder / 'study'}: cannot create or write the folder"
+    else:
+        folder = workdir / "study"
+        study = _study_file(workdir) if name == "calibrate" else _sensitivity_file(workdir)
+        argv = [name, study, *flags, "--out", folder, "--workers", "1", "--no-progress"]
+        named = f"--out {folder}: cannot create or write the folder"
+    if name == "sensitivity":
+        folder.mkdir()
+        (folder / "sensitivity.json").write_text("{}\n")  # a study's folder
+    capsys.readouterr()
+    with _read_only(folder):
+        _exits_2_naming(argv, named, capsys, workdir)
+
+
+# --- the minor ones (issue 22, item 11) -------------------------------------------------
+
+
+def test_a_study_file_with_a_bom_is_named_as_such(workdir, capsys):
+    path = _study_file(workdir)
+    path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
+    err = _exits_2_naming(
+        ["calibrate", path, "--out", workdir / "out"],
+        "(file): starts with a UTF-8 byte-order mark",
+        capsys,
+        workdir,
+    )
+    assert str(path) in err
+
+
+def test_the_dynamic_drive_speed_refusal_speaks_of_no_kinematic_move(workdir, capsys):
+    err = _exits_2_naming(
+        [*RUN, "--drive", "dynamic", "--world-set", "speed=3"],
+        "--world-set speed:",
+        capsys,
+        workdir,
+    )
+    assert "kinematic" not in err and "diameter" in err
+
+
+@pytest.mark.parametrize("where", ["empty", "missing"])
+def test_sensitivity_report_on_a_folder_without_a_study_exits_2(workdir, capsys, where):
+    out = workdir / "out"
+    if where == "empty":
+        out.mkdir()
+    err = _exits_2_naming(
+        ["sensitivity", _sensitivity_file(workdir), "--report", "--out", out],
+        f"--out {out}: holds no sensitivity study (sensitivity.json)",
+        capsys,
+        workdir,
+    )
+    assert "--report" in err
+
+
+@pytest.mark.parametrize(
+    ("command", "hint"),
+    [
+        (["suite", "s.toml", "--out", "o"], "continue with `antnav suite s.toml --resume --out o`"),
+        (["calibrate", "c.toml"], "continue with `antnav calibrate c.toml --resume`"),
+        (["run", "--iterations", "5", "--seed", "1"], None),
+    ],
+)
+def test_ctrl_c_says_how_to_resume(capsys, monkeypatch, command, hint):
+    from antnav import cli
+
+    def interrupted(_args):
+        raise KeyboardInterrupt
+
+    args = cli.build_parser().parse_args(command)
+    args.func = interrupted
+    assert cli._dispatch(args) == 130
+    err = capsys.readouterr().err
+    assert f"antnav {command[0]}: interrupted" in err
+    if hint is None:
+        assert "--resume" not in err
+    else:
+        assert hint in err
+
+
+def test_resume_removes_the_temporaries_of_a_killed_driver(workdir):
+    (workdir / "ok.toml").write_text(GOOD_SUITE)
+    out = workdir / "out"
+    argv = ["suite", str(workdir / "ok.toml"), "--out", str(out), "--workers", "1", "--no-report"]
+    assert main(argv) == 0
+    run_dir = out / "empty" / "system1" / "run_000"
+    stale = [run_dir / ".events.csv.4242.tmp", run_dir / ".summary.json.4242.0a1b2c3d.tmp"]
+    for path in stale:
+        path.write_text("cut")
+    kept = run_dir / ".notes"  # not an atomic write's
+    kept.write_text("mine")
+    assert main([*argv, "--resume"]) == 0
+    assert not any(p.exists() for p in stale)
+    assert kept.read_text() == "mine"
+
+
+def test_a_recording_name_too_long_exits_2(workdir, capsys):
+    assert main([*RUN, "--record", "r" * 300 + ".rrd", "--out", str(workdir / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write recording rrrr" in err and "File name too long" in err
+    assert "Traceback" not in err

@@ -108,8 +108,19 @@ def _dispatch(args) -> int:
         print(f"antnav {args.command}: error: {error}", file=sys.stderr)
         return EXIT_FAILED
     except Terminated:
-        print(f"antnav {args.command}: terminated (SIGTERM)", file=sys.stderr)
+        print(f"antnav {args.command}: terminated (SIGTERM){_resume_hint(args)}", file=sys.stderr)
         return EXIT_TERMINATED
     except KeyboardInterrupt:
-        print(f"antnav {args.command}: interrupted", file=sys.stderr)
+        print(f"antnav {args.command}: interrupted{_resume_hint(args)}", file=sys.stderr)
         return EXIT_INTERRUPTED
+
+
+def _resume_hint(args) -> str:
+    """How to continue a stopped command that can be resumed (suite, calibrate, sensitivity)."""
+    if args.command not in ("suite", "calibrate", "sensitivity"):
+        return ""
+    out = f" --out {args.out}" if getattr(args, "out", None) else ""
+    return (
+        f"; the finished work is kept: continue with `antnav {args.command} {args.file} "
+        f"--resume{out}`"
+    )

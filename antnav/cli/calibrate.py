@@ -43,7 +43,7 @@ def handle(args) -> int:
 
     common.check_backend_flags(args)
     study = load_study(args.file)  # a StudyError: exit 2 before anything is written
-    out_dir = common.study_folder(args, study.name)
+    out_dir = common.study_folder(args, study.name, "study.json")
     outcome = run_study(
         study,
         out_dir,

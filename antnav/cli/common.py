@@ -59,12 +59,13 @@ def hours(text: str) -> float:
     return value
 
 
-def checked_out_dir(text, default: Path) -> Path:
-    """The checked output folder: ``--out`` if given (even ''), else ``default``."""
+def checked_out_dir(text, default: Path, marker: str | None = None) -> Path:
+    """The checked output folder: ``--out`` if given (even ''), else ``default``; ``marker``:
+    the file marking the command's kind of folder (a folder of another kind is refused)."""
     from antnav.runs.outdir import OutputDirError, check_out_dir
 
     try:
-        return check_out_dir(default if text is None else text)
+        return check_out_dir(default if text is None else text, marker=marker)
     except OutputDirError as error:
         raise UsageError(str(error), key="--out") from None
 
@@ -159,9 +160,10 @@ def add_study_flags(parser: argparse.ArgumentParser, what: str, hours_help: str)
     add_backend_flags(parser, "the study folder (default logs/STUDY_NAME)")
 
 
-def study_folder(args, name: str) -> Path:
-    """A study's folder: --out, else logs/<the study's name>."""
-    return Path(args.out) if args.out else Path("logs") / name
+def study_folder(args, name: str, marker: str) -> Path:
+    """A study's folder, checked: --out, else logs/<the study's name>; ``marker``: the file
+    marking that kind of study's folder (a folder of another kind is refused)."""
+    return checked_out_dir(args.out or None, Path("logs") / name, marker)
 
 
 def add_size_flags(

@@ -48,6 +48,10 @@ def add_arguments(rep) -> None:
 def handle(args) -> int:
     from antnav.report.render import ReportError, report_many
 
+    if args.video:
+        from antnav.report.video import check_renderer
+
+        check_renderer()  # before the report is written, not after
     try:
         results = report_many(
             [Path(d) for d in args.dir],

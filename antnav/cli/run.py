@@ -121,7 +121,7 @@ def handle(args) -> int:
             "--video: a video replays only the default target return rule (capture), not "
             f"--world-set target_return={spec.world_config['target_return']}"
         )
-    out_dir = common.checked_out_dir(args.out, default)
+    out_dir = common.checked_out_dir(args.out, default, "summary.json")
     recorder = recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     report(out_dir)  # the run's figures

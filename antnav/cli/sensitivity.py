@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from antnav.cli import common
 
 NAME = "sensitivity"
@@ -36,7 +38,13 @@ def handle(args) -> int:
 
     common.check_backend_flags(args)
     study = load_sensitivity(args.file)  # a StudyError: exit 2 before anything is written
-    out_dir = common.study_folder(args, study.name)
+    if args.report:
+        from antnav.studies.sensitivity.run import report_problem
+
+        problem = report_problem(Path(args.out or Path("logs") / study.name))
+        if problem is not None:
+            raise common.UsageError(problem)  # before the folder is made
+    out_dir = common.study_folder(args, study.name, "sensitivity.json")
     outcome = run_sensitivity(
         study,
         out_dir,

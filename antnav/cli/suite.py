@@ -52,7 +52,7 @@ def handle(args) -> int:
     # a SuiteError: exit 2 before anything is written
     suite = load_suite(resolve_suite(args.file))
     common.check_backend_flags(args)
-    out_dir = common.checked_out_dir(args.out, Path("logs") / suite.name)
+    out_dir = common.checked_out_dir(args.out, Path("logs") / suite.name, "suite.json")
     started = time.perf_counter()
     # Another session on the folder (FolderLocked) or another suite's results in it
     # (SuiteStateError): exit 2, the folder untouched.

@@ -42,6 +42,7 @@ from antnav.runs.collect import (
     read_trajectory,
 )
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
+from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import (
     SUMMARY,
     EventTable,
@@ -89,6 +90,23 @@ def run_figures(
     ]
 
 
+def run_world_json(run_dir: Path) -> Path:
+    """The world drawing of a run: ``run_dir/world.json`` (``antnav run``), or, for a run of
+    a suite (``SUITE/WORLD/SYSTEM/run_NNN``), its world's ``SUITE/WORLD/world.json``.
+    ReportError saying what to pass when there is neither."""
+    run_dir = Path(run_dir)
+    for candidate in (run_dir / WORLD_JSON, run_dir.parent.parent / WORLD_JSON):
+        if candidate.is_file():
+            return candidate
+    suite = run_dir.parent.parent.parent
+    hint = (
+        f"; or pass the suite's folder {suite}"
+        if (suite / SUITE_JSON).is_file()
+        else " (a run's folder from `antnav run`, or a suite's folder)"
+    )
+    raise ReportError(f"{run_dir}: no {WORLD_JSON} here nor two levels up{hint}")
+
+
 def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> ReportFiles:
     """Write the report of a suite's output directory, or the figures of one run's, into
     ``dest`` (default: the directory itself)."""
@@ -96,7 +114,7 @@ def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> R
     if (directory / SUITE_JSON).is_file():
         return suite_report(directory, example_run=example_run, dest=dest)
     if (directory / SUMMARY).is_file():
-        world = read_json(directory / WORLD_JSON)
+        world = read_json(run_world_json(directory))
         try:
             return ReportFiles(figures=run_figures(directory, world, dest=dest))
         except (ValueError, KeyError) as error:
@@ -396,6 +414,18 @@ def suite_report(out_dir: Path, example_run: int = 0, dest: Path | None = None) 
     return render_suite(data, compute_suite(data), dest or out_dir, example_run)
 
 
+def _check_writable(folders: list[Path]) -> None:
+    """ReportError naming the first of ``folders`` that cannot be written (a read-only
+    folder), before any report is written."""
+    from antnav.runs.outdir import OutputDirError, check_out_dir
+
+    for folder in folders:
+        try:
+            check_out_dir(folder, flag="report into")
+        except OutputDirError as error:
+            raise ReportError(str(error)) from None
+
+
 def report_many(
     directories: list[Path], out: Path | None = None, example_run: int = 0
 ) -> list[ReportFiles]:
@@ -417,6 +447,10 @@ def report_many(
     directories = [Path(d) for d in directories]
     if not directories:
         raise ReportError("no directory given")
+    for given, path in [("", d) for d in directories] + ([("--out ", out)] if out else []):
+        too_long = name_too_long(path)
+        if too_long is not None:
+            raise ReportError(f"{given}{shown_path(str(path))}: too long, {too_long}")
     if out is not None:
         out = Path(out)
         if out.exists() and not out.is_dir():
@@ -440,6 +474,7 @@ def report_many(
             raise ReportError(
                 f"{directory}: no {SUITE_JSON} (a suite's results) nor {SUMMARY} (a run's) here"
             )
+    _check_writable(directories if out is None else [out])
     results = []
     for directory, data in zip(directories, collected, strict=True):
         dest = directory if out is None else out / directory.resolve().name

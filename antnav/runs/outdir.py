@@ -23,6 +23,16 @@ from antnav.errors import AntnavError
 LOCK_FILE = ".antnav.lock"
 
 
+#: The file that marks each kind of folder an antnav command writes, and what to call it.
+#: A command refuses a folder marked as another kind before it writes anything there.
+FOLDER_KINDS = {
+    "summary.json": "a run's results (antnav run or demo)",
+    "suite.json": "a suite's results (antnav suite)",
+    "study.json": "a calibration study (antnav calibrate)",
+    "sensitivity.json": "a sensitivity study (antnav sensitivity)",
+}
+
+
 class OutputDirError(AntnavError, ValueError):
     """The output folder cannot be used; ``path`` names it (or the part at fault)."""
 
@@ -31,19 +41,75 @@ class OutputDirError(AntnavError, ValueError):
         super().__init__(message)
 
 
-def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
+def name_too_long(path: str | os.PathLike) -> str | None:
+    """Why the file system would refuse ``path`` as too long ("File name too long"), or
+    None: a name longer than NAME_MAX bytes, or the whole path longer than PATH_MAX, as the
+    nearest existing folder above it says (255 and 4096 on Linux)."""
+    text = os.fspath(path)
+    anchor = Path(os.path.abspath(text))
+    while not _exists(anchor):
+        anchor = anchor.parent
+    try:
+        name_max = os.pathconf(anchor, "PC_NAME_MAX")
+        path_max = os.pathconf(anchor, "PC_PATH_MAX")
+    except (OSError, ValueError):
+        name_max, path_max = 255, 4096
+    for part in Path(text).parts:
+        size = len(os.fsencode(part))
+        if size > name_max:
+            return f"a name of {size} bytes (the limit here is {name_max}): {part[:40]}..."
+    size = len(os.fsencode(os.path.abspath(text)))
+    if size >= path_max:
+        return f"a path of {size} bytes (the limit here is {path_max - 1})"
+    return None
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except OSError:  # too long itself
+        return False
+
+
+def folder_kind(path: str | os.PathLike) -> str | None:
+    """The marker file (a key of :data:`FOLDER_KINDS`) that ``path`` holds, or None."""
+    for marker in FOLDER_KINDS:
+        if (Path(path) / marker).is_file():
+            return marker
+    return None
+
+
+def check_folder_kind(path: str | os.PathLike, marker: str, flag: str = "--out") -> None:
+    """:class:`OutputDirError` when folder ``path`` holds another kind of antnav folder than
+    the one ``marker`` (a key of :data:`FOLDER_KINDS`) marks; nothing is written."""
+    found = folder_kind(path)
+    if found is not None and found != marker:
+        raise OutputDirError(
+            os.fspath(path),
+            f"{flag} {path}: holds {FOLDER_KINDS[found]} ({found}), not "
+            f"{FOLDER_KINDS[marker]}; choose another --out",
+        )
+
+
+def check_out_dir(text: str | os.PathLike, flag: str = "--out", marker: str | None = None) -> Path:
     """The folder ``text`` names, created and shown writable, or :class:`OutputDirError`.
 
     Refused: an empty name (it would be the current folder), an existing non-folder, a
-    place where the folder cannot be created or written. Nothing is left behind when the
-    check fails: folders it created are removed again.
+    place where the folder cannot be created or written, and (given ``marker``, the file
+    that marks the caller's kind of folder, see :data:`FOLDER_KINDS`) a folder of another
+    kind. Nothing is left behind when the check fails: folders it created are removed again.
     """
     text = os.fspath(text)
     if not text.strip():
         raise OutputDirError(text, f"{flag} {text!r}: an empty folder name; give a folder")
+    too_long = name_too_long(text)
+    if too_long is not None:
+        raise OutputDirError(text, f"{flag} {shown_path(text)}: too long, {too_long}")
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise OutputDirError(text, f"{flag} {text}: is an existing file, not a folder")
+    if marker is not None:
+        check_folder_kind(path, marker, flag)
     created = []
     for parent in reversed((path, *path.parents)):
         if not parent.exists():
@@ -66,6 +132,11 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out") -> Path:
     return path
 
 
+def shown_path(text: str, limit: int = 120) -> str:
+    """``text`` for a message: a path of thousands of characters is cut in the middle."""
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"
+
+
 class FolderLocked(AntnavError, RuntimeError):
     """Another process holds the output folder's lock; ``path`` names the folder."""
 
@@ -75,12 +146,14 @@ class FolderLocked(AntnavError, RuntimeError):
 
 
 @contextlib.contextmanager
-def folder_lock(out_dir: Path) -> Iterator[None]:
-    """Hold the exclusive lock of ``out_dir`` (created if missing), or raise FolderLocked.
+def folder_lock(out_dir: Path, what: str = "suite") -> Iterator[None]:
+    """Hold the exclusive lock of ``out_dir`` (created if missing), or raise FolderLocked
+    (``what`` holds it: a suite, a study; the same lock file for all, so that no two
+    commands ever write one folder at once).
 
     The lock is an ``fcntl.flock`` on ``out_dir/.antnav.lock``: the kernel drops it when the
-    holder dies, so a killed suite never leaves a stale lock. The holder's pid is written in
-    the file, for the message of the one refused.
+    holder dies, so a killed suite never leaves a stale lock. The holder's pid and ``what``
+    are written in the file, for the message of the one refused.
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -92,14 +165,16 @@ def folder_lock(out_dir: Path) -> Iterator[None]:
         except OSError as error:
             if error.errno not in (errno.EWOULDBLOCK, errno.EACCES):
                 raise
-            holder = os.pread(fd, 32, 0).decode("ascii", "replace").strip() or "?"
+            held = os.pread(fd, 64, 0).decode("ascii", "replace").split()
+            holder = held[0] if held else "?"
+            kind = " ".join(held[1:]) or "command"
             raise FolderLocked(
                 out_dir,
-                f"{out_dir}: another antnav suite (pid {holder}) is running in this folder; "
+                f"{out_dir}: another antnav {kind} (pid {holder}) is running in this folder; "
                 "wait for it to end, or choose another --out",
             ) from None
         os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        os.pwrite(fd, f"{os.getpid()} {what}\n".encode(), 0)
         yield
     finally:
         os.close(fd)

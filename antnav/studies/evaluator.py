@@ -12,6 +12,7 @@ from them (:mod:`antnav.studies.objective`). The drivers decide which values to 
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import sys
@@ -22,7 +23,14 @@ from typing import Any
 
 from antnav.errors import AntnavError
 from antnav.runs import backends
-from antnav.runs.results import atomic_write_text
+from antnav.runs.outdir import (
+    LOCK_FILE,
+    FolderLocked,
+    OutputDirError,
+    check_folder_kind,
+    folder_lock,
+)
+from antnav.runs.results import atomic_write_text, remove_stale_temporaries
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
 from antnav.studies.objective import TrialResults
@@ -74,7 +82,12 @@ def prepare_folder(
     """Create a study folder holding ``state`` (JSON) and a copy of the study file, or, when
     resuming, check that ``state_path`` holds this very ``state``. StudyStateError otherwise
     (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
-    and no state is refused too."""
+    and no state is refused too. A folder of another antnav kind (a suite's, another kind
+    of study's: :data:`antnav.runs.outdir.FOLDER_KINDS`) is refused, before any write."""
+    try:
+        check_folder_kind(out_dir, state_path.name)
+    except OutputDirError as error:
+        raise StudyStateError(str(error)) from None
     if state_path.exists():
         if not resume:
             raise StudyStateError(
@@ -89,11 +102,33 @@ def prepare_folder(
             raise StudyStateError(
                 f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
             )
-    elif require_empty and out_dir.exists() and any(out_dir.glob("*")):
+        remove_stale_temporaries(out_dir)  # of a session killed mid-write (we hold the lock)
+    elif require_empty and out_dir.exists() and any(p.name != LOCK_FILE for p in out_dir.iterdir()):
         raise StudyStateError(f"{out_dir}: not empty and not a {kind} folder")
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / STUDY_TOML, study_file.read_text())
     atomic_write_text(state_path, json.dumps(state, indent=2, sort_keys=True) + "\n")
+
+
+@contextlib.contextmanager
+def study_lock(out_dir: Path, what: str, marker: str):
+    """Hold ``out_dir``'s lock (:func:`antnav.runs.outdir.folder_lock`, as a suite does), or
+    raise StudyStateError naming the process holding it. A folder that is another antnav
+    kind (``marker``: the file marking this study's kind) is refused before the lock file is
+    made in it."""
+    try:
+        check_folder_kind(out_dir, marker)
+    except OutputDirError as error:
+        raise StudyStateError(str(error)) from None
+    try:
+        lock = folder_lock(Path(out_dir), what)
+        lock.__enter__()
+    except FolderLocked as error:
+        raise StudyStateError(str(error)) from None
+    try:
+        yield
+    finally:
+        lock.__exit__(None, None, None)
 
 
 class Evaluator:

@@ -2,8 +2,10 @@
 evaluated by :class:`~antnav.studies.evaluator.Evaluator`.
 
 The first stage searches: trials are asked ``parallel`` at a time (a *wave*), all their
-runs go to the backend together (both workers stay busy), and they are told in number order
-when the wave ends. Each later stage runs the ``top`` best trials of the stage before at its
+runs go to the backend together (both workers stay busy), packed into shared lockstep
+batches whatever their values (:func:`antnav.runs.suite.plan_batches`, issue 23), and they
+are told in number order when the wave ends. The wave size is part of the study: it shapes
+the sampler's sequence. Each later stage runs the ``top`` best trials of the stage before at its
 own size (confirmation), as trials of its own Optuna study in the same storage.
 
 Determinism: a trial's sampler is seeded from (study seed, trial number) and sees exactly
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +36,7 @@ import numpy as np
 from antnav.runs import backends
 from antnav.runs.provenance import provenance
 from antnav.runs.sessions import append_session
+from antnav.studies.calibration.journal import JournalError, check_journal
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
     Evaluator,
@@ -40,6 +44,7 @@ from antnav.studies.evaluator import (
     StudyStateError,
     TrialEvaluation,
     prepare_folder,
+    study_lock,
 )
 from antnav.studies.trial_suites import Stage
 
@@ -326,15 +331,53 @@ def run_study(
 
     trials: first-stage trials in all (default the file's search.trials).
     hours: stop asking new trials after this much wall time (h); the study can be resumed.
-    The later stages run once the first stage has all its trials.
+    The later stages run once the first stage has all its trials. The folder is locked
+    while the study runs (:func:`study_lock`): a second session there is refused.
     """
     backends.check_backend(backend)
-    out_dir = Path(out_dir)
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     if storage is not None:
         _check_storage(storage)
+    with study_lock(out_dir, "calibration study", STUDY_JSON):
+        return _run_study(
+            study,
+            out_dir,
+            resume,
+            trials,
+            hours,
+            storage,
+            backend,
+            workers,
+            address,
+            show_progress,
+            write_outputs,
+        )
+
+
+def _run_study(
+    study: Study,
+    out_dir: Path,
+    resume: bool,
+    trials: int | None,
+    hours: float | None,
+    storage: str | None,
+    backend: str,
+    workers: int | None,
+    address: str | None,
+    show_progress: bool | None,
+    write_outputs: bool,
+) -> StudyOutcome:
+    """:func:`run_study` once its arguments are checked and its folder locked."""
+    out_dir = Path(out_dir)
     prepare_study_dir(study, out_dir, resume)
+    if storage is None:
+        try:
+            note = check_journal(out_dir / JOURNAL)
+        except JournalError as error:
+            raise StudyStateError(str(error)) from None
+        if note is not None:
+            print(f"antnav: {note}", file=sys.stderr)
     engine = Engine(study, out_dir, storage, backend, workers, address, show_progress)
     budget = trials if trials is not None else study.search.trials
     outcome = StudyOutcome(out_dir, 0, budget)

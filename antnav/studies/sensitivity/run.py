@@ -34,7 +34,13 @@ from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text
 from antnav.runs.sessions import append_session
 from antnav.runs.suite import SuiteError, suite_from_data
-from antnav.studies.evaluator import Evaluator, Session, StudyStateError, prepare_folder
+from antnav.studies.evaluator import (
+    Evaluator,
+    Session,
+    StudyStateError,
+    prepare_folder,
+    study_lock,
+)
 from antnav.studies.objective import TrialResults
 from antnav.studies.sensitivity.design import Design, make_design
 from antnav.studies.sensitivity.study import SensitivityStudy
@@ -68,6 +74,23 @@ class SensitivityOutcome:
 
 def sample_dir(out_dir: Path, row: int) -> Path:
     return Path(out_dir) / SAMPLES / "sample" / f"{row:04d}"
+
+
+def report_problem(out_dir: Path) -> str | None:
+    """Why ``--report`` cannot write a report from ``out_dir`` (it holds no sensitivity
+    study), or None. A folder of another antnav kind is named as such."""
+    from antnav.runs.outdir import OutputDirError, check_folder_kind
+
+    try:
+        check_folder_kind(out_dir, STATE_JSON)
+    except OutputDirError as error:
+        return str(error)
+    if not (Path(out_dir) / STATE_JSON).is_file():
+        return (
+            f"--out {out_dir}: holds no sensitivity study ({STATE_JSON}); --report writes the "
+            "report of a study's saved samples (run the study first, or give its folder)"
+        )
+    return None
 
 
 def _prepare(study: SensitivityStudy, out_dir: Path, resume: bool) -> None:
@@ -130,11 +153,41 @@ def run_sensitivity(
     max_samples: evaluate at most this many new samples in this session (0: none, only
     write the outputs of the samples saved); the study can be resumed.
     hours: start no new chunk of samples after this much wall time (h); the outputs then
-    analyse the whole groups evaluated so far, and ``resume`` continues the study."""
+    analyse the whole groups evaluated so far, and ``resume`` continues the study. The
+    folder is locked while the study runs: a second session there is refused."""
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     backends.check_backend(backend)
-    out_dir = Path(out_dir)
+    if max_samples == 0 and report_problem(out_dir) is not None:
+        raise StudyStateError(report_problem(out_dir))
+    with study_lock(out_dir, "sensitivity study", STATE_JSON):
+        return _run_sensitivity(
+            study,
+            Path(out_dir),
+            resume,
+            backend,
+            workers,
+            address,
+            show_progress,
+            write_outputs,
+            max_samples,
+            hours,
+        )
+
+
+def _run_sensitivity(
+    study,
+    out_dir,
+    resume,
+    backend,
+    workers,
+    address,
+    show_progress,
+    write_outputs,
+    max_samples,
+    hours,
+) -> SensitivityOutcome:
+    """:func:`run_sensitivity` once its arguments are checked and its folder locked."""
     _prepare(study, out_dir, resume)
     design = make_design(study.method, [c.name for c in study.constants], study.seed)
     outcome = SensitivityOutcome(out_dir, design)
