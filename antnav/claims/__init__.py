@@ -1,6 +1,6 @@
-"""The paper's claims C1–C5: what they say, how they are measured, their verdicts (MODEL §10).
+"""The paper's claims C1–C5 (:mod:`antnav.paper`) measured on saved suites, and their
+verdicts (MODEL §10).
 
-- :mod:`~antnav.claims.paper`: the claims and the paper's numbers, plain data.
 - :mod:`~antnav.claims.statistics`: the tests and intervals the rules use.
 - :mod:`~antnav.claims.measure`: each claim measured on saved suites.
 - :mod:`~antnav.claims.verdicts`: the rules that turn a measure into a verdict.

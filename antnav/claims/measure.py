@@ -17,7 +17,13 @@ from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.cycles import LONG_CYCLE, find_cycle
-from antnav.claims.paper import (
+from antnav.claims.rows import ClaimRow, claim_row, fraction_row, ratio_ci
+from antnav.claims.statistics import (
+    describe,
+    ratio_of,
+    signed_rank_p,
+)
+from antnav.paper import (
     CLAIM_IDS,
     CLAIMS,
     CYCLE_CAPTURES,
@@ -25,12 +31,6 @@ from antnav.claims.paper import (
     MIN_RATIO_ITERATIONS,
     PAPER_ITERATIONS,
     PAPER_TABLES,
-)
-from antnav.claims.rows import ClaimRow, claim_row, fraction_row, ratio_ci
-from antnav.claims.statistics import (
-    describe,
-    ratio_of,
-    signed_rank_p,
 )
 from antnav.runs.collect import RunData, SuiteData, pairs
 

@@ -41,9 +41,9 @@ from antnav.claims.measure import (
     levels_off,
     suite_claim_rows,
 )
-from antnav.claims.paper import LEVEL_OFF_ITERATION
 from antnav.claims.rows import ClaimRow
 from antnav.claims.statistics import signed_rank_p
+from antnav.paper import LEVEL_OFF_ITERATION
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.results import atomic_write_text, csv_text
 

@@ -11,8 +11,8 @@ Fixed here, written in docs/CLAIMS.md; numbers in, one of :data:`VERDICTS` out (
 - A mean with a paper value (the table cells, C1's captures): "reproduced" when the paper's
   value lies in our 95% CI.
 - Run length: a mean compared with the paper's count needs runs of the paper's length
-  (:data:`~antnav.claims.paper.PAPER_ITERATIONS`), a ratio at least
-  :data:`~antnav.claims.paper.MIN_RATIO_ITERATIONS` iterations; else "not measured"
+  (:data:`~antnav.paper.PAPER_ITERATIONS`), a ratio at least
+  :data:`~antnav.paper.MIN_RATIO_ITERATIONS` iterations; else "not measured"
   with the reason (:func:`run_length_problem`).
 - A change the paper gives a direction for (C2: fewer collisions after the last monotony
   event than before; C5: System 2 levels off more often than System 1), when the fraction

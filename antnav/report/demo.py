@@ -8,7 +8,7 @@ calibrated against Table I (``tasks/table1_calibrated.toml``, calibration study 
 
 from __future__ import annotations
 
-from antnav.claims.paper import TABLE_I
+from antnav.paper import TABLE_I
 
 #: The run length of Table I's runs (§VI.C).
 PAPER_ITERATIONS = 150_000

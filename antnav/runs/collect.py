@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from antnav.claims.paper import infer_claims
 from antnav.errors import AntnavError
+from antnav.paper import infer_claims
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON, run_dir_of, run_relpath
 from antnav.runs.results import (
     EVENTS,

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 
-from antnav.claims.paper import CLAIM_IDS, CLAIMS
+from antnav.paper import CLAIM_IDS, CLAIMS
 from antnav.toml_file import is_type, type_name
 from antnav.world.vocabulary import COUNTS
 

@@ -20,7 +20,7 @@ Keys (all at the top level unless said)::
     batch_size = 16              # optional: runs stepped in lockstep per batch
     record = [0]                 # optional: run indices (per system) recorded to run.rrd
     claims = ["C3", "C2"]        # optional: the paper's claims this suite measures
-                                 # (antnav.claims.paper), in every world; or a table
+                                 # (antnav.paper), in every world; or a table
                                  # per world: claims = { empty = ["C3"], risky = ["C4"] }.
                                  # Without it the report infers them (docs/CLAIMS.md).
 

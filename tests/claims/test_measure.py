@@ -18,8 +18,8 @@ from antnav.claims.measure import (
     compute_claims,
     ratio_rows,
 )
-from antnav.claims.paper import MIN_RATIO_ITERATIONS
 from antnav.claims.rows import wilson
+from antnav.paper import MIN_RATIO_ITERATIONS
 from antnav.runs.collect import RunData, SuiteData, collect_suite, pairs
 from antnav.runs.results import EventTable
 from tests.synthetic import circle_poses, events_at, suite_json, table_suite, write_suite
