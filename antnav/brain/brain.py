@@ -66,29 +66,7 @@ class Brain(BrainReadout):
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
-        configs = None
-        if not isinstance(config, BrainConfig):
-            if isinstance(config, str | bytes) or not isinstance(config, Sequence):
-                raise ConfigError(
-                    f"config must be a BrainConfig (or one per run), got {type(config).__name__}",
-                    key="config",
-                )
-            configs = list(config)
-        seeds = _seed_list(seeds)
-        if not seeds:
-            raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
-        for i, s in enumerate(seeds):
-            if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
-                raise ConfigError(
-                    f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds"
-                )
-        if configs is None:
-            configs = [config] * len(seeds)
-        elif len(configs) != len(seeds):
-            raise ConfigError(
-                f"config: {len(configs)} BrainConfigs for {len(seeds)} seeds; need one per run",
-                key="config",
-            )
+        configs, seeds = _configs_and_seeds(config, seeds)
         # Per-run constants: scalars when the runs share them, else (B,) arrays; k1 views
         # them as (B, 1) against (B, q) arrays, k0 as (B,).
         self._k = k = Constants(configs)
@@ -102,26 +80,7 @@ class Brain(BrainReadout):
         c = self.config
         k0, k1 = self._k0, self._k1
 
-        # Initial weights, per run from its own seed (R10), drawn in the contract's (q, l)
-        # order so a run's weights do not depend on the internal layout.
-        self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
-        self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
-        # R21 "both": the crossed weights, indexed by their first-layer source like _w, so
-        # one gather at the winners serves both: [:, _REPULSIVE_PATH] AR's from the PI,
-        # [:, _ATTRACTIVE_PATH] RR's from the CI.
-        self._both = c.second_layer_wiring == "both"
-        self._w2x = np.empty((ll, 2, b, q)) if self._both else None
-        for i, seed in enumerate(self.seeds):
-            c = configs[i]
-            rng = np.random.default_rng(seed)
-            self._w[:, :, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
-            self._w[:, :, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
-            self._w2[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
-            self._w2[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
-            if self._both:
-                # Drawn after the default's draws: the other weights are the same either way.
-                self._w2x[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
-                self._w2x[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+        self._draw_weights(configs)
         c = self.config
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _REPULSIVE_PATH] = k1.u0
@@ -184,6 +143,31 @@ class Brain(BrainReadout):
         # share one read-only copy until they do (every write to _w2 bumps the version).
         self._w2_version = 0
         self._w2_copies: tuple[int, np.ndarray, np.ndarray] | None = None
+
+    def _draw_weights(self, configs) -> None:
+        """The initial weights, per run from its own seed (MODEL R10)."""
+        b, q, ll, m = self.batch, N_COLUMNS, self.config.n_neurons, COLUMN_SIZE
+        c = self.config
+        # Drawn in the contract's (q, l) order so a run's weights do not depend on the
+        # internal layout.
+        self._w = np.empty((m, ll, 2, b, q))  # first-layer weights: PI, CI
+        self._w2 = np.empty((ll, 2, b, q))  # second-layer weights: RR, AR
+        # R21 "both": the crossed weights, indexed by their first-layer source like _w, so
+        # one gather at the winners serves both: [:, _REPULSIVE_PATH] AR's from the PI,
+        # [:, _ATTRACTIVE_PATH] RR's from the CI.
+        self._both = c.second_layer_wiring == "both"
+        self._w2x = np.empty((ll, 2, b, q)) if self._both else None
+        for i, seed in enumerate(self.seeds):
+            c = configs[i]
+            rng = np.random.default_rng(seed)
+            self._w[:, :, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.pi_weight_high, (q, ll, m)).T
+            self._w[:, :, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ci_weight_high, (q, ll, m)).T
+            self._w2[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+            self._w2[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
+            if self._both:
+                # Drawn after the default's draws: the other weights are the same either way.
+                self._w2x[:, _ATTRACTIVE_PATH, i] = rng.uniform(0.0, c.rr_weight_high, (q, ll)).T
+                self._w2x[:, _REPULSIVE_PATH, i] = rng.uniform(0.0, c.ar_weight_high, (q, ll)).T
 
     # --- one iteration ---------------------------------------------------------------------
 
@@ -417,6 +401,32 @@ class Brain(BrainReadout):
         # ranked search is the CI's plain argmin too. Radii (l, B, q) for the PI only.
         self._radii = pi.radius_map(self._proud[:, _REPULSIVE_PATH], self._theta2)
         self._ranks = pi.winner_ranks(self._proud)
+
+
+def _configs_and_seeds(config, seeds) -> tuple[list[BrainConfig], list]:
+    """One BrainConfig per run and the runs' seeds, checked (ConfigError naming the key)."""
+    configs = None
+    if not isinstance(config, BrainConfig):
+        if isinstance(config, str | bytes) or not isinstance(config, Sequence):
+            raise ConfigError(
+                f"config must be a BrainConfig (or one per run), got {type(config).__name__}",
+                key="config",
+            )
+        configs = list(config)
+    seeds = _seed_list(seeds)
+    if not seeds:
+        raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
+    for i, s in enumerate(seeds):
+        if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
+            raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds")
+    if configs is None:
+        configs = [config] * len(seeds)
+    elif len(configs) != len(seeds):
+        raise ConfigError(
+            f"config: {len(configs)} BrainConfigs for {len(seeds)} seeds; need one per run",
+            key="config",
+        )
+    return configs, seeds
 
 
 def _seed_list(seeds) -> list:
