@@ -168,3 +168,12 @@ def test_report_on_a_suite_run_folder_finds_its_world_two_levels_up(tmp_path, ca
     assert main(["report", str(run_dir)]) == 2
     err = capsys.readouterr().err
     assert f"{run_dir}: no world.json here nor two levels up; or pass the suite's folder" in err
+
+
+def test_the_old_runs_report_name_is_a_deprecated_alias():
+    import antnav.report
+    import antnav.runs
+
+    with pytest.warns(DeprecationWarning, match="antnav.runs.report is deprecated"):
+        old = antnav.runs.report
+    assert old is antnav.report.report
