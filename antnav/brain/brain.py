@@ -152,6 +152,9 @@ class Brain:
         self._no_event.setflags(write=False)
         self.monotony_event = self._no_event
         self._last = None
+        # The last adaptation (eq. 11-12): its case (adaptation.CASE_*) and the PI winner
+        # values it compared, (B,) and (B, q); None before the first one.
+        self.adaptation_case = self.adaptation_values = None
         # Second-layer weights change only on learning and monotony events: snapshots
         # share one read-only copy until they do (every write to _w2 bumps the version).
         self._w2_version = 0
@@ -235,7 +238,10 @@ class Brain:
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
         if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
             values = match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
-            self._phi, self._theta, _ = adaptation.adapt(self._phi, self._theta, values, c)
+            self._phi, self._theta, self.adaptation_case = adaptation.adapt(
+                self._phi, self._theta, values, c
+            )
+            self.adaptation_values = values  # read by antnav.brain.state_summary
             self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,

@@ -14,6 +14,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from antnav.runs.brain_state import BrainStateLog
 from antnav.runs.spec import RunResult, RunSpec, count_events
 from antnav.world.vocabulary import OBSERVATION_KEYS
 
@@ -40,6 +41,7 @@ def run_batch(
     observer=None,
     progress: Callable[[int], None] | None = None,
     threads: int = 1,
+    brain_state: bool = True,
 ) -> list[RunResult]:
     """Step the runs ``specs`` in lockstep and return one RunResult per spec, in order.
 
@@ -52,6 +54,8 @@ def run_batch(
     progress: called with the number of iterations done, about PROGRESS_CALLS times.
     threads: dynamic drive: step the batch's physics on this many threads (results do not
         depend on it; the kinematic drive ignores it).
+    brain_state: keep the brain's state summary (antnav.runs.brain_state, issue 25; off only
+        for the bench that measures its cost).
     A run whose Simulation raises ends there with ``error`` set (its events and poses up to
     the failure are kept); the other runs go on. A brain failure ends the whole batch.
     """
@@ -88,6 +92,8 @@ def run_batch(
     alive = list(range(B))
     every = max(1, N // PROGRESS_CALLS)
     no_events = ((),) * B  # what an observer gets at an iteration without events: immutable
+    state_log = BrainStateLog(brain, N) if brain_state else None
+    sample_every = state_log.every if state_log is not None else 0
     if observer is not None:
         observer.begin(list(specs), world_spec, brain)
 
@@ -111,6 +117,8 @@ def run_batch(
         else:
             poses[:, n] = world.poses()
         deltas = brain.step(obs)
+        if sample_every and n % sample_every == 0:
+            state_log.sample(n, deltas)
         fired = brain.monotony_event
         new: list[list] | None = None
         for b in alive:
@@ -154,6 +162,7 @@ def run_batch(
             config=config,
             batch_size=B,
             error=errors[b],
+            brain_state=None if state_log is None else state_log.of_run(b),
         )
         for b, spec in enumerate(specs)
     ]

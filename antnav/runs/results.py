@@ -115,9 +115,22 @@ def write_run(run_dir: Path, result: RunResult, extra: dict | None = None) -> Pa
     np.savez_compressed(buffer, poses=np.asarray(result.poses, dtype=np.float64))
     atomic_write_bytes(run_dir / TRAJECTORY, buffer.getvalue())
     (run_dir / ERROR).unlink(missing_ok=True)
+    write_extras(run_dir, result)
     text = json.dumps(summary_dict(result, extra), indent=2, sort_keys=True) + "\n"
     atomic_write_text(run_dir / SUMMARY, text)
     return run_dir
+
+
+def write_extras(run_dir: Path, result: RunResult) -> None:
+    """The diagnostics beside a run's summary (issue 25): orbit.json (the orbit rule on its
+    events) and brain_state.npz (the brain's state summary, when the run kept one). Neither
+    is part of the run cache key; written before summary.json, like the data files."""
+    from antnav.runs.brain_state import write_brain_state
+    from antnav.runs.orbits import write_orbit
+
+    write_orbit(run_dir, read_events(run_dir / EVENTS), result.spec.iterations)
+    if result.brain_state is not None:
+        write_brain_state(run_dir, result.brain_state)
 
 
 def is_done(run_dir: Path) -> bool:

@@ -128,6 +128,8 @@ class RunResult:
     config: dict
     batch_size: int = 1
     error: str | None = None
+    brain_state: dict | None = None
+    """The brain's state summary (antnav.runs.brain_state), when the batch kept one."""
 
     @property
     def ok(self) -> bool:

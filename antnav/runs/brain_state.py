@@ -1,0 +1,106 @@
+"""The brain's state summarised per run, always on (issue 25): brain_state.npz beside a run.
+
+Sampled after the brain's step at every iteration n with n mod k = 0, k = δ_T for System 2
+(its adaptation steps, MODEL P eq. 11-12) and :data:`EVERY_FIXED` for Systems 0-1: φ, Θ, ψ,
+ν, the case of eq. 11-12 that fired (antnav.brain.adaptation.CASE_*, −1 none), the largest
+RR output, the PI winners' identities (one neuron index per column) and δ (degrees, after
+the innate override). About 7 000 rows per 150 000-iteration System 2 run, compressed; the
+run's events and poses do not depend on it, and it is no part of the run cache key.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from antnav.brain.state_summary import NO_CASE, summary_row
+from antnav.runs.results import atomic_write_bytes
+
+__all__ = [
+    "BRAIN_STATE",
+    "EVERY_FIXED",
+    "FIELDS",
+    "BrainStateLog",
+    "read_brain_state",
+    "write_brain_state",
+]
+
+BRAIN_STATE = "brain_state.npz"
+EVERY_FIXED = 100
+"""Iterations between samples for Systems 0-1 (no δ_T of their own)."""
+
+#: Saved arrays and their dtypes (rows: samples; winners: (samples, q)).
+FIELDS = {
+    "iteration": np.int32,
+    "phi": np.float64,
+    "theta": np.float64,
+    "psi": np.uint8,
+    "nu": np.uint8,
+    "case": np.int8,
+    "rr_max": np.float32,
+    "delta": np.float32,
+    "winners": np.uint8,
+}
+
+
+class BrainStateLog:
+    """Samples of a batch's brain state, preallocated for ``iterations`` iterations."""
+
+    def __init__(self, brain, iterations: int):
+        c = brain.config
+        self.brain = brain
+        self.adaptive = bool(c.adaptive_phi_theta)
+        self.every = int(c.delta_t) if self.adaptive else EVERY_FIXED
+        rows = -(-iterations // self.every)  # n = 0, k, 2k, ... < iterations
+        b, q = brain.batch, brain.pi_weights.shape[1]
+        self.data = {
+            key: np.zeros((rows, b, q) if key == "winners" else (rows, b), dtype=dtype)
+            for key, dtype in FIELDS.items()
+            if key != "iteration"
+        }
+        self.iteration = np.arange(rows, dtype=np.int32) * self.every
+        self.data["case"][:] = NO_CASE
+        self.rows = 0
+
+    def sample(self, n: int, deltas: np.ndarray) -> None:
+        """Record the state after iteration ``n``'s step (call when n mod every == 0)."""
+        row = summary_row(self.brain, adapted=self.adaptive)
+        i = self.rows
+        for key, value in row.items():
+            self.data[key][i] = value
+        self.data["delta"][i] = deltas
+        self.rows = i + 1
+
+    def of_run(self, b: int) -> dict[str, np.ndarray]:
+        """Run ``b``'s samples (only the rows recorded: a failed batch stops early)."""
+        out = {"iteration": self.iteration[: self.rows].copy()}
+        for key, value in self.data.items():
+            out[key] = value[: self.rows, b].copy()
+        return out
+
+
+def write_brain_state(run_dir: Path, state: dict[str, np.ndarray]) -> Path:
+    """Write one run's samples as brain_state.npz (compressed, atomically)."""
+    buffer = io.BytesIO()
+    np.savez_compressed(
+        buffer, **{k: np.asarray(state[k], dtype=dtype) for k, dtype in FIELDS.items()}
+    )
+    path = Path(run_dir) / BRAIN_STATE
+    atomic_write_bytes(path, buffer.getvalue())
+    return path
+
+
+def read_brain_state(run_dir: Path) -> dict[str, np.ndarray] | None:
+    """A run's samples, or None when it has no brain_state.npz (a run from before it);
+    ValueError naming the file when it is unreadable or lacks a field."""
+    path = Path(run_dir) / BRAIN_STATE
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            state = {key: data[key] for key in FIELDS}
+    except (OSError, ValueError, KeyError) as error:
+        raise ValueError(f"{path}: unreadable brain state summary: {error}") from None
+    return state
