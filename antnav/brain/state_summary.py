@@ -2,9 +2,10 @@
 
 One row per run after a step: φ, Θ (MODEL P eq. 11-12), ψ and ν (the counts of PI winners
 above ȳ_a and below ȳ_b that eq. 11-12 compare), the case of eq. 11-12 that fired (System 2
-on its δ_T steps; :data:`NO_CASE` otherwise), the largest RR output (eq. 7) and the PI
-winners' identities (the winning neuron j of each of the q columns, eq. 3). Read from the
-state the step left; nothing is changed, so the run's events are the same with or without it.
+on its δ_T steps; :data:`NO_CASE` otherwise), the largest RR and AR outputs (eq. 7, R17),
+every column's RR output and RR weight from its PI winner, and the PI winners' identities
+(the winning neuron j of each of the q columns, eq. 3). Read from the state the step left;
+nothing is changed, so the run's events are the same with or without it.
 """
 
 from __future__ import annotations
@@ -16,12 +17,13 @@ __all__ = ["NO_CASE", "summary_row"]
 NO_CASE = -1
 """The case code of a step where eq. 11-12 did not run (Systems 0-1, or not a δ_T step)."""
 
-_REP = 0  # the repulsive pathway of Brain's internal arrays (PI, RR)
+_REP, _ATT = 0, 1  # the pathways of Brain's internal arrays: PI / RR, CI / AR
 
 
 def summary_row(brain, adapted: bool) -> dict[str, np.ndarray]:
     """Every run's row after the last step: {"phi", "theta", "psi", "nu", "case", "rr_max",
-    "winners"}, each (B,) ((B, q) for winners).
+    "ar_max", "rr_out", "rr_weights", "winners"}, each (B,) ((B, q) for the last three: every
+    column's RR output, the RR weight from its PI winner, and the winner's index j).
 
     adapted: the last step ran eq. 11-12 (System 2, an iteration divisible by δ_T); then ψ,
     ν and the case are the adaptation's own; otherwise ψ and ν count the PI winners' outputs
@@ -38,6 +40,8 @@ def summary_row(brain, adapted: bool) -> dict[str, np.ndarray]:
             u = np.take_along_axis(brain._u[:, _REP], win[_REP][None], axis=0)[0]
             values = values / u
         case = np.full(brain.batch, NO_CASE, dtype=np.int8)
+    # RR neuron k's weight from its column's PI winner: with y1 it sets the RR input (eq. 7)
+    rr_weights = np.take_along_axis(brain._w2[:, _REP], win[_REP][None], axis=0)[0]
     return {
         "phi": brain._phi.copy(),
         "theta": brain._theta.copy(),
@@ -45,5 +49,8 @@ def summary_row(brain, adapted: bool) -> dict[str, np.ndarray]:
         "nu": (values < c.y_b).sum(axis=1),
         "case": case,
         "rr_max": y2[_REP].max(axis=-1),
+        "ar_max": y2[_ATT].max(axis=-1),
+        "rr_out": y2[_REP],
+        "rr_weights": rr_weights,
         "winners": win[_REP],
     }

@@ -3,9 +3,10 @@
 Sampled after the brain's step at every iteration n with n mod k = 0, k = δ_T for System 2
 (its adaptation steps, MODEL P eq. 11-12) and :data:`EVERY_FIXED` for Systems 0-1: φ, Θ, ψ,
 ν, the case of eq. 11-12 that fired (antnav.brain.adaptation.CASE_*, −1 none), the largest
-RR output, the PI winners' identities (one neuron index per column) and δ (degrees, after
-the innate override). About 7 000 rows per 150 000-iteration System 2 run, compressed; the
-run's events and poses do not depend on it, and it is no part of the run cache key.
+RR and AR outputs, per column the RR output, the RR weight from the PI winner and the PI
+winner's identity (its neuron index), and δ (degrees, after the innate override). About
+7 000 rows per 150 000-iteration System 2 run, compressed; the run's events and poses do not
+depend on it, and it is no part of the run cache key.
 """
 
 from __future__ import annotations
@@ -40,9 +41,13 @@ FIELDS = {
     "nu": np.uint8,
     "case": np.int8,
     "rr_max": np.float32,
+    "ar_max": np.float32,
     "delta": np.float32,
+    "rr_out": np.float16,
+    "rr_weights": np.float32,
     "winners": np.uint8,
 }
+_PER_COLUMN = ("rr_out", "rr_weights", "winners")
 
 
 class BrainStateLog:
@@ -56,7 +61,7 @@ class BrainStateLog:
         rows = -(-iterations // self.every)  # n = 0, k, 2k, ... < iterations
         b, q = brain.batch, brain.pi_weights.shape[1]
         self.data = {
-            key: np.zeros((rows, b, q) if key == "winners" else (rows, b), dtype=dtype)
+            key: np.zeros((rows, b, q) if key in _PER_COLUMN else (rows, b), dtype=dtype)
             for key, dtype in FIELDS.items()
             if key != "iteration"
         }

@@ -1,0 +1,214 @@
+"""Collision orbits in the claims and the report: new rows beside the paper's (issue 25).
+
+For C3 and C4: per system the fraction of runs that end in a collision orbit
+(antnav.runs.orbits; Wilson interval), System 2 − System 1 over seed-matched pairs with the
+exact McNemar test, and System 1 / System 2 collisions and captures over the pairs where
+neither run orbits (paired bootstrap CI, Wilcoxon, the ratio rule against the paper's ratio).
+For C5: the level-off difference over the orbit-free pairs (McNemar). The paper's rows stay
+as they are (docs/CLAIMS.md, "Collision orbits").
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+
+import numpy as np
+from scipy import stats
+
+from antnav.runs import verdicts
+from antnav.runs.claims import ClaimRow, levels_off, pairs, ratio_ci, wilcoxon, wilson
+from antnav.runs.collect import RunData, SuiteData
+from antnav.runs.orbits import Orbit, find_orbit
+from antnav.runs.paper_claims import LEVEL_OFF_ITERATION, PAPER_TABLES
+from antnav.runs.statistics import describe, ratio_of
+
+__all__ = ["DESCRIPTIVE", "markdown_orbits", "orbit_claim_rows", "orbits_csv", "run_orbit"]
+
+DESCRIPTIVE = "descriptive"
+"""The verdict of a row with no paper value (the paper does not speak of orbits)."""
+NAN = math.nan
+
+_CACHE: dict[tuple, Orbit | None] = {}
+
+
+def run_orbit(run: RunData) -> Orbit | None:
+    """The orbit rule on a collected run (None: too short to judge)."""
+    key = (str(run.path), run.iterations, len(run.events))
+    if key not in _CACHE:
+        _CACHE[key] = find_orbit(run.events, run.iterations)
+    return _CACHE[key]
+
+
+def _row(suite, world, claim, **values) -> ClaimRow:
+    return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
+
+
+def _mcnemar(flags: list[tuple[bool, bool]]) -> tuple[int, int, float]:
+    """(only the first, only the second, exact McNemar p) of paired yes/no flags."""
+    only_a = sum(a and not b for a, b in flags)
+    only_b = sum(b and not a for a, b in flags)
+    p = float(stats.binomtest(only_a, only_a + only_b).pvalue) if only_a + only_b else NAN
+    return only_a, only_b, p
+
+
+def _judged_pairs(suite: SuiteData, world: str):
+    matched = pairs(suite.of(world, "system1"), suite.of(world, "system2"))
+    return [(a, b, run_orbit(a), run_orbit(b)) for a, b in matched]
+
+
+def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
+    """The orbit rows of one claim (C3, C4 or C5) on one world of one suite."""
+    judged = [(a, b, oa, ob) for a, b, oa, ob in _judged_pairs(suite, world) if oa and ob]
+    if claim == "C5":
+        return [_c5_row(suite, world, judged)]
+    rows = []
+    for system in ("system1", "system2"):
+        verdicts_ = [run_orbit(r) for r in suite.of(world, system)]
+        flags = [o.orbit for o in verdicts_ if o is not None]
+        k, n = sum(flags), len(flags)
+        low, high = wilson(k, n)
+        rows.append(
+            _row(
+                suite,
+                world,
+                claim,
+                systems=system,
+                measure="orbits: fraction of runs ending in a collision orbit",
+                n=n,
+                statistic=k / n if n else NAN,
+                ci_low=low,
+                ci_high=high,
+                test="",
+                p=None,
+                paper="– (the paper does not report orbits)",
+                paper_value=None,
+                verdict=DESCRIPTIVE if n else verdicts.NOT_MEASURED,
+                note=f"{k} of {n} runs" + ("" if n == len(verdicts_) else "; short runs left out"),
+            )
+        )
+    only2, only1, p = _mcnemar([(ob.orbit, oa.orbit) for _, _, oa, ob in judged])
+    per_pair = describe([float(ob.orbit) - float(oa.orbit) for _, _, oa, ob in judged])
+    rows.append(
+        _row(
+            suite,
+            world,
+            claim,
+            systems="system2 − system1",
+            measure="orbits: difference of the fractions ending in a collision orbit",
+            n=len(judged),
+            statistic=per_pair.mean,
+            ci_low=per_pair.ci_low,
+            ci_high=per_pair.ci_high,
+            test="exact McNemar (seed-matched pairs)",
+            p=p,
+            paper="–",
+            paper_value=None,
+            verdict=DESCRIPTIVE if judged else verdicts.NOT_MEASURED,
+            note=f"pairs where only System 2 orbits: {only2}, only System 1: {only1}",
+        )
+    )
+    free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
+    table_name, table = PAPER_TABLES[claim]
+    for metric in ("collisions", "captures"):
+        x = [a.counts[metric] for a, _ in free]
+        y = [b.counts[metric] for _, b in free]
+        paper = table["system1"][metric] / table["system2"][metric]
+        ratio = ratio_of(float(np.mean(x)), float(np.mean(y))) if free else NAN
+        low, high = ratio_ci(x, y)
+        p = wilcoxon(x, y) if len(free) >= 2 else NAN
+        rows.append(
+            _row(
+                suite,
+                world,
+                claim,
+                systems="system1 / system2",
+                measure=f"orbit-free pairs: {metric} ratio of means System 1 / System 2",
+                n=len(free),
+                statistic=ratio,
+                ci_low=low,
+                ci_high=high,
+                test="Wilcoxon signed-rank (seed-matched pairs, neither run orbits)",
+                p=p,
+                paper=f"{paper:.3g} ({table_name}, all runs)",
+                paper_value=paper,
+                verdict=verdicts.ratio_verdict(ratio, low, high, p, paper),
+                note=f"{len(free)} of {len(judged)} pairs orbit-free",
+            )
+        )
+    return rows
+
+
+def _c5_row(suite, world, judged) -> ClaimRow:
+    after = LEVEL_OFF_ITERATION
+    free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
+    enough = suite.suite["iterations"] > after
+    flags = [(levels_off(b, after), levels_off(a, after)) for a, b in free] if enough else []
+    only2, only1, p = _mcnemar(flags)
+    per_pair = describe([float(f2) - float(f1) for f2, f1 in flags])
+    return _row(
+        suite,
+        world,
+        "C5",
+        systems="system2 − system1",
+        measure=(
+            f"orbit-free pairs: difference of the fractions with no collision after {after} "
+            "iterations"
+        ),
+        n=len(flags),
+        statistic=per_pair.mean,
+        ci_low=per_pair.ci_low,
+        ci_high=per_pair.ci_high,
+        test="exact McNemar (seed-matched pairs, neither run orbits)",
+        p=p,
+        paper="System 2 levels off, System 1 never",
+        paper_value=None,
+        verdict=verdicts.direction(per_pair.mean, 1.0, p) if flags else verdicts.NOT_MEASURED,
+        note=f"only System 2 levels off: {only2}, only System 1: {only1}",
+    )
+
+
+def orbits_csv(suite: SuiteData) -> str:
+    """orbits.csv: one line per run and its verdict (empty fields: no orbit / not judged)."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    fields = ("onset", "x", "y", "object", "period", "collisions", "share", "final_collisions")
+    writer.writerow(("world", "system", "run", "seed", "start", "judged", "orbit", *fields))
+    for (world, system), runs in suite.runs.items():
+        for r in runs:
+            o = run_orbit(r)
+            values = o.to_dict() if o else {}
+            row = [world, system, r.index, r.seed, r.start, o is not None, bool(o and o.orbit)]
+            for f in fields:
+                v = values.get(f)
+                row.append("" if v is None else (repr(v) if isinstance(v, float) else v))
+            writer.writerow(row)
+    return buffer.getvalue()
+
+
+def markdown_orbits(suite: SuiteData, world: str) -> str:
+    """Per system: how many runs orbit, and each orbit's run, onset, place, period, share."""
+    lines = []
+    for system in suite.suite["systems"]:
+        runs = suite.of(world, system)
+        judged = [(r, run_orbit(r)) for r in runs]
+        judged = [(r, o) for r, o in judged if o is not None]
+        if not judged:
+            lines.append(f"- {system}: not judged (runs shorter than 20 000 iterations).\n")
+            continue
+        orbiting = [(r, o) for r, o in judged if o.orbit]
+        total = sum(r.counts["collisions"] for r, _ in judged)
+        held = sum(o.collisions for _, o in orbiting)
+        share = f"{100 * held / total:.0f}%" if total else "–"
+        lines.append(
+            f"- {system}: {len(orbiting)} of {len(judged)} runs end in a collision orbit; "
+            f"their orbits hold {held} of the system's {total} collisions ({share}).\n"
+        )
+        for r, o in orbiting:
+            lines.append(
+                f"  - run {r.index} (seed {r.seed}): onset {o.onset}, place ({o.x:.1f}, "
+                f"{o.y:.1f}) u on {o.object}, period {o.period:g} iterations, "
+                f"{o.collisions} collisions ({100 * o.share:.0f}% of the run's)\n"
+            )
+    return "".join(lines)
