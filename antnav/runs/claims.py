@@ -475,10 +475,13 @@ def suite_claim_rows(suite: SuiteData, claim: str, world: str) -> list[ClaimRow]
         return c1_rows(suite, world)
     if claim == "C2":
         return c2_rows(suite, world)
+    # The orbit rows (issue 25) come after the paper's, which stay as they are.
+    from antnav.runs.orbit_claims import orbit_claim_rows
+
     if claim in ("C3", "C4"):
-        return ratio_rows(suite, world, claim)
+        return ratio_rows(suite, world, claim) + orbit_claim_rows(suite, world, claim)
     if claim == "C5":
-        return c5_rows(suite, world)
+        return c5_rows(suite, world) + orbit_claim_rows(suite, world, claim)
     raise ValueError(f"unknown claim {claim!r}; one of {CLAIM_IDS}")
 
 

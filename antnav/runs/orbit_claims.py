@@ -30,15 +30,22 @@ DESCRIPTIVE = "descriptive"
 """The verdict of a row with no paper value (the paper does not speak of orbits)."""
 NAN = math.nan
 
-_CACHE: dict[tuple, Orbit | None] = {}
+# id(events) -> (events, iterations, verdict); the events are kept so an id is never reused
+_CACHE: dict[int, tuple] = {}
+_CACHE_SIZE = 4096
 
 
 def run_orbit(run: RunData) -> Orbit | None:
-    """The orbit rule on a collected run (None: too short to judge)."""
-    key = (str(run.path), run.iterations, len(run.events))
-    if key not in _CACHE:
-        _CACHE[key] = find_orbit(run.events, run.iterations)
-    return _CACHE[key]
+    """The orbit rule on a collected run (None: too short to judge); computed once per run
+    (the claims and the report ask for the same runs)."""
+    hit = _CACHE.get(id(run.events))
+    if hit is not None and hit[0] is run.events and hit[1] == run.iterations:
+        return hit[2]
+    verdict = find_orbit(run.events, run.iterations)
+    if len(_CACHE) >= _CACHE_SIZE:
+        _CACHE.clear()
+    _CACHE[id(run.events)] = (run.events, run.iterations, verdict)
+    return verdict
 
 
 def _row(suite, world, claim, **values) -> ClaimRow:

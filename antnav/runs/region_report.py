@@ -137,7 +137,7 @@ def heat_map(
     title: str = "",
 ) -> Path:
     """The collision positions of each system (``positions``: system -> (n, 2) u) as a 2-D
-    histogram over the world's drawing, side by side, one colour scale (white to the paper's
+    histogram over the world's drawing, side by side, one colour scale (pale to the paper's
     collision green, logarithmic); region borders thin grey."""
     systems = list(positions)
     fig = Figure(figsize=(5.2 * len(systems), 5.4), layout="constrained")
@@ -150,8 +150,8 @@ def heat_map(
         for s, p in positions.items()
     }
     top = max([c.max() for c in counts.values()] + [1.0])
-    cmap = LinearSegmentedColormap.from_list("collisions", [(1, 1, 1), figures.COLLISION])
-    cmap.set_bad(alpha=0.0)
+    cmap = LinearSegmentedColormap.from_list("collisions", [(0.8, 0.94, 0.8), figures.COLLISION])
+    cmap = cmap.with_extremes(bad=(1.0, 1.0, 1.0, 0.0))
     norm = LogNorm(vmin=1, vmax=max(top, 2.0))
     image = None
     for ax, system in zip(axes, systems, strict=True):

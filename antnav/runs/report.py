@@ -28,7 +28,10 @@ from antnav.runs.collect import (
     read_json,
     read_trajectory,
 )
+from antnav.runs.diagnostics import world_diagnostics
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
+from antnav.runs.orbit_claims import orbits_csv
+from antnav.runs.region_report import regions_csv
 from antnav.runs.results import (
     SUMMARY,
     EventTable,
@@ -289,6 +292,7 @@ def render_suite(
     figure_dir = dest / "figures"
     files = ReportFiles(missing=list(data.missing), skipped=list(data.skipped))
     sections = _header(data)
+    region_rows = []
     for world in tables:
         label = world.label
         sections.append(f"\n## World `{label}`\n\n")
@@ -302,6 +306,11 @@ def render_suite(
             if note:
                 sections.append(f"\nPaper, {system}: {note}\n")
         sections.append(_speed([r for s in suite["systems"] for r in data.of(label, s)]))
+        # Orbits, regions and the brain state (issue 25): antnav.runs.diagnostics.
+        diagnostics = world_diagnostics(data, label, figure_dir)
+        sections.append(diagnostics.markdown)
+        files.figures += diagnostics.figures
+        region_rows += diagnostics.regions
 
         # Figures: per-suite mean curves, and one example run per system.
         drawing = data.worlds.get(label, {})
@@ -366,6 +375,13 @@ def render_suite(
     atomic_write_text(table_path, table_csv(rows) + "".join(level_lines))
     atomic_write_text(comparison_path, comparisons_csv(comparisons))
     files.csv = [table_path, comparison_path]
+    orbit_path = dest / "orbits.csv"
+    atomic_write_text(orbit_path, orbits_csv(data))
+    files.csv.append(orbit_path)
+    if region_rows:
+        region_path = dest / "regions.csv"
+        atomic_write_text(region_path, regions_csv(region_rows))
+        files.csv.append(region_path)
     return files
 
 
