@@ -71,8 +71,9 @@ def default_blueprint(bounds: tuple[float, float, float, float]) -> rrb.Blueprin
         rrb.TimeSeriesView(name="β, φ, Θ", origin=ent.BRAIN_PARAMETERS),
         rrb.TimeSeriesView(name="λ and monotony count", origin=ent.MONOTONY),
         rrb.TimeSeriesView(name="Learning, δ", origin="/", contents=[ent.LEARNING, ent.DELTA]),
+        rrb.TimeSeriesView(name="ψ, ν, case, RR / AR max (summary)", origin=ent.BRAIN_SUMMARY),
         rrb.TextLogView(name="Event log", origin=ent.EVENT_LOG),
-        row_shares=[2, 2, 2, 1, 2],
+        row_shares=[2, 2, 2, 1, 2, 2],
     )
     bars = [
         rrb.BarChartView(name=title, origin=ent.COLUMN_BARS[field])

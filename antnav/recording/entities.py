@@ -39,6 +39,10 @@ MONOTONY_SERIES = ("lam", "monotony_count")  # λ and the iterations since a con
 LEARNING = "series/learning"
 LEARNING_SERIES = ("repulsive_learning", "attractive_learning")  # a contact onset learned
 DELTA = "series/robot/delta"  # δ in degrees, the turn chosen this iteration
+#: The run's brain-state summary (antnav.runs.brain_state, issue 25), sent when it ends:
+#: every δ_T iterations (System 2) or 100 (Systems 0-1).
+BRAIN_SUMMARY = "series/brain_summary"
+BRAIN_SUMMARY_SERIES = ("psi", "nu", "case", "rr_max", "ar_max")
 
 #: Display names of the series above (BrainSnapshot field or event kind -> name).
 SERIES_NAMES = {
@@ -52,6 +56,11 @@ SERIES_NAMES = {
     "monotony_count": "monotony count",
     "repulsive_learning": "repulsive learning",
     "attractive_learning": "attractive learning",
+    "psi": "ψ (PI winners > ȳ_a)",
+    "nu": "ν (PI winners < ȳ_b)",
+    "case": "eq. (11)-(12) case (1 narrow, 2 widen, 3 third, 0 none, −1 not run)",
+    "rr_max": "RR max",
+    "ar_max": "AR max",
 }
 
 NETWORK = "network"

@@ -337,6 +337,8 @@ class Recorder:
             raise RecordingError(f"recording {self.target}: end() without begin()")
         result = results[self.run_index]
         self.flush()
+        with self._failures("write"):
+            self._send_brain_summary(getattr(result, "brain_state", None))
         with self._failures("finish"):
             counts = {k: int(v) for k, v in result.counts.items()}
             self._stream.send_property("summary", rr.AnyValues(**counts))
@@ -417,6 +419,16 @@ class Recorder:
         for entity, k_bar in _BARS_AT.items():
             self._send(entity, times, [bar_chart_column(bars[:, k_bar])])
         self._sample_times = times
+
+    def _send_brain_summary(self, state) -> None:
+        """The run's brain-state summary (RunResult.brain_state), one series per field."""
+        if not state or not len(state["iteration"]):
+            return
+        times = np.asarray(state["iteration"], dtype=np.int64)
+        values = np.column_stack(
+            [np.asarray(state[f], dtype=np.float64) for f in ent.BRAIN_SUMMARY_SERIES]
+        )
+        self._send(ent.BRAIN_SUMMARY, times, [scalars_column(values)])
 
     def _send_counts(self, events) -> None:
         """Cumulative counts at every sampled iteration and every event of this flush."""

@@ -58,3 +58,8 @@ def log_static(stream: rr.RecordingStream, world_spec, robot_radius: float, brai
         names = [ent.SERIES_NAMES[f] for f in fields]
         stream.log(entity, rr.SeriesLines(names=names), static=True)
     stream.log(ent.DELTA, rr.SeriesLines(names=["δ (deg)"]), static=True)
+    stream.log(
+        ent.BRAIN_SUMMARY,
+        rr.SeriesLines(names=[ent.SERIES_NAMES[f] for f in ent.BRAIN_SUMMARY_SERIES]),
+        static=True,
+    )

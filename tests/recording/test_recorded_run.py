@@ -120,3 +120,13 @@ def test_a_failing_recording_fails_the_batch(tmp_path, monkeypatch):
     monkeypatch.setattr(rr.RecordingStream, "send_columns", disk_full_after_a_while)
     with pytest.raises(RecordingError, match="No space left"):
         run_batch(_specs(batch=1, iterations=300), observer=recorder)
+
+
+def test_the_brain_state_summary_is_in_the_recording(recorded):
+    path, results = recorded
+    back = read_recording(path, components={"Scalars:scalars"})
+    state = results[1].brain_state
+    summary = back[ent.BRAIN_SUMMARY]
+    assert summary.times.tolist() == state["iteration"].tolist()  # every δ_T iterations
+    assert summary.scalars(0).tolist() == state["psi"].astype(float).tolist()
+    assert summary.scalars(2).tolist() == state["case"].astype(float).tolist()
