@@ -21,24 +21,51 @@ import numpy as np
 
 from antnav.brain.config import BrainConfig
 
-__all__ = ["CASE_NARROW", "CASE_NONE", "CASE_OTHER", "CASE_WIDEN", "adapt"]
+__all__ = ["CASE_NARROW", "CASE_NONE", "CASE_OTHER", "CASE_WIDEN", "adapt", "counts"]
 
 CASE_NONE, CASE_NARROW, CASE_WIDEN, CASE_OTHER = 0, 1, 2, 3
 """Which case of eq. (11)-(12) applied: none (R24 only), ψ > ψ̄, ν > ν̄, the third."""
 
 
-def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainConfig):
-    """One adaptation of φ and Θ (MODEL P eq. 11, 12, R20).
+def counts(values: np.ndarray, config: BrainConfig, seen: np.ndarray | None = None):
+    """(ψ, ν), each (B,): the PI winners above ȳ_a and below ȳ_b (eq. 11), over the columns
+    R30 and R31 say (default: all q columns)."""
+    if config.adaptation_sum_to == "l":  # R31: the sum's k = 1 … l, literally
+        values = values[:, : config.n_neurons]
+        seen = None if seen is None else seen[:, : config.n_neurons]
+    above, below = values > config.y_a, values < config.y_b
+    if config.adaptation_columns == "seen" and seen is not None:  # R30
+        above, below = above & seen, below & seen
+    return above.sum(axis=1), below.sum(axis=1)
 
-    phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20). Returns
+
+def adapt(
+    phi: np.ndarray,
+    theta: np.ndarray,
+    values: np.ndarray,
+    config: BrainConfig,
+    seen: np.ndarray | None = None,
+):
+    """One adaptation of φ and Θ (MODEL P eq. 11, 12, R20; readings R27-R31).
+
+    phi, theta: (B,); values: (B, q) the PI winners' outputs (or matches, R20); seen: (B, q)
+    bool, columns whose distance sensors see something (needed by R30 "seen" only). Returns
     (phi, theta, case) with case (B,) int in {CASE_NARROW, CASE_WIDEN, CASE_OTHER}, and
     CASE_NONE where, under ``adaptation_cases = "as_written"`` (R24), no case holds and
-    φ, Θ are returned unchanged.
+    φ, Θ are returned unchanged. R27 / R28 off: the narrow / widen case never fires (its
+    steps fall to the next case); R29: only φ or only Θ changes.
     """
-    psi = (values > config.y_a).sum(axis=1)
-    nu = (values < config.y_b).sum(axis=1)
+    if config.adaptation_sum_to == "q" and config.adaptation_columns == "all":
+        psi = (values > config.y_a).sum(axis=1)
+        nu = (values < config.y_b).sum(axis=1)
+    else:
+        psi, nu = counts(values, config, seen)
     narrow = psi > config.psi_bar
+    if not config.adaptation_narrow:  # R27
+        narrow = np.zeros_like(narrow)
     widen = ~narrow & (nu > config.nu_bar)
+    if not config.adaptation_widen:  # R28
+        widen = np.zeros_like(widen)
     case = np.where(narrow, CASE_NARROW, np.where(widen, CASE_WIDEN, CASE_OTHER))
     phi_new = np.where(
         narrow,
@@ -56,4 +83,8 @@ def adapt(phi: np.ndarray, theta: np.ndarray, values: np.ndarray, config: BrainC
         case = np.where(none, CASE_NONE, case)
         phi_new = np.where(none, phi, phi_new)
         theta_new = np.where(none, theta, theta_new)
+    if config.adaptive_parts == "phi_only":  # R29: Θ stays Θ(0) = Θ̂
+        theta_new = theta
+    elif config.adaptive_parts == "theta_only":  # R29: φ stays φ(0) = φ̂
+        phi_new = phi
     return phi_new, theta_new, case

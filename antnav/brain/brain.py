@@ -127,6 +127,7 @@ class Brain:
 
         self._clock = monotony.MonotonyClock(b, c)
         self._quiet_no_contact = c.monotony_quiet == "no_contact"  # R22
+        self._seen = c.adaptation_columns == "seen"  # R30
         # W^k grows by PI learning winners: R12b's default, or R23 under the literal reading.
         self._learners_join = c.proud_neurons and (
             c.proud_from_learning_only or c.proud_literal_complete
@@ -238,8 +239,10 @@ class Brain:
         # System 2: adaptive φ and Θ (eq. 11-12, R20).
         if c.adaptive_phi_theta and self.iteration % c.delta_t == 0:
             values = match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
+            # R30 "seen": a column sees something when one of its distance inputs is > 0
+            seen = np.logical_or.reduce(x[:, _REPULSIVE_PATH], axis=0) if self._seen else None
             self._phi, self._theta, self.adaptation_case = adaptation.adapt(
-                self._phi, self._theta, values, c
+                self._phi, self._theta, values, c, seen
             )
             self.adaptation_values = values  # read by antnav.brain.state_summary
             self._phi_theta_changed()

@@ -2,7 +2,7 @@
 
 One frozen dataclass holds every constant of MODEL §2–8 with the paper's default, one
 boolean switch per addition of §8, so System 0, 1 and 2 (and their ablations) are data, not
-code, and one switch per other reading of §11 (R21–R24; categorical ones are strings from a
+code, and one switch per other reading of §11 (R21–R24, R27–R31; categorical ones are strings from a
 fixed list), whose default is the reading of §2–8. Suite files override fields by name
 (:meth:`BrainConfig.from_dict`); the runs layer stores :meth:`BrainConfig.to_dict` in each
 run's summary.
@@ -119,6 +119,55 @@ class BrainConfig:
         "eq. 11-12's third case: otherwise; or as written (ψ < ψ̄ and ν < ν̄, else φ, Θ unchanged)",
     )
 
+    # --- System 2's parts removed, and other readings of eq. 11-12 (R27-R31, issue 25) -----
+    # Added after run keys existed: metadata "added_later" leaves them out of a run's cache
+    # key while they hold their default (COMPAT rule 2; antnav.studies.run_cache).
+    adaptation_narrow: bool = dataclasses.field(
+        default=True,
+        metadata={
+            "tag": "R27",
+            "meaning": "eq. 11-12's narrow case (ψ > ψ̄) can fire; off: ablation 'no narrow'",
+            "added_later": True,
+        },
+    )
+    adaptation_widen: bool = dataclasses.field(
+        default=True,
+        metadata={
+            "tag": "R28",
+            "meaning": "eq. 11-12's widen case (ν > ν̄) can fire; off: ablation 'no widen'",
+            "added_later": True,
+        },
+    )
+    adaptive_parts: str = dataclasses.field(
+        default="both",
+        metadata={
+            "tag": "R29",
+            "choices": ("both", "phi_only", "theta_only"),
+            "meaning": "which of φ, Θ adapt (eq. 11, 12); the other stays at φ̂ or Θ̂",
+            "added_later": True,
+        },
+    )
+    adaptation_columns: str = dataclasses.field(
+        default="all",
+        metadata={
+            "tag": "R30",
+            "choices": ("all", "seen"),
+            "meaning": "ψ, ν count every column, or only the columns whose distance sensors "
+            "see something",
+            "added_later": True,
+        },
+    )
+    adaptation_sum_to: str = dataclasses.field(
+        default="q",
+        metadata={
+            "tag": "R31",
+            "choices": ("q", "l"),
+            "meaning": "eq. 11's sum runs over the q columns, or literally k = 1 … l (the "
+            "first l = n_neurons columns)",
+            "added_later": True,
+        },
+    )
+
     # --- PI repertoire (MODEL §3, P) -------------------------------------------------------
     n_neurons: int = dataclasses.field(
         default=12, metadata={"tag": "P", "lo": 1, "meaning": "l, neurons per column"}
@@ -226,6 +275,15 @@ class BrainConfig:
     def to_dict(self) -> dict[str, Any]:
         """Every field by name, as plain Python values (for summary.json)."""
         return dataclasses.asdict(self)
+
+    def key_dict(self) -> dict[str, Any]:
+        """:meth:`to_dict` without the fields added after run keys existed while they hold
+        their defaults (metadata "added_later"): what a run's cache key covers (COMPAT 2)."""
+        out = self.to_dict()
+        for fld in dataclasses.fields(self):
+            if fld.metadata.get("added_later") and out[fld.name] == fld.default:
+                del out[fld.name]
+        return out
 
     @classmethod
     def from_dict(cls, values: dict[str, Any], base: BrainConfig | None = None) -> BrainConfig:

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from antnav.brain import adaptation
+
 __all__ = ["NO_CASE", "summary_row"]
 
 NO_CASE = -1
@@ -42,11 +44,13 @@ def summary_row(brain, adapted: bool) -> dict[str, np.ndarray]:
         case = np.full(brain.batch, NO_CASE, dtype=np.int8)
     # RR neuron k's weight from its column's PI winner: with y1 it sets the RR input (eq. 7)
     rr_weights = np.take_along_axis(brain._w2[:, _REP], win[_REP][None], axis=0)[0]
+    seen = np.logical_or.reduce(brain._x[:, _REP], axis=0)  # R30's columns that see
+    psi, nu = adaptation.counts(values, c, seen)
     return {
         "phi": brain._phi.copy(),
         "theta": brain._theta.copy(),
-        "psi": (values > c.y_a).sum(axis=1),
-        "nu": (values < c.y_b).sum(axis=1),
+        "psi": psi,
+        "nu": nu,
         "case": case,
         "rr_max": y2[_REP].max(axis=-1),
         "ar_max": y2[_ATT].max(axis=-1),

@@ -36,7 +36,8 @@ def resolved_config(spec: RunSpec) -> dict:
     from antnav.world import WorldConfig
 
     return {
-        "brain": preset(spec.system, **spec.overrides).to_dict(),
+        # key_dict: fields added later (R27-R31) count only when not at their defaults
+        "brain": preset(spec.system, **spec.overrides).key_dict(),
         "world": WorldConfig.from_dict(spec.world_config).to_dict(),
     }
 
