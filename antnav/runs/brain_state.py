@@ -48,6 +48,8 @@ FIELDS = {
     "winners": np.uint8,
 }
 _PER_COLUMN = ("rr_out", "rr_weights", "winners")
+#: Fields every brain_state.npz has (the others were added with it, but a reader copes).
+CORE = ("iteration", "phi", "theta", "psi", "nu", "case", "rr_max", "delta", "winners")
 
 
 class BrainStateLog:
@@ -90,7 +92,8 @@ def write_brain_state(run_dir: Path, state: dict[str, np.ndarray]) -> Path:
     """Write one run's samples as brain_state.npz (compressed, atomically)."""
     buffer = io.BytesIO()
     np.savez_compressed(
-        buffer, **{k: np.asarray(state[k], dtype=dtype) for k, dtype in FIELDS.items()}
+        buffer,
+        **{k: np.asarray(state[k], dtype=dtype) for k, dtype in FIELDS.items() if k in state},
     )
     path = Path(run_dir) / BRAIN_STATE
     atomic_write_bytes(path, buffer.getvalue())
@@ -99,13 +102,16 @@ def write_brain_state(run_dir: Path, state: dict[str, np.ndarray]) -> Path:
 
 def read_brain_state(run_dir: Path) -> dict[str, np.ndarray] | None:
     """A run's samples, or None when it has no brain_state.npz (a run from before it);
-    ValueError naming the file when it is unreadable or lacks a field."""
+    ValueError naming the file when it is unreadable or lacks a field of :data:`CORE`."""
     path = Path(run_dir) / BRAIN_STATE
     if not path.is_file():
         return None
     try:
         with np.load(path, allow_pickle=False) as data:
-            state = {key: data[key] for key in FIELDS}
+            state = {key: data[key] for key in FIELDS if key in data.files}
+            missing = [key for key in CORE if key not in state]
+            if missing:
+                raise KeyError(f"no {', '.join(missing)}")
     except (OSError, ValueError, KeyError) as error:
         raise ValueError(f"{path}: unreadable brain state summary: {error}") from None
     return state
