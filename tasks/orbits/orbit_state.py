@@ -56,7 +56,9 @@ def saturating(s: dict, mask: np.ndarray) -> str:
             f"column {k}: saturated {100 * hot[k]:.0f}%, winner {j} "
             f"({100 * times / len(winners):.0f}%), RR weight {weight:.2f}"
         )
-    return "; ".join(parts) or "none saturated"
+    per_sample = (out >= 0.999).sum(axis=1)
+    many = f"median {np.median(per_sample):g} RR columns saturated per sample"
+    return many + ("; " + "; ".join(parts) if parts else "")
 
 
 def main(folders: list[Path]) -> None:
@@ -69,7 +71,7 @@ def main(folders: list[Path]) -> None:
     )
     header = "| run | part | cases | φ | Θ | RR sat. | δ | AR max | PI patterns |"
     print(header + "\n|---|---|---|---|---|---|---|---|---|")
-    notes, free = [], []
+    notes, free, at_collisions = [], [], {}
     for folder in folders:
         for summary_path in sorted(folder.glob("**/summary.json")):
             run_dir = summary_path.parent
@@ -79,18 +81,37 @@ def main(folders: list[Path]) -> None:
             state = read_brain_state(run_dir)
             if state is None:
                 continue
-            o = find_orbit(read_events(run_dir / "events.csv"), summary["iterations"])
+            events = read_events(run_dir / "events.csv")
+            o = find_orbit(events, summary["iterations"])
             name = f"{summary['system']} seed {summary['seed']}"
             it = state["iteration"]
+            # the sample at or before each collision (the state that let it happen)
+            hits = events.iteration[events.of_kind("collision")]
+            rows = np.searchsorted(it, hits, side="right") - 1
+            rows = rows[rows >= 0]
+            mine = at_collisions.setdefault(summary["system"], {"all": [], "hit": []})
+            mine["all"].append(state["phi"])
+            mine["hit"].append(state["phi"][rows])
             if o is None or not o.orbit:
                 free.append((name, state, it >= summary["iterations"] - 10_000))
                 continue
             before, after = it < o.onset, it >= o.onset
             print(f"| {name} | before onset {o.onset} | {describe(state, before)} |")
             print(f"| {name} | in the orbit | {describe(state, after)} |")
-            notes.append(f"- {name} (onset {o.onset}, {o.object}): {saturating(state, after)}")
+            later = events.of_kind("monotony") & (events.iteration >= o.onset)
+            notes.append(
+                f"- {name} (onset {o.onset}, {o.object}, period {o.period:g}, monotony events "
+                f"after the onset {int(later.sum())}): {saturating(state, after)}"
+            )
     print("\nSaturated RR columns inside the orbits (the three most often saturated):\n")
     print("\n".join(notes) or "none")
+    print("\nφ at the sample before each collision, against all samples (median, per system):\n")
+    for system, mine in sorted(at_collisions.items()):
+        hit, every = np.concatenate(mine["hit"]), np.concatenate(mine["all"])
+        print(
+            f"- {system}: at collisions {np.median(hit):.3g} ({len(hit)} collisions), all "
+            f"samples {np.median(every):.3g}"
+        )
     if free:
         print("\nOrbit-free runs, last 10 000 iterations, pooled by system:\n")
         print(header + "\n|---|---|---|---|---|---|---|---|---|")
