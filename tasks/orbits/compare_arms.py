@@ -24,6 +24,7 @@ from antnav.runs.results import is_done, read_events, read_summary
 HERE = Path(__file__).resolve().parent
 ARMS = ("no_narrow", "no_widen", "phi_only", "theta_only", "seen_columns", "sum_to_l")
 ALPHA = 0.01
+PLANNED = 60  # pairs per arm (tasks/orbits/*.toml: 60 runs on seeds 7001-7060)
 
 
 def runs(directory: Path) -> dict[tuple[int, int], dict]:
@@ -85,35 +86,40 @@ def main(arms_dir: Path) -> None:
                 },
             )
         )
-    tested = [r for r in rows if r[2] is not None]
-    p_orbit = holm([r[2]["p_orbit"] for r in tested])
-    p_coll = holm([r[2]["p_coll"] for r in tested])
+    # Only finished arms (all PLANNED pairs) are tested; a partial arm is shown, not tested.
+    tested = [r for r in rows if r[2] is not None and r[1] >= PLANNED]
+    names = [r[0] for r in tested]
+    p_orbit = dict(zip(names, holm([r[2]["p_orbit"] for r in tested]), strict=True))
+    p_coll = dict(zip(names, holm([r[2]["p_coll"] for r in tested]), strict=True))
     print("# Issue 25: ablation arms against their control (System 2, searched values)\n")
     print(
         f"`python tasks/orbits/compare_arms.py {arms_dir}`. Seeds 7001-7060, 150 000 "
         f"iterations; control: {len(control)} finished runs. Holm over the {len(tested)} "
-        f"arms tested; significant at p < {ALPHA}.\n"
+        f"finished arms; significant at p < {ALPHA}.\n"
     )
     print(
         "| arm | pairs | orbiting runs control → arm | only arm / only control | McNemar p "
         "(Holm) | collisions per run control → arm | arm lower in | Wilcoxon p (Holm) |"
     )
     print("|---|---|---|---|---|---|---|---|")
-    k = 0
     for arm, n, r in rows:
         if r is None:
             print(f"| {arm} | 0 | not run | – | – | – | – | – |")
             continue
+        holm_o = f"{p_orbit[arm]:.3g}" if arm in p_orbit else "partial: not tested"
+        holm_c = f"{p_coll[arm]:.3g}" if arm in p_coll else "partial: not tested"
         print(
             f"| {arm} | {n} | {r['orbits'][0]} → {r['orbits'][1]} | {r['discordant'][0]} / "
-            f"{r['discordant'][1]} | {r['p_orbit']:.3g} ({p_orbit[k]:.3g}) | "
+            f"{r['discordant'][1]} | {r['p_orbit']:.3g} ({holm_o}) | "
             f"{r['collisions'][0]:.1f} → {r['collisions'][1]:.1f} | {r['lower']} of {n} | "
-            f"{r['p_coll']:.3g} ({p_coll[k]:.3g}) |"
+            f"{r['p_coll']:.3g} ({holm_c}) |"
         )
-        k += 1
-    short = [arm for arm, n, r in rows if r is not None and n < 60]
+    short = [arm for arm, n, r in rows if r is not None and n < PLANNED]
     if short:
-        print(f"\nArms with fewer than the planned 60 pairs (unfinished): {', '.join(short)}.")
+        print(
+            f"\nUnfinished arms (fewer than the planned {PLANNED} pairs; their p is shown "
+            f"but they are not tested nor in the Holm family): {', '.join(short)}."
+        )
 
 
 if __name__ == "__main__":
