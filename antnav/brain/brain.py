@@ -154,6 +154,7 @@ class Brain:
 
         self._clock = monotony.MonotonyClock(b, k0)
         self._quiet_no_contact = c.monotony_quiet == "no_contact"  # R22
+        self._seen = c.adaptation_columns == "seen"  # R30
         # W^k grows by PI learning winners: R12b's default, or R23 under the literal reading.
         self._learners_join = c.proud_neurons and (
             c.proud_from_learning_only or c.proud_literal_complete
@@ -183,6 +184,9 @@ class Brain:
         self._no_event.setflags(write=False)
         self.monotony_event = self._no_event
         self._last = None
+        # The last adaptation (eq. 11-12): its case (adaptation.CASE_*) and the PI winner
+        # values it compared, (B,) and (B, q); None before the first one.
+        self.adaptation_case = self.adaptation_values = None
         # Second-layer weights change only on learning and monotony events: snapshots
         # share one read-only copy until they do (every write to _w2 bumps the version).
         self._w2_version = 0
@@ -271,11 +275,14 @@ class Brain:
                 values = (
                     match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
                 )
-                phi, theta, _ = adaptation.adapt(self._phi, self._theta, values, self._k0)
+                # R30 "seen": a column sees something when one of its distance inputs is > 0
+                seen = np.logical_or.reduce(x[:, _REPULSIVE_PATH], axis=0) if self._seen else None
+                phi, theta, case = adaptation.adapt(self._phi, self._theta, values, self._k0, seen)
                 if np.ndim(due) and not due.all():
                     phi = np.where(due, phi, self._phi)
                     theta = np.where(due, theta, self._theta)
-                self._phi, self._theta = phi, theta
+                self._phi, self._theta, self.adaptation_case = phi, theta, case
+                self.adaptation_values = values  # read by antnav.brain.state_summary
                 self._phi_theta_changed()
 
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
