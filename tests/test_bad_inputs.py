@@ -361,7 +361,7 @@ def _study_file(workdir: Path) -> Path:
 
 
 def _sensitivity_file(workdir: Path) -> Path:
-    from tests.studies.test_sensitivity import synthetic
+    from tests.studies.sensitivity.test_run import synthetic
 
     return synthetic(workdir)
 

@@ -309,6 +309,8 @@ class Recorder(ColumnSender):
             raise RecordingError(f"recording {self.target}: end() without begin()")
         result = results[self.run_index]
         self.flush()
+        with self._failures("write"):
+            self._send_brain_summary(getattr(result, "brain_state", None))
         with self._failures("finish"):
             counts = {k: int(v) for k, v in result.counts.items()}
             self._stream.send_property("summary", rr.AnyValues(**counts))

@@ -82,6 +82,16 @@ class ColumnSender:
             self._send(entity, times, [bar_chart_column(bars[:, k_bar])])
         self._sample_times = times
 
+    def _send_brain_summary(self, state) -> None:
+        """The run's brain-state summary (RunResult.brain_state), one series per field."""
+        if not state or not len(state["iteration"]):
+            return
+        times = np.asarray(state["iteration"], dtype=np.int64)
+        values = np.column_stack(
+            [np.asarray(state[f], dtype=np.float64) for f in ent.BRAIN_SUMMARY_SERIES]
+        )
+        self._send(ent.BRAIN_SUMMARY, times, [scalars_column(values)])
+
     def _send_counts(self, events) -> None:
         """Cumulative counts at every sampled iteration and every event of this flush."""
         times = self._sample_times

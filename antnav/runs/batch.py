@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from antnav.runs.brain_state import BrainStateLog
 from antnav.runs.spec import RunResult, RunSpec, count_events
 from antnav.world.vocabulary import OBSERVATION_KEYS
 
@@ -42,6 +43,7 @@ def run_batch(
     observer=None,
     progress: Callable[[int], None] | None = None,
     threads: int = 1,
+    brain_state: bool = True,
 ) -> list[RunResult]:
     """Step the runs ``specs`` in lockstep and return one RunResult per spec, in order.
 
@@ -54,6 +56,8 @@ def run_batch(
     progress: called with the number of iterations done, about PROGRESS_CALLS times.
     threads: dynamic drive: step the batch's physics on this many threads (results do not
         depend on it; the kinematic drive ignores it).
+    brain_state: keep the brain's state summary (antnav.runs.brain_state, issue 25; off only
+        for the bench that measures its cost).
     A run whose Simulation raises ends there with ``error`` set (its events and poses up to
     the failure are kept); the other runs go on. A brain failure ends the whole batch.
     """
@@ -115,6 +119,8 @@ def run_batch(
     alive = list(range(B))
     every = max(1, N // PROGRESS_CALLS)
     no_events = ((),) * B  # what an observer gets at an iteration without events: immutable
+    state_log = BrainStateLog(brain, N) if brain_state else None
+    sample_every = state_log.every if state_log is not None else 0
     if observer is not None:
         observer.begin(list(specs), world_spec, brain)
 
@@ -138,6 +144,8 @@ def run_batch(
         else:
             poses[:, n] = world.poses()
         deltas = brain.step(obs)
+        if sample_every and n % sample_every == 0:
+            state_log.sample(n, deltas)
         fired = brain.monotony_event
         new: list[list] | None = None
         for b in alive:
@@ -184,6 +192,7 @@ def run_batch(
             config=configs[b],
             batch_size=B,
             error=errors[b],
+            brain_state=None if state_log is None else state_log.of_run(b),
         )
         for b, spec in enumerate(specs)
     ]

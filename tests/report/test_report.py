@@ -171,9 +171,15 @@ def test_report_on_a_suite_run_folder_finds_its_world_two_levels_up(tmp_path, ca
 
 
 def test_the_old_runs_report_name_is_a_deprecated_alias():
-    import antnav.report
-    import antnav.runs
+    # In a fresh interpreter: the warning machinery of this one is shared by every test.
+    import subprocess
+    import sys
 
-    with pytest.warns(DeprecationWarning, match="antnav.runs.report is deprecated"):
-        old = antnav.runs.report
-    assert old is antnav.report.report
+    code = (
+        "import warnings; warnings.simplefilter('always');"
+        "import antnav.runs, antnav.report;"
+        "print(antnav.runs.report is antnav.report.report)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "True"
+    assert "DeprecationWarning: antnav.runs.report is deprecated" in out.stderr
