@@ -476,7 +476,13 @@ def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
     # and its runs of 60 iterations are too short for C3's verdicts (issue 22)
     c3 = [r for r in rows if r["claim"] == "C3"]
     assert {r["verdict"] for r in c3} == {"not measured"}
-    assert all(r["note"].startswith("runs shorter than") for r in c3)
+    # the paper's rows say why; the orbit rows beside them (issue 25) leave short runs out
+    paper_rows = [r for r in c3 if not r["measure"].startswith(("orbits", "orbit-free"))]
+    assert len(paper_rows) == 8 and len(c3) == 13
+    assert all(r["note"].startswith("runs shorter than") for r in paper_rows)
+    assert all(
+        "short runs left out" in r["note"] for r in c3 if r["measure"].startswith("orbits: fr")
+    )
 
 
 @pytest.mark.parametrize(
