@@ -17,7 +17,7 @@ from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.cycles import LONG_CYCLE, find_cycle
-from antnav.claims.rows import ClaimRow, claim_row, fraction_row, ratio_ci
+from antnav.claims.rows import ClaimRow, claim_row, fraction_row, levels_off, ratio_ci
 from antnav.claims.statistics import (
     describe,
     ratio_of,
@@ -282,12 +282,6 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
 
 
 # C5 ----------------------------------------------------------------------------------------
-
-
-def levels_off(run: RunData, after: int = LEVEL_OFF_ITERATION) -> bool:
-    """C5: no collision after iteration ``after``."""
-    collisions = run.events.iteration[run.events.of_kind("collision")]
-    return not np.any(collisions > after)
 
 
 def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> list[ClaimRow]:

@@ -18,8 +18,7 @@ import numpy as np
 from scipy import stats
 
 from antnav.claims import verdicts
-from antnav.claims.measure import levels_off
-from antnav.claims.rows import ClaimRow, ratio_ci, wilson
+from antnav.claims.rows import ClaimRow, levels_off, ratio_ci, wilson
 from antnav.claims.statistics import describe, ratio_of, signed_rank_p
 from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
 from antnav.runs.collect import RunData, SuiteData, pairs

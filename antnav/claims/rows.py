@@ -13,6 +13,7 @@ from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, ratio_of
+from antnav.paper import LEVEL_OFF_ITERATION
 from antnav.runs.collect import SuiteData
 
 NAN = math.nan
@@ -120,3 +121,9 @@ def fraction_row(suite, world, claim, system, measure, k, n, verdict, **values) 
         verdict=verdict(n, low, high),
         **values,
     )
+
+
+def levels_off(run, after: int = LEVEL_OFF_ITERATION) -> bool:
+    """C5: no collision after iteration ``after``."""
+    collisions = run.events.iteration[run.events.of_kind("collision")]
+    return not np.any(collisions > after)
