@@ -20,6 +20,7 @@ from antnav.claims.cycles import LONG_CYCLE, find_cycle
 from antnav.claims.rows import ClaimRow, claim_row, fraction_row, levels_off, ratio_ci
 from antnav.claims.statistics import (
     describe,
+    mcnemar,
     ratio_of,
     signed_rank_p,
 )
@@ -323,9 +324,7 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
         per_system[system] = row.verdict
         rows.append(row)
     matched = pairs(suite.of(world, "system2"), suite.of(world, "system1"))
-    only2 = sum(levels_off(a, after) and not levels_off(b, after) for a, b in matched)
-    only1 = sum(levels_off(b, after) and not levels_off(a, after) for a, b in matched)
-    p = float(stats.binomtest(only2, only2 + only1).pvalue) if only1 + only2 else NAN
+    only2, only1, p = mcnemar((levels_off(a, after), levels_off(b, after)) for a, b in matched)
     n = len(matched)
     # per pair: +1 only System 2 levels off, −1 only System 1, 0 both or neither
     per_pair = describe([float(levels_off(a, after)) - levels_off(b, after) for a, b in matched])

@@ -15,11 +15,10 @@ import io
 import math
 
 import numpy as np
-from scipy import stats
 
 from antnav.claims import verdicts
-from antnav.claims.rows import ClaimRow, levels_off, ratio_ci, wilson
-from antnav.claims.statistics import describe, ratio_of, signed_rank_p
+from antnav.claims.rows import ClaimRow, claim_row, levels_off, ratio_ci, wilson
+from antnav.claims.statistics import describe, mcnemar, ratio_of, signed_rank_p
 from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
 from antnav.runs.collect import RunData, SuiteData, pairs
 from antnav.runs.orbits import Orbit, find_orbit
@@ -48,18 +47,6 @@ def run_orbit(run: RunData) -> Orbit | None:
     return verdict
 
 
-def _row(suite, world, claim, **values) -> ClaimRow:
-    return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
-
-
-def _mcnemar(flags: list[tuple[bool, bool]]) -> tuple[int, int, float]:
-    """(only the first, only the second, exact McNemar p) of paired yes/no flags."""
-    only_a = sum(a and not b for a, b in flags)
-    only_b = sum(b and not a for a, b in flags)
-    p = float(stats.binomtest(only_a, only_a + only_b).pvalue) if only_a + only_b else NAN
-    return only_a, only_b, p
-
-
 def _judged_pairs(suite: SuiteData, world: str):
     matched = pairs(suite.of(world, "system1"), suite.of(world, "system2"))
     return [(a, b, run_orbit(a), run_orbit(b)) for a, b in matched]
@@ -77,7 +64,7 @@ def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]
         k, n = sum(flags), len(flags)
         low, high = wilson(k, n)
         rows.append(
-            _row(
+            claim_row(
                 suite,
                 world,
                 claim,
@@ -95,10 +82,10 @@ def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]
                 note=f"{k} of {n} runs" + ("" if n == len(verdicts_) else "; short runs left out"),
             )
         )
-    only2, only1, p = _mcnemar([(ob.orbit, oa.orbit) for _, _, oa, ob in judged])
+    only2, only1, p = mcnemar([(ob.orbit, oa.orbit) for _, _, oa, ob in judged])
     per_pair = describe([float(ob.orbit) - float(oa.orbit) for _, _, oa, ob in judged])
     rows.append(
-        _row(
+        claim_row(
             suite,
             world,
             claim,
@@ -126,7 +113,7 @@ def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]
         low, high = ratio_ci(x, y)
         p = signed_rank_p(x, y)
         rows.append(
-            _row(
+            claim_row(
                 suite,
                 world,
                 claim,
@@ -152,9 +139,9 @@ def _c5_row(suite, world, judged) -> ClaimRow:
     free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
     enough = suite.suite["iterations"] > after
     flags = [(levels_off(b, after), levels_off(a, after)) for a, b in free] if enough else []
-    only2, only1, p = _mcnemar(flags)
+    only2, only1, p = mcnemar(flags)
     per_pair = describe([float(f2) - float(f1) for f2, f1 in flags])
-    return _row(
+    return claim_row(
         suite,
         world,
         "C5",

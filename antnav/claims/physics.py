@@ -26,7 +26,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.condition import (
@@ -42,7 +41,7 @@ from antnav.claims.measure import (
     suite_claim_rows,
 )
 from antnav.claims.rows import ClaimRow
-from antnav.claims.statistics import signed_rank_p
+from antnav.claims.statistics import mcnemar, signed_rank_p
 from antnav.paper import LEVEL_OFF_ITERATION
 from antnav.runs.collect import RunData, SuiteData
 from antnav.runs.results import atomic_write_text, csv_text
@@ -150,11 +149,7 @@ def _paired(a_suites, b_suites, system):
 
 
 def _mcnemar(x: list[bool], y: list[bool]) -> float:
-    only_x = sum(a and not b for a, b in zip(x, y, strict=True))
-    only_y = sum(b and not a for a, b in zip(x, y, strict=True))
-    if only_x + only_y == 0:
-        return NAN
-    return float(stats.binomtest(only_x, only_x + only_y).pvalue)
+    return mcnemar(zip(x, y, strict=True))[2]
 
 
 def _binary_comparison(pairs_, measure) -> tuple[int, float, float, str, float]:

@@ -143,6 +143,17 @@ def signed_rank_p(a, b) -> float:
     return float(stats.wilcoxon(a, b).pvalue)
 
 
+def mcnemar(flags) -> tuple[int, int, float]:
+    """Exact McNemar test of paired yes/no flags [(a, b), ...]: (pairs where only a, pairs
+    where only b, the binomial test's two-sided p on the discordant pairs; nan when none)."""
+    flags = list(flags)
+    only_a = sum(bool(a) and not b for a, b in flags)
+    only_b = sum(bool(b) and not a for a, b in flags)
+    if only_a + only_b == 0:
+        return only_a, only_b, math.nan
+    return only_a, only_b, float(stats.binomtest(only_a, only_a + only_b).pvalue)
+
+
 def ratio_of(a: float, b: float) -> float:
     """a / b with 0 / 0 = nan and x / 0 = inf (x > 0)."""
     if math.isnan(a) or math.isnan(b):
