@@ -17,11 +17,10 @@ from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.cycles import LONG_CYCLE, find_cycle
-from antnav.claims.rows import ClaimRow, claim_row, fraction_row, levels_off, ratio_ci
+from antnav.claims.rows import ClaimRow, claim_row, fraction_row, levels_off, pair_ratio
 from antnav.claims.statistics import (
     describe,
     mcnemar,
-    ratio_of,
     signed_rank_p,
 )
 from antnav.paper import (
@@ -214,12 +213,7 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
     matched = pairs(suite.of(world, "system1"), suite.of(world, "system2"))
     rows = []
     for metric in ("collisions", "captures"):
-        a = [pa.counts[metric] for pa, _ in matched]
-        b = [pb.counts[metric] for _, pb in matched]
-        paper = table["system1"][metric] / table["system2"][metric]
-        ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
-        low, high = ratio_ci(a, b)
-        p = signed_rank_p(a, b)
+        ratio, low, high, p, paper = pair_ratio(matched, metric, table)
         iterations = suite.suite["iterations"]
         why_not = (
             f"runs shorter than a ratio needs: {iterations} < {MIN_RATIO_ITERATIONS} iterations"

@@ -14,11 +14,9 @@ import csv
 import io
 import math
 
-import numpy as np
-
 from antnav.claims import verdicts
-from antnav.claims.rows import ClaimRow, claim_row, levels_off, ratio_ci, wilson
-from antnav.claims.statistics import describe, mcnemar, ratio_of, signed_rank_p
+from antnav.claims.rows import ClaimRow, claim_row, levels_off, pair_ratio, wilson
+from antnav.claims.statistics import describe, mcnemar
 from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
 from antnav.runs.collect import RunData, SuiteData, pairs
 from antnav.runs.orbits import Orbit, find_orbit
@@ -106,12 +104,7 @@ def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]
     free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
     table_name, table = PAPER_TABLES[claim]
     for metric in ("collisions", "captures"):
-        x = [a.counts[metric] for a, _ in free]
-        y = [b.counts[metric] for _, b in free]
-        paper = table["system1"][metric] / table["system2"][metric]
-        ratio = ratio_of(float(np.mean(x)), float(np.mean(y))) if free else NAN
-        low, high = ratio_ci(x, y)
-        p = signed_rank_p(x, y)
+        ratio, low, high, p, paper = pair_ratio(free, metric, table)
         rows.append(
             claim_row(
                 suite,

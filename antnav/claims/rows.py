@@ -12,7 +12,13 @@ import numpy as np
 from scipy import stats
 
 from antnav.claims import verdicts
-from antnav.claims.statistics import BOOTSTRAP_SEED, CONFIDENCE, RESAMPLES, ratio_of
+from antnav.claims.statistics import (
+    BOOTSTRAP_SEED,
+    CONFIDENCE,
+    RESAMPLES,
+    ratio_of,
+    signed_rank_p,
+)
 from antnav.paper import LEVEL_OFF_ITERATION
 from antnav.runs.collect import SuiteData
 
@@ -97,6 +103,18 @@ def ratio_ci(a, b) -> tuple[float, float]:
         if math.isfinite(low) and math.isfinite(high):
             return low, high
     return NAN, NAN
+
+
+def pair_ratio(matched, metric: str, table: dict) -> tuple[float, float, float, float, float]:
+    """System 1 / System 2 of one count over seed-matched pairs [(run 1, run 2), ...]: (ratio
+    of means, its paired bootstrap CI low and high, the Wilcoxon signed-rank p, the paper's
+    ratio from ``table``, a Table I or II of antnav.paper)."""
+    a = [pa.counts[metric] for pa, _ in matched]
+    b = [pb.counts[metric] for _, pb in matched]
+    ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else math.nan
+    low, high = ratio_ci(a, b)
+    paper = table["system1"][metric] / table["system2"][metric]
+    return ratio, low, high, signed_rank_p(a, b), paper
 
 
 def claim_row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
