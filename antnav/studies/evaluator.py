@@ -62,6 +62,7 @@ class TrialEvaluation:
     means: dict[str, float] = field(default_factory=dict)
     pruned: bool = False
     error: str | None = None
+    noise: dict | None = None  # the objective's bootstrap sd and interval (studies.noise)
 
     @property
     def value(self) -> float:
@@ -255,11 +256,22 @@ class Evaluator:
                         if c.suite in done
                     }
                 )
+                if j == len(names) - 1:
+                    work.noise = self._noise(results, stage_index, work.number)
                 if work.trial is not None:
                     work.trial.report(work.value, j)
                 if bound is not None and j < len(names) - 1 and work.value > bound:
                     work.pruned = True
             live = [w for w in live if w.error is None and not w.pruned]
+
+    def _noise(self, results: TrialResults, stage_index: int, number: int) -> dict | None:
+        """The trial's objective noise, when the study asks for it (``[noise]``)."""
+        from antnav.studies.noise import trial_noise
+
+        settings = getattr(self.study, "noise", None)
+        if settings is None:
+            return None
+        return trial_noise(settings, self.study.objective, results, stage_index, number)
 
     # --- progress --------------------------------------------------------------------------
 

@@ -29,6 +29,8 @@ class Stage:
     runs, iterations: per (world, system) of each suite, unless ``suites`` says otherwise.
     top: for every stage after the first, how many of the previous stage's best trials it
         evaluates (None for the first stage, which evaluates every trial).
+    max_top: with ``top``, how far the cut may move down while the next trial is within
+        the noise (:func:`antnav.studies.noise.promotion_cut`); None: exactly ``top``.
     seed: base seed of the runs (run i: seed + i; None: the template's seed).
     suites: suite name -> {"runs", "iterations", "seed"} for that suite only.
     """
@@ -39,6 +41,7 @@ class Stage:
     top: int | None = None
     seed: int | None = None
     suites: dict = field(default_factory=dict)
+    max_top: int | None = None
 
     def size(self, suite: str) -> tuple[int, int, int | None]:
         """(runs, iterations, seed) of ``suite`` in this stage."""

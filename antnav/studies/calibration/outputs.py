@@ -147,6 +147,7 @@ def _markdown(study, stages, best, importance, figures, sessions, cache) -> str:
     lines += _parameters(study)
     lines += _best(study, stages, best)
     lines += _importance_section(importance)
+    lines += _ranking(study, stages)
     lines += _trials(study, stages)
     lines += _cost(sessions, cache)
     if figures:
@@ -169,6 +170,7 @@ def _fitted(study) -> list[str]:
         + ", ".join(
             f"{s.name} ({s.runs} runs x {s.iterations} iterations"
             + (f", best {s.top}" if s.top else ", every trial")
+            + (f" to {s.max_top} while within the noise" if s.max_top else "")
             + ")"
             for s in study.stages
         )
@@ -257,6 +259,63 @@ def _importance_section(importance) -> list[str]:
         lines += [f"| {k} | {v:.3f} |" for k, v in importance.items()]
     else:
         lines += [importance]
+    return lines
+
+
+def _ranking(study, stages) -> list[str]:
+    """Each stage's ranking with the objective's bootstrap noise, and who went on."""
+    import numpy as np
+    from optuna.trial import TrialState
+
+    from antnav.studies.noise import promotion_cut
+
+    if study.noise.draws <= 0:
+        return []
+    level = f"{100 * study.noise.level:g}%"
+    lines = [
+        "",
+        "## Ranking and noise",
+        "",
+        f"Noise: the objective on {study.noise.draws} bootstrap resamples of each trial's own "
+        "runs (seed-paired: the same run indices for every system of a suite), its sd and "
+        f"{level} interval. A later stage's cut moves down while Δ ≤ √(sd_k² + sd_(k+1)²).",
+    ]
+    for index, (stage, ostudy) in enumerate(zip(study.stages, stages, strict=True)):
+        complete = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+        ranked = sorted(
+            complete, key=lambda t: (t.value, int(t.user_attrs.get("from_trial", t.number)))
+        )
+        sds = [t.user_attrs["noise"]["sd"] for t in ranked if "noise" in t.user_attrs]
+        lines += ["", f"### Stage {stage.name}", ""]
+        if not ranked:
+            lines += ["No trial has completed yet."]
+            continue
+        if sds:
+            lines += [
+                f"Noise over {len(sds)} trials: median sd {np.median(sds):.3g} "
+                f"(range {min(sds):.3g}–{max(sds):.3g}).",
+                "",
+            ]
+        after = study.stages[index + 1] if index + 1 < len(study.stages) else None
+        cut = None
+        if after is not None:
+            entries = [(t.value, t.user_attrs.get("noise", {}).get("sd")) for t in ranked]
+            cut = promotion_cut(entries, after.top, after.max_top)
+            word = {True: "clear of the noise", False: "within the noise", None: "no noise"}
+            lines += [
+                f"Promoted to {after.name}: the best {cut.promoted} (cut {word[cut.clear]}).",
+                "",
+            ]
+        lines += [f"| rank | trial | objective | sd | {level} interval |", "|---|---|---|---|---|"]
+        for rank, t in enumerate(ranked[:20], start=1):
+            number = int(t.user_attrs.get("from_trial", t.number))
+            noise = t.user_attrs.get("noise")
+            sd = f"{noise['sd']:.3g}" if noise else ""
+            interval = f"[{noise['lo']:.3g}, {noise['hi']:.3g}]" if noise else ""
+            mark = " ⟶" if cut is not None and rank <= cut.promoted else ""
+            lines.append(f"| {rank}{mark} | {number} | {t.value:.4g} | {sd} | {interval} |")
+        if len(ranked) > 20:
+            lines.append(f"| … | {len(ranked) - 20} more | | | |")
     return lines
 
 

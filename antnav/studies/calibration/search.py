@@ -16,6 +16,10 @@ evaluated again with its stored values, and its runs that were already saved are
 from the run cache (:mod:`antnav.studies.run_cache`). The pruning bound of a wave uses only
 trials of earlier waves.
 
+Multi-fidelity: with ``[noise]``, every trial's objective gets a bootstrap sd and interval
+over its seed-paired runs (:mod:`antnav.studies.noise`), and a stage with ``max_top`` moves
+its cut down the ranking while the next trial is within that noise.
+
 Pruning: the objective is a sum of terms ≥ 0, so after each suite the partial sum bounds
 the trial's objective from below; a first-stage trial whose partial sum exceeds
 ``prune_factor`` × the best objective of earlier waves is pruned (its remaining suites do
@@ -46,6 +50,7 @@ from antnav.studies.evaluator import (
     prepare_folder,
     study_lock,
 )
+from antnav.studies.noise import promotion_cut
 from antnav.studies.trial_suites import Stage
 
 JOURNAL = "journal.log"  # Optuna's journal file (JournalStorage)
@@ -241,6 +246,8 @@ class Engine(Evaluator):
         trial = work.trial
         trial.set_user_attr("terms", work.terms)
         trial.set_user_attr("means", work.means)
+        if work.noise is not None:
+            trial.set_user_attr("noise", work.noise)
         if work.error is not None:
             trial.set_user_attr("error", work.error[-2000:])
             ostudy.tell(trial, state=TrialState.FAIL)
@@ -258,7 +265,13 @@ class Engine(Evaluator):
         previous = self.optuna_study(stage_index - 1)
         ostudy = self.optuna_study(stage_index)
         complete = previous.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-        ranked = sorted(complete, key=lambda t: (t.value, t.number))[: stage.top]
+        ranked = sorted(complete, key=lambda t: (t.value, self._origin(t)))
+        cut = promotion_cut(
+            [(t.value, t.user_attrs.get("noise", {}).get("sd")) for t in ranked],
+            stage.top,
+            stage.max_top,
+        )
+        ranked = ranked[: cut.promoted]
         have = {t.user_attrs.get("from_trial") for t in ostudy.get_trials(deepcopy=False)}
         pending = [t for t in ranked if self._origin(t) not in have]
         if not pending:
@@ -278,6 +291,8 @@ class Engine(Evaluator):
         distributions = {p.label: p.distribution() for p in self.study.parameters}
         for work in works:
             attrs = {"from_trial": work.from_trial, "terms": work.terms, "means": work.means}
+            if work.noise is not None:
+                attrs["noise"] = work.noise
             if work.error is not None:
                 attrs["error"] = work.error[-2000:]
             frozen = optuna.trial.create_trial(

@@ -39,6 +39,17 @@ or is written. Keys::
     iterations = 150000
     top = 3
 
+    [stages.rung2]                   # multi-fidelity: with max_top, the cut moves down
+    runs = 32                        # the ranking while the next trial is within the
+    iterations = 150000              # noise (antnav.studies.noise), up to max_top
+    top = 8
+    max_top = 12
+
+    [noise]                          # bootstrap of each trial's seed-paired runs
+    draws = 200                      # (0: off); its sd and interval go to study.md
+    level = 0.9
+    seed = 1
+
     [[objective.cells]]              # antnav.studies.objective
     suite = "table1"
     system = "system1"
@@ -65,6 +76,7 @@ from antnav.studies.files import (
     suite_templates,
     typed_table,
 )
+from antnav.studies.noise import NoiseSettings
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.space import Parameter, parse_parameter
 from antnav.studies.trial_suites import Stage, applies, build_suite, suite_data
@@ -82,6 +94,7 @@ _TOP_KEYS = {
     "suites": dict,
     "stages": dict,
     "objective": dict,
+    "noise": dict,
 }
 _REQUIRED = ("parameters", "suites", "stages", "objective")
 _SEARCH_KEYS = {
@@ -92,7 +105,15 @@ _SEARCH_KEYS = {
     "prune_factor": (int, float),
     "batch_size": int,
 }
-_STAGE_KEYS = {"runs": int, "iterations": int, "top": int, "seed": int, "suites": dict}
+_STAGE_KEYS = {
+    "runs": int,
+    "iterations": int,
+    "top": int,
+    "max_top": int,
+    "seed": int,
+    "suites": dict,
+}
+_NOISE_KEYS = {"draws": int, "level": (int, float), "seed": int}
 _STAGE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
 
 
@@ -119,6 +140,7 @@ class Study(StudyFile):
     objective: Objective
     held_out: tuple[str, ...]
     data: dict  # the file's parsed TOML (study.json; compared on --resume)
+    noise: NoiseSettings = NoiseSettings()
 
     def suite_data(self, stage: Stage, values: dict[str, Any]) -> dict[str, dict]:
         """suite name -> suite data of a trial with ``values`` in ``stage``, in file order."""
@@ -174,6 +196,7 @@ def load_study(path: Path | str, check: bool = True) -> Study:
 
     stages = _stages(path, data["stages"], suites)
     objective = parse_objective(data["objective"], suites, fail)
+    noise = _noise(path, data.get("noise", {}))
 
     study = Study(
         path=path,
@@ -187,6 +210,7 @@ def load_study(path: Path | str, check: bool = True) -> Study:
         objective=objective,
         held_out=tuple(held_out),
         data=data,
+        noise=noise,
     )
     _probe(study, check)
     return study
@@ -209,6 +233,18 @@ def _search(path, table: dict) -> Search:
     return search
 
 
+def _noise(path, table: dict) -> NoiseSettings:
+    typed_table(path, "noise", table, _NOISE_KEYS)
+    settings = NoiseSettings(**table)
+    if settings.draws < 0 or settings.draws == 1:
+        raise StudyError(path, "noise.draws", f"must be 0 (off) or >= 2, got {settings.draws}")
+    if not 0 < settings.level < 1:
+        raise StudyError(path, "noise.level", f"must be in (0, 1), got {settings.level!r}")
+    if settings.seed < 0:
+        raise StudyError(path, "noise.seed", f"must be >= 0, got {settings.seed}")
+    return NoiseSettings(settings.draws, float(settings.level), settings.seed)
+
+
 def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
     stages = []
     if not table:
@@ -229,6 +265,8 @@ def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
             raise StudyError(path, f"{where}.top", "a later stage needs top > 0 (best trials)")
         if entry.get("seed", 0) < 0:
             raise StudyError(path, f"{where}.seed", "must be >= 0")
+        if "max_top" in entry and ("top" not in entry or entry["max_top"] < entry["top"]):
+            raise StudyError(path, f"{where}.max_top", "needs top, and must be >= top")
         own = {}
         for suite, sizes in entry.get("suites", {}).items():
             if suite not in suites:
@@ -246,6 +284,7 @@ def _stages(path, table: dict, suites: dict) -> tuple[Stage, ...]:
                 runs=entry["runs"],
                 iterations=entry["iterations"],
                 top=entry.get("top"),
+                max_top=entry.get("max_top"),
                 seed=entry.get("seed"),
                 suites=own,
             )

@@ -290,3 +290,25 @@ def test_ray_backend_gives_the_local_study(write_study, tmp_path):
     run_study(load_study(path), tmp_path / "ray", backend="ray", workers=2, show_progress=False)
     run(path, tmp_path / "local")
     assert trials_of(tmp_path / "ray", "synthetic") == trials_of(tmp_path / "local", "synthetic")
+
+
+def test_noise_is_stored_and_the_rung_cut_uses_it(write_study, tmp_path):
+    # Runs alike (the synthetic term reads the config, not the counts): every trial's noise
+    # is sd 0, so the cut stands at `top` and is clear of the noise; study.md shows it.
+    extra = (
+        "\n[stages.rung2]\nruns = 3\niterations = 10\ntop = 2\nmax_top = 4\n"
+        "\n[noise]\ndraws = 20\nseed = 2\n"
+    )
+    path = write_study(synthetic_text(trials=6, runs=2, extra=extra))
+    out = tmp_path / "out"
+    run(path, out)
+    screen = optuna.load_study(study_name="synthetic", storage=open_storage(out, None))
+    for t in screen.get_trials(states=(TrialState.COMPLETE,)):
+        noise = t.user_attrs["noise"]
+        assert noise["draws"] == 20 and noise["sd"] == pytest.approx(0.0, abs=1e-12)
+        assert noise["lo"] == pytest.approx(t.value) and noise["hi"] == pytest.approx(t.value)
+    rung = optuna.load_study(study_name="synthetic.rung2", storage=open_storage(out, None))
+    assert len(rung.get_trials()) == 2
+    text = (out / "study.md").read_text()
+    assert "## Ranking and noise" in text
+    assert "Promoted to rung2: the best 2 (cut clear of the noise)" in text

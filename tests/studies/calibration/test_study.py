@@ -102,6 +102,14 @@ CASES = [
         "objective.cells[0].metric",
     ),
     ("not TOML", BASE + "\n[[[\n", "(syntax)"),
+    (
+        "max_top below top",
+        BASE + "\n[stages.confirm]\nruns = 2\niterations = 20\ntop = 3\nmax_top = 2\n",
+        "stages.confirm.max_top",
+    ),
+    ("one bootstrap draw", BASE + "\n[noise]\ndraws = 1\n", "noise.draws"),
+    ("noise level of 1", BASE + "\n[noise]\ndraws = 10\nlevel = 1.0\n", "noise.level"),
+    ("unknown noise key", BASE + "\n[noise]\ndraw = 10\n", "noise.draw"),
 ]
 
 
