@@ -63,9 +63,7 @@ class _Resampled(TrialResults):
         return out
 
 
-def bootstrap_values(
-    objective: Objective, results: TrialResults, draws: int, seed
-) -> np.ndarray:
+def bootstrap_values(objective: Objective, results: TrialResults, draws: int, seed) -> np.ndarray:
     """The objective (dimensionless, ≥ 0) on ``draws`` seed-paired resamples of the runs of
     every suite the objective reads; ``seed``: anything :class:`numpy.random.SeedSequence`
     takes (the study's noise seed, the stage and the trial number)."""

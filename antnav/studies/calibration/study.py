@@ -64,7 +64,7 @@ or is written. Keys::
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -140,7 +140,7 @@ class Study(StudyFile):
     objective: Objective
     held_out: tuple[str, ...]
     data: dict  # the file's parsed TOML (study.json; compared on --resume)
-    noise: NoiseSettings = NoiseSettings()
+    noise: NoiseSettings = field(default_factory=NoiseSettings)
 
     def suite_data(self, stage: Stage, values: dict[str, Any]) -> dict[str, dict]:
         """suite name -> suite data of a trial with ``values`` in ``stage``, in file order."""
