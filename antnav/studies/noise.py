@@ -44,14 +44,20 @@ class _Resampled(TrialResults):
     """A trial's results with each suite's runs replaced by a resample (run indices drawn
     with replacement, the same for every world and system of the suite)."""
 
-    def __init__(self, base: TrialResults, picks: dict[str, np.ndarray], summaries: dict):
+    def __init__(
+        self, base: TrialResults, picks: dict[str, np.ndarray], summaries: dict, dirs: dict
+    ):
         super().__init__(base.suites)
         self._base = base
         self._picks = picks
-        self._read = summaries
+        self._read = summaries  # run dir -> summary, shared by the draws
+        self._dirs = dirs  # (suite, world, system) -> the base's run dirs, shared too
 
     def run_dirs(self, suite: str, world: str | None = None, system: str | None = None):
-        full = self._base.run_dirs(suite, world, system)
+        key = (suite, world, system)
+        if key not in self._dirs:
+            self._dirs[key] = self._base.run_dirs(suite, world, system)
+        full = self._dirs[key]
         return [full[i] for i in self._picks[suite]]
 
     def summaries(self, suite: str, world: str | None = None, system: str | None = None):
@@ -70,10 +76,11 @@ def bootstrap_values(objective: Objective, results: TrialResults, draws: int, se
     rng = np.random.default_rng(np.random.SeedSequence(seed))
     runs = {name: results.suite(name).runs for name in sorted(objective.suites())}
     read: dict[Path, dict] = {}
+    dirs: dict[tuple, list[Path]] = {}
     values = np.empty(draws, dtype=np.float64)
     for d in range(draws):
         picks = {name: rng.integers(0, n, size=n) for name, n in runs.items()}
-        values[d] = float(sum(objective.terms(_Resampled(results, picks, read)).values()))
+        values[d] = float(sum(objective.terms(_Resampled(results, picks, read, dirs)).values()))
     return values
 
 
