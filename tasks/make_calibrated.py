@@ -24,7 +24,12 @@ runs, so `antnav report` pairs them with the kinematic ones: physics validation,
 
 The world config (sensor range, target return rule) is the same for every world; the empty
 world takes only the arena and target sides of the world parameters (MODEL R25), `risky`
-every one given (the others at their defaults).
+every one given (the others at their defaults). A study of both worlds (the joint study,
+issue 21) writes its world parameters per world (`[world_params.empty]`,
+`[world_params.risky]`): each world takes its own table. The joint study's test:
+
+    python tasks/make_calibrated.py --dynamic --name joint --seed 9001 --runs 60 \
+        results/studies/joint_stage1/best.toml results/studies/joint_stage2/best.toml
 """
 
 from __future__ import annotations
@@ -84,23 +89,29 @@ def suite(
     sources: list[Path],
     seed: int = SEED,
     drive: str = "kinematic",
+    runs: int | None = None,
 ) -> str:
-    """The TOML text of one suite at ``values`` (:func:`merged`), under ``drive``."""
+    """The TOML text of one suite at ``values`` (:func:`merged`), under ``drive``; ``runs``:
+    the tables' runs per system (None: the paper's 30; System 0's cycles keep theirs)."""
     reference_name = spec["reference"].removesuffix(".toml")
     if len(sources) == 1:
         where = f"{sources[0]} (calibration study 1), seeds from {seed}, never used by the fit."
     else:
         where = f"{' + '.join(map(str, sources))}, seeds from {seed}, never used by a study."
     params = values["world_params"]
-    if spec["world"] == "empty":
-        params = {k: v for k, v in params.items() if k in EMPTY_KEYS}
+    if isinstance(params.get(spec["world"]), dict):  # a study of several worlds: per world
+        params = dict(params[spec["world"]])
+    else:
+        params = {k: v for k, v in params.items() if not isinstance(v, dict)}
+        if spec["world"] == "empty":
+            params = {k: v for k, v in params.items() if k in EMPTY_KEYS}
     data = {
         "name": name,
         "description": f"{reference_name} at the values of {where}"
         + ("" if drive == "kinematic" else f" Under the {drive} drive (physics validation)."),
         "world": spec["world"],
         "systems": spec["systems"],
-        "runs": spec["runs"],
+        "runs": spec["runs"] if runs is None or spec["systems"] == ["system0"] else runs,
         "iterations": spec["iterations"],
         "drive": drive,
         "seed": seed,
@@ -127,6 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("best", nargs="+", type=Path, help="best.toml files, in order")
     parser.add_argument("--name", default="calibrated", help="suffix of the suites' names")
     parser.add_argument("--seed", type=int, default=SEED, help="base seed of the runs")
+    parser.add_argument("--runs", type=int, default=None, help="Table I / II runs per system")
     parser.add_argument(
         "--dynamic",
         action="store_true",
@@ -139,7 +151,8 @@ def main(argv: list[str] | None = None) -> int:
         for drive in drives:
             name = f"{reference}_{args.name}" + ("" if drive == "kinematic" else f"_{drive}")
             path = HERE / f"{name}.toml"
-            path.write_text(suite(name, spec, values, args.best, args.seed, drive))
+            text = suite(name, spec, values, args.best, args.seed, drive, args.runs)
+            path.write_text(text)
             print(path)
     return 0
 

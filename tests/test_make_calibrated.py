@@ -145,3 +145,25 @@ def test_a_later_studys_values_go_on_top_per_system_and_world(tmp_path):
         "gap_beside_block": 3.0,
         "corner_angle": 45.0,
     }
+
+
+def test_a_study_of_both_worlds_gives_each_world_its_own_parameters(tmp_path):
+    # The joint study (issue 21) writes [world_params.empty] and [world_params.risky].
+    make = _module()
+    joint = {
+        "overrides": {"system1": {"eta_r": 0.7}},
+        "world_params": {
+            "empty": {"arena_side": 50.0, "target_side": 1.5},
+            "risky": {"arena_side": 62.0, "target_side": 1.5, "corridor_width": 8.0},
+        },
+    }
+    stage2 = {"overrides": {"system2": {"delta_t": 30}}}
+    values = make.merged([joint, stage2])
+    for name, spec in make.SUITES.items():
+        text = make.suite(name, spec, values, [Path("a.toml"), Path("b.toml")], 9001, runs=60)
+        suite = suite_from_data(tomllib.loads(text), tmp_path / f"{name}.toml")
+        world = spec["world"]
+        assert suite.world_params == {world: joint["world_params"][world]}
+        assert suite.runs == (38 if name == "cycles" else 60)
+        if "system2" in suite.systems:
+            assert suite.overrides["system2"] == {"eta_r": 0.7, "delta_t": 30}
