@@ -40,7 +40,8 @@ Keys (all at the top level unless said)::
     #         [0.25, -0.25]]; 1 to 8 of them)
     # risky:  arena_side, target_side as above, corridor_width (u, 4.1..10, default 6),
     #         gap_beside_block (u, 2.5..6, default 3.5), corner_angle (degrees, 30..90,
-    #         default 60)
+    #         default 60), target_places (an int 2..6, default 4: the paper's four targets;
+    #         5 adds the corridor's mouth, 6 the open floor; MODEL R25)
 
     [reference]                  # the paper's values, shown beside ours in the report
     source = "Antonelo et al. 2006, Table I"

@@ -21,6 +21,7 @@ from dm_control import mjcf
 
 from antnav.world.families import (
     BLOCK_WIDTH,
+    RISKY_PLACES,
     WALL_THICKNESS,
     EmptyParams,
     FamilyParams,
@@ -142,7 +143,7 @@ def _anchored(file_m: tuple[float, float], now_u, default_u) -> tuple[float, flo
 
 
 def risky_arena(params: RiskyParams) -> mjcf.RootElement:
-    """`risky` (paper Fig. 2): the room, the corridor, the corner and four targets (R25)."""
+    """`risky` (paper Fig. 2): the room, the corridor, the corner and 2–6 targets (R25)."""
     side, t, s = params.arena_side, WALL_THICKNESS, params.target_side
     width, gap = params.corridor_width, params.gap_beside_block
     half = side / 2.0
@@ -187,13 +188,50 @@ def risky_arena(params: RiskyParams) -> mjcf.RootElement:
         size=[*_m(t / 2.0, (arm + t / 2.0) / 2.0), HALF_HEIGHT_M],
     )
 
-    target = _anchored(_FILE_CORNER_TARGET_M, corner["corner_target"], default["corner_target"])
-    _target(root, attractive, "target_corner", *target)
-    _target(root, attractive, "target_corridor", *_m(-side / 5, -half + width / 2.0))
-    _target(root, attractive, "target_long_wall", *_m(0.0, -half + width + t + 1.0 + s / 2.0))
-    arm_target = (apex[0] + t / 2.0 + 1.5 + s / 2.0, apex[1] - 7 * arm / 10)
-    _target(root, attractive, "target_arm", *_m(*arm_target))
+    for name, centre_m in risky_places(params).items():
+        _target(root, attractive, name, *centre_m)
     return root
+
+
+def risky_places(params: RiskyParams) -> dict[str, tuple[float, float]]:
+    """The centres (m) of risky's targets: the first ``target_places`` of RISKY_PLACES.
+
+    In u, with L the arena side, w the corridor width, s the target side, t = 1 u the wall:
+
+    - ``target_corner``: on the corner's bisector, 0.5 + s/√2 + (2 − √2) u from each arm's
+      centre line (:func:`corner_layout`; at the defaults the file's rounded value);
+    - ``target_corridor``: (−L/5, −L/2 + w/2), mid-corridor;
+    - ``target_long_wall``: (0, −L/2 + w + t + 1 + s/2), 1 u north of the long wall;
+    - ``target_arm``: (0.3 L + t/2 + 1.5 + s/2, 0.4 L − 0.7 · L/4), 1.5 u east of the 270°
+      arm at 0.7 of its length;
+    - ``target_mouth``: (L/4 + 1 + s/2, −L/2 + w/2), on the corridor's centre line 1 u east
+      of the long wall's east end (x = L/4): the corridor's east mouth;
+    - ``target_open``: (0.35 L, (−L/2 + w + t + 0.15 L) / 2), open floor in the south-east:
+      midway in y between the long wall's north face and the 270° arm's south end (0.15 L),
+      east of the long wall's end and of the corner target (whose east edge stays west of
+      0.3 L − 1 u), 0.15 L from the east wall's inner face (at the defaults (14, −3.5), 6 u
+      from the east wall, 9.5 u below the arm's end).
+    """
+    side, t, s = params.arena_side, WALL_THICKNESS, params.target_side
+    width, half = params.corridor_width, params.arena_side / 2.0
+    corner, default = corner_layout(params), corner_layout(RiskyParams())
+    apex, arm = corner["apex"], side / 4
+    corridor_y = -half + width / 2.0
+    centres_u = {
+        "target_corridor": (-side / 5, corridor_y),
+        "target_long_wall": (0.0, -half + width + t + 1.0 + s / 2.0),
+        "target_arm": (apex[0] + t / 2.0 + 1.5 + s / 2.0, apex[1] - 7 * arm / 10),
+        "target_mouth": (side / 4 + 1.0 + s / 2.0, corridor_y),
+        "target_open": (7 * side / 20, (-half + width + t + 3 * side / 20) / 2.0),
+    }
+    places = {}
+    for name in RISKY_PLACES[: params.target_places]:
+        if name == "target_corner":
+            corner_m = corner["corner_target"], default["corner_target"]
+            places[name] = _anchored(_FILE_CORNER_TARGET_M, *corner_m)
+        else:
+            places[name] = tuple(_m(*centres_u[name]))
+    return places
 
 
 def build_arena(params: FamilyParams) -> mjcf.RootElement:

@@ -37,6 +37,8 @@ BLOCK_WIDTH = 2.0
 MIN_BLOCK_DEPTH = 0.5
 """The block must reach at least this far into the corridor (u), or it is no obstacle."""
 _ROUNDING = 1e-9  # u, below any geometric effect
+COUNT = "count"
+"""The unit of a ``ranges`` entry that is a whole number (validated as an int, kept an int)."""
 U_TURN = 4.1
 """The robot's U-turn diameter 2r + 2v/δ_max ≈ 4.1 u (MODEL R9): the narrowest corridor."""
 
@@ -50,6 +52,8 @@ _BELOW = {
 
 def _number(world: str, key: str, value, low: float, high: float, unit: str) -> float:
     """A finite number (int or float, not bool) within [low, high]."""
+    if unit == COUNT:
+        return _count(world, key, value, int(low), int(high))
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise WorldParamError(world, key, f"expected a number ({unit}), got {value!r}")
     value = float(value)
@@ -61,6 +65,15 @@ def _number(world: str, key: str, value, low: float, high: float, unit: str) -> 
             world, key, f"{value:g} {unit} is outside its range {low:g}..{high:g} {unit}{why}"
         )
     return value
+
+
+def _count(world: str, key: str, value, low: int, high: int) -> int:
+    """A whole number (an int, not a bool, not a float even if whole) within [low, high]."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise WorldParamError(world, key, f"expected a whole number {low}..{high}, got {value!r}")
+    if not low <= value <= high:
+        raise WorldParamError(world, key, f"{value} is outside its range {low}..{high}")
+    return int(value)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -183,6 +196,19 @@ class EmptyParams(FamilyParams):
         return "targets"
 
 
+#: risky's candidate target places in the order ``target_places`` takes them (MODEL R9, R25):
+#: the paper's four (inside the corner, inside the corridor, beside the long wall, beside a
+#: corner arm), then the corridor's mouth and the open quadrant (issue 21).
+RISKY_PLACES = (
+    "target_corner",
+    "target_corridor",
+    "target_long_wall",
+    "target_arm",
+    "target_mouth",
+    "target_open",
+)
+
+
 @dataclasses.dataclass(frozen=True)
 class RiskyParams(FamilyParams):
     """`risky` (paper Fig. 2, MODEL R9, R25): the square with a corner and a corridor.
@@ -192,9 +218,13 @@ class RiskyParams(FamilyParams):
     - corridor along the south wall: a long wall from x = −0.35 L to 0.25 L whose south face is
       ``corridor_width`` from the outer wall's inner face, and a block (2 u wide, centred at
       x = −0.075 L) on the outer wall leaving ``gap_beside_block`` to the long wall;
-    - four targets beside them: inside the corner (on its bisector, as far from each arm's
-      centre line as today: 0.5 + s/√2 + (2 − √2) u), mid-corridor at x = −0.2 L, 1 u north
-      of the long wall at x = 0, 1.5 u east of the 270° arm at 0.7 of its length.
+    - targets: the first ``target_places`` of :data:`RISKY_PLACES` (default 4, the paper's
+      four): inside the corner (on its bisector, as far from each arm's centre line as
+      today: 0.5 + s/√2 + (2 − √2) u), mid-corridor at x = −0.2 L, 1 u north of the long wall
+      at x = 0, 1.5 u east of the 270° arm at 0.7 of its length; then the corridor's east
+      mouth (on the corridor's centre line, 1 u east of the long wall's east end) and the
+      open quadrant (x = 0.35 L, midway in y between the long wall's north face and the
+      270° arm's south end), see :func:`antnav.world.arenas.risky_places`.
     Start poses: (−L/4, L/8) heading 0°, (0, 0) 90°, (−3L/8, 3L/8) −45°.
     """
 
@@ -204,6 +234,7 @@ class RiskyParams(FamilyParams):
         "corridor_width": (U_TURN, 10.0, "u"),
         "gap_beside_block": (2.5, 6.0, "u"),
         "corner_angle": (30.0, 90.0, "degrees"),
+        "target_places": (2, len(RISKY_PLACES), COUNT),
     }
 
     corridor_width: float = 6.0
@@ -212,6 +243,9 @@ class RiskyParams(FamilyParams):
     """Between the block and the long wall, u (range 2.5–6)."""
     corner_angle: float = 60.0
     """Angle between the corner's two arms, degrees (range 30–90)."""
+    target_places: int = 4
+    """How many of :data:`RISKY_PLACES` hold a target, taken in that order (range 2–6; 4 is
+    the paper's four, 5 adds the corridor mouth, 6 the open quadrant)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()

@@ -230,6 +230,7 @@ def load_world(world: str | Path, params: Mapping[str, Any] | None = None) -> Wo
         float(rings[:, 1].max()),
     )
     _check_starts(model, data, index, starts, bounds, source)
+    _check_starts_off_targets(model, data, index, starts, source, family)
     name = family.family if family is not None else path.stem
     return WorldSpec(name, path, starts, objects, bounds, family)
 
@@ -270,3 +271,25 @@ def _check_starts(model, data, index, starts, bounds, path) -> None:
                     f"{path}: start pose 'start_{k}' at ({x:g}, {y:g}) u puts the robot "
                     f"inside repulsive object {index.geom_names[other]!r}"
                 )
+
+
+def _check_starts_off_targets(model, data, index, starts, path, family) -> None:
+    """No start pose leaves the robot touching or overlapping a target (a run would begin
+    with a capture it did not earn); a family's error names the key a user would change."""
+    from antnav.world.drive import place_robot
+
+    for k, (x, y, heading) in enumerate(starts):
+        place_robot(model, data, index, metres(x), metres(y), math.radians(heading))
+        mujoco.mj_kinematics(model, data)
+        for target_geom in index.attractive_geoms:
+            gap = mujoco.mj_geomDistance(model, data, index.chassis_geom, target_geom, 0.01, None)
+            if gap > 0:
+                continue
+            target = index.target_names[index.geom_target[target_geom]]
+            problem = (
+                f"start pose 'start_{k}' at ({x:g}, {y:g}) u puts the robot on target "
+                f"{target!r}: a run would start touching it"
+            )
+            if family is not None:
+                raise family.error(family.overlap_key, f"{problem}, in {family}")
+            raise WorldError(f"{path}: {problem}")

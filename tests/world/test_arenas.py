@@ -131,7 +131,9 @@ def test_risky_default_angle_is_60_degrees_between_the_arms():
     [
         {"arena_side": 30, "corner_angle": 30, "corridor_width": 4.1, "gap_beside_block": 2.5},
         {"arena_side": 100, "corner_angle": 90, "corridor_width": 10, "gap_beside_block": 6},
-        {"arena_side": 30, "target_side": 4, "corridor_width": 10, "gap_beside_block": 2.5},
+        # (with a 10 u corridor the long-wall target would cover start 1: refused, see
+        # tests/world/test_families.py)
+        {"arena_side": 30, "target_side": 4, "corridor_width": 7.5, "gap_beside_block": 2.5},
         {"arena_side": 100, "target_side": 0.5, "corner_angle": 30},
     ],
 )

@@ -38,6 +38,11 @@ BAD = [
     ("risky", {"corner_angle": 91}, "corner_angle", "outside its range"),
     ("risky", {"corner_angle": float("nan")}, "corner_angle", "finite"),
     ("risky", {"targets": [[0, 0]]}, "targets", "unknown parameter of world 'risky'"),
+    ("risky", {"target_places": 7}, "target_places", "7 is outside its range 2..6"),
+    ("risky", {"target_places": 4.5}, "target_places", "whole number 2..6, got 4.5"),
+    ("risky", {"arena_side": 30, "target_side": 4, "corridor_width": 10}, "target_side",
+     "start pose 'start_1' at (0, 0) u puts the robot on target 'target_long_wall'"),
+    ("empty", {"target_places": 6}, "target_places", "unknown parameter of world 'empty'"),
     ("rich", {"arena_side": 60}, "arena_side", "takes no world parameters"),
     (str(WORLDS_DIR / "empty.xml"), {"target_side": 1}, "target_side", "MJCF file"),
 ]  # fmt: skip
