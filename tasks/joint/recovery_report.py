@@ -43,7 +43,9 @@ def main() -> None:
     import optuna
     from optuna.trial import TrialState
 
-    study = load_study(ROOT / "tasks/studies/joint_recovery.toml")
+    # check=False: the study ran (68a8516) before load_world refused a start pose on a target,
+    # and its range corner arena 30 u x corridor 10 u is refused now; no trial drew it.
+    study = load_study(ROOT / "tasks/studies/joint_recovery.toml", check=False)
     known = known_values()
     truth = {}
     with study_lock(args.out, "recovery report", STUDY_JSON):

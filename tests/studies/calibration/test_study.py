@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import tomllib
 from pathlib import Path
 
@@ -149,9 +150,22 @@ STUDIES = sorted(
 )
 
 
+#: Study files that ran before a check that now refuses a corner of their range, and what it
+#: refuses (each still loads unchecked; the trials they ran all load, results/studies/<name>).
+RAN_BEFORE_A_CHECK = {
+    "joint_recovery": "start pose 'start_1' at (0, 0) u puts the robot on target",
+}
+
+
 @pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
 def test_provided_study_files_validate(path):
-    """Every study file in tasks/studies validates."""
+    """Every study file in tasks/studies validates (those of RAN_BEFORE_A_CHECK unchecked,
+    and checked they fail only on that check)."""
+    if path.stem in RAN_BEFORE_A_CHECK:
+        with pytest.raises(StudyError, match=re.escape(RAN_BEFORE_A_CHECK[path.stem])):
+            load_study(path)
+        load_study(path, check=False)
+        return
     assert tomllib.loads(path.read_text())
     load_study(path)
 
