@@ -323,3 +323,26 @@ def test_antnav_run_takes_the_count_and_refuses_a_bad_one(tmp_path, capsys):
         assert main([*args, "--world-param", f"target_places={value}", "--out", str(bad)]) == 2
         assert message in capsys.readouterr().err
         assert not bad.exists()
+
+
+def test_runs_of_different_counts_packed_in_one_batch_are_the_runs_alone():
+    # A study packs trials of different layouts into one lockstep batch (issue 23): each
+    # robot has its own model then, with 2, 4 or 6 targets, and must run as it runs alone.
+    from antnav.runs.batch import run_batch
+    from antnav.runs.spec import RunSpec
+
+    def spec(seed, count):
+        return RunSpec(
+            "risky", "system1", "kinematic", seed, seed % 3, 1500, {}, {}, {"target_places": count}
+        )
+
+    packed = [spec(seed, count) for seed, count in ((2, 2), (5, 4), (8, 6))]
+    results = run_batch(packed)
+    assert all(r.error is None for r in results), [r.error for r in results]
+    for s, result in zip(packed, results, strict=True):
+        (alone,) = run_batch([s])
+        assert result.events == alone.events
+        assert np.array_equal(result.poses, alone.poses)
+        assert result.config["world_params"]["target_places"] == s.world_params["target_places"]
+    captured = {e.object for r in results for e in r.events if e.kind == "capture"}
+    assert captured, "no capture to compare"
