@@ -11,6 +11,7 @@ interrupted, 143 terminated.
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 import threading
@@ -26,6 +27,9 @@ from antnav.cli.common import (
     UsageError,
     parse_set,
 )
+
+#: A reader closed stdout before the command had written all (128 + SIGPIPE, as a shell says).
+EXIT_BROKEN_PIPE = 128 + int(signal.SIGPIPE)
 
 __all__ = [
     "EXIT_FAILED",
@@ -89,7 +93,16 @@ def main(argv: list[str] | None = None) -> int:
     in_main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _terminate) if in_main_thread else None
     try:
-        return _dispatch(args)
+        code = _dispatch(args)
+        sys.stdout.flush()  # inside the try: a reader gone (`| head`) is EPIPE here, not at exit
+        return code
+    except BrokenPipeError:
+        # The reader closed the pipe (`antnav suite --list | head -1`): nothing left to say to
+        # it. Python's own flush at exit would fail again and print a traceback, so stdout
+        # goes to /dev/null first (the recipe of the signal module's docs, "Note on SIGPIPE").
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_BROKEN_PIPE
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)

@@ -591,3 +591,26 @@ def test_osmesa_without_its_library_is_one_line(tmp_path):
     assert done.returncode == 2, done.stderr
     assert "MUJOCO_GL=osmesa" in done.stderr and "OSMesa" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    # `antnav suite --list | head -1`: the pipe's read end is closed before antnav writes,
+    # so its first write fails with EPIPE, deterministically.
+    import os
+    import subprocess
+
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", "import sys; from antnav.cli import main; sys.exit(main())",
+             "suite", "--list"],  # fmt: skip
+            stdout=write,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=120,
+        )
+    finally:
+        os.close(write)
+    assert "Traceback" not in done.stderr and "BrokenPipeError" not in done.stderr, done.stderr
+    assert done.returncode == 141  # 128 + SIGPIPE
