@@ -593,6 +593,9 @@ def test_osmesa_without_its_library_is_one_line(tmp_path):
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
 
 
+MAIN = "import sys; from antnav.cli import main; sys.exit(main())"
+
+
 def test_a_reader_that_leaves_early_gets_no_traceback():
     # `antnav suite --list | head -1`: the pipe's read end is closed before antnav writes,
     # so its first write fails with EPIPE, deterministically.
@@ -603,8 +606,7 @@ def test_a_reader_that_leaves_early_gets_no_traceback():
     os.close(read)
     try:
         done = subprocess.run(
-            [sys.executable, "-c", "import sys; from antnav.cli import main; sys.exit(main())",
-             "suite", "--list"],  # fmt: skip
+            [sys.executable, "-c", MAIN, "suite", "--list"],
             stdout=write,
             stderr=subprocess.PIPE,
             text=True,
