@@ -39,10 +39,12 @@ def add_arguments(cal) -> None:
 
 def handle(args) -> int:
     from antnav.studies import load_study
-    from antnav.studies.calibration.search import run_study
+    from antnav.studies.calibration.search import check_storage, run_study
 
     common.check_backend_flags(args)
     study = load_study(args.file)  # a StudyError: exit 2 before anything is written
+    if args.storage is not None:
+        check_storage(args.storage)  # a bad URL: exit 2 before --out is made
     out_dir = common.study_folder(args, study.name, "study.json")
     outcome = run_study(
         study,

@@ -353,7 +353,7 @@ def run_study(
     if hours is not None and not (math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours: must be > 0, got {hours!r}")
     if storage is not None:
-        _check_storage(storage)
+        check_storage(storage)
     with study_lock(out_dir, "calibration study", STUDY_JSON):
         return _run_study(
             study,
@@ -415,7 +415,7 @@ def _run_study(
     return outcome
 
 
-def _check_storage(url: str) -> None:
+def check_storage(url: str) -> None:
     """Raise StudyStateError, before anything is written, when ``url`` is no usable RDB."""
     from optuna.storages import RDBStorage
 

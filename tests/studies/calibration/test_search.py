@@ -312,3 +312,14 @@ def test_noise_is_stored_and_the_rung_cut_uses_it(write_study, tmp_path):
     text = (out / "study.md").read_text()
     assert "## Ranking and noise" in text
     assert "Promoted to rung2: the best 2 (cut clear of the noise)" in text
+
+
+def test_a_bad_storage_url_from_the_command_line_makes_no_folder(write_study, tmp_path, capsys):
+    from antnav.cli import main
+
+    path = write_study(synthetic_text(trials=2))
+    out = tmp_path / "out"
+    code = main(["calibrate", str(path), "--out", str(out), "--storage", "nosuchdb://x"])
+    assert code == 2
+    assert "--storage 'nosuchdb://x'" in capsys.readouterr().err
+    assert not out.exists()
