@@ -4,14 +4,17 @@ To keep the number of numpy calls per iteration small, the two first-layer reper
 arrays along a pathway axis: index 0 (``_REPULSIVE_PATH``) is the PI and, in the second layer,
 RR; index 1 (``_ATTRACTIVE_PATH``) the CI and AR. The CI is a PI with no proud neuron and
 u ≡ 1 (MODEL R13), so one distance, winner and output computation serves both.
-Learning and the monotony module run only on the iterations where their events happen.
-The observation checks live in :mod:`antnav.brain.observation`, what a reader sees of the
+One iteration runs the paper's stages in order (:meth:`Brain.step`): the identifiers, the
+repertoires, the actuator, learning, the monotony module, System 2's adaptation, the innate
+override. Learning and the monotony module run only on the iterations where their events
+happen. A batch's per-run configs and seeds are checked in :mod:`antnav.brain.config`, the
+observation checks live in :mod:`antnav.brain.observation`, what a reader sees of the
 state (views, snapshot, recorder rows) in :mod:`antnav.brain.readout`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
@@ -30,12 +33,12 @@ from antnav.brain.columns import (
     N_SENSORS,
     columns_touched,
 )
-from antnav.brain.config import BrainConfig, ConfigError, preset
+from antnav.brain.config import BrainConfig, ConfigError, configs_per_run, preset, seed_list
 from antnav.brain.constants import Constants
 from antnav.brain.observation import OBSERVATION_KEYS, ObservationError
 from antnav.brain.observation import load as load_observation
 from antnav.brain.readout import _ATTRACTIVE_PATH, _REPULSIVE_PATH, BrainReadout
-from antnav.brain.snapshot import BrainSnapshot
+from antnav.brain.snapshot import BrainSnapshot, StepOutputs
 
 __all__ = ["OBSERVATION_KEYS", "Brain", "BrainSnapshot", "ObservationError", "make_brain"]
 
@@ -66,7 +69,7 @@ class Brain(BrainReadout):
     """
 
     def __init__(self, config: BrainConfig, seeds: Sequence[int]):
-        configs, seeds = _configs_and_seeds(config, seeds)
+        configs, seeds = configs_per_run(config, seeds)
         # Per-run constants: scalars when the runs share them, else (B,) arrays; k1 views
         # them as (B, 1) against (B, q) arrays, k0 as (B,).
         self._k = k = Constants(configs)
@@ -81,7 +84,6 @@ class Brain(BrainReadout):
         k0, k1 = self._k0, self._k1
 
         self._draw_weights(configs)
-        c = self.config
         self._u = np.ones((ll, 2, b, q))  # u_j (PI); the CI has no u (≡ 1)
         self._u[:, _REPULSIVE_PATH] = k1.u0
         self._eta = np.empty((ll, 2, b, q))
@@ -187,36 +189,8 @@ class Brain(BrainReadout):
         # (m, 2, B, q): the column inputs of PI and CI (R11).
         x = self._x
         np.copyto(x, self._x_view)
-
-        # First layer: PI (eq. 1-3) and CI (R13) winners and outputs. With no proud neuron
-        # the ranks are all equal and eq. (3) is the plain argmin; the CI is always so.
-        d2 = pi.squared_distances_by_component(x, self._w, self._diff, self._d2)  # (l, 2, B, q)
-        if c.proud_neurons:
-            # pi.select_winner_ranked with out= buffers; the CI has no proud neuron, so its
-            # keys are its distances plus one constant rank and skip the radius test.
-            bits = d2.view(np.uint64)
-            keys = np.add(bits, self._ranks, out=self._keys)
-            inside = np.less(d2[:, _REPULSIVE_PATH], self._radii, out=self._inside)
-            np.copyto(keys[:, _REPULSIVE_PATH], bits[:, _REPULSIVE_PATH], where=inside)
-            win = pi.first_argmin(keys)
-        else:
-            win = pi.first_argmin(d2)
-        flat = win * win.size  # (2, B, q) indices into the flat (l, 2, B, q) arrays
-        flat += self._base
-        match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
-        y1 = self._u.reshape(-1)[flat] * match
-
-        # Second layer: RR (eq. 7) and AR (R17) outputs. Under R21 "both" each also reads
-        # the other repertoire's winner (second_layer.inner_product, fused).
-        s = y1 * self._w2.reshape(-1)[flat]
-        if self._both:
-            s += (y1 * self._w2x.reshape(-1)[flat])[::-1]
-        y2 = rr.output(s, self._beta, self._k1.alpha)
-        # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
-        # no colour (R17; attraction_repertoire.output and sees_colour compute the same
-        # unfused: colour codes are >= 0, so "some code non-zero" is their logical or).
-        y2[_ATTRACTIVE_PATH] *= np.logical_or.reduce(x[:, _ATTRACTIVE_PATH], axis=0)
-
+        d2, win, flat, match, y1 = self._identifiers(x)
+        y2 = self._repertoires(x, y1, flat)
         # Actuator (R18), voters in the contract's (B, 2, q) order.
         delta = self._actuator.adjust(y2.transpose(1, 0, 2))
 
@@ -233,39 +207,10 @@ class Brain(BrainReadout):
             self._e = rr.activity_update(self._e, y2[_REPULSIVE_PATH], self._k1)
         if c.beta_dynamics:
             self._beta[_REPULSIVE_PATH] = rr.relax_beta(self._beta[_REPULSIVE_PATH], self._k1)
-
-        # Monotony module (§6, eq. 6, 9, 10).
-        event = None
         if c.monotony:
-            if self._quiet_no_contact:  # R22: every iteration in contact restarts the count
-                restart = present.any(axis=1) if present.any() else None
-            else:
-                restart = onset.any(axis=1) if learned else None
-            event = self._clock.tick(self.iteration, restart)
-            if event is not None and event.any():
-                self._monotony(event)
-            else:
-                event = None
-        self.monotony_event = self._no_event if event is None else event
-
-        # System 2: adaptive φ and Θ (eq. 11-12, R20).
-        # δ_T per run: the runs due this iteration adapt, the others keep φ, Θ.
+            self.monotony_event = self._monotony_tick(present, onset, learned)
         if c.adaptive_phi_theta:
-            due = self.iteration % self._k0.delta_t == 0  # a bool, or (B,) bool per run
-            if np.any(due):
-                values = (
-                    match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
-                )
-                # R30 "seen": a column sees something when one of its distance inputs is > 0
-                seen = np.logical_or.reduce(x[:, _REPULSIVE_PATH], axis=0) if self._seen else None
-                phi, theta, case = adaptation.adapt(self._phi, self._theta, values, self._k0, seen)
-                if np.ndim(due) and not due.all():
-                    phi = np.where(due, phi, self._phi)
-                    theta = np.where(due, theta, self._theta)
-                self._phi, self._theta, self.adaptation_case = phi, theta, case
-                self.adaptation_values = values  # read by antnav.brain.state_summary
-                self._phi_theta_changed()
-
+            self._adapt(x, match, y1)
         # Literal eq. (3) (R12b off): every reasoning winner joins W^k (and, under R23,
         # the learning winners already joined in _learn).
         if c.proud_neurons and not c.proud_from_learning_only:
@@ -281,9 +226,87 @@ class Brain(BrainReadout):
             self._innate[runs] = innate.innate_turn(obs[2, runs], obs[0, runs], turn)
         delta = np.where(present[:, _REP], self._innate, delta)
 
-        self._last = (win, y1, y2, onset, self.monotony_event)
+        self._last = StepOutputs(win, y1, y2, onset, self.monotony_event)
         self.iteration += 1
         return delta
+
+    def _identifiers(self, x: np.ndarray) -> tuple:
+        """First layer: PI (eq. 1-3) and CI (R13) winners and outputs of the inputs x.
+
+        Returns (d2, win, flat, match, y1): squared distances (l, 2, B, q), winners
+        (2, B, q), their indices into the flat (l, 2, B, q) arrays, exp(−d2/φ) of the
+        winners and their outputs y = u · match, each (2, B, q). With no proud neuron the
+        ranks are all equal and eq. (3) is the plain argmin; the CI is always so.
+        """
+        d2 = pi.squared_distances_by_component(x, self._w, self._diff, self._d2)  # (l, 2, B, q)
+        if self.config.proud_neurons:
+            # pi.select_winner_ranked with out= buffers; the CI has no proud neuron, so its
+            # keys are its distances plus one constant rank and skip the radius test.
+            bits = d2.view(np.uint64)
+            keys = np.add(bits, self._ranks, out=self._keys)
+            inside = np.less(d2[:, _REPULSIVE_PATH], self._radii, out=self._inside)
+            np.copyto(keys[:, _REPULSIVE_PATH], bits[:, _REPULSIVE_PATH], where=inside)
+            win = pi.first_argmin(keys)
+        else:
+            win = pi.first_argmin(d2)
+        flat = win * win.size  # (2, B, q) indices into the flat (l, 2, B, q) arrays
+        flat += self._base
+        match = np.exp(d2.reshape(-1)[flat] / self._neg_phi)
+        y1 = self._u.reshape(-1)[flat] * match
+        return d2, win, flat, match, y1
+
+    def _repertoires(self, x: np.ndarray, y1: np.ndarray, flat: np.ndarray) -> np.ndarray:
+        """Second layer: RR (eq. 7) and AR (R17) outputs (2, B, q) of the first layer's y1.
+
+        Under R21 "both" each also reads the other repertoire's winner
+        (second_layer.inner_product, fused).
+        """
+        s = y1 * self._w2.reshape(-1)[flat]
+        if self._both:
+            s += (y1 * self._w2x.reshape(-1)[flat])[::-1]
+        y2 = rr.output(s, self._beta, self._k1.alpha)
+        # AR: clip(α (s − β_A), 0, 1), eq. 7's form with β_A, and 0 for a column that sees
+        # no colour (R17; attraction_repertoire.output and sees_colour compute the same
+        # unfused: colour codes are >= 0, so "some code non-zero" is their logical or).
+        y2[_ATTRACTIVE_PATH] *= np.logical_or.reduce(x[:, _ATTRACTIVE_PATH], axis=0)
+        return y2
+
+    def _monotony_tick(self, present: np.ndarray, onset: np.ndarray, learned: bool) -> np.ndarray:
+        """Monotony module (§6, eq. 6, 9, 10): count this iteration, act on its events.
+
+        present, onset: (B, 2) contacts and contact onsets; learned: whether any onset.
+        Returns the (B,) bool monotony events of this iteration.
+        """
+        if self._quiet_no_contact:  # R22: every iteration in contact restarts the count
+            restart = present.any(axis=1) if present.any() else None
+        else:
+            restart = onset.any(axis=1) if learned else None
+        event = self._clock.tick(self.iteration, restart)
+        if event is None or not event.any():
+            return self._no_event
+        self._monotony(event)
+        return event
+
+    def _adapt(self, x: np.ndarray, match: np.ndarray, y1: np.ndarray) -> None:
+        """System 2: adaptive φ and Θ (eq. 11-12, R20) in the runs due this iteration.
+
+        δ_T per run: the runs due adapt from their PI winners' outputs y1 (or matches,
+        R20), the others keep φ, Θ.
+        """
+        due = self.iteration % self._k0.delta_t == 0  # a bool, or (B,) bool per run
+        if not np.any(due):
+            return
+        c = self.config
+        values = match[_REPULSIVE_PATH] if c.adaptation_compares_match else y1[_REPULSIVE_PATH]
+        # R30 "seen": a column sees something when one of its distance inputs is > 0
+        seen = np.logical_or.reduce(x[:, _REPULSIVE_PATH], axis=0) if self._seen else None
+        phi, theta, case = adaptation.adapt(self._phi, self._theta, values, self._k0, seen)
+        if np.ndim(due) and not due.all():
+            phi = np.where(due, phi, self._phi)
+            theta = np.where(due, theta, self._theta)
+        self._phi, self._theta, self.adaptation_case = phi, theta, case
+        self.adaptation_values = values  # read by antnav.brain.state_summary
+        self._phi_theta_changed()
 
     # --- events ----------------------------------------------------------------------------
 
@@ -343,10 +366,7 @@ class Brain(BrainReadout):
             self._ci_m[j, bi, ki] = m_new
             att = touched[_ATT, bi, ki]
             if att.any():
-                at = (j[att], _ATTRACTIVE_PATH, bi[att], ki[att])
-                ka = k.at(bi[att])
-                y_new = ci.output(pi.squared_distances(xs[att], w_new[att]), ka)
-                self._w2[at] = ar.hebbian(self._w2[at], y_new, ka)
+                self._hebbian_from_ci(self._w2, ar.hebbian, att, xs, w_new, j, bi, ki)
                 self._w2_version += 1
             if self._both:
                 self._learn_crossed(xs, w_new, j, bi, ki, touched, win, y1)
@@ -361,18 +381,23 @@ class Brain(BrainReadout):
         reasoning winner with this iteration's output, since the PI does not learn on an
         attractive contact.
         """
-        k = self._k
         rep = touched[_REP, bi, ki]
         if rep.any():
-            at = (j_ci[rep], _ATTRACTIVE_PATH, bi[rep], ki[rep])
-            kr = k.at(bi[rep])
-            y_new = ci.output(pi.squared_distances(xs[rep], w_ci[rep]), kr)
-            self._w2x[at] = rr.hebbian(self._w2x[at], y_new, kr)
+            self._hebbian_from_ci(self._w2x, rr.hebbian, rep, xs, w_ci, j_ci, bi, ki)
         att = touched[_ATT, bi, ki]
         if att.any():
             ba, ka = bi[att], ki[att]
             at = (win[_REPULSIVE_PATH, ba, ka], _REPULSIVE_PATH, ba, ka)
-            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_REPULSIVE_PATH, ba, ka], k.at(ba))
+            self._w2x[at] = ar.hebbian(self._w2x[at], y1[_REPULSIVE_PATH, ba, ka], self._k.at(ba))
+
+    def _hebbian_from_ci(self, weights, rule, rows, xs, w_ci, j_ci, bi, ki) -> None:
+        """Hebbian learning (``rule``: R16's rr.hebbian or R17's ar.hebbian) of the
+        second-layer ``weights`` from the CI learning winners j_ci, at the columns
+        (bi, ki)[rows], driven by their CI output after the CI update (R14)."""
+        at = (j_ci[rows], _ATTRACTIVE_PATH, bi[rows], ki[rows])
+        k = self._k.at(bi[rows])
+        y_new = ci.output(pi.squared_distances(xs[rows], w_ci[rows]), k)
+        weights[at] = rule(weights[at], y_new, k)
 
     def _monotony(self, event: np.ndarray) -> None:
         """A monotony event in the runs ``event`` (MODEL §6, P eq. 6, 9, 10)."""
@@ -408,43 +433,6 @@ class Brain(BrainReadout):
         # ranked search is the CI's plain argmin too. Radii (l, B, q) for the PI only.
         self._radii = pi.radius_map(self._proud[:, _REPULSIVE_PATH], self._theta2)
         self._ranks = pi.winner_ranks(self._proud)
-
-
-def _configs_and_seeds(config, seeds) -> tuple[list[BrainConfig], list]:
-    """One BrainConfig per run and the runs' seeds, checked (ConfigError naming the key)."""
-    configs = None
-    if not isinstance(config, BrainConfig):
-        if isinstance(config, str | bytes) or not isinstance(config, Sequence):
-            raise ConfigError(
-                f"config must be a BrainConfig (or one per run), got {type(config).__name__}",
-                key="config",
-            )
-        configs = list(config)
-    seeds = _seed_list(seeds)
-    if not seeds:
-        raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
-    for i, s in enumerate(seeds):
-        if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
-            raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds")
-    if configs is None:
-        configs = [config] * len(seeds)
-    elif len(configs) != len(seeds):
-        raise ConfigError(
-            f"config: {len(configs)} BrainConfigs for {len(seeds)} seeds; need one per run",
-            key="config",
-        )
-    return configs, seeds
-
-
-def _seed_list(seeds) -> list:
-    """``seeds`` as a list, or ConfigError when it is not a sequence of seeds (MODEL R10)."""
-    if isinstance(seeds, str | bytes) or not isinstance(seeds, Iterable):
-        raise ConfigError(
-            f"seeds = {seeds!r}: must be a sequence of non-negative integers, one per run "
-            f"(e.g. seeds=[{seeds!r}] for one run)",
-            key="seeds",
-        )
-    return list(seeds)
 
 
 def make_brain(
@@ -503,7 +491,7 @@ def make_brain(
     if seeds is None:
         seeds = list(range(1 if batch is None else batch))
     else:
-        seeds = _seed_list(seeds)
+        seeds = seed_list(seeds)
         if batch is not None and batch != len(seeds):
             raise ConfigError(
                 f"batch = {batch!r} but {len(seeds)} seeds given; need one per run", key="batch"

@@ -5,7 +5,8 @@ boolean switch per addition of §8, so System 0, 1 and 2 (and their ablations) a
 code, and one switch per other reading of §11 (R21–R24, R27–R31; categorical ones are strings from a
 fixed list), whose default is the reading of §2–8. Suite files override fields by name
 (:meth:`BrainConfig.from_dict`); the runs layer stores :meth:`BrainConfig.to_dict` in each
-run's summary.
+run's summary. A batch of B runs takes one config per run and one seed each
+(:func:`configs_per_run`, MODEL R10).
 """
 
 from __future__ import annotations
@@ -13,12 +14,23 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
+from collections.abc import Iterable, Sequence
 from typing import Any
+
+import numpy as np
 
 from antnav.brain.second_layer import WIRINGS
 from antnav.errors import AntnavError
 
-__all__ = ["PRESETS", "SYSTEMS", "BrainConfig", "ConfigError", "preset"]
+__all__ = [
+    "PRESETS",
+    "SYSTEMS",
+    "BrainConfig",
+    "ConfigError",
+    "configs_per_run",
+    "preset",
+    "seed_list",
+]
 
 
 class ConfigError(AntnavError, ValueError):
@@ -46,12 +58,23 @@ def _f(default, tag: str, lo=None, hi=None, lo_open=False, meaning: str = ""):
     )
 
 
-def _choice(default: str, choices: tuple[str, ...], tag: str, meaning: str):
+def _switch(default: bool, tag: str, meaning: str, added_later: bool = False):
+    """A boolean field with its MODEL tag; ``added_later``: see :meth:`BrainConfig.key_dict`."""
+    metadata = {"tag": tag, "meaning": meaning}
+    if added_later:
+        metadata["added_later"] = True
+    return dataclasses.field(default=default, metadata=metadata)
+
+
+def _choice(
+    default: str, choices: tuple[str, ...], tag: str, meaning: str, added_later: bool = False
+):
     """A categorical field: one of ``choices`` (checked in ``__post_init__``)."""
     assert default in choices
-    return dataclasses.field(
-        default=default, metadata={"tag": tag, "choices": choices, "meaning": meaning}
-    )
+    metadata = {"tag": tag, "choices": choices, "meaning": meaning}
+    if added_later:
+        metadata["added_later"] = True
+    return dataclasses.field(default=default, metadata=metadata)
 
 
 _RATE = {"lo": 0.0, "hi": 1.0}
@@ -67,29 +90,16 @@ class BrainConfig:
     """
 
     # --- switches: one per addition of §8 (MODEL §8) -------------------------------------
-    proud_neurons: bool = dataclasses.field(
-        default=True, metadata={"tag": "P eq. 3", "meaning": "PI winners restricted by W^k, Θ"}
+    proud_neurons: bool = _switch(True, "P eq. 3", "PI winners restricted by W^k, Θ")
+    proud_from_learning_only: bool = _switch(
+        True, "R12b", "only PI learning winners join W^k (else literal)"
     )
-    proud_from_learning_only: bool = dataclasses.field(
-        default=True,
-        metadata={"tag": "R12b", "meaning": "only PI learning winners join W^k (else literal)"},
-    )
-    degree_of_activity: bool = dataclasses.field(
-        default=True, metadata={"tag": "P eq. 8", "meaning": "e_k grows/decays (else e_k = e0)"}
-    )
-    beta_dynamics: bool = dataclasses.field(
-        default=True,
-        metadata={"tag": "R15, P eq. 7, 10", "meaning": "β relaxes to β0, reset to β1"},
-    )
-    monotony: bool = dataclasses.field(
-        default=True, metadata={"tag": "P §6, eq. 6, 9", "meaning": "monotony module"}
-    )
-    adaptive_phi_theta: bool = dataclasses.field(
-        default=True, metadata={"tag": "P eq. 11-12", "meaning": "System 2's adaptive φ, Θ"}
-    )
-    adaptation_compares_match: bool = dataclasses.field(
-        default=False,
-        metadata={"tag": "R20", "meaning": "ψ, ν count the match y/u (else the output y)"},
+    degree_of_activity: bool = _switch(True, "P eq. 8", "e_k grows/decays (else e_k = e0)")
+    beta_dynamics: bool = _switch(True, "R15, P eq. 7, 10", "β relaxes to β0, reset to β1")
+    monotony: bool = _switch(True, "P §6, eq. 6, 9", "monotony module")
+    adaptive_phi_theta: bool = _switch(True, "P eq. 11-12", "System 2's adaptive φ, Θ")
+    adaptation_compares_match: bool = _switch(
+        False, "R20", "ψ, ν count the match y/u (else the output y)"
     )
 
     # --- other readings (MODEL §11, R21-R24); each default is the reading above ------------
@@ -105,13 +115,11 @@ class BrainConfig:
         "R22",
         "what restarts the monotony count: a contact onset, or every iteration in contact",
     )
-    proud_literal_complete: bool = dataclasses.field(
-        default=False,
-        metadata={
-            "tag": "R23",
-            "meaning": "under literal R12b, PI learning winners join W^k too (else only by "
-            "reasoning); no effect when proud_from_learning_only",
-        },
+    proud_literal_complete: bool = _switch(
+        False,
+        "R23",
+        "under literal R12b, PI learning winners join W^k too (else only by reasoning); no "
+        "effect when proud_from_learning_only",
     )
     adaptation_cases: str = _choice(
         "otherwise",
@@ -120,53 +128,42 @@ class BrainConfig:
         "eq. 11-12's third case: otherwise; or as written (ψ < ψ̄ and ν < ν̄, else φ, Θ unchanged)",
     )
 
-    # --- System 2's parts removed, and other readings of eq. 11-12 (R27-R31, issue 25) -----
-    # Added after run keys existed: metadata "added_later" leaves them out of a run's cache
-    # key while they hold their default (COMPAT rule 2; antnav.studies.run_cache).
-    adaptation_narrow: bool = dataclasses.field(
-        default=True,
-        metadata={
-            "tag": "R27",
-            "meaning": "eq. 11-12's narrow case (ψ > ψ̄) can fire; off: ablation 'no narrow'",
-            "added_later": True,
-        },
+    # --- System 2's parts removed, and other readings of eq. 11-12 (R27-R31) ---------------
+    # Added after run keys existed: added_later leaves them out of a run's cache key while
+    # they hold their default (COMPAT rule 2; key_dict, antnav.studies.run_cache).
+    adaptation_narrow: bool = _switch(
+        True,
+        "R27",
+        "eq. 11-12's narrow case (ψ > ψ̄) can fire; off: ablation 'no narrow'",
+        added_later=True,
     )
-    adaptation_widen: bool = dataclasses.field(
-        default=True,
-        metadata={
-            "tag": "R28",
-            "meaning": "eq. 11-12's widen case (ν > ν̄) can fire; off: ablation 'no widen'",
-            "added_later": True,
-        },
+    adaptation_widen: bool = _switch(
+        True,
+        "R28",
+        "eq. 11-12's widen case (ν > ν̄) can fire; off: ablation 'no widen'",
+        added_later=True,
     )
-    adaptive_parts: str = dataclasses.field(
-        default="both",
-        metadata={
-            "tag": "R29",
-            "choices": ("both", "phi_only", "theta_only"),
-            "meaning": "which of φ, Θ adapt (eq. 11, 12); the other stays at φ̂ or Θ̂",
-            "added_later": True,
-        },
+    adaptive_parts: str = _choice(
+        "both",
+        ("both", "phi_only", "theta_only"),
+        "R29",
+        "which of φ, Θ adapt (eq. 11, 12); the other stays at φ̂ or Θ̂",
+        added_later=True,
     )
-    adaptation_columns: str = dataclasses.field(
-        default="all",
-        metadata={
-            "tag": "R30",
-            "choices": ("all", "seen"),
-            "meaning": "ψ, ν count every column, or only the columns whose distance sensors "
-            "see something",
-            "added_later": True,
-        },
+    adaptation_columns: str = _choice(
+        "all",
+        ("all", "seen"),
+        "R30",
+        "ψ, ν count every column, or only the columns whose distance sensors see something",
+        added_later=True,
     )
-    adaptation_sum_to: str = dataclasses.field(
-        default="q",
-        metadata={
-            "tag": "R31",
-            "choices": ("q", "l"),
-            "meaning": "eq. 11's sum runs over the q columns, or literally k = 1 … l (the "
-            "first l = n_neurons columns)",
-            "added_later": True,
-        },
+    adaptation_sum_to: str = _choice(
+        "q",
+        ("q", "l"),
+        "R31",
+        "eq. 11's sum runs over the q columns, or literally k = 1 … l (the first l = "
+        "n_neurons columns)",
+        added_later=True,
     )
 
     # --- PI repertoire (MODEL §3, P) -------------------------------------------------------
@@ -370,3 +367,40 @@ def preset(system: str, **overrides: Any) -> BrainConfig:
             f"unknown system {system!r}; known systems: {sorted(PRESETS)}", key="system"
         )
     return PRESETS[system].replace(**overrides)
+
+
+def configs_per_run(config, seeds) -> tuple[list[BrainConfig], list]:
+    """One BrainConfig per run and the runs' seeds, checked (ConfigError naming the key)."""
+    configs = None
+    if not isinstance(config, BrainConfig):
+        if isinstance(config, str | bytes) or not isinstance(config, Sequence):
+            raise ConfigError(
+                f"config must be a BrainConfig (or one per run), got {type(config).__name__}",
+                key="config",
+            )
+        configs = list(config)
+    seeds = seed_list(seeds)
+    if not seeds:
+        raise ConfigError("seeds: need at least one seed (one per run)", key="seeds")
+    for i, s in enumerate(seeds):
+        if isinstance(s, bool) or not isinstance(s, int | np.integer) or s < 0:
+            raise ConfigError(f"seeds[{i}] = {s!r}: must be a non-negative integer", key="seeds")
+    if configs is None:
+        configs = [config] * len(seeds)
+    elif len(configs) != len(seeds):
+        raise ConfigError(
+            f"config: {len(configs)} BrainConfigs for {len(seeds)} seeds; need one per run",
+            key="config",
+        )
+    return configs, seeds
+
+
+def seed_list(seeds) -> list:
+    """``seeds`` as a list, or ConfigError when it is not a sequence of seeds (MODEL R10)."""
+    if isinstance(seeds, str | bytes) or not isinstance(seeds, Iterable):
+        raise ConfigError(
+            f"seeds = {seeds!r}: must be a sequence of non-negative integers, one per run "
+            f"(e.g. seeds=[{seeds!r}] for one run)",
+            key="seeds",
+        )
+    return list(seeds)

@@ -10,12 +10,29 @@ from __future__ import annotations
 import numpy as np
 
 from antnav.brain.columns import N_COLUMNS
-from antnav.brain.snapshot import BrainSnapshot, build_snapshot, frozen_copy
+from antnav.brain.snapshot import BrainSnapshot, StepOutputs, build_snapshot, frozen_copy
 from antnav.brain.snapshot import write_row as write_snapshot_row
 
 # The pathway axis of the internal arrays: the repulsive pathway (first layer PI, second
 # layer RR, contact class repulsive) and the attractive pathway (CI, AR, attractive).
 _REPULSIVE_PATH, _ATTRACTIVE_PATH = 0, 1
+
+
+def _view(name: str, path: int | None, what: str) -> property:
+    """A property: the internal array ``name`` at pathway ``path`` (None: it has no pathway
+    axis) as a read-only view in the contract's order, (l, B, q) -> (B, q, l) and
+    (m, l, B, q) -> (B, q, l, m); None when the array is None (R21's crossed weights)."""
+
+    def get(self) -> np.ndarray | None:
+        a = getattr(self, name)
+        if a is None:
+            return None
+        if path is not None:
+            a = a[..., path, :, :]
+        *neuron_axes, run_axis, column_axis = range(a.ndim)
+        return _readonly(a.transpose(run_axis, column_axis, *reversed(neuron_axes)))
+
+    return property(get, doc=f"{what} (a read-only view).")
 
 
 class BrainReadout:
@@ -34,26 +51,22 @@ class BrainReadout:
         """
         if self._last is None:
             raise RuntimeError("Brain.write_row: no step yet")
-        win, y1, y2, onset, event = self._last
-        write_snapshot_row(b, scalars, bars, win, y1, y2, self._e, self._row_values(), event, onset)
+        write_snapshot_row(b, scalars, bars, self._last, self._e, self._row_values())
 
     def snapshot(self) -> BrainSnapshot:
         """A read-only copy of the state after the last step (contract: docs/ARCHITECTURE.md)."""
         b, q = self.batch, N_COLUMNS
-        if self._last is None:
+        last = self._last
+        if last is None:
+            zeros = np.zeros((2, b, q))
             win = np.zeros((2, b, q), dtype=np.int64)
-            y1 = np.zeros((2, b, q))
-            y2 = np.zeros((2, b, q))
-            onset = np.zeros((b, 2), dtype=bool)
-            event = self._no_event
-        else:
-            win, y1, y2, onset, event = self._last
+            last = StepOutputs(win, zeros, zeros, np.zeros((b, 2), dtype=bool), self._no_event)
         if self._w2_copies is None or self._w2_copies[0] != self._w2_version:
             rr_copy, ar_copy = frozen_copy(self.rr_weights), frozen_copy(self.ar_weights)
             self._w2_copies = (self._w2_version, rr_copy, ar_copy)
         _, rr_weights, ar_weights = self._w2_copies
         values = self._row_values()
-        return build_snapshot(win, y1, y2, self._e, values, event, onset, rr_weights, ar_weights)
+        return build_snapshot(last, self._e, values, rr_weights, ar_weights)
 
     def _row_values(self) -> tuple:
         """(β, φ, Θ, λ, monotony count), each (B,), for the snapshot and the recorder rows."""
@@ -62,68 +75,25 @@ class BrainReadout:
 
     # --- read-only views in the contract's (B, q, l) order, for tests and analysis ---------
 
-    @property
-    def pi_weights(self) -> np.ndarray:
-        """(B, 22, l, 4) PI weights w_j^k (a read-only view)."""
-        return _readonly(self._w[:, :, _REPULSIVE_PATH].transpose(2, 3, 1, 0))
-
-    @property
-    def ci_weights(self) -> np.ndarray:
-        """(B, 22, l, 4) CI weights (a read-only view)."""
-        return _readonly(self._w[:, :, _ATTRACTIVE_PATH].transpose(2, 3, 1, 0))
-
-    @property
-    def rr_weights(self) -> np.ndarray:
-        """(B, 22, l) RR weights w^RR_k (a read-only view)."""
-        return _readonly(self._w2[:, _REPULSIVE_PATH].transpose(1, 2, 0))
-
-    @property
-    def ar_weights(self) -> np.ndarray:
-        """(B, 22, l) AR weights w^AR_k (a read-only view)."""
-        return _readonly(self._w2[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
-
-    @property
-    def rr_ci_weights(self) -> np.ndarray | None:
-        """(B, 22, l) RR neuron k's weights from CI column k (R21 "both"; else None)."""
-        return (
-            None
-            if self._w2x is None
-            else _readonly(self._w2x[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
-        )
-
-    @property
-    def ar_pi_weights(self) -> np.ndarray | None:
-        """(B, 22, l) AR neuron k's weights from PI column k (R21 "both"; else None)."""
-        return (
-            None
-            if self._w2x is None
-            else _readonly(self._w2x[:, _REPULSIVE_PATH].transpose(1, 2, 0))
-        )
-
-    @property
-    def pi_potential(self) -> np.ndarray:
-        """(B, 22, l) PI activation potentials u_j^k (a read-only view)."""
-        return _readonly(self._u[:, _REPULSIVE_PATH].transpose(1, 2, 0))
-
-    @property
-    def pi_rate(self) -> np.ndarray:
-        """(B, 22, l) PI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _REPULSIVE_PATH].transpose(1, 2, 0))
-
-    @property
-    def ci_rate(self) -> np.ndarray:
-        """(B, 22, l) CI learning rates η_j (a read-only view)."""
-        return _readonly(self._eta[:, _ATTRACTIVE_PATH].transpose(1, 2, 0))
-
-    @property
-    def ci_uses(self) -> np.ndarray:
-        """(B, 22, l) CI use counts m_j (a read-only view)."""
-        return _readonly(self._ci_m.transpose(1, 2, 0))
-
-    @property
-    def proud(self) -> np.ndarray:
-        """(B, 22, l) bool, the PI proud sets W^k (a read-only view)."""
-        return _readonly(self._proud[:, _REPULSIVE_PATH].transpose(1, 2, 0))
+    pi_weights = _view("_w", _REPULSIVE_PATH, "(B, 22, l, 4) PI weights w_j^k")
+    ci_weights = _view("_w", _ATTRACTIVE_PATH, "(B, 22, l, 4) CI weights")
+    rr_weights = _view("_w2", _REPULSIVE_PATH, "(B, 22, l) RR weights w^RR_k")
+    ar_weights = _view("_w2", _ATTRACTIVE_PATH, "(B, 22, l) AR weights w^AR_k")
+    rr_ci_weights = _view(
+        "_w2x",
+        _ATTRACTIVE_PATH,
+        "(B, 22, l) RR neuron k's weights from CI column k (R21 'both'; else None)",
+    )
+    ar_pi_weights = _view(
+        "_w2x",
+        _REPULSIVE_PATH,
+        "(B, 22, l) AR neuron k's weights from PI column k (R21 'both'; else None)",
+    )
+    pi_potential = _view("_u", _REPULSIVE_PATH, "(B, 22, l) PI activation potentials u_j^k")
+    pi_rate = _view("_eta", _REPULSIVE_PATH, "(B, 22, l) PI learning rates η_j")
+    ci_rate = _view("_eta", _ATTRACTIVE_PATH, "(B, 22, l) CI learning rates η_j")
+    ci_uses = _view("_ci_m", None, "(B, 22, l) CI use counts m_j")
+    proud = _view("_proud", _REPULSIVE_PATH, "(B, 22, l) bool, the PI proud sets W^k")
 
     def state_arrays(self) -> dict[str, np.ndarray]:
         """Every array of the state by name (copies, (B, q, l) order), for health checks.

@@ -1,17 +1,17 @@
 """The brain's state after a step as read-only data, and the rows a recorder writes (MODEL §2–8).
 
-Arguments named ``winners``, ``first_outputs`` and ``second_outputs`` are (2, B, q) with the
-pathway axis first: index 0 the repulsive pathway (PI winners i^k and outputs y, RR output),
-index 1 the attractive pathway (CI, AR). ``onset`` is (B, 2): repulsive, attractive.
+What a step computed comes as a :class:`StepOutputs`; ``activity`` is (B, q) e_k and
+``values`` the (β, φ, Θ, λ, monotony count), each (B,).
 """
 
 from __future__ import annotations
 
 import dataclasses
+from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["ROW_BARS", "ROW_SCALARS", "BrainSnapshot", "build_snapshot", "write_row"]
+__all__ = ["ROW_BARS", "ROW_SCALARS", "BrainSnapshot", "StepOutputs", "build_snapshot", "write_row"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -67,23 +67,29 @@ ROW_BARS = (
 )
 
 
+class StepOutputs(NamedTuple):
+    """What one step of the brain computed (B runs), the pathway axis first.
+
+    winners, first_outputs, second_outputs: (2, B, q); index 0 the repulsive pathway (PI
+    winners i^k and outputs y, RR output), index 1 the attractive pathway (CI, AR).
+    onset: (B, 2) contact onsets, repulsive, attractive; event: (B,) bool monotony events.
+    """
+
+    winners: np.ndarray
+    first_outputs: np.ndarray
+    second_outputs: np.ndarray
+    onset: np.ndarray
+    event: np.ndarray
+
+
 def write_row(
-    b: int,
-    scalars: np.ndarray,
-    bars: np.ndarray,
-    winners: np.ndarray,
-    first_outputs: np.ndarray,
-    second_outputs: np.ndarray,
-    activity: np.ndarray,
-    values: tuple,
-    event: np.ndarray,
-    onset: np.ndarray,
+    b: int, scalars: np.ndarray, bars: np.ndarray, step: StepOutputs, activity, values
 ) -> None:
     """Run ``b``'s row: scalars (8,) in :data:`ROW_SCALARS` order, bars (7, q) in :data:`ROW_BARS`.
 
-    activity: (B, q) e_k; values: (β, φ, Θ, λ, monotony count), each (B,); event: (B,) bool.
     Assignment casts (e.g. to float32).
     """
+    winners, first_outputs, second_outputs, onset, event = step
     # Rows 0-3 interleave PI and CI (winner, output): two strided copies, not four.
     bars[0:4:2] = winners[:, b]  # pi_winner, ci_winner
     bars[1:4:2] = first_outputs[:, b]  # pi_output, ci_output
@@ -105,17 +111,10 @@ def write_row(
 
 
 def build_snapshot(
-    winners: np.ndarray,
-    first_outputs: np.ndarray,
-    second_outputs: np.ndarray,
-    activity: np.ndarray,
-    values: tuple,
-    event: np.ndarray,
-    onset: np.ndarray,
-    rr_weights: np.ndarray,
-    ar_weights: np.ndarray,
+    step: StepOutputs, activity, values, rr_weights: np.ndarray, ar_weights: np.ndarray
 ) -> BrainSnapshot:
     """A :class:`BrainSnapshot` of copies (arguments as :func:`write_row`'s; weights kept)."""
+    winners, first_outputs, second_outputs, onset, event = step
     b = activity.shape[0]
     beta, phi, theta, lam, count = values
     # One copy per dtype and shape, then views: a snapshot is taken every recorded

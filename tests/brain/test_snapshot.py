@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from antnav.brain.snapshot import ROW_BARS, ROW_SCALARS, build_snapshot, write_row
+from antnav.brain.snapshot import ROW_BARS, ROW_SCALARS, StepOutputs, build_snapshot, write_row
 
 
 def _parts(b=2, q=22):
@@ -16,7 +16,7 @@ def _parts(b=2, q=22):
     values = tuple(np.full(b, v) for v in (1.0, 2.0, 3.0, 4.0, 5.0))
     event = np.array([False, True])
     onset = np.array([[True, False], [False, True]])
-    return winners, first, second, activity, values, event, onset
+    return StepOutputs(winners, first, second, onset, event), activity, values
 
 
 def test_pathway_zero_is_pi_and_rr_and_onset_columns_are_repulsive_then_attractive():
