@@ -10,6 +10,7 @@ importing anything first. Needs the ``gym`` extra (``pip install 'antnav[gym]'``
 
 from __future__ import annotations
 
+import inspect
 import math
 from typing import Any, ClassVar
 
@@ -24,11 +25,9 @@ except ImportError as error:  # an optional extra
     ) from error
 
 from antnav.gym_registration import ENV_ID, register
-from antnav.world.config import WorldConfig
 from antnav.world.sensors import N_SENSORS
 from antnav.world.task import make_env
 from antnav.world.vocabulary import OBSERVATION_KEYS
-from antnav.world.worlds import WorldSpec
 
 __all__ = ["ENV_ID", "NavigationEnv", "make_gym_env"]
 
@@ -119,26 +118,14 @@ class NavigationEnv(gymnasium.Env):
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(
-        self,
-        world: str | WorldSpec = "empty",
-        drive: str = "kinematic",
-        iterations: int = 1000,
-        seed: int = 0,
-        start: int = 0,
-        config: WorldConfig | None = None,
-        world_params: dict | None = None,
-        render_mode: str | None = None,
-        **overrides: Any,
-    ):
+    def __init__(self, *args: Any, render_mode: str | None = None, **options: Any):
+        # args, options: make_env's (the table above), passed on, so the two cannot drift
+        # apart; __signature__ (below) shows them.
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
         self._camera = None
-        self._env = make_env(
-            world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
-            world_params=world_params, **overrides,
-        )  # fmt: skip
+        self._env = make_env(*args, **options)
         limit = self._env.task.config.max_turn_deg
         self.action_space = spaces.Box(-limit, limit, shape=(1,), dtype=np.float64)
         sensor = spaces.Box(0.0, 1.0, shape=(N_SENSORS,), dtype=np.float64)
@@ -217,17 +204,7 @@ class NavigationEnv(gymnasium.Env):
             self._env = None
 
 
-def make_gym_env(
-    world: str | WorldSpec = "empty",
-    drive: str = "kinematic",
-    iterations: int = 1000,
-    seed: int = 0,
-    start: int = 0,
-    config: WorldConfig | None = None,
-    world_params: dict | None = None,
-    render_mode: str | None = None,
-    **overrides: Any,
-) -> NavigationEnv:
+def make_gym_env(*args: Any, **options: Any) -> NavigationEnv:
     """The world as a Gymnasium environment; the options of :func:`antnav.make_env`, and
     Gymnasium's ``render_mode`` (None or ``"rgb_array"``).
 
@@ -248,10 +225,24 @@ def make_gym_env(
         >>> reward, terminated, truncated, info["iteration"]
         (0.0, False, True, 3)
     """
-    return NavigationEnv(
-        world, drive=drive, iterations=iterations, seed=seed, start=start, config=config,
-        world_params=world_params, render_mode=render_mode, **overrides,
-)  # fmt: skip
+    return NavigationEnv(*args, **options)
 
+
+def _signature(first: tuple[inspect.Parameter, ...] = ()) -> inspect.Signature:
+    """make_env's signature with Gymnasium's ``render_mode`` before its ``**overrides`` (after
+    the ``first`` parameters): what NavigationEnv and make_gym_env take."""
+    signature = inspect.signature(make_env)
+    *named, overrides = signature.parameters.values()
+    render_mode = inspect.Parameter(
+        "render_mode", inspect.Parameter.KEYWORD_ONLY, default=None, annotation="str | None"
+    )
+    return signature.replace(
+        parameters=[*first, *named, render_mode, overrides], return_annotation="NavigationEnv"
+    )
+
+
+_SELF = inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)
+NavigationEnv.__init__.__signature__ = _signature((_SELF,)).replace(return_annotation=None)
+make_gym_env.__signature__ = _signature()
 
 register()  # the id, with its max_episode_steps (antnav.gym_registration)

@@ -169,16 +169,10 @@ class Simulation:
         mapping with those keys, e.g. rows of batch arrays) and returned as ``out``. Events go
         to ``self.events``; a captured target is consumed after it is sensed.
         """
-        sensors = self.sensors
-        arrays = sensors.arrays
+        arrays = self.sensors.arrays
         if arrays.batch != 1:
             raise RuntimeError("this Simulation senses in a WorldBatch: call its sense()")
-        if sensors.touched:
-            arrays.clear_contacts()
-            sensors.touched = False
-        arrays.point_rays()
-        self.sense_world()
-        arrays.read_hits()
+        self.sense_raw()
         self.condition_readings()
         if out is None:
             readings = arrays.readings[:, 0].copy()  # one new block: the four arrays view it
@@ -187,6 +181,22 @@ class Simulation:
         for i, key in enumerate(OBSERVATION_KEYS):
             out[key][...] = readings[i]
         return out
+
+    def sense_raw(self) -> None:
+        """A lone robot's sense up to its readings before noise and conditions (MODEL R3–R8).
+
+        Clears the contact flags the last sense set, points the rays, senses the world
+        (:meth:`sense_world`) and turns the hits into proximities and colours; the readings
+        are then in ``sensors.arrays.readings[:, 0]``, for :meth:`condition_readings`.
+        """
+        sensors = self.sensors
+        arrays = sensors.arrays
+        if sensors.touched:
+            arrays.clear_contacts()
+            sensors.touched = False
+        arrays.point_rays()
+        self.sense_world()
+        arrays.read_hits()
 
     def sense_world(self) -> None:
         """This robot's part of a sense: MuJoCo's calls, rays, contacts, events (MODEL R3–R8).

@@ -39,19 +39,26 @@ class NavigationTask(composer.Task):
     **Action.** One float, δ in degrees (positive = left), bounded [−15, 15]; values outside
     are clipped (MODEL P §1), NaN or ±inf raise ValueError.
 
-    **Observation.**
+    **Observation.** A dict of float64 arrays, one entry per key:
 
-    ======================  =======  ==========================================================
-    key                     shape    meaning
-    ======================  =======  ==========================================================
-    ``proximity``           (67,)    p_i = max(0, 1 − d_i/R) (MODEL R3)
-    ``colour``              (67,)    c_i = 0.2 + 0.8·hue, 0 when nothing is in range (R4)
-    ``contact_repulsive``   (67,)    1 where a repulsive object touches position i (R5)
-    ``contact_attractive``  (67,)    1 where a target touches position i (R5)
-    ``pose``                (3,)     x u, y u, heading rad; for logging, not for the brain
-    ``collisions``          ()       collision events this step (MODEL R7)
-    ``captures``            ()       capture events this step (MODEL R7)
-    ======================  =======  ==========================================================
+    ======================  =====  ============  ==============================================
+    key                     shape  range         meaning, units
+    ======================  =====  ============  ==============================================
+    ``proximity``           (67,)  [0, 1]        p_i = max(0, 1 − d_i/R), d_i the distance
+                                                 from the rim in u, R = 8 u (MODEL R3)
+    ``colour``              (67,)  0, [0.2, 1]   c_i = 0.2 + 0.8·hue of what ray i sees, 0 when
+                                                 nothing is within R (MODEL R4)
+    ``contact_repulsive``   (67,)  {0, 1}        1 where a repulsive object touches position i
+                                                 (MODEL R5)
+    ``contact_attractive``  (67,)  {0, 1}        1 where a target touches position i (R5)
+    ``pose``                (3,)   bounds, ±π    x u, y u, heading rad counter-clockwise from
+                                                 +x; for logging, not for the brain
+    ``collisions``          ()     0, 1          collision events this step (MODEL R7)
+    ``captures``            ()     0, 1, ...     capture events this step (MODEL R7)
+    ======================  =====  ============  ==============================================
+
+    Sensor position i (0…66) sits on the rim at bearing −90° + i·180°/66 from the heading,
+    positive to the left (MODEL R3): i = 0 on the right, 33 straight ahead, 66 on the left.
 
     **Reward and discount.** Reward 0 and discount 1 at every step: the world gives facts,
     not rewards. The step's events are ``task.events`` (a list of
@@ -192,12 +199,7 @@ class NavigationTask(composer.Task):
         """
         sim = self.sim
         sensors, arrays = sim.sensors, sim.sensors.arrays
-        if sensors.touched:
-            arrays.clear_contacts()
-            sensors.touched = False
-        arrays.point_rays()
-        sim.sense_world()
-        arrays.read_hits()
+        sim.sense_raw()
         mjcf = self.mjcf_sensors
         # The rangefinders on the geoms as the rays saw them: a target captured at this sense
         # is already consumed in mocap_pos, but not yet in geom_xpos.
@@ -272,26 +274,10 @@ def make_env(
     (``max_turn_deg``); values outside are clipped (MODEL P §1), NaN or ±inf raise
     ``ValueError``.
 
-    Observation (a dict of float64 arrays, one entry per key):
-
-    ======================  =====  ============  ==============================================
-    key                     shape  range         meaning, units
-    ======================  =====  ============  ==============================================
-    ``proximity``           (67,)  [0, 1]        p_i = max(0, 1 − d_i/R), d_i the distance
-                                                 from the rim in u, R = 8 u (MODEL R3)
-    ``colour``              (67,)  0, [0.2, 1]   c_i = 0.2 + 0.8·hue of what ray i sees, 0 when
-                                                 nothing is within R (MODEL R4)
-    ``contact_repulsive``   (67,)  {0, 1}        1 where a repulsive object touches position i
-                                                 (MODEL R5)
-    ``contact_attractive``  (67,)  {0, 1}        1 where a target touches position i (R5)
-    ``pose``                (3,)   bounds, ±π    x u, y u, heading rad counter-clockwise from
-                                                 +x; for logging, not for the brain
-    ``collisions``          ()     0, 1          collision events this step (MODEL R7)
-    ``captures``            ()     0, 1, ...     capture events this step (MODEL R7)
-    ======================  =====  ============  ==============================================
-
-    Sensor position i (0…66) sits on the rim at bearing −90° + i·180°/66 from the heading,
-    positive to the left (MODEL R3): i = 0 on the right, 33 straight ahead, 66 on the left.
+    Observation: a dict of float64 arrays, the keys, shapes, ranges and units of
+    :class:`NavigationTask`'s table: the four (67,) sensor arrays the brain reads
+    (``proximity``, ``colour``, ``contact_repulsive``, ``contact_attractive``), ``pose``
+    for logging, and the step's ``collisions`` and ``captures``.
 
     Example:
         >>> import antnav
