@@ -4,36 +4,25 @@ A suite's output directory holds suite.json (the validated suite), <world>/world
 (the world's drawing), and <world>/<system>/run_NNN/ (each run's files). The report
 writes report.md, table.csv, comparisons.csv and figures/ beside them (or into another
 folder), in three steps: collect (:func:`antnav.runs.collect.collect_suite`: read and check
-the saved files), compute (:func:`compute_suite`: the numbers) and render
-(:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
+the saved files), compute (:func:`antnav.report.compute.compute_suite`: the numbers) and
+render (:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
 suites (claims.md, claims.csv; :mod:`antnav.claims.measure`).
 """
 
 from __future__ import annotations
 
-import itertools
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from antnav.claims.orbit_rows import orbits_csv
-from antnav.claims.statistics import compare, describe
 from antnav.report import figures
+from antnav.report.compute import WorldTables, compute_suite
 from antnav.report.diagnostics import world_diagnostics
+from antnav.report.levelling import LEVELLING, markdown_levelling
 from antnav.report.region_report import regions_csv
-from antnav.report.tables import (
-    COUNTS,
-    Comparison,
-    Row,
-    cell,
-    comparisons_csv,
-    markdown_comparisons,
-    markdown_table,
-    paper_ratio,
-    table_csv,
-)
+from antnav.report.tables import comparisons_csv, markdown_comparisons, markdown_table, table_csv
 from antnav.runs import provenance
 from antnav.runs.collect import (
     ReportError,
@@ -46,13 +35,7 @@ from antnav.runs.collect import (
 )
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
 from antnav.runs.outdir import name_too_long, shown_path
-from antnav.runs.results import (
-    SUMMARY,
-    EventTable,
-    atomic_write_text,
-    read_events,
-    read_summary,
-)
+from antnav.runs.results import SUMMARY, atomic_write_text, read_events, read_summary
 
 #: Points of the per-suite mean curves.
 CURVE_POINTS = 301
@@ -127,49 +110,6 @@ def report(directory: Path, example_run: int = 0, dest: Path | None = None) -> R
     )
 
 
-#: Whether collisions level off (MODEL §10: "after the last monotony event collisions stop";
-#: Table II: "collisions level off after about 80 000 iterations").
-LEVELLING = ("collisions_last_third", "collisions_after_last_monotony")
-
-
-def levelling_off(events: EventTable, iterations: int) -> dict[str, float]:
-    """Collisions in the last third of a run (iterations ≥ 2N/3), and collisions after its
-    last monotony event (nan when it had none) (MODEL §10)."""
-    collisions = events.iteration[events.of_kind("collision")]
-    monotony = events.iteration[events.of_kind("monotony")]
-    after = float(np.sum(collisions > monotony.max())) if len(monotony) else math.nan
-    return {
-        "collisions_last_third": float(np.sum(collisions >= 2 * iterations / 3)),
-        "collisions_after_last_monotony": after,
-    }
-
-
-def levelling_row(label, system, runs, tables: dict[int, EventTable], iterations) -> Row:
-    """One system's levelling-off statistics over its runs (runs without a monotony event
-    are left out of the second)."""
-    values = [levelling_off(t, iterations) for t in tables.values()]
-    stats = {}
-    for metric in LEVELLING:
-        sample = [v[metric] for v in values if not math.isnan(v[metric])]
-        stats[metric] = describe(sample)
-    return Row(world=label, system=system, runs_planned=runs, stats=stats, paper={})
-
-
-def markdown_levelling(rows: list[Row]) -> str:
-    """Do collisions level off? Per system: collisions in the last third of the runs, the
-    runs with none, and collisions after the last monotony event."""
-    header = [
-        "system",
-        "collisions in the last third: mean ± sd [95% CI]",
-        "collisions after the last monotony event: mean ± sd [95% CI] (runs with one)",
-    ]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for row in rows:
-        last, after = row.stats[LEVELLING[0]], row.stats[LEVELLING[1]]
-        lines.append(f"| {row.system} | {cell(last)} | {cell(after)} ({after.n}) |")
-    return "\n".join(lines) + "\n"
-
-
 def seeds_text(seeds: list[int]) -> str:
     """How a suite's seeds read in its report (MODEL R10): a base and run i's offset when
     they are consecutive, else the list itself."""
@@ -179,84 +119,6 @@ def seeds_text(seeds: list[int]) -> str:
     if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
         return f"seeds {seeds[0]}…{seeds[-1]} (run i: seed {seeds[0]} + i)"
     return f"seeds {seeds} (run i: the i-th)"
-
-
-@dataclass
-class WorldTables:
-    """The computed tables of one world of a suite."""
-
-    label: str
-    rows: list[Row]
-    comparisons: list[Comparison]
-    levels: list[Row]
-
-
-def _metric(runs: list[RunData], metric: str) -> list[float]:
-    return [r.counts[metric] for r in runs]
-
-
-def world_comparisons(data: SuiteData, label: str) -> list[Comparison]:
-    """Every pair of the suite's systems, every metric: ratio of means and Mann–Whitney U
-    over all usable runs, and the Wilcoxon signed-rank test over the seed-matched pairs
-    (same seed and start, :func:`antnav.claims.measure.pairs`), never over run indices."""
-    from antnav.runs.collect import pairs
-
-    reference = data.suite.get("reference", {}).get(label, {})
-    comparisons = []
-    for a, b in itertools.combinations(data.suite["systems"], 2):
-        runs_a, runs_b = data.of(label, a), data.of(label, b)
-        matched = pairs(runs_a, runs_b)
-        for metric in COUNTS:
-            result = compare(_metric(runs_a, metric), _metric(runs_b, metric))
-            paired = compare(
-                [ra.counts[metric] for ra, _ in matched],
-                [rb.counts[metric] for _, rb in matched],
-                paired=True,
-            )
-            result = type(result)(result.ratio, result.u, result.p, paired.wilcoxon_p)
-            comparisons.append(
-                Comparison(
-                    world=label,
-                    metric=metric,
-                    system_a=a,
-                    system_b=b,
-                    result=result,
-                    paper_ratio=paper_ratio(reference.get(a, {}), reference.get(b, {}), metric),
-                )
-            )
-    return comparisons
-
-
-def compute_suite(data: SuiteData) -> list[WorldTables]:
-    """The compute step: per world, the Table I / II rows, the comparisons and the
-    levelling-off rows, from collected results only."""
-    suite = data.suite
-    tables = []
-    for label in suite["world_labels"]:
-        reference = suite.get("reference", {}).get(label, {})
-        rows, levels = [], []
-        for system in suite["systems"]:
-            runs = data.of(label, system)
-            rows.append(
-                Row(
-                    world=label,
-                    system=system,
-                    runs_planned=suite["runs"],
-                    stats={m: describe(_metric(runs, m)) for m in COUNTS},
-                    paper=reference.get(system, {}),
-                )
-            )
-            levels.append(
-                levelling_row(
-                    label,
-                    system,
-                    suite["runs"],
-                    {r.index: r.events for r in runs},
-                    suite["iterations"],
-                )
-            )
-        tables.append(WorldTables(label, rows, world_comparisons(data, label), levels))
-    return tables
 
 
 def _header(data: SuiteData) -> list[str]:
@@ -305,82 +167,116 @@ def _speed(runs: list[RunData]) -> str:
 def render_suite(
     data: SuiteData, tables: list[WorldTables], dest: Path, example_run: int = 0
 ) -> ReportFiles:
-    """The render step: report.md, table.csv, comparisons.csv and figures/ into ``dest``."""
-    suite = data.suite
+    """The render step: report.md, table.csv, comparisons.csv and figures/ into ``dest``.
+
+    report.md: the suite's header, per world its tables, diagnostics and figures, then the
+    provenance and the runs that are missing or skipped.
+    """
     dest = Path(dest)
     figure_dir = dest / "figures"
     files = ReportFiles(missing=list(data.missing), skipped=list(data.skipped))
     sections = _header(data)
     region_rows = []
     for world in tables:
-        label = world.label
-        sections.append(f"\n## World `{label}`\n\n")
-        sections.append(markdown_table(world.rows))
-        if world.comparisons:
-            sections.append("\n" + markdown_comparisons(world.comparisons))
-        sections.append("\n" + markdown_levelling(world.levels))
-        reference = suite.get("reference", {}).get(label, {})
-        for system in suite["systems"]:
-            note = reference.get(system, {}).get("note")
-            if note:
-                sections.append(f"\nPaper, {system}: {note}\n")
-        sections.append(_speed([r for s in suite["systems"] for r in data.of(label, s)]))
-        # Orbits, regions and the brain state (issue 25): antnav.report.diagnostics.
-        diagnostics = world_diagnostics(data, label, figure_dir)
+        sections += _world_tables(data, world)
+        # Orbits, regions and the brain state: antnav.report.diagnostics.
+        diagnostics = world_diagnostics(data, world.label, figure_dir)
         sections.append(diagnostics.markdown)
         files.figures += diagnostics.figures
         region_rows += diagnostics.regions
+        for text, paths in (
+            _mean_curves(data, world.label, figure_dir),
+            _example_runs(data, world.label, figure_dir, example_run),
+        ):
+            sections += text
+            files.figures += paths
+    sections += _footer(data, files)
+    files.markdown = dest / "report.md"
+    atomic_write_text(files.markdown, "".join(sections))
+    files.csv = _write_csv(data, tables, region_rows, dest)
+    return files
 
-        # Figures: per-suite mean curves, and one example run per system.
-        drawing = data.worlds.get(label, {})
-        grid = np.linspace(0, suite["iterations"], CURVE_POINTS).round().astype(np.int64)
-        curves = {}
-        for system in suite["systems"]:
-            runs = data.of(label, system)
-            if runs:
-                curves[system] = {
-                    kind: np.stack([figures.cumulative(r.events, kind, grid) for r in runs])
-                    for kind in ("collision", "capture")
-                }
-        if curves:
-            path = figure_dir / f"{label}_mean_curves.png"
-            files.figures.append(
-                figures.suite_curves_figure(
-                    path, curves, grid, title=f"{suite['name']}: {label} world"
-                )
-            )
-            sections.append(f"\n![mean curves](figures/{path.name})\n")
-        for system in suite["systems"]:
-            run = next((r for r in data.of(label, system) if r.index == example_run), None)
-            if run is None:
-                sections.append(
-                    f"\nExample run {example_run} of {system}: no usable results "
-                    "(missing or skipped, below).\n"
-                )
-                continue
-            if not drawing:
-                sections.append(f"\nNo {label}/{WORLD_JSON}: no trajectory figure.\n")
-                continue
-            title = (
-                f"{suite['name']}: {system}, run {example_run} (seed {run.seed}, start {run.start})"
-            )
-            stem = f"{label}_{system}_run{example_run:03d}"
-            trajectory = figures.trajectory_figure(
-                figure_dir / f"{stem}_trajectory.png", drawing, run.poses(), run.events, title
-            )
-            learning = figures.learning_figure(
-                figure_dir / f"{stem}_learning.png", run.events, run.iterations, title
-            )
-            files.figures += [trajectory, learning]
+
+def _world_tables(data: SuiteData, world: WorldTables) -> list[str]:
+    """A world's section of report.md up to its diagnostics: the Table I / II rows, the
+    comparisons, the levelling-off rows, the paper's notes and the speed."""
+    suite, label = data.suite, world.label
+    sections = [f"\n## World `{label}`\n\n", markdown_table(world.rows)]
+    if world.comparisons:
+        sections.append("\n" + markdown_comparisons(world.comparisons))
+    sections.append("\n" + markdown_levelling(world.levels))
+    reference = suite.get("reference", {}).get(label, {})
+    for system in suite["systems"]:
+        note = reference.get(system, {}).get("note")
+        if note:
+            sections.append(f"\nPaper, {system}: {note}\n")
+    sections.append(_speed([r for s in suite["systems"] for r in data.of(label, s)]))
+    return sections
+
+
+def _mean_curves(data: SuiteData, label: str, figure_dir: Path) -> tuple[list[str], list[Path]]:
+    """The figure of a world's per-suite mean cumulative collisions and captures per system
+    (none when no system has a usable run): its markdown and its path."""
+    suite = data.suite
+    grid = np.linspace(0, suite["iterations"], CURVE_POINTS).round().astype(np.int64)
+    curves = {}
+    for system in suite["systems"]:
+        runs = data.of(label, system)
+        if runs:
+            curves[system] = {
+                kind: np.stack([figures.cumulative(r.events, kind, grid) for r in runs])
+                for kind in ("collision", "capture")
+            }
+    if not curves:
+        return [], []
+    path = figure_dir / f"{label}_mean_curves.png"
+    title = f"{suite['name']}: {label} world"
+    figure = figures.suite_curves_figure(path, curves, grid, title=title)
+    return [f"\n![mean curves](figures/{path.name})\n"], [figure]
+
+
+def _example_runs(
+    data: SuiteData, label: str, figure_dir: Path, example_run: int
+) -> tuple[list[str], list[Path]]:
+    """The trajectory and learning figures of run ``example_run`` of each system in a world
+    (the paper's "randomly chosen" run), or why there are none: markdown and paths."""
+    suite = data.suite
+    drawing = data.worlds.get(label, {})
+    sections, paths = [], []
+    for system in suite["systems"]:
+        run = next((r for r in data.of(label, system) if r.index == example_run), None)
+        if run is None:
             sections.append(
-                f"\n![{system} trajectory](figures/{trajectory.name}) "
-                f"![{system} learning](figures/{learning.name})\n"
+                f"\nExample run {example_run} of {system}: no usable results "
+                "(missing or skipped, below).\n"
             )
+            continue
+        if not drawing:
+            sections.append(f"\nNo {label}/{WORLD_JSON}: no trajectory figure.\n")
+            continue
+        title = f"{suite['name']}: {system}, run {example_run} (seed {run.seed}, start {run.start})"
+        stem = f"{label}_{system}_run{example_run:03d}"
+        trajectory = figures.trajectory_figure(
+            figure_dir / f"{stem}_trajectory.png", drawing, run.poses(), run.events, title
+        )
+        learning = figures.learning_figure(
+            figure_dir / f"{stem}_learning.png", run.events, run.iterations, title
+        )
+        paths += [trajectory, learning]
+        sections.append(
+            f"\n![{system} trajectory](figures/{trajectory.name}) "
+            f"![{system} learning](figures/{learning.name})\n"
+        )
+    return sections, paths
 
+
+def _footer(data: SuiteData, files: ReportFiles) -> list[str]:
+    """The end of report.md: where the runs were computed, the missing and skipped runs."""
+    suite = data.suite
     runs = [
         r for label in suite["world_labels"] for s in suite["systems"] for r in data.of(label, s)
     ]
-    sections.append(provenance.markdown([r.summary.get("provenance") for r in runs]))
+    sections = [provenance.markdown([r.summary.get("provenance") for r in runs])]
     if files.missing:
         sections.append(
             f"\nMissing runs ({len(files.missing)}): " + ", ".join(files.missing) + "\n"
@@ -388,8 +284,12 @@ def render_suite(
     if files.skipped:
         sections.append(f"\nSkipped runs ({len(files.skipped)}), their files are unusable:\n\n")
         sections += [f"- {s.relpath}: {s}\n" for s in files.skipped]
-    files.markdown = dest / "report.md"
-    atomic_write_text(files.markdown, "".join(sections))
+    return sections
+
+
+def _write_csv(data: SuiteData, tables: list[WorldTables], region_rows, dest: Path) -> list[Path]:
+    """table.csv (the rows, then the levelling-off rows), comparisons.csv, orbits.csv and,
+    when a world has regions, regions.csv into ``dest``; their paths."""
     rows = [r for w in tables for r in w.rows]
     levels = [r for w in tables for r in w.levels]
     comparisons = [c for w in tables for c in w.comparisons]
@@ -397,15 +297,14 @@ def render_suite(
     level_lines = table_csv(levels, metrics=LEVELLING).splitlines(keepends=True)[1:]
     atomic_write_text(table_path, table_csv(rows) + "".join(level_lines))
     atomic_write_text(comparison_path, comparisons_csv(comparisons))
-    files.csv = [table_path, comparison_path]
     orbit_path = dest / "orbits.csv"
     atomic_write_text(orbit_path, orbits_csv(data))
-    files.csv.append(orbit_path)
+    written = [table_path, comparison_path, orbit_path]
     if region_rows:
         region_path = dest / "regions.csv"
         atomic_write_text(region_path, regions_csv(region_rows))
-        files.csv.append(region_path)
-    return files
+        written.append(region_path)
+    return written
 
 
 def check_example_run(data: SuiteData, example_run: int) -> None:

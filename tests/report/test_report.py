@@ -6,15 +6,9 @@ import math
 
 import pytest
 
-from antnav.report.render import (
-    compute_suite,
-    levelling_off,
-    levelling_row,
-    markdown_levelling,
-    report_many,
-    seeds_text,
-    suite_report,
-)
+from antnav.report.compute import compute_suite
+from antnav.report.levelling import levelling_off, levelling_row, markdown_levelling
+from antnav.report.render import report_many, seeds_text, suite_report
 from antnav.runs.collect import ReportError, collect_suite
 from antnav.runs.results import read_events, write_run
 from tests.synthetic import events_at, line_poses, suite_json, table_suite, write_suite
