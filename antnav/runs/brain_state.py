@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.atomic import atomic_write_bytes
 from antnav.brain.state_summary import NO_CASE, summary_row
-from antnav.runs.results import atomic_write_bytes
 
 __all__ = [
     "BRAIN_STATE",

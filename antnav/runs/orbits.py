@@ -25,10 +25,14 @@ import math
 from collections import Counter
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from antnav.runs.results import EventTable, atomic_write_text
+from antnav.atomic import atomic_write_text
+
+if TYPE_CHECKING:
+    from antnav.runs.results import EventTable
 
 __all__ = [
     "CONCENTRATION",

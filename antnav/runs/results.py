@@ -1,8 +1,10 @@
 """A run's files on disk: summary.json, events.csv, trajectory.npz.
 
-Every file is written atomically (a temporary file in the same directory, then
-``os.replace``), and ``summary.json`` is written last: a run directory with a
-readable summary is a finished run, whatever killed the process that wrote it.
+Every file is written atomically (:mod:`antnav.atomic`, re-exported here: a temporary
+file in the same directory, then ``os.replace``), and ``summary.json`` is written last: a
+run directory with a readable summary is a finished run, whatever killed the process that
+wrote it. Beside the data files, the run's extras (orbit.json, brain_state.npz) are written
+by the modules that own them.
 """
 
 from __future__ import annotations
@@ -11,15 +13,16 @@ import csv
 import io
 import json
 import math
-import os
-import re
-import secrets
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from antnav import __version__
+from antnav.atomic import atomic_write_bytes, atomic_write_text
+from antnav.atomic import remove_stale_temporaries as remove_stale_temporaries
+from antnav.runs.brain_state import write_brain_state
+from antnav.runs.orbits import write_orbit
 from antnav.runs.provenance import provenance
 from antnav.runs.spec import RunResult
 from antnav.world.vocabulary import COUNT_KEYS, COUNTS
@@ -44,47 +47,6 @@ SUMMARY_KEYS = (
     "wall_seconds",
     "config",
 )
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so that readers see the old file or the new one, never half."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    # open(..., "xb") rather than mkstemp: the file gets the usual umask permissions.
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    try:
-        with open(tmp, "xb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
-#: The temporary file an atomic write makes beside its target (``.NAME.PID.TOKEN.tmp``, and
-#: ``.NAME.PID.tmp`` of earlier versions), left behind when the writer is killed mid-write.
-_TEMPORARY = re.compile(r"^\..+\.\d+(\.[0-9a-f]+)?\.tmp$")
-
-
-def remove_stale_temporaries(folder: Path) -> list[Path]:
-    """Remove, under ``folder``, the temporary files of atomic writes whose process was
-    killed before it could rename them; returns them. Call it only while holding the
-    folder's lock (:func:`antnav.runs.outdir.folder_lock`): then nobody else is writing."""
-    removed = []
-    for root, _dirs, files in os.walk(folder):
-        for name in files:
-            if _TEMPORARY.match(name):
-                path = Path(root) / name
-                path.unlink(missing_ok=True)
-                removed.append(path)
-    return removed
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    """Text version of :func:`atomic_write_bytes` (UTF-8)."""
-    atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def events_csv(events) -> str:
@@ -147,12 +109,9 @@ def write_run(run_dir: Path, result: RunResult, extra: dict | None = None) -> Pa
 
 
 def write_extras(run_dir: Path, result: RunResult) -> None:
-    """The diagnostics beside a run's summary (issue 25): orbit.json (the orbit rule on its
-    events) and brain_state.npz (the brain's state summary, when the run kept one). Neither
-    is part of the run cache key; written before summary.json, like the data files."""
-    from antnav.runs.brain_state import write_brain_state
-    from antnav.runs.orbits import write_orbit
-
+    """The diagnostics beside a run's summary: orbit.json (the orbit rule on its events)
+    and brain_state.npz (the brain's state summary, when the run kept one). Neither is part
+    of the run cache key; written before summary.json, like the data files."""
     write_orbit(run_dir, read_events(run_dir / EVENTS), result.spec.iterations)
     if result.brain_state is not None:
         write_brain_state(run_dir, result.brain_state)

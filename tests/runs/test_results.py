@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from antnav.runs import results
+from antnav import atomic
 from antnav.runs.results import is_done, read_events, read_poses, read_summary, write_run
 
 
@@ -45,32 +45,18 @@ def test_same_result_gives_identical_bytes(tmp_path, events, make_result):
 
 
 def test_crash_before_summary_leaves_a_run_not_done(tmp_path, events, monkeypatch, make_result):
-    real = results.atomic_write_bytes
+    real = atomic.atomic_write_bytes
 
     def dying(path, data):
         if path.name == "summary.json":
             raise KeyboardInterrupt  # killed between the data files and the summary
         real(path, data)
 
-    monkeypatch.setattr(results, "atomic_write_bytes", dying)
+    monkeypatch.setattr(atomic, "atomic_write_bytes", dying)
     with pytest.raises(KeyboardInterrupt):
         write_run(tmp_path, make_result(events))
     assert (tmp_path / "events.csv").exists()
     assert not is_done(tmp_path)
-
-
-def test_interrupted_write_keeps_the_old_file_and_no_temporary(tmp_path, monkeypatch):
-    target = tmp_path / "summary.json"
-    target.write_text("old")
-
-    def no_replace(src, dst):
-        raise OSError("disk full")
-
-    monkeypatch.setattr(results.os, "replace", no_replace)
-    with pytest.raises(OSError):
-        results.atomic_write_text(target, "new")
-    assert target.read_text() == "old"
-    assert [p.name for p in tmp_path.iterdir()] == ["summary.json"]
 
 
 def test_failed_run_writes_its_error_and_is_not_done(tmp_path, events, make_result):
