@@ -202,7 +202,7 @@ class Brain(BrainReadout):
         if learned:
             self._learn(obs, x, d2, win, y1, onset)
 
-        # Degree of activity (eq. 8) and β dynamics (R15).
+        # Degree of activity (eq. 8), β (R15), monotony (§6), System 2's φ, Θ (eq. 11-12).
         if c.degree_of_activity:
             self._e = rr.activity_update(self._e, y2[_REPULSIVE_PATH], self._k1)
         if c.beta_dynamics:

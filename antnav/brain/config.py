@@ -369,8 +369,11 @@ def preset(system: str, **overrides: Any) -> BrainConfig:
     return PRESETS[system].replace(**overrides)
 
 
-def configs_per_run(config, seeds) -> tuple[list[BrainConfig], list]:
-    """One BrainConfig per run and the runs' seeds, checked (ConfigError naming the key)."""
+def configs_per_run(
+    config: BrainConfig | Sequence[BrainConfig], seeds: Sequence[int]
+) -> tuple[list[BrainConfig], list]:
+    """One BrainConfig per run (``config`` for all, or one each) and the runs' seeds, checked
+    (ConfigError naming the key; MODEL R10)."""
     configs = None
     if not isinstance(config, BrainConfig):
         if isinstance(config, str | bytes) or not isinstance(config, Sequence):
@@ -395,7 +398,7 @@ def configs_per_run(config, seeds) -> tuple[list[BrainConfig], list]:
     return configs, seeds
 
 
-def seed_list(seeds) -> list:
+def seed_list(seeds: Sequence[int]) -> list:
     """``seeds`` as a list, or ConfigError when it is not a sequence of seeds (MODEL R10)."""
     if isinstance(seeds, str | bytes) or not isinstance(seeds, Iterable):
         raise ConfigError(
