@@ -17,10 +17,17 @@ from scipy import stats
 
 from antnav.claims import verdicts
 from antnav.claims.cycles import LONG_CYCLE, find_cycle
-from antnav.claims.rows import ClaimRow, claim_row, fraction_row, levels_off, pair_ratio
+from antnav.claims.rows import (
+    ClaimRow,
+    claim_row,
+    difference_row,
+    fraction_row,
+    levels_off,
+    paper_ratio,
+    ratio_row,
+)
 from antnav.claims.statistics import (
     describe,
-    mcnemar,
     signed_rank_p,
 )
 from antnav.paper import (
@@ -164,12 +171,9 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
             if n
             else ""
         )
+        system_row = partial(fraction_row, suite, world, "C2", system)
         rows.append(
-            fraction_row(
-                suite,
-                world,
-                "C2",
-                system,
+            system_row(
                 "fraction of runs whose collisions stop after the last monotony event",
                 stop,
                 n,
@@ -183,11 +187,7 @@ def c2_rows(suite: SuiteData, world: str, min_tail: int = MIN_TAIL) -> list[Clai
         linear = sum(m.linear for m in measured)
         r2 = [m.r2 for m in measured if math.isfinite(m.r2)]
         rows.append(
-            fraction_row(
-                suite,
-                world,
-                "C2",
-                system,
+            system_row(
                 (
                     f"fraction of runs whose captures grow linearly after the last monotony "
                     f"event (≥ {MIN_CAPTURES} captures, R² ≥ {MIN_R2})"
@@ -211,37 +211,28 @@ def ratio_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]:
     against the paper's ratio; then every table cell ours / paper."""
     table_name, table = PAPER_TABLES[claim]
     matched = pairs(suite.of(world, "system1"), suite.of(world, "system2"))
+    iterations = suite.suite["iterations"]
+    why_not = (
+        f"runs shorter than a ratio needs: {iterations} < {MIN_RATIO_ITERATIONS} iterations"
+        if iterations < MIN_RATIO_ITERATIONS
+        else ""
+    )
     rows = []
     for metric in ("collisions", "captures"):
-        ratio, low, high, p, paper = pair_ratio(matched, metric, table)
-        iterations = suite.suite["iterations"]
-        why_not = (
-            f"runs shorter than a ratio needs: {iterations} < {MIN_RATIO_ITERATIONS} iterations"
-            if iterations < MIN_RATIO_ITERATIONS
-            else ""
-        )
-        verdict = verdicts.ratio_verdict(ratio, low, high, p, paper)
+        paper = f"{table['system1'][metric]} / {table['system2'][metric]}"
+        paper += f" = {paper_ratio(claim, metric):.3g} ({table_name})"
         rows.append(
-            claim_row(
+            ratio_row(
                 suite,
                 world,
                 claim,
-                systems="system1 / system2",
+                matched,
+                metric,
+                why_not,
                 measure=f"{metric}: ratio of means System 1 / System 2",
-                n=len(matched),
-                statistic=ratio,
-                ci_low=low,
-                ci_high=high,
                 test="Wilcoxon signed-rank (seed-matched pairs)",
-                p=p,
-                paper=(
-                    f"{table['system1'][metric]} / {table['system2'][metric]} = {paper:.3g} "
-                    f"({table_name})"
-                ),
-                paper_value=paper,
-                verdict=verdicts.NOT_MEASURED if why_not else verdict,
+                paper=paper,
                 note=f"{len(matched)} seed-matched pairs",
-                why_not=why_not,
             )
         )
     for system, values in table.items():
@@ -318,33 +309,23 @@ def c5_rows(suite: SuiteData, world: str, after: int = LEVEL_OFF_ITERATION) -> l
         per_system[system] = row.verdict
         rows.append(row)
     matched = pairs(suite.of(world, "system2"), suite.of(world, "system1"))
-    only2, only1, p = mcnemar((levels_off(a, after), levels_off(b, after)) for a, b in matched)
-    n = len(matched)
-    # per pair: +1 only System 2 levels off, −1 only System 1, 0 both or neither
-    per_pair = describe([float(levels_off(a, after)) - levels_off(b, after) for a, b in matched])
-    difference = per_pair.mean
-    if not n:
-        verdict = verdicts.NOT_MEASURED
-    elif all(v == verdicts.REPRODUCED for v in per_system.values()):
-        verdict = verdicts.REPRODUCED
-    else:
-        verdict = verdicts.direction(difference, 1.0, p)
+
+    def verdict(difference: float, p: float) -> str:
+        if all(v == verdicts.REPRODUCED for v in per_system.values()):
+            return verdicts.REPRODUCED
+        return verdicts.direction(difference, 1.0, p)
+
     rows.append(
-        claim_row(
+        difference_row(
             suite,
             world,
             "C5",
-            systems="system2 − system1",
+            [(levels_off(a, after), levels_off(b, after)) for a, b in matched],
+            verdict,
+            "pairs where only System 2 levels off: {only2}, only System 1: {only1}",
             measure=f"difference of the fractions with no collision after {after} iterations",
-            n=n,
-            statistic=difference,
-            ci_low=per_pair.ci_low,
-            ci_high=per_pair.ci_high,
             test="exact McNemar (seed-matched pairs)",
-            p=p,
             paper="System 2 levels off, System 1 never",
-            verdict=verdict,
-            note=f"pairs where only System 2 levels off: {only2}, only System 1: {only1}",
         )
     )
     return rows

@@ -12,11 +12,17 @@ from __future__ import annotations
 
 import csv
 import io
-import math
+from functools import partial
 
 from antnav.claims import verdicts
-from antnav.claims.rows import ClaimRow, claim_row, levels_off, pair_ratio, wilson
-from antnav.claims.statistics import describe, mcnemar
+from antnav.claims.rows import (
+    ClaimRow,
+    difference_row,
+    fraction_row,
+    levels_off,
+    paper_ratio,
+    ratio_row,
+)
 from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
 from antnav.runs.collect import RunData, SuiteData, pairs
 from antnav.runs.orbits import Orbit, find_orbit
@@ -25,7 +31,6 @@ __all__ = ["DESCRIPTIVE", "markdown_orbits", "orbit_claim_rows", "orbits_csv", "
 
 DESCRIPTIVE = "descriptive"
 """The verdict of a row with no paper value (the paper does not speak of orbits)."""
-NAN = math.nan
 
 # id(events) -> (events, iterations, verdict); the events are kept so an id is never reused
 _CACHE: dict[int, tuple] = {}
@@ -60,71 +65,52 @@ def orbit_claim_rows(suite: SuiteData, world: str, claim: str) -> list[ClaimRow]
         verdicts_ = [run_orbit(r) for r in suite.of(world, system)]
         flags = [o.orbit for o in verdicts_ if o is not None]
         k, n = sum(flags), len(flags)
-        low, high = wilson(k, n)
         rows.append(
-            claim_row(
+            fraction_row(
                 suite,
                 world,
                 claim,
-                systems=system,
-                measure="orbits: fraction of runs ending in a collision orbit",
-                n=n,
-                statistic=k / n if n else NAN,
-                ci_low=low,
-                ci_high=high,
-                test="",
-                p=None,
+                system,
+                "orbits: fraction of runs ending in a collision orbit",
+                k,
+                n,
+                _descriptive,
                 paper="– (the paper does not report orbits)",
-                paper_value=None,
-                verdict=DESCRIPTIVE if n else verdicts.NOT_MEASURED,
                 note=f"{k} of {n} runs" + ("" if n == len(verdicts_) else "; short runs left out"),
             )
         )
-    only2, only1, p = mcnemar([(ob.orbit, oa.orbit) for _, _, oa, ob in judged])
-    per_pair = describe([float(ob.orbit) - float(oa.orbit) for _, _, oa, ob in judged])
     rows.append(
-        claim_row(
+        difference_row(
             suite,
             world,
             claim,
-            systems="system2 − system1",
+            [(ob.orbit, oa.orbit) for _, _, oa, ob in judged],
+            lambda *_: DESCRIPTIVE,
+            "pairs where only System 2 orbits: {only2}, only System 1: {only1}",
             measure="orbits: difference of the fractions ending in a collision orbit",
-            n=len(judged),
-            statistic=per_pair.mean,
-            ci_low=per_pair.ci_low,
-            ci_high=per_pair.ci_high,
             test="exact McNemar (seed-matched pairs)",
-            p=p,
             paper="–",
-            paper_value=None,
-            verdict=DESCRIPTIVE if judged else verdicts.NOT_MEASURED,
-            note=f"pairs where only System 2 orbits: {only2}, only System 1: {only1}",
         )
     )
     free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
-    table_name, table = PAPER_TABLES[claim]
+    table_name = PAPER_TABLES[claim][0]
+    orbit_free = partial(ratio_row, suite, world, claim, free)
     for metric in ("collisions", "captures"):
-        ratio, low, high, p, paper = pair_ratio(free, metric, table)
         rows.append(
-            claim_row(
-                suite,
-                world,
-                claim,
-                systems="system1 / system2",
+            orbit_free(
+                metric,
                 measure=f"orbit-free pairs: {metric} ratio of means System 1 / System 2",
-                n=len(free),
-                statistic=ratio,
-                ci_low=low,
-                ci_high=high,
                 test="Wilcoxon signed-rank (seed-matched pairs, neither run orbits)",
-                p=p,
-                paper=f"{paper:.3g} ({table_name}, all runs)",
-                paper_value=paper,
-                verdict=verdicts.ratio_verdict(ratio, low, high, p, paper),
+                paper=f"{paper_ratio(claim, metric):.3g} ({table_name}, all runs)",
                 note=f"{len(free)} of {len(judged)} pairs orbit-free",
             )
         )
     return rows
+
+
+def _descriptive(n: int, *_) -> str:
+    # a row with no paper value has no rule to judge it by: measured, or not
+    return DESCRIPTIVE if n else verdicts.NOT_MEASURED
 
 
 def _c5_row(suite, world, judged) -> ClaimRow:
@@ -132,27 +118,19 @@ def _c5_row(suite, world, judged) -> ClaimRow:
     free = [(a, b) for a, b, oa, ob in judged if not oa.orbit and not ob.orbit]
     enough = suite.suite["iterations"] > after
     flags = [(levels_off(b, after), levels_off(a, after)) for a, b in free] if enough else []
-    only2, only1, p = mcnemar(flags)
-    per_pair = describe([float(f2) - float(f1) for f2, f1 in flags])
-    return claim_row(
+    return difference_row(
         suite,
         world,
         "C5",
-        systems="system2 − system1",
+        flags,
+        lambda difference, p: verdicts.direction(difference, 1.0, p),
+        "only System 2 levels off: {only2}, only System 1: {only1}",
         measure=(
             f"orbit-free pairs: difference of the fractions with no collision after {after} "
             "iterations"
         ),
-        n=len(flags),
-        statistic=per_pair.mean,
-        ci_low=per_pair.ci_low,
-        ci_high=per_pair.ci_high,
         test="exact McNemar (seed-matched pairs, neither run orbits)",
-        p=p,
         paper="System 2 levels off, System 1 never",
-        paper_value=None,
-        verdict=verdicts.direction(per_pair.mean, 1.0, p) if flags else verdicts.NOT_MEASURED,
-        note=f"only System 2 levels off: {only2}, only System 1: {only1}",
     )
 
 

@@ -1,6 +1,6 @@
 """A row of claims.md / claims.csv (a measure of a claim, MODEL §10) and its builders: one
-place that knows a row's fields, its intervals (Wilson, paired bootstrap) and its defaults
-(what is not measured)."""
+place that knows a row's fields, its intervals (Wilson, paired bootstrap), its paired tests
+(Wilcoxon for counts, McNemar for flags) and its defaults (what is not measured)."""
 
 from __future__ import annotations
 
@@ -16,10 +16,12 @@ from antnav.claims.statistics import (
     BOOTSTRAP_SEED,
     CONFIDENCE,
     RESAMPLES,
+    describe,
+    mcnemar,
     ratio_of,
     signed_rank_p,
 )
-from antnav.paper import LEVEL_OFF_ITERATION
+from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
 from antnav.runs.collect import SuiteData
 
 NAN = math.nan
@@ -105,16 +107,63 @@ def ratio_ci(a, b) -> tuple[float, float]:
     return NAN, NAN
 
 
-def pair_ratio(matched, metric: str, table: dict) -> tuple[float, float, float, float, float]:
-    """System 1 / System 2 of one count over seed-matched pairs [(run 1, run 2), ...]: (ratio
-    of means, its paired bootstrap CI low and high, the Wilcoxon signed-rank p, the paper's
-    ratio from ``table``, a Table I or II of antnav.paper)."""
+def paper_ratio(claim: str, metric: str) -> float:
+    """The paper's System 1 / System 2 of one count (C3: Table I, C4: Table II)."""
+    _, table = PAPER_TABLES[claim]
+    return table["system1"][metric] / table["system2"][metric]
+
+
+def ratio_row(suite, world, claim, matched, metric, why_not="", **values) -> ClaimRow:
+    """System 1 / System 2 of one count over seed-matched pairs [(run 1, run 2), ...]: the
+    ratio of means with its paired bootstrap CI and the Wilcoxon signed-rank p, judged
+    against the paper's ratio (verdicts.ratio_verdict; "not measured" when ``why_not``)."""
     a = [pa.counts[metric] for pa, _ in matched]
     b = [pb.counts[metric] for _, pb in matched]
-    ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else math.nan
+    ratio = ratio_of(float(np.mean(a)), float(np.mean(b))) if matched else NAN
     low, high = ratio_ci(a, b)
-    paper = table["system1"][metric] / table["system2"][metric]
-    return ratio, low, high, signed_rank_p(a, b), paper
+    p = signed_rank_p(a, b)
+    paper = paper_ratio(claim, metric)
+    verdict = verdicts.ratio_verdict(ratio, low, high, p, paper)
+    return claim_row(
+        suite,
+        world,
+        claim,
+        systems="system1 / system2",
+        n=len(matched),
+        statistic=ratio,
+        ci_low=low,
+        ci_high=high,
+        p=p,
+        verdict=verdicts.NOT_MEASURED if why_not else verdict,
+        paper_value=paper,
+        why_not=why_not,
+        **values,
+    )
+
+
+def difference_row(suite, world, claim, flags, verdict, note: str, **values) -> ClaimRow:
+    """System 2 − System 1 of a yes/no property over seed-matched pairs [(flag of run 2, flag
+    of run 1), ...]: the mean per-pair difference (+1 only System 2, −1 only System 1, 0 both
+    or neither) with its bootstrap CI, and the exact McNemar p. ``verdict(difference, p)``
+    judges it ("not measured" without pairs); ``note`` is formatted with the discordant
+    pairs' counts ``only2`` and ``only1``."""
+    flags = list(flags)
+    only2, only1, p = mcnemar(flags)
+    per_pair = describe([float(f2) - float(f1) for f2, f1 in flags])
+    return claim_row(
+        suite,
+        world,
+        claim,
+        systems="system2 − system1",
+        n=len(flags),
+        statistic=per_pair.mean,
+        ci_low=per_pair.ci_low,
+        ci_high=per_pair.ci_high,
+        p=p,
+        verdict=verdict(per_pair.mean, p) if flags else verdicts.NOT_MEASURED,
+        note=note.format(only2=only2, only1=only1),
+        **values,
+    )
 
 
 def claim_row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
