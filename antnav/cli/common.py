@@ -173,17 +173,16 @@ def add_size_flags(
     iterations_help: str,
     seed_help: str,
 ) -> None:
-    """A run's --iterations and --seed (``antnav run``, ``antnav demo``): required where no
-    default is given."""
+    """A run's --iterations and --seed (``antnav run``, ``antnav demo``) with their defaults;
+    None where the command fills them in itself (``antnav run`` from ``--from SUITE``)."""
     for flag, kind, default, metavar, help_text in (
         ("--iterations", positive, iterations, "N", iterations_help),
         ("--seed", non_negative, seed, "S", seed_help),
     ):
-        parser.add_argument(
-            flag,
-            type=kind,
-            default=default,
-            required=default is None,
-            metavar=metavar,
-            help=help_text,
-        )
+        parser.add_argument(flag, type=kind, default=default, metavar=metavar, help=help_text)
+
+
+def add_key_value_flag(parser: argparse.ArgumentParser, flag: str, help_text: str) -> None:
+    """A repeatable ``FLAG KEY=VALUE`` (--set, --world-set, --world-param), read by
+    :func:`parse_set`."""
+    parser.add_argument(flag, action="append", default=[], metavar="KEY=VALUE", help=help_text)

@@ -44,19 +44,12 @@ def add_arguments(run) -> None:
         choices=SYSTEMS,
         help="the navigation system (default system2, or the suite's only one)",
     )
-    run.add_argument(
-        "--iterations",
-        type=common.positive,
-        default=None,
-        metavar="N",
-        help="number of iterations (0.1 s of simulated time each); required unless --from",
-    )
-    run.add_argument(
-        "--seed",
-        type=common.non_negative,
-        default=None,
-        metavar="S",
-        help="seed of the initial weights (the run's only randomness); required unless "
+    common.add_size_flags(
+        run,
+        None,
+        None,
+        "number of iterations (0.1 s of simulated time each); required unless --from",
+        "seed of the initial weights (the run's only randomness); required unless "
         "--from (default: the suite's first seed)",
     )
     run.add_argument(
@@ -73,26 +66,18 @@ def add_arguments(run) -> None:
         metavar="K",
         help="start pose index of the world (default 0)",
     )
-    run.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a brain config value (repeatable), e.g. --set phi=0.4",
+    common.add_key_value_flag(
+        run, "--set", "override a brain config value (repeatable), e.g. --set phi=0.4"
     )
-    run.add_argument(
+    common.add_key_value_flag(
+        run,
         "--world-set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a world config value (repeatable), e.g. --world-set sensor_range=6",
+        "override a world config value (repeatable), e.g. --world-set sensor_range=6",
     )
-    run.add_argument(
+    common.add_key_value_flag(
+        run,
         "--world-param",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="a family world's geometry (repeatable; empty and risky only, MODEL R25), "
+        "a family world's geometry (repeatable; empty and risky only, MODEL R25), "
         "e.g. --world-param arena_side=60 --world-param target_side=1",
     )
     run.add_argument(

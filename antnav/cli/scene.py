@@ -16,6 +16,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from antnav.cli.common import add_key_value_flag
 from antnav.errors import AntnavError
 from antnav.world.vocabulary import DRIVES, start_problem
 
@@ -41,19 +42,15 @@ def add_scene_parser(commands, parse_set) -> None:
         metavar="NAME|PATH",
         help="world name (empty, risky, rich) or MJCF world file",
     )
-    scene.add_argument(
+    add_key_value_flag(
+        scene,
         "--world-param",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="a family world's geometry (repeatable; empty and risky only, MODEL R25)",
+        "a family world's geometry (repeatable; empty and risky only, MODEL R25)",
     )
-    scene.add_argument(
+    add_key_value_flag(
+        scene,
         "--world-set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="a world config value (repeatable), e.g. --world-set sensor_range=6 (the "
+        "a world config value (repeatable), e.g. --world-set sensor_range=6 (the "
         "rangefinders' cutoff)",
     )
     scene.add_argument(
