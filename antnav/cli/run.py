@@ -140,8 +140,8 @@ def run_values(args) -> tuple[dict, dict, dict]:
     flags = {k: getattr(args, k) for k in ("system", "world", "drive", "iterations", "seed")}
     values = merge_run_flags(args.from_suite, flags, sets, world_sets, params)
     for key in flags:
-        setattr(args, key, getattr(values, key))
-    return values.overrides, values.world_config, values.world_params
+        setattr(args, key, getattr(values.spec, key))
+    return values.spec.overrides, values.spec.world_config, values.spec.world_params
 
 
 def run_spec(args, overrides, world_config, world_params=None):

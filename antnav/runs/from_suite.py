@@ -10,28 +10,28 @@ override these values (the command line merges them); the start pose is chosen a
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import dataclasses
+from dataclasses import dataclass
 
+from antnav.runs.spec import RunSpec
 from antnav.runs.suite import Suite, SuiteError
 
 
 @dataclass(frozen=True)
 class SuiteRunValues:
-    """What one run of ``system`` takes from a suite.
+    """What one run of a system takes from a suite: ``spec``, the suite's run 0 of it in one
+    world (its brain overrides, world config, geometry, drive, length and seed; start pose
+    0, ``antnav run``'s default), and ``label``, the world's name in the suite."""
 
-    world: as RunSpec.world (a name or a resolved MJCF path); label: its name in the suite.
-    iterations: the suite's run length; seed: the suite's run 0 seed (MODEL R10).
-    """
-
-    system: str
-    world: str
+    spec: RunSpec
     label: str
-    drive: str
-    iterations: int
-    seed: int
-    overrides: dict = field(default_factory=dict)
-    world_config: dict = field(default_factory=dict)
-    world_params: dict = field(default_factory=dict)
+
+
+def _the_only(suite: Suite, key: str, listed, flag: str) -> None:
+    """SuiteError unless the suite lists just one value under ``key`` (none was chosen with
+    ``flag``)."""
+    if len(listed) != 1:
+        raise SuiteError(suite.path, key, f"lists {', '.join(listed)}: choose one with {flag}")
 
 
 def suite_run_values(suite: Suite, system: str | None, world: str | None) -> SuiteRunValues:
@@ -44,12 +44,7 @@ def suite_run_values(suite: Suite, system: str | None, world: str | None) -> Sui
     Raises :class:`SuiteError` naming the suite file and the key (``systems``, ``world``).
     """
     if system is None:
-        if len(suite.systems) != 1:
-            raise SuiteError(
-                suite.path,
-                "systems",
-                f"lists {', '.join(suite.systems)}: choose one with --system",
-            )
+        _the_only(suite, "systems", suite.systems, "--system")
         system = suite.systems[0]
     elif system not in suite.systems:
         raise SuiteError(
@@ -58,12 +53,7 @@ def suite_run_values(suite: Suite, system: str | None, world: str | None) -> Sui
             f"has no {system} (--system {system}); it lists {', '.join(suite.systems)}",
         )
     if world is None:
-        if len(suite.worlds) != 1:
-            raise SuiteError(
-                suite.path,
-                "world",
-                f"lists {', '.join(suite.world_labels)}: choose one with --world",
-            )
+        _the_only(suite, "world", suite.world_labels, "--world")
         index = 0
     else:
         matches = [
@@ -77,17 +67,18 @@ def suite_run_values(suite: Suite, system: str | None, world: str | None) -> Sui
     else:
         label = suite.world_labels[index]
         params, world_value = suite.world_params.get(label, {}), suite.worlds[index]
-    return SuiteRunValues(
-        system=system,
+    spec = RunSpec(
         world=world_value,
-        label=label,
+        system=system,
         drive=suite.drive,
-        iterations=suite.iterations,
         seed=suite.seeds[0],
-        overrides=dict(suite.overrides.get(system, {})),
-        world_config=dict(suite.world_config),
-        world_params=dict(params),
+        start=0,
+        iterations=suite.iterations,
+        overrides=suite.overrides.get(system, {}),
+        world_config=suite.world_config,
+        world_params=params,
     )
+    return SuiteRunValues(spec, label)
 
 
 def merge_run_flags(
@@ -111,16 +102,12 @@ def merge_run_flags(
 
     suite = load_suite(resolve_suite(suite_text))
     base = suite_run_values(suite, flags.get("system"), flags.get("world"))
-    given = {k: v for k, v in flags.items() if v is not None and k in ("drive", "iterations")}
-    seed = base.seed if flags.get("seed") is None else flags["seed"]
-    return SuiteRunValues(
-        system=base.system,
-        world=base.world,
-        label=base.label,
-        drive=given.get("drive", base.drive),
-        iterations=given.get("iterations", base.iterations),
-        seed=seed,
-        overrides={**base.overrides, **overrides},
-        world_config={**base.world_config, **world_config},
-        world_params={**base.world_params, **world_params},
+    given = {k: flags[k] for k in ("drive", "iterations", "seed") if flags.get(k) is not None}
+    spec = dataclasses.replace(
+        base.spec,
+        **given,
+        overrides={**base.spec.overrides, **overrides},
+        world_config={**base.spec.world_config, **world_config},
+        world_params={**base.spec.world_params, **world_params},
     )
+    return SuiteRunValues(spec, base.label)

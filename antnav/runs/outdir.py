@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import errno
 import fcntl
+import json
 import os
 import tempfile
 from collections.abc import Iterator
@@ -89,6 +90,33 @@ def check_folder_kind(path: str | os.PathLike, marker: str, flag: str = "--out")
             f"{flag} {path}: holds {FOLDER_KINDS[found]} ({found}), not "
             f"{FOLDER_KINDS[marker]}; choose another --out",
         )
+
+
+def stored_state(
+    out_dir: Path, state_path: Path, resume: bool, error: type[AntnavError], held: str, go_on: str
+) -> dict | None:
+    """The state (JSON) a suite's or a study's folder holds in ``state_path``, read before
+    anything is written there: None in a folder that holds none yet. ``error`` (naming the
+    folder or the file) for a folder of another kind (:func:`check_folder_kind`), one that
+    holds ``held`` (e.g. "a suite's results") when ``resume`` is False (the message asks
+    for --resume to ``go_on`` with it), or an unreadable state file (not a JSON object)."""
+    try:
+        check_folder_kind(out_dir, state_path.name)
+    except OutputDirError as problem:
+        raise error(str(problem)) from None
+    if not state_path.exists():
+        return None
+    if not resume:
+        raise error(
+            f"{out_dir}: already holds {held}; pass --resume to {go_on} it, or choose another --out"
+        )
+    try:
+        stored = json.loads(state_path.read_text())
+    except ValueError as problem:
+        raise error(f"{state_path}: unreadable: {problem}") from None
+    if not isinstance(stored, dict):
+        raise error(f"{state_path}: unreadable: not a JSON object")
+    return stored
 
 
 def check_out_dir(text: str | os.PathLike, flag: str = "--out", marker: str | None = None) -> Path:

@@ -28,7 +28,7 @@ from antnav.errors import AntnavError
 from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SUITE_JSON, SUITE_TOML, WORLD_JSON
-from antnav.runs.outdir import OutputDirError, check_folder_kind, folder_lock
+from antnav.runs.outdir import folder_lock, stored_state
 from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, is_done, remove_stale_temporaries, write_run
 from antnav.runs.sessions import append_session
@@ -69,22 +69,12 @@ def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:
     Raises SuiteStateError when it holds results and ``resume`` is False, or when it
     holds a different suite's results (the runs would not be comparable).
     """
-    try:
-        check_folder_kind(out_dir, SUITE_JSON)
-    except OutputDirError as error:
-        raise SuiteStateError(str(error)) from None
     meta_path = out_dir / SUITE_JSON
     meta = json.loads(json.dumps(suite.to_dict()))  # as it reads back from JSON
-    if meta_path.exists():
-        if not resume:
-            raise SuiteStateError(
-                f"{out_dir}: already holds a suite's results; pass --resume to finish it, "
-                "or choose another --out"
-            )
-        try:
-            stored = json.loads(meta_path.read_text())
-        except ValueError as error:
-            raise SuiteStateError(f"{meta_path}: unreadable: {error}") from None
+    stored = stored_state(
+        out_dir, meta_path, resume, SuiteStateError, "a suite's results", go_on="finish"
+    )
+    if stored is not None:
         if _comparable(stored) == _comparable(meta):
             remove_stale_temporaries(out_dir)  # of a driver killed mid-write
         if _comparable(stored) != _comparable(meta):

@@ -29,6 +29,7 @@ from antnav.runs.outdir import (
     OutputDirError,
     check_folder_kind,
     folder_lock,
+    stored_state,
 )
 from antnav.runs.results import atomic_write_text, remove_stale_temporaries
 from antnav.runs.suite import Suite
@@ -84,20 +85,8 @@ def prepare_folder(
     (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
     and no state is refused too. A folder of another antnav kind (a suite's, another kind
     of study's: :data:`antnav.runs.outdir.FOLDER_KINDS`) is refused, before any write."""
-    try:
-        check_folder_kind(out_dir, state_path.name)
-    except OutputDirError as error:
-        raise StudyStateError(str(error)) from None
-    if state_path.exists():
-        if not resume:
-            raise StudyStateError(
-                f"{out_dir}: already holds a {kind}; pass --resume to continue it, "
-                "or choose another --out"
-            )
-        try:
-            stored = json.loads(state_path.read_text())
-        except ValueError as error:
-            raise StudyStateError(f"{state_path}: unreadable: {error}") from None
+    stored = stored_state(out_dir, state_path, resume, StudyStateError, f"a {kind}", "continue")
+    if stored is not None:
         if stored != state:
             raise StudyStateError(
                 f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
