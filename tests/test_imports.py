@@ -28,8 +28,15 @@ print("ok")
 """
 
 
-def run_isolated(body: str, tmp_path: Path) -> None:
-    env = dict(os.environ, MPLBACKEND="svg", MPLCONFIGDIR=str(tmp_path / "mpl"))
+@pytest.fixture(scope="module")
+def mpl_config(tmp_path_factory) -> Path:
+    """One fresh matplotlib config folder for this module's interpreters: none of the user's
+    settings, and the font cache built once (by the first that needs it), not per test."""
+    return tmp_path_factory.mktemp("mpl")
+
+
+def run_isolated(body: str, tmp_path: Path, mpl_config: Path) -> None:
+    env = dict(os.environ, MPLBACKEND="svg", MPLCONFIGDIR=str(mpl_config))
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
     done = subprocess.run(
         [sys.executable, "-c", CHECK.format(body=body)],
@@ -52,11 +59,11 @@ def run_isolated(body: str, tmp_path: Path) -> None:
         "antnav.report.figures, antnav.report.render, antnav.runs.schedule",
     ],
 )
-def test_importing_leaves_the_matplotlib_backend_alone(modules, tmp_path):
-    run_isolated(f"import {modules}", tmp_path)
+def test_importing_leaves_the_matplotlib_backend_alone(modules, tmp_path, mpl_config):
+    run_isolated(f"import {modules}", tmp_path, mpl_config)
 
 
-def test_drawing_a_figure_leaves_the_backend_and_pyplot_alone(tmp_path):
+def test_drawing_a_figure_leaves_the_backend_and_pyplot_alone(tmp_path, mpl_config):
     body = f"""
 import numpy as np
 from pathlib import Path
@@ -66,4 +73,4 @@ events = EventTable(*(np.array(v) for v in ([7], ["monotony"], [0.0], [0.0], [""
 path = figures.learning_figure(Path({str(tmp_path / "l.png")!r}), events, 10)
 assert path.read_bytes()[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
 """
-    run_isolated(body, tmp_path)
+    run_isolated(body, tmp_path, mpl_config)

@@ -152,8 +152,10 @@ def test_suite_list_names_every_shipped_suite_once(capsys):
 
 def test_a_suite_runs_by_name(tmp_path):
     out = tmp_path / "smoke"
+    # one worker: the runs go in the command's process (the pool is tested in tests/runs)
+    command = ["suite", "smoke", "--out", str(out), "--no-report", "--workers", "1"]
     done = subprocess.run(
-        [sys.executable, "-m", "antnav.cli", "suite", "smoke", "--out", str(out), "--no-report"],
+        [sys.executable, "-m", "antnav.cli", *command],
         cwd=tmp_path,
         capture_output=True,
         text=True,

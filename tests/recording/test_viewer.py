@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -187,21 +188,29 @@ def _alive(pid: int) -> bool:
         return False
 
 
+@pytest.fixture(scope="module")
+def recorded_run(tmp_path_factory) -> Path:
+    """A real run with its recording, made once for the viewer's kill tests (the viewer
+    only reads it)."""
+    from antnav.cli import main
+
+    if viewer.rerun_executable() is None:
+        pytest.skip("rerun is not installed")
+    run = tmp_path_factory.mktemp("viewed") / "run"
+    assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(run), "--record"]) == 0
+    return run
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 @pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM", "SIGINT"])
-def test_the_web_viewer_dies_with_antnav_view(tmp_path, sig):
+def test_the_web_viewer_dies_with_antnav_view(recorded_run, sig):
     """A real ``antnav view --web``: after kill -9 (or kill, or a SIGINT to it alone) its
     rerun child is gone within seconds, and its ports with it."""
     import signal
     import subprocess
     import time
 
-    from antnav.cli import main
-
-    if viewer.rerun_executable() is None:
-        pytest.skip("rerun is not installed")
-    run = tmp_path / "run"
-    assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(run), "--record"]) == 0
+    run = recorded_run
     port = _free_ports()
     children = []
     parent = subprocess.Popen(

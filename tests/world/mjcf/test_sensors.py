@@ -16,8 +16,8 @@ from antnav.world.mjcf.sensors import TOUCH_POSITIONS, MjcfSensors, compute_sens
 from antnav.world.scale import metres
 from antnav.world.sensors import Sensors, contact_position
 
-POSES = 3000
-"""Random poses per world and drive."""
+POSES = 400
+"""Random poses per world and drive in the test (bench/check_mjcf_sensors.py compares 3000)."""
 DEEPEST_M = 5e-4
 """Poses pressing a wall deeper than this (m) are left out: no drive reaches them."""
 
@@ -136,6 +136,24 @@ def _force_positions(model, data, index, x, y, heading) -> np.ndarray:
 @pytest.mark.parametrize("world", ["empty", "risky", "rich"])
 def test_mjcf_sensors_and_the_fast_path_agree_over_random_poses(world, drive):
     """Same 67 distances (to 1e-9 u) and the same contact positions, pose by pose."""
+    found = compare_over_random_poses(world, drive, POSES)
+    print(
+        f"{world} {drive}: {found['compared']} poses, largest |Δd| {found['worst']:.3g} u; "
+        f"{found['touching']} in contact, {found['with_force']} pushing, "
+        f"{found['covered']} with a covered rim point"
+    )
+    assert found["worst"] <= 1e-9, found
+    # The poses must reach what the comparison is about: contacts, pushes, covered rim points.
+    assert found["touching"] >= 50 and found["with_force"] >= 10 and found["covered"] >= 10, found
+
+
+def compare_over_random_poses(world: str, drive: str, poses: int, seed: int = 24) -> dict:
+    """The MJCF's sensors against the fast path's at ``poses`` random poses (every other one
+    moved to touch what a random ray hits), asserting pose by pose that the same rays see
+    something and the touch flags are those of the pushing contacts. Returns the largest
+    distance difference (``worst``, u) and how many poses were ``compared``, ``touching``
+    (a contact within the margin), ``with_force`` (a push) and ``covered`` (a rim point
+    inside a wall)."""
     config = WorldConfig()
     env, model, data = _task_model(world, drive)
     spec = env.task.spec
@@ -146,10 +164,10 @@ def test_mjcf_sensors_and_the_fast_path_agree_over_random_poses(world, drive):
     fast = Sensors(fast_index, config.sensor_range, config.contact_margin)
     fast.attach(fast_model, fast_data)
 
-    rng = np.random.default_rng(24)
+    rng = np.random.default_rng(seed)
     xmin, xmax, ymin, ymax = (metres(b) for b in spec.bounds)
     worst, compared, with_force, covered, touching = 0.0, 0, 0, 0, 0
-    while compared < POSES:
+    while compared < poses:
         x, y = rng.uniform(xmin, xmax), rng.uniform(ymin, ymax)
         heading = rng.uniform(-math.pi, math.pi)
         if compared % 2:
@@ -182,10 +200,10 @@ def test_mjcf_sensors_and_the_fast_path_agree_over_random_poses(world, drive):
         assert np.all(touch <= fast.contact_repulsive)  # a push is a contact within the margin
         with_force += bool(touch.any())
         touching += bool(fast.contact_repulsive.any())
-    print(
-        f"{world} {drive}: {compared} poses, largest |Δd| {worst:.3g} u; {touching} in contact, "
-        f"{with_force} pushing, {covered} with a covered rim point"
-    )
-    assert worst <= 1e-9, worst
-    # The poses must reach what the comparison is about: contacts, pushes, covered rim points.
-    assert touching >= 50 and with_force >= 10 and covered >= 10, (touching, with_force, covered)
+    return {
+        "worst": worst,
+        "compared": compared,
+        "touching": touching,
+        "with_force": with_force,
+        "covered": covered,
+    }
