@@ -196,7 +196,8 @@ def test_ray_backend_gives_the_local_numbers_on_the_smoke_suite(tmp_path):
     except ImportError:
         pytest.skip("Ray is not installed (pip install 'antnav[ray]'); CI installs it")
     smoke = load_suite(ROOT / "tasks" / "smoke.toml")
-    local = run_suite(smoke, tmp_path / "local", workers=2)
+    # serial here: a pool gives the serial numbers (test_workers_and_batch_size_...)
+    local = run_suite(smoke, tmp_path / "local", workers=1)
     remote = run_suite(smoke, tmp_path / "ray", workers=2, backend="ray")
     assert local.ok and remote.ok and remote.finished == len(smoke.planned_runs())
     assert run_files(tmp_path / "ray") == run_files(tmp_path / "local")
