@@ -111,6 +111,17 @@ def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
     assert run_files(other) == run_files(out)
 
 
+@pytest.mark.parametrize("text", ["{cut", "[1, 2]", "null"])
+def test_an_unreadable_suite_json_is_named_and_kept(tmp_path, text):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "suite.json").write_text(text)
+    with pytest.raises(SuiteStateError, match=r"suite\.json: unreadable"):
+        run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
+    assert [p.name for p in out.iterdir()] == ["suite.json"]
+    assert (out / "suite.json").read_text() == text
+
+
 def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     out, _ = serial
     with pytest.raises(SuiteStateError, match="--resume"):
