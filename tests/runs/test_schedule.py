@@ -15,6 +15,7 @@ import pytest
 
 import antnav.world
 from antnav.runs import load_suite, run_suite
+from antnav.runs.outdir import LOCK_FILE
 from antnav.runs.results import is_done, read_summary
 from antnav.runs.schedule import SuiteStateError
 
@@ -118,7 +119,7 @@ def test_an_unreadable_suite_json_is_named_and_kept(tmp_path, text):
     (out / "suite.json").write_text(text)
     with pytest.raises(SuiteStateError, match=r"suite\.json: unreadable"):
         run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
-    assert [p.name for p in out.iterdir()] == ["suite.json"]
+    assert {p.name for p in out.iterdir()} <= {"suite.json", LOCK_FILE}  # nothing written
     assert (out / "suite.json").read_text() == text
 
 
