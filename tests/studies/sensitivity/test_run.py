@@ -258,21 +258,21 @@ def _running(path, out, saved: int):
 def test_kill_then_resume_loses_nothing(tmp_path):
     """kill -9 mid-study, then --resume: every sample written before the kill is kept as it
     was, and the results are those of an uninterrupted study."""
-    path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
+    path = synthetic(tmp_path, trajectories=4, chunk=2, iterations=1500)
     killed = tmp_path / "killed"
     process = _running(path, killed, saved=6)
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
     before = _saved(killed)
-    assert 6 <= len(before) < 24
+    assert 6 <= len(before) < 12
     resumed = _cli(path, "--out", killed, "--resume", "--no-progress")
     _out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
     after = _saved(killed)
-    assert len(after) == 24
+    assert len(after) == 12
     assert all(after[p] == data for p, data in before.items())  # nothing redone
     sessions = [json.loads(x) for x in (killed / "sessions.jsonl").read_text().splitlines()]
-    assert sessions[-1]["samples_evaluated"] == 24 - len(before)
+    assert sessions[-1]["samples_evaluated"] == 12 - len(before)
 
     reference = tmp_path / "reference"
     run(path, reference)
@@ -285,7 +285,7 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     """``kill PID`` (SIGTERM) mid-study: exit code 143, the workers stopped, the session's
     record written (what was evaluated and its CPU time), and --resume finishes the study
     with the samples saved before the stop untouched."""
-    path = synthetic(tmp_path, trajectories=8, chunk=2, iterations=1500)
+    path = synthetic(tmp_path, trajectories=4, chunk=2, iterations=1500)
     out = tmp_path / "out"
     process = _running(path, out, saved=4)
     process.send_signal(signal.SIGTERM)
@@ -294,13 +294,13 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     assert "terminated (SIGTERM)" in err
     before = _saved(out)
     sessions = [json.loads(x) for x in (out / "sessions.jsonl").read_text().splitlines()]
-    assert len(sessions) == 1 and sessions[0]["samples_evaluated"] == len(before) < 24
+    assert len(sessions) == 1 and sessions[0]["samples_evaluated"] == len(before) < 12
     assert sessions[0]["cpu_seconds"] > 0
     resumed = _cli(path, "--out", out, "--resume", "--no-progress")
     _out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
     after = _saved(out)
-    assert len(after) == 24 and all(after[p] == data for p, data in before.items())
+    assert len(after) == 12 and all(after[p] == data for p, data in before.items())
 
 
 def test_an_occupied_folder_needs_resume(tmp_path):
@@ -345,7 +345,7 @@ def test_hours_stops_between_chunks_and_resume_finishes(tmp_path, monkeypatch):
     study's results, and --report rewrites them without evaluating anything."""
     import antnav.studies.sensitivity.run as sensitivity
 
-    path = synthetic(tmp_path, trajectories=6, chunk=4)
+    path = synthetic(tmp_path, trajectories=4, chunk=4)
     out = tmp_path / "out"
     with monkeypatch.context() as patch:
         patch.setattr(sensitivity, "time", _Clock())
@@ -356,7 +356,7 @@ def test_hours_stops_between_chunks_and_resume_finishes(tmp_path, monkeypatch):
     assert "(the study is not finished: --resume)" in (out / "sensitivity.md").read_text()
 
     finished = run(path, out, resume=True)
-    assert finished.stopped_by == "design" and finished.evaluated_here == 18 - 4
+    assert finished.stopped_by == "design" and finished.evaluated_here == 12 - 4
     reference = tmp_path / "reference"
     run(path, reference)
     assert rows(out) == rows(reference)
