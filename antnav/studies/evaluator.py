@@ -297,6 +297,22 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
+@dataclass(kw_only=True)
+class SessionCounts:
+    """What one session of a study computed, as :meth:`Session.settle` writes it into the
+    driver's outcome: runs computed, reused from the run cache and failed, robot-iterations,
+    the batches' wall time summed (s), the CPU time of this process and its reaped workers
+    (s), and the session's wall time (s)."""
+
+    runs_computed: int = 0
+    runs_reused: int = 0
+    runs_failed: int = 0
+    robot_iterations: int = 0
+    worker_seconds: float = 0.0
+    cpu_seconds: float = 0.0
+    wall_seconds: float = 0.0
+
+
 class Session:
     """One session of a study (a process from start to stop): its name, its wall and CPU
     clocks; ``settle`` writes what it did into the driver's outcome. ``clock``: the wall
@@ -312,7 +328,7 @@ class Session:
         """The monotonic time at which ``hours`` of this session are over (None: none)."""
         return None if hours is None else self.started + hours * 3600.0
 
-    def settle(self, outcome, cache: RunCache) -> None:
+    def settle(self, outcome: SessionCounts, cache: RunCache) -> None:
         """The runs computed, reused and failed, robot-iterations and worker time from the
         run cache's counts, and this session's wall and CPU time, into ``outcome``."""
         counts = cache.counts
@@ -320,7 +336,6 @@ class Session:
         outcome.runs_reused = counts.reused
         outcome.runs_failed = counts.failed
         outcome.robot_iterations = counts.robot_iterations
-        if hasattr(outcome, "worker_seconds"):
-            outcome.worker_seconds = counts.worker_seconds
+        outcome.worker_seconds = counts.worker_seconds
         outcome.wall_seconds = self.clock() - self.started
         outcome.cpu_seconds = cpu_seconds() - self.cpu_started

@@ -176,19 +176,8 @@ def parse_parameter(label: str, table: Any, fail) -> Parameter:
             if not step > 0 or (kind == "int" and not float(step).is_integer()):
                 fail(f"{where}.step", f"must be a positive {kind}, got {step!r}")
             step = int(step) if kind == "int" else float(step)
-    systems = worlds = None
-    if "systems" in table:
-        if target != "overrides":
-            fail(f"{where}.systems", "only a parameter with target = 'overrides' has systems")
-        systems = tuple(table["systems"])
-        if not systems or not all(isinstance(s, str) for s in systems):
-            fail(f"{where}.systems", f"expected a list of system names, got {table['systems']!r}")
-    if "worlds" in table:
-        if target != "world_params":
-            fail(f"{where}.worlds", "only a parameter with target = 'world_params' has worlds")
-        worlds = tuple(table["worlds"])
-        if not worlds or not all(isinstance(w, str) for w in worlds):
-            fail(f"{where}.worlds", f"expected a list of world names, got {table['worlds']!r}")
+    systems = _applies_to(table, where, "systems", target, "overrides", fail)
+    worlds = _applies_to(table, where, "worlds", target, "world_params", fail)
     return Parameter(
         label=label,
         key=table.get("key", label),
@@ -202,3 +191,16 @@ def parse_parameter(label: str, table: Any, fail) -> Parameter:
         systems=systems,
         worlds=worlds,
     )
+
+
+def _applies_to(table: dict, where: str, key: str, target: str, owner: str, fail):
+    """``systems`` or ``worlds`` (``key``): the names a parameter of target ``owner`` is
+    limited to, as a tuple; None when the table does not limit it."""
+    if key not in table:
+        return None
+    if target != owner:
+        fail(f"{where}.{key}", f"only a parameter with target = {owner!r} has {key}")
+    names = tuple(table[key])
+    if not names or not all(isinstance(name, str) for name in names):
+        fail(f"{where}.{key}", f"expected a list of {key[:-1]} names, got {table[key]!r}")
+    return names

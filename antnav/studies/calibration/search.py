@@ -45,6 +45,7 @@ from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
     Evaluator,
     Session,
+    SessionCounts,
     StudyStateError,
     TrialEvaluation,
     prepare_folder,
@@ -58,21 +59,14 @@ STUDY_JSON = "study.json"  # the validated study file's data, compared on --resu
 
 
 @dataclass
-class StudyOutcome:
-    """What a session of a study did."""
+class StudyOutcome(SessionCounts):
+    """What a session of a study did (its runs and times: :class:`SessionCounts`)."""
 
     out_dir: Path
     trials_done: int  # finished first-stage trials (complete, pruned or failed), all sessions
     trials_budget: int
     finished_here: int = 0
     confirmed_here: int = 0
-    runs_computed: int = 0
-    runs_reused: int = 0
-    runs_failed: int = 0
-    robot_iterations: int = 0
-    cpu_seconds: float = 0.0  # CPU time of this process and its reaped workers (s)
-    worker_seconds: float = 0.0  # wall time of the batches computed, summed (s)
-    wall_seconds: float = 0.0
     stopped_by: str = "trials"  # "trials" | "hours"
     best: dict | None = None  # {"stage", "number", "value", "params"}
 

@@ -83,20 +83,14 @@ def indices(design: Design, names, values: np.ndarray, groups, levels: int, seed
         return _sweeps(design, names, values, groups)
     rows = [r for g in groups for r in g]
     x, y = design.units[rows], np.asarray(values, dtype=np.float64)[rows]
+    # both analyses' confidence intervals: the same bootstrap, seeded by the study
+    resampling = {"num_resamples": RESAMPLES, "conf_level": CONFIDENCE, "seed": seed}
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore")
         if design.method == "morris":
             from SALib.analyze import morris
 
-            result = morris.analyze(
-                problem(names),
-                x,
-                y,
-                num_resamples=RESAMPLES,
-                conf_level=CONFIDENCE,
-                num_levels=levels,
-                seed=seed,
-            )
+            result = morris.analyze(problem(names), x, y, num_levels=levels, **resampling)
             keys = ("mu_star", "mu_star_conf", "mu", "sigma")
         else:
             from SALib.analyze import sobol
@@ -104,14 +98,7 @@ def indices(design: Design, names, values: np.ndarray, groups, levels: int, seed
             if float(np.var(y)) == 0.0:  # a constant metric: no variance to apportion
                 zero = dict.fromkeys(("S1", "S1_conf", "ST", "ST_conf"), 0.0)
                 return {n: dict(zero) for n in names}
-            result = sobol.analyze(
-                problem(names),
-                y,
-                calc_second_order=False,
-                num_resamples=RESAMPLES,
-                conf_level=CONFIDENCE,
-                seed=seed,
-            )
+            result = sobol.analyze(problem(names), y, calc_second_order=False, **resampling)
             keys = ("S1", "S1_conf", "ST", "ST_conf")
     return {name: {key: _number(result[key][j]) for key in keys} for j, name in enumerate(names)}
 

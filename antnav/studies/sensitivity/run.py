@@ -37,6 +37,7 @@ from antnav.runs.suite import SuiteError, suite_from_data
 from antnav.studies.evaluator import (
     Evaluator,
     Session,
+    SessionCounts,
     StudyStateError,
     prepare_folder,
     study_lock,
@@ -52,19 +53,14 @@ SAMPLE_JSON = "sample.json"
 
 
 @dataclass
-class SensitivityOutcome:
-    """What a session of a sensitivity study did, and every sample's record."""
+class SensitivityOutcome(SessionCounts):
+    """What a session of a sensitivity study did (its runs and times: :class:`SessionCounts`),
+    and every sample's record."""
 
     out_dir: Path
     design: Design
     records: dict[int, dict] = field(default_factory=dict)  # row -> sample.json
     evaluated_here: int = 0
-    runs_computed: int = 0
-    runs_reused: int = 0
-    runs_failed: int = 0
-    robot_iterations: int = 0
-    cpu_seconds: float = 0.0
-    wall_seconds: float = 0.0
     stopped_by: str = "design"  # "design" (every sample evaluated) | "hours" | "samples"
 
     @property
@@ -161,45 +157,27 @@ def run_sensitivity(
     if max_samples == 0 and report_problem(out_dir) is not None:
         raise StudyStateError(report_problem(out_dir))
     with study_lock(out_dir, "sensitivity study", STATE_JSON):
-        return _run_sensitivity(
-            study,
-            Path(out_dir),
-            resume,
-            backend,
-            workers,
-            address,
-            show_progress,
-            write_outputs,
-            max_samples,
-            hours,
-        )
+        out_dir = Path(out_dir)
+        _prepare(study, out_dir, resume)
+        # show_progress False: the samples' progress bar is this module's, not the engine's
+        engine = Evaluator(study.engine_study, out_dir, backend, workers, address, False)
+        return _sample(study, out_dir, engine, show_progress, write_outputs, max_samples, hours)
 
 
-def _run_sensitivity(
-    study,
-    out_dir,
-    resume,
-    backend,
-    workers,
-    address,
-    show_progress,
-    write_outputs,
-    max_samples,
-    hours,
+def _sample(
+    study: SensitivityStudy,
+    out_dir: Path,
+    engine: Evaluator,
+    show_progress: bool | None,
+    write_outputs: bool,
+    max_samples: int | None,
+    hours: float | None,
 ) -> SensitivityOutcome:
-    """:func:`run_sensitivity` once its arguments are checked and its folder locked."""
-    _prepare(study, out_dir, resume)
+    """:func:`run_sensitivity` once its folder is locked and prepared: the design's samples
+    not saved yet, chunk by chunk through ``engine``, then the outputs."""
     design = make_design(study.method, [c.name for c in study.constants], study.seed)
     outcome = SensitivityOutcome(out_dir, design)
     outcome.records = _read_records(out_dir, study, design)
-    engine = Evaluator(
-        study.engine_study,
-        out_dir,
-        backend=backend,
-        workers=workers,
-        address=address,
-        show_progress=False,
-    )
     todo = [r for r in range(len(design.units)) if r not in outcome.records]
     if max_samples is not None and len(todo) > max_samples:
         todo = todo[:max_samples]
@@ -248,7 +226,7 @@ def _run_sensitivity(
     finally:
         bar.close()
         session.settle(outcome, engine.cache)
-        _log_session(out_dir, session.name, backend, engine.workers, outcome)
+        _log_session(out_dir, session.name, engine.backend, engine.workers, outcome)
     if write_outputs:
         from antnav.studies.sensitivity.outputs import write_outputs as write
 
