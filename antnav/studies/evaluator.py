@@ -29,6 +29,7 @@ from antnav.runs.outdir import (
     OutputDirError,
     check_folder_kind,
     folder_lock,
+    stored_state,
 )
 from antnav.runs.results import atomic_write_text, remove_stale_temporaries
 from antnav.runs.suite import Suite
@@ -85,20 +86,8 @@ def prepare_folder(
     (``kind`` and ``changed`` word its message); ``require_empty``: a folder with other files
     and no state is refused too. A folder of another antnav kind (a suite's, another kind
     of study's: :data:`antnav.runs.outdir.FOLDER_KINDS`) is refused, before any write."""
-    try:
-        check_folder_kind(out_dir, state_path.name)
-    except OutputDirError as error:
-        raise StudyStateError(str(error)) from None
-    if state_path.exists():
-        if not resume:
-            raise StudyStateError(
-                f"{out_dir}: already holds a {kind}; pass --resume to continue it, "
-                "or choose another --out"
-            )
-        try:
-            stored = json.loads(state_path.read_text())
-        except ValueError as error:
-            raise StudyStateError(f"{state_path}: unreadable: {error}") from None
+    stored = stored_state(out_dir, state_path, resume, StudyStateError, f"a {kind}", "continue")
+    if stored is not None:
         if stored != state:
             raise StudyStateError(
                 f"{out_dir}: holds a different {kind} ({changed}); resume needs the same study file"
@@ -308,6 +297,22 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
+@dataclass(kw_only=True)
+class SessionCounts:
+    """What one session of a study computed, as :meth:`Session.settle` writes it into the
+    driver's outcome: runs computed, reused from the run cache and failed, robot-iterations,
+    the batches' wall time summed (s), the CPU time of this process and its reaped workers
+    (s), and the session's wall time (s)."""
+
+    runs_computed: int = 0
+    runs_reused: int = 0
+    runs_failed: int = 0
+    robot_iterations: int = 0
+    worker_seconds: float = 0.0
+    cpu_seconds: float = 0.0
+    wall_seconds: float = 0.0
+
+
 class Session:
     """One session of a study (a process from start to stop): its name, its wall and CPU
     clocks; ``settle`` writes what it did into the driver's outcome. ``clock``: the wall
@@ -323,7 +328,7 @@ class Session:
         """The monotonic time at which ``hours`` of this session are over (None: none)."""
         return None if hours is None else self.started + hours * 3600.0
 
-    def settle(self, outcome, cache: RunCache) -> None:
+    def settle(self, outcome: SessionCounts, cache: RunCache) -> None:
         """The runs computed, reused and failed, robot-iterations and worker time from the
         run cache's counts, and this session's wall and CPU time, into ``outcome``."""
         counts = cache.counts
@@ -331,7 +336,6 @@ class Session:
         outcome.runs_reused = counts.reused
         outcome.runs_failed = counts.failed
         outcome.robot_iterations = counts.robot_iterations
-        if hasattr(outcome, "worker_seconds"):
-            outcome.worker_seconds = counts.worker_seconds
+        outcome.worker_seconds = counts.worker_seconds
         outcome.wall_seconds = self.clock() - self.started
         outcome.cpu_seconds = cpu_seconds() - self.cpu_started

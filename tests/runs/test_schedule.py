@@ -15,6 +15,7 @@ import pytest
 
 import antnav.world
 from antnav.runs import load_suite, run_suite
+from antnav.runs.outdir import LOCK_FILE
 from antnav.runs.results import is_done, read_summary
 from antnav.runs.schedule import SuiteStateError
 
@@ -111,6 +112,17 @@ def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
     assert run_files(other) == run_files(out)
 
 
+@pytest.mark.parametrize("text", ["{cut", "[1, 2]", "null"])
+def test_an_unreadable_suite_json_is_named_and_kept(tmp_path, text):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "suite.json").write_text(text)
+    with pytest.raises(SuiteStateError, match=r"suite\.json: unreadable"):
+        run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
+    assert {p.name for p in out.iterdir()} <= {"suite.json", LOCK_FILE}  # nothing written
+    assert (out / "suite.json").read_text() == text
+
+
 def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     out, _ = serial
     with pytest.raises(SuiteStateError, match="--resume"):
@@ -196,7 +208,8 @@ def test_ray_backend_gives_the_local_numbers_on_the_smoke_suite(tmp_path):
     except ImportError:
         pytest.skip("Ray is not installed (pip install 'antnav[ray]'); CI installs it")
     smoke = load_suite(ROOT / "tasks" / "smoke.toml")
-    local = run_suite(smoke, tmp_path / "local", workers=2)
+    # serial here: a pool gives the serial numbers (test_workers_and_batch_size_...)
+    local = run_suite(smoke, tmp_path / "local", workers=1)
     remote = run_suite(smoke, tmp_path / "ray", workers=2, backend="ray")
     assert local.ok and remote.ok and remote.finished == len(smoke.planned_runs())
     assert run_files(tmp_path / "ray") == run_files(tmp_path / "local")
