@@ -213,10 +213,14 @@ def test_the_web_viewer_dies_with_antnav_view(recorded_run, sig):
     run = recorded_run
     port = _free_ports()
     children = []
+    # A process started with SIGINT ignored keeps ignoring it (Python installs its handler
+    # only over the default), and an earlier test can leave this process so: start the
+    # viewer with the default, as a terminal would.
     parent = subprocess.Popen(
         [sys.executable, "-m", "antnav.cli", "view", str(run), "--web", "--port", str(port)],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     try:
         deadline = time.monotonic() + 60
