@@ -140,3 +140,15 @@ def promotion_cut(ranked: list[tuple[float, float | None]], top: int, max_top: i
         k += 1
         if k == n:
             return Cut(k, None)
+
+
+def ranked(trials) -> list:
+    """Completed trials (Optuna's) best first: by objective, then by first-stage number."""
+    return sorted(trials, key=lambda t: (t.value, int(t.user_attrs.get("from_trial", t.number))))
+
+
+def stage_cut(ranking: list, stage) -> Cut:
+    """The cut a later ``stage`` (its ``top``, ``max_top``) makes in a ranking of trials
+    (:func:`ranked`), from the bootstrap sd each trial stored."""
+    entries = [(t.value, t.user_attrs.get("noise", {}).get("sd")) for t in ranking]
+    return promotion_cut(entries, stage.top, stage.max_top)

@@ -267,7 +267,7 @@ def _ranking(study, stages) -> list[str]:
     import numpy as np
     from optuna.trial import TrialState
 
-    from antnav.studies.noise import promotion_cut
+    from antnav.studies.noise import ranked, stage_cut
 
     if study.noise.draws <= 0:
         return []
@@ -282,12 +282,10 @@ def _ranking(study, stages) -> list[str]:
     ]
     for index, (stage, ostudy) in enumerate(zip(study.stages, stages, strict=True)):
         complete = ostudy.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-        ranked = sorted(
-            complete, key=lambda t: (t.value, int(t.user_attrs.get("from_trial", t.number)))
-        )
-        sds = [t.user_attrs["noise"]["sd"] for t in ranked if "noise" in t.user_attrs]
+        ranking = ranked(complete)
+        sds = [t.user_attrs["noise"]["sd"] for t in ranking if "noise" in t.user_attrs]
         lines += ["", f"### Stage {stage.name}", ""]
-        if not ranked:
+        if not ranking:
             lines += ["No trial has completed yet."]
             continue
         if sds:
@@ -299,23 +297,22 @@ def _ranking(study, stages) -> list[str]:
         after = study.stages[index + 1] if index + 1 < len(study.stages) else None
         cut = None
         if after is not None:
-            entries = [(t.value, t.user_attrs.get("noise", {}).get("sd")) for t in ranked]
-            cut = promotion_cut(entries, after.top, after.max_top)
+            cut = stage_cut(ranking, after)
             word = {True: "clear of the noise", False: "within the noise", None: "no noise"}
             lines += [
                 f"Promoted to {after.name}: the best {cut.promoted} (cut {word[cut.clear]}).",
                 "",
             ]
         lines += [f"| rank | trial | objective | sd | {level} interval |", "|---|---|---|---|---|"]
-        for rank, t in enumerate(ranked[:20], start=1):
+        for rank, t in enumerate(ranking[:20], start=1):
             number = int(t.user_attrs.get("from_trial", t.number))
             noise = t.user_attrs.get("noise")
             sd = f"{noise['sd']:.3g}" if noise else ""
             interval = f"[{noise['lo']:.3g}, {noise['hi']:.3g}]" if noise else ""
             mark = " ⟶" if cut is not None and rank <= cut.promoted else ""
             lines.append(f"| {rank}{mark} | {number} | {t.value:.4g} | {sd} | {interval} |")
-        if len(ranked) > 20:
-            lines.append(f"| … | {len(ranked) - 20} more | | | |")
+        if len(ranking) > 20:
+            lines.append(f"| … | {len(ranking) - 20} more | | | |")
     return lines
 
 

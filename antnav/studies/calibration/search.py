@@ -51,7 +51,7 @@ from antnav.studies.evaluator import (
     prepare_folder,
     study_lock,
 )
-from antnav.studies.noise import promotion_cut
+from antnav.studies.noise import ranked, stage_cut
 from antnav.studies.trial_suites import Stage
 
 JOURNAL = "journal.log"  # Optuna's journal file (JournalStorage)
@@ -259,15 +259,10 @@ class Engine(Evaluator):
         previous = self.optuna_study(stage_index - 1)
         ostudy = self.optuna_study(stage_index)
         complete = previous.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-        ranked = sorted(complete, key=lambda t: (t.value, self._origin(t)))
-        cut = promotion_cut(
-            [(t.value, t.user_attrs.get("noise", {}).get("sd")) for t in ranked],
-            stage.top,
-            stage.max_top,
-        )
-        ranked = ranked[: cut.promoted]
+        ranking = ranked(complete)
+        ranking = ranking[: stage_cut(ranking, stage).promoted]
         have = {t.user_attrs.get("from_trial") for t in ostudy.get_trials(deepcopy=False)}
-        pending = [t for t in ranked if self._origin(t) not in have]
+        pending = [t for t in ranking if self._origin(t) not in have]
         if not pending:
             return
         works = []
