@@ -1,0 +1,118 @@
+"""Print the README's reproduction status table from committed claims.csv files.
+
+    python tasks/status_table.py defaults=results/defaults calibrated=results/calibrated \
+        searched=results/searched joint=results/joint
+
+Each ``NAME=FOLDER`` is a column: the rows of ``FOLDER/claims.csv`` (written by `antnav
+report`), each cell "ours [95% CI]" and its verdict, in the order given. Nothing is typed in
+by hand: a row a folder does not have is "–", and a folder whose claims.csv is missing is an
+error naming it. The last line counts each column's verdicts over the rows shown.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+#: (label, claim, systems, how the measure starts, paper): the rows shown, in order. The
+#: kinematic suites only: a `_dynamic` suite's rows are the physics validation's.
+ROWS = (
+    ("C1 System 0 ends in a cycle", "C1", "system0", "fraction of runs ending in a cycle", "yes"),
+    ("C1b ... a long cycle (period ≤ 1000)", "C1b", "system0", "fraction of runs", "yes"),
+    ("C1 System 0 captures per run", "C1", "system0", "captures per run", "2"),
+    ("C2 collisions stop after the last monotony event (S1)", "C2", "system1",
+     "fraction of runs whose collisions stop", "stop"),
+    ("C3 Table I collisions S1 / S2", "C3", "system1 / system2", "collisions: ratio", "0.86"),
+    ("C3 Table I S1 collisions per run", "C3", "system1", "collisions per run", "72"),
+    ("C3 Table I S1 captures per run", "C3", "system1", "captures per run", "47"),
+    ("C3 Table I S1 monotony events per run", "C3", "system1", "monotonies per run", "5"),
+    ("C3 Table I S2 collisions per run", "C3", "system2", "collisions per run", "84"),
+    ("C4 Table II collisions S1 / S2", "C4", "system1 / system2", "collisions: ratio", "6.27"),
+    ("C4 Table II S1 collisions per run", "C4", "system1", "collisions per run", "445"),
+    ("C4 Table II S1 captures per run", "C4", "system1", "captures per run", "317"),
+    ("C4 Table II S2 collisions per run", "C4", "system2", "collisions per run", "71"),
+    ("C4 Table II S2 captures per run", "C4", "system2", "captures per run", "384"),
+    ("C4 runs in a collision orbit, S1", "C4", "system1", "orbits: fraction", "–"),
+    ("C4 runs in a collision orbit, S2", "C4", "system2", "orbits: fraction", "–"),
+    ("C5 S2 − S1 runs without collisions after 80 000", "C5", "system2 − system1",
+     "difference of the fractions", "> 0"),
+)  # fmt: skip
+
+SHORT = {
+    "reproduced": "**reproduced**",
+    "direction only": "direction only",
+    "not reproduced": "not reproduced",
+    "reversed": "reversed",
+    "descriptive": "",
+    "not measured": "not measured",
+}
+
+
+def _number(text: str) -> str:
+    return f"{float(text):.3g}" if text else "–"
+
+
+def load(folder: Path) -> list[dict]:
+    """The kinematic rows of ``folder/claims.csv``; SystemExit naming the file if missing."""
+    path = folder / "claims.csv"
+    if not path.is_file():
+        raise SystemExit(f"status_table: {path}: no such file (run `antnav report` first)")
+    with path.open(newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    return [r for r in rows if not r["suite"].endswith("_dynamic") and r["suite"] != "–"]
+
+
+def cell(rows: list[dict], claim: str, systems: str, measure: str) -> tuple[str, str]:
+    """The cell "ours [CI] verdict" of the first row matching, and its verdict ("" if none)."""
+    for row in rows:
+        if (row["claim"], row["systems"]) == (claim, systems) and row["measure"].startswith(
+            measure
+        ):
+            value = _number(row["statistic"])
+            if row["ci_low"] and row["ci_high"]:
+                value += f" [{_number(row['ci_low'])}, {_number(row['ci_high'])}]"
+            verdict = SHORT.get(row["verdict"], row["verdict"])
+            return (f"{value} {verdict}".strip(), row["verdict"])
+    return ("–", "")
+
+
+def table(columns: list[tuple[str, Path]]) -> str:
+    """The markdown table of ``columns`` (name, folder), one line per row of :data:`ROWS`."""
+    loaded = [(name, load(folder)) for name, folder in columns]
+    head = "| claim | " + " | ".join(name for name, _ in loaded) + " | paper |"
+    lines = [head, "|---" * (len(loaded) + 2) + "|"]
+    counts = {name: {} for name, _ in loaded}
+    for label, claim, systems, measure, paper in ROWS:
+        cells = []
+        for name, rows in loaded:
+            text, verdict = cell(rows, claim, systems, measure)
+            cells.append(text)
+            if verdict:
+                counts[name][verdict] = counts[name].get(verdict, 0) + 1
+        lines.append(f"| {label} | " + " | ".join(cells) + f" | {paper} |")
+    summary = [
+        ", ".join(f"{v} {k}" for k, v in sorted(counts[name].items())) or "–" for name, _ in loaded
+    ]
+    lines.append("| verdicts of the rows above | " + " | ".join(summary) + " | |")
+    return "\n".join(lines) + "\n"
+
+
+def _column(text: str) -> tuple[str, Path]:
+    name, sep, folder = text.partition("=")
+    if not sep or not name or not folder:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected NAME=FOLDER")
+    return name, Path(folder)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("columns", nargs="+", type=_column, help="NAME=FOLDER, in order")
+    args = parser.parse_args(argv)
+    sys.stdout.write(table(args.columns))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

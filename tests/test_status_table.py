@@ -1,0 +1,66 @@
+"""tasks/status_table.py: the README's status table is read from claims.csv files, cell by
+cell, kinematic suites only; a missing file is an error naming it."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FIELDS = ["claim", "suite", "systems", "measure", "statistic", "ci_low", "ci_high", "verdict"]
+
+
+def _module():
+    spec = importlib.util.spec_from_file_location(
+        "status_table", ROOT / "tasks" / "status_table.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _claims(folder: Path, rows: list[dict]) -> Path:
+    folder.mkdir(parents=True)
+    with (folder / "claims.csv").open("w", newline="") as stream:
+        writer = csv.DictWriter(stream, FIELDS, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows({k: "" for k in FIELDS} | row for row in rows)
+    return folder
+
+
+RATIO = {"claim": "C4", "systems": "system1 / system2", "measure": "collisions: ratio of means"}
+
+
+def test_cells_come_from_the_kinematic_rows_with_their_intervals(tmp_path):
+    table = _module().table
+    a = _claims(
+        tmp_path / "a",
+        [
+            RATIO | dict(suite="table2_dynamic", statistic="9.0", verdict="reproduced"),
+            RATIO | dict(suite="table2", statistic="0.55781", ci_low="0.4123", ci_high="0.7478",
+                         verdict="reversed"),
+        ],
+    )  # fmt: skip
+    b = _claims(tmp_path / "b", [RATIO | dict(suite="table2_joint", statistic="6.0", verdict="x")])
+    text = table([("before", a), ("after", b)])
+    line = next(row for row in text.splitlines() if row.startswith("| C4 Table II collisions"))
+    # three significant digits, the interval, the verdict; the dynamic row (9.0) not shown
+    assert line == "| C4 Table II collisions S1 / S2 | 0.558 [0.412, 0.748] reversed | 6 x | 6.27 |"
+    header, rule = text.splitlines()[:2]
+    assert header == "| claim | before | after | paper |" and rule == "|---|---|---|---|"
+    # a row the folder does not have is "–", and only found rows are counted
+    c1 = next(row for row in text.splitlines() if row.startswith("| C1 System 0 ends"))
+    assert c1.split(" | ")[1:3] == ["–", "–"]
+    assert text.splitlines()[-1] == "| verdicts of the rows above | 1 reversed | 1 x | |"
+
+
+def test_a_missing_claims_file_is_named(tmp_path, capsys):
+    module = _module()
+    with pytest.raises(SystemExit, match=r"nowhere/claims.csv: no such file"):
+        module.main([f"x={tmp_path / 'nowhere'}"])
+    with pytest.raises(SystemExit) as bad:
+        module.main(["no-equals-sign"])
+    assert bad.value.code == 2 and "expected NAME=FOLDER" in capsys.readouterr().err
