@@ -40,15 +40,6 @@ ROWS = (
      "difference of the fractions", "> 0"),
 )  # fmt: skip
 
-SHORT = {
-    "reproduced": "**reproduced**",
-    "direction only": "direction only",
-    "not reproduced": "not reproduced",
-    "reversed": "reversed",
-    "descriptive": "",
-    "not measured": "not measured",
-}
-
 
 def _number(text: str) -> str:
     return f"{float(text):.3g}" if text else "–"
@@ -73,8 +64,11 @@ def cell(rows: list[dict], claim: str, systems: str, measure: str) -> tuple[str,
             value = _number(row["statistic"])
             if row["ci_low"] and row["ci_high"]:
                 value += f" [{_number(row['ci_low'])}, {_number(row['ci_high'])}]"
-            verdict = SHORT.get(row["verdict"], row["verdict"])
-            return (f"{value} {verdict}".strip(), row["verdict"])
+            # bold marks what the paper's claim would need; an orbit row has no verdict
+            shown = {"reproduced": "**reproduced**", "descriptive": ""}.get(
+                row["verdict"], row["verdict"]
+            )
+            return (f"{value} {shown}".strip(), row["verdict"])
     return ("–", "")
 
 
