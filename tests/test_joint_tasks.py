@@ -3,14 +3,11 @@ space only (no ablation), each fitting one table's System 2 and holding out the 
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
 from antnav.studies import load_study
+from tests.tasks import task_script
 
-ROOT = Path(__file__).resolve().parents[1]
 BEST = """
 [overrides.system1]
 eta_r = 0.85
@@ -29,15 +26,6 @@ corridor_width = 7.5
 """
 
 
-def _module():
-    spec = importlib.util.spec_from_file_location(
-        "make_stage2", ROOT / "tasks/joint/make_stage2.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize(
     ("stage", "suite", "world", "cells"),
     [
@@ -46,7 +34,7 @@ def _module():
     ],
 )
 def test_stage2_files_freeze_stage1_and_fit_one_table(tmp_path, stage, suite, world, cells):
-    module = _module()
+    module = task_script("joint/make_stage2.py")
     best = tmp_path / "best.toml"
     best.write_text(BEST)
     text = module.dumps(module.study_data(stage, __import__("tomllib").loads(BEST), best), "")

@@ -3,13 +3,13 @@ a later study's values go on top of an earlier one's, per system and per world."
 
 from __future__ import annotations
 
-import importlib.util
 import tomllib
 from pathlib import Path
 
 import pytest
 
 from antnav.runs.suite import suite_from_data
+from tests.tasks import task_script
 
 ROOT = Path(__file__).resolve().parents[1]
 BEST = {
@@ -22,17 +22,8 @@ BEST = {
 }
 
 
-def _module():
-    spec = importlib.util.spec_from_file_location(
-        "make_calibrated", ROOT / "tasks" / "make_calibrated.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_every_calibrated_suite_validates_with_the_fitted_values(tmp_path):
-    make = _module()
+    make = task_script("make_calibrated.py")
     values = make.merged([BEST])
     for name, spec in make.SUITES.items():
         text = make.suite(name, spec, values, [Path("best.toml")])
@@ -60,7 +51,7 @@ def test_every_calibrated_suite_validates_with_the_fitted_values(tmp_path):
     ],
 )
 def test_the_committed_suites_are_the_scripts_output(suffix, seed, sources):
-    make = _module()
+    make = task_script("make_calibrated.py")
     sources = [Path(s) for s in sources]
     values = make.merged([tomllib.loads((ROOT / s).read_text()) for s in sources])
     for reference, spec in make.SUITES.items():
@@ -76,7 +67,7 @@ def test_the_committed_suites_are_the_scripts_output(suffix, seed, sources):
 
 def test_a_dynamic_suite_plans_the_kinematic_suites_runs_on_wheels(tmp_path):
     """What the physics report pairs: same systems, seeds, starts, lengths and values."""
-    make = _module()
+    make = task_script("make_calibrated.py")
     values = make.merged([BEST, SEARCHED])
     for name, spec in make.SUITES.items():
         planned = {}
@@ -102,7 +93,7 @@ SEARCHED = {
 
 
 def test_a_later_studys_values_go_on_top_per_system_and_world(tmp_path):
-    make = _module()
+    make = task_script("make_calibrated.py")
     values = make.merged([BEST, SEARCHED])
     sources = [Path("a/best.toml"), Path("b/best.toml")]
     suites = {
@@ -149,7 +140,7 @@ def test_a_later_studys_values_go_on_top_per_system_and_world(tmp_path):
 
 def test_a_study_of_both_worlds_gives_each_world_its_own_parameters(tmp_path):
     # The joint study (issue 21) writes [world_params.empty] and [world_params.risky].
-    make = _module()
+    make = task_script("make_calibrated.py")
     joint = {
         "overrides": {"system1": {"eta_r": 0.7}},
         "world_params": {

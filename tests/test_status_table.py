@@ -4,22 +4,13 @@ cell, kinematic suites only; a missing file is an error naming it."""
 from __future__ import annotations
 
 import csv
-import importlib.util
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from tests.tasks import task_script
+
 FIELDS = ["claim", "suite", "systems", "measure", "statistic", "ci_low", "ci_high", "verdict"]
-
-
-def _module():
-    spec = importlib.util.spec_from_file_location(
-        "status_table", ROOT / "tasks" / "status_table.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def _claims(folder: Path, rows: list[dict]) -> Path:
@@ -35,7 +26,7 @@ RATIO = {"claim": "C4", "systems": "system1 / system2", "measure": "collisions: 
 
 
 def test_cells_come_from_the_kinematic_rows_with_their_intervals(tmp_path):
-    table = _module().table
+    table = task_script("status_table.py").table
     a = _claims(
         tmp_path / "a",
         [
@@ -58,7 +49,7 @@ def test_cells_come_from_the_kinematic_rows_with_their_intervals(tmp_path):
 
 
 def test_a_missing_claims_file_is_named(tmp_path, capsys):
-    module = _module()
+    module = task_script("status_table.py")
     with pytest.raises(SystemExit, match=r"nowhere/claims.csv: no such file"):
         module.main([f"x={tmp_path / 'nowhere'}"])
     with pytest.raises(SystemExit) as bad:
