@@ -11,7 +11,9 @@ import math
 from typing import Any
 
 
-def _scalar(value: Any, where: str) -> str:
+def scalar(value: Any, where: str = "value") -> str:
+    """TOML text of one value (a string, boolean, integer, finite float or a list of those);
+    ``where`` names it in the error a value TOML cannot hold raises."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -23,7 +25,7 @@ def _scalar(value: Any, where: str) -> str:
     if isinstance(value, str):
         return json.dumps(value, ensure_ascii=False)  # a TOML basic string
     if isinstance(value, list | tuple):
-        return "[" + ", ".join(_scalar(v, where) for v in value) + "]"
+        return "[" + ", ".join(scalar(v, where) for v in value) + "]"
     raise ValueError(f"{where}: cannot write {type(value).__name__} {value!r} as TOML")
 
 
@@ -43,7 +45,7 @@ def _table(data: dict, prefix: list[str], lines: list[str]) -> None:
     tables = {k: v for k, v in data.items() if isinstance(v, dict)}
     for key, value in data.items():
         if key not in tables:
-            lines.append(f"{_key(key)} = {_scalar(value, '.'.join([*prefix, key]))}")
+            lines.append(f"{_key(key)} = {scalar(value, '.'.join([*prefix, key]))}")
     for key, value in tables.items():
         path = [*prefix, key]
         if any(not isinstance(v, dict) for v in value.values()) or not value:

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.studies.toml_text import scalar
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 OUT = ROOT / "tasks" / "studies" / "joint_recovery.toml"
@@ -118,10 +120,10 @@ def study_text(means: dict) -> str:
         lines += ["", f"[suites.{name}]", f'world = "{suite["world"]}"', 'systems = ["system1"]']
         lines += ['drive = "kinematic"', ""]
         lines += [f"[suites.{name}.overrides.system1]"]
-        lines += [f"{k} = {_toml(v)}" for k, v in suite["overrides"]["system1"].items()]
+        lines += [f"{k} = {scalar(v)}" for k, v in suite["overrides"]["system1"].items()]
         for table in ("world_config", "world_params"):
             lines += ["", f"[suites.{name}.{table}]"]
-            lines += [f"{k} = {_toml(v)}" for k, v in suite[table].items()]
+            lines += [f"{k} = {scalar(v)}" for k, v in suite[table].items()]
     lines += [
         "",
         "[stages.rung1]",
@@ -150,14 +152,6 @@ def study_text(means: dict) -> str:
                 f"paper = {mean!r}",
             ]
     return "\n".join(lines) + "\n"
-
-
-def _toml(value) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, str):
-        return f'"{value}"'
-    return repr(value)
 
 
 def main() -> None:

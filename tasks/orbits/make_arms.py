@@ -14,6 +14,8 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
+from antnav.studies.toml_text import scalar
+
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE.parent / "table2_searched.toml"
 SEED, RUNS, ITERATIONS = 7001, 60, 150_000
@@ -30,16 +32,8 @@ ARMS = {
 }
 
 
-def value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, str):
-        return f'"{v}"'
-    return repr(v)
-
-
 def table(name: str, values: dict) -> list[str]:
-    return [f"\n[{name}]"] + [f"{k} = {value(v)}" for k, v in values.items()]
+    return [f"\n[{name}]"] + [f"{k} = {scalar(v)}" for k, v in values.items()]
 
 
 def main() -> None:

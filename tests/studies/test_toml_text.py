@@ -7,7 +7,7 @@ import tomllib
 
 import pytest
 
-from antnav.studies.toml_text import dumps
+from antnav.studies.toml_text import dumps, scalar
 
 
 def test_round_trip():
@@ -34,3 +34,18 @@ def test_header_is_comments():
 def test_unwritable_values_are_named(bad):
     with pytest.raises(ValueError, match=r"overrides\.system1\.phi"):
         dumps({"overrides": {"system1": {"phi": bad}}})
+
+
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [(True, "true"), (7, "7"), (0.1, "0.1"), ('say "no"', r'"say \"no\""'), (["a", 2], '["a", 2]')],
+)
+def test_one_value_as_the_task_scripts_write_it(value, text):
+    # The task scripts write suite lines `key = <value>` one by one (tasks/orbits/make_arms.py).
+    assert scalar(value) == text
+    assert tomllib.loads(f"k = {text}")["k"] == value
+
+
+def test_an_unwritable_value_is_named_by_where():
+    with pytest.raises(ValueError, match=r"arms\.phi: TOML has no nan"):
+        scalar(math.nan, "arms.phi")
