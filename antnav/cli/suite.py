@@ -33,6 +33,15 @@ def add_arguments(suite) -> None:
     )
     common.add_backend_flags(suite, "output directory (default logs/SUITE_NAME)")
     suite.add_argument(
+        "--reuse",
+        action="append",
+        default=[],
+        type=Path,
+        metavar="DIR",
+        help="another suite's output folder: a run it holds that this suite plans (the same "
+        "run key: spec, resolved values, version) is copied, not computed; repeatable",
+    )
+    suite.add_argument(
         "--no-report", action="store_true", help="do not write the report at the end"
     )
 
@@ -40,6 +49,7 @@ def add_arguments(suite) -> None:
 def handle(args) -> int:
     from antnav.runs.outdir import folder_lock
     from antnav.runs.packaged_suites import packaged_suites, resolve_suite, suite_line
+    from antnav.runs.reuse import check_donors
     from antnav.runs.schedule import run_suite
     from antnav.runs.suite import load_suite
 
@@ -52,13 +62,19 @@ def handle(args) -> int:
     # a SuiteError: exit 2 before anything is written
     suite = load_suite(resolve_suite(args.file))
     common.check_backend_flags(args)
+    donors = check_donors(args.reuse)  # a ReuseError: exit 2 before anything is written
     out_dir = common.checked_out_dir(args.out, Path("logs") / suite.name, "suite.json")
     started = time.perf_counter()
     # Another session on the folder (FolderLocked) or another suite's results in it
     # (SuiteStateError): exit 2, the folder untouched.
     with folder_lock(out_dir):
         outcome = run_suite(
-            suite, out_dir, resume=args.resume, locked=True, **common.backend_options(args)
+            suite,
+            out_dir,
+            resume=args.resume,
+            locked=True,
+            reuse=donors,
+            **common.backend_options(args),
         )
         return _suite_summary(args, suite, out_dir, outcome, started)
 
@@ -69,10 +85,11 @@ def _suite_summary(args, suite, out_dir: Path, outcome, started: float) -> int:
     rate = outcome.robot_iterations / max(outcome.wall_seconds, 1e-9)
     print(
         f"suite {suite.name}: {outcome.finished} runs done, {outcome.skipped} already done, "
-        f"{len(outcome.failures)} failed, in {wall:.1f} s ({rate:.0f} robot-iterations/s, "
+        + (f"{outcome.reused} reused, " if outcome.reused else "")
+        + f"{len(outcome.failures)} failed, in {wall:.1f} s ({rate:.0f} robot-iterations/s, "
         f"backend {args.backend})"
     )
-    if not args.no_report and outcome.finished + outcome.skipped > 0:
+    if not args.no_report and outcome.finished + outcome.skipped + outcome.reused > 0:
         from antnav.report.render import report_many
 
         (files,) = report_many([out_dir])

@@ -10,7 +10,8 @@ Layout of a suite's output directory::
 
 A run is done when its summary.json is there (written last, atomically), so an
 interrupted suite (Ctrl-C, kill -9) loses only the batches that were running, and
-``resume`` runs exactly the runs that are not done.
+``resume`` runs exactly the runs that are not done. Runs another suite's folder already
+holds (the same key: antnav.runs.reuse) can be copied from it instead of computed.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import contextlib
 import json
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -31,6 +33,7 @@ from antnav.runs.layout import FAILURES, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.outdir import folder_lock, stored_state
 from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, is_done, remove_stale_temporaries, write_run
+from antnav.runs.reuse import check_donors, reuse_runs
 from antnav.runs.sessions import append_session
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
@@ -48,6 +51,7 @@ class SuiteOutcome:
     planned: int
     skipped: int  # already done (resume)
     finished: int
+    reused: int = 0  # copied from another suite's folder (--reuse)
     failures: dict[str, str] = field(default_factory=dict)  # run relpath -> error
     wall_seconds: float = 0.0
     robot_iterations: int = 0
@@ -107,6 +111,7 @@ def run_suite(
     resume: bool = False,
     show_progress: bool | None = None,
     locked: bool = False,
+    reuse: Sequence[Path] = (),
 ) -> SuiteOutcome:
     """Run every run of ``suite`` that is not done yet, writing each as its batch ends.
 
@@ -115,20 +120,29 @@ def run_suite(
     locked: the caller already holds ``out_dir``'s lock (:func:`antnav.runs.outdir.folder_lock`);
     else it is taken here, and a folder another suite is running in raises FolderLocked.
     A failing run is recorded in failures.txt with its error; the others go on.
+    reuse: other suites' output folders; a run not done here that one of them holds (the
+    same run key) is copied from it rather than computed (antnav.runs.reuse).
     """
     backends.check_backend(backend)
     out_dir = Path(out_dir)
     workers = workers or backends.default_workers()
     lock = contextlib.nullcontext() if locked else folder_lock(out_dir)
     with lock:
-        return _run_suite(suite, out_dir, workers, backend, address, resume, show_progress)
+        return _run_suite(
+            suite, out_dir, workers, backend, address, resume, show_progress, check_donors(reuse)
+        )
 
 
-def _run_suite(suite, out_dir, workers, backend, address, resume, show_progress) -> SuiteOutcome:
+def _run_suite(
+    suite, out_dir, workers, backend, address, resume, show_progress, donors
+) -> SuiteOutcome:
     prepare_out_dir(suite, out_dir, resume)
     planned = suite.planned_runs()
     pending = [run for run in planned if not is_done(out_dir / run.relpath)]
     outcome = SuiteOutcome(out_dir, len(planned), len(planned) - len(pending), 0)
+    copied = {run.relpath for run in reuse_runs(pending, out_dir, donors, suite.name)}
+    outcome.reused = len(copied)
+    pending = [run for run in pending if run.relpath not in copied]
     batches = plan_batches(pending, suite.batch_size, workers)
     session = time.strftime("%Y%m%dT%H%M%S")
     tasks = []
@@ -147,7 +161,7 @@ def _run_suite(suite, out_dir, workers, backend, address, resume, show_progress)
     started = time.perf_counter()
     bar = tqdm(
         total=len(planned),
-        initial=outcome.skipped,
+        initial=outcome.skipped + outcome.reused,
         unit="run",
         desc=suite.name,
         disable=(not sys.stderr.isatty()) if show_progress is None else not show_progress,
@@ -157,8 +171,10 @@ def _run_suite(suite, out_dir, workers, backend, address, resume, show_progress)
 
     def on_progress(batch_id: int, iterations: int) -> None:
         done_iterations[batch_id] = iterations
-        bar.n = outcome.skipped + sum(
-            len(by_id[b]) * n / suite.iterations for b, n in done_iterations.items()
+        bar.n = (
+            outcome.skipped
+            + outcome.reused
+            + sum(len(by_id[b]) * n / suite.iterations for b, n in done_iterations.items())
         )
         bar.refresh()
 
@@ -191,6 +207,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "wall_seconds": round(outcome.wall_seconds, 3),
         "runs_finished": outcome.finished,
         "runs_skipped": outcome.skipped,
+        "runs_reused": outcome.reused,
         "runs_failed": len(outcome.failures),
         "robot_iterations": outcome.robot_iterations,
         "provenance": provenance(),

@@ -1,64 +1,27 @@
 """A content-addressed store of runs: a run already computed is read back, never recomputed.
 
-A run's key is the SHA-256 of its RunSpec (world, system, drive, seed, start, iterations,
-and whatever later fields the spec carries) with the configuration its overrides and world
-config resolve to (every BrainConfig and WorldConfig field, defaults included), the antnav
-version, and the content of a user's MJCF world file. Two trials that
-ask for the same run share it; a resumed study finds every run that was written before a
+A run's key is :func:`antnav.runs.identity.run_key` (its spec, the configuration it resolves
+to, the antnav version, a world file's content). Two trials that ask for the same run share
+it; a resumed study finds every run that was written before a
 kill. Each entry is a run directory in the usual layout (summary.json written last,
 :mod:`antnav.runs.results`), at ``runs/<key[:2]>/<key>/`` in the study folder.
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import os
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from antnav import __version__
 from antnav.runs import backends
+from antnav.runs.identity import run_key
 from antnav.runs.results import is_done, read_summary, write_run
 from antnav.runs.spec import RunSpec
 from antnav.runs.suite import PlannedRun, plan_batches
 from antnav.studies.pool import StudyWorkers
-from antnav.world.vocabulary import is_world_path
 
 CACHE_DIR = "runs"
-KEY_FORMAT = 1  # bump when what a key covers changes
-
-
-def resolved_config(spec: RunSpec) -> dict:
-    """The full configuration ``spec`` runs with: every brain and world config field."""
-    from antnav.brain import preset
-    from antnav.world import WorldConfig
-
-    return {
-        # key_dict: fields added later (R27-R31) count only when not at their defaults
-        "brain": preset(spec.system, **spec.overrides).key_dict(),
-        "world": WorldConfig.from_dict(spec.world_config).to_dict(),
-    }
-
-
-def run_key(spec: RunSpec) -> str:
-    """The cache key of ``spec`` (64 hex digits)."""
-    world_file = None
-    if is_world_path(spec.world):
-        world_file = hashlib.sha256(Path(spec.world).read_bytes()).hexdigest()
-    # The raw overrides and world config are left out: what they resolve to is in
-    # "config", so an override that repeats a default names the same run.
-    described = {k: v for k, v in spec.to_dict().items() if k not in ("overrides", "world_config")}
-    payload = {
-        "format": KEY_FORMAT,
-        "antnav": __version__,
-        "spec": described,
-        "config": resolved_config(spec),
-        "world_file": world_file,
-    }
-    text = json.dumps(payload, sort_keys=True, separators=(",", ":"), default=repr)
-    return hashlib.sha256(text.encode()).hexdigest()
 
 
 @dataclass

@@ -8,8 +8,8 @@ import pytest
 from antnav.brain import make_brain
 from antnav.brain.adaptation import CASE_NARROW, CASE_OTHER, CASE_WIDEN, adapt, counts
 from antnav.brain.config import ConfigError, preset
+from antnav.runs.identity import resolved_config, run_key
 from antnav.runs.spec import RunSpec
-from antnav.studies.run_cache import resolved_config, run_key
 
 NEW = ("adaptation_narrow", "adaptation_widen", "adaptive_parts", "adaptation_columns")
 NEW += ("adaptation_sum_to",)

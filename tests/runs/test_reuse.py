@@ -1,0 +1,123 @@
+"""A suite takes from another suite's folder exactly the runs it would compute itself, and
+those runs are the bytes it would have computed (same seed, same result)."""
+
+from __future__ import annotations
+
+import pytest
+
+import antnav.runs.reuse
+from antnav.brain import preset
+from antnav.cli import main
+from antnav.runs import load_suite, run_suite
+from antnav.runs.results import is_done, read_summary
+from antnav.runs.reuse import ReuseError
+from tests.runs.test_schedule import run_files
+
+SUITE = """
+name = "{name}"
+world = "empty"
+systems = ["system1", "system2"]
+runs = 3
+iterations = 500
+seed = {seed}
+batch_size = 3
+{record}
+[overrides.system1]
+lambda0 = 100.0
+{system1}
+[overrides.system2]
+lambda0 = {lambda2}
+"""
+
+
+def suite_file(tmp_path, name, seed=11, lambda2=100.0, system1="", record=""):
+    path = tmp_path / f"{name}.toml"
+    text = SUITE.format(name=name, seed=seed, lambda2=lambda2, system1=system1, record=record)
+    path.write_text(text)
+    return load_suite(path)
+
+
+@pytest.fixture(scope="module")
+def donor(tmp_path_factory):
+    """System 1 and System 2 at λ(0) = 100, seeds 11-13."""
+    tmp = tmp_path_factory.mktemp("donor")
+    out = tmp / "donor"
+    assert run_suite(suite_file(tmp, "variant"), out, workers=1).ok
+    return out
+
+
+def _without_origin(files: dict[str, bytes]) -> dict[str, bytes]:
+    import json
+
+    out = {}
+    for name, data in files.items():
+        if name.endswith("/summary"):
+            summary = json.loads(data)
+            summary.pop("reused_from", None)
+            data = json.dumps(summary, sort_keys=True).encode()
+        out[name] = data
+    return out
+
+
+def test_the_shared_system_is_copied_and_equals_computing_it(donor, tmp_path):
+    # Another System 2 (λ(0) = 150); System 1 as the donor's, one of its values written out at
+    # the default it already had: the same resolved run.
+    eta_r = preset("system1").eta_r
+    variant = suite_file(tmp_path, "variant", lambda2=150.0, system1=f"eta_r = {eta_r!r}")
+    reused = run_suite(variant, tmp_path / "reused", workers=1, reuse=[donor])
+    assert (reused.reused, reused.finished, reused.skipped) == (3, 3, 0)
+    for k in range(3):
+        summary = read_summary(tmp_path / f"reused/empty/system1/run_{k:03d}")
+        assert summary["reused_from"] == str((donor / f"empty/system1/run_{k:03d}").resolve())
+        assert "reused_from" not in read_summary(tmp_path / f"reused/empty/system2/run_{k:03d}")
+    alone = run_suite(variant, tmp_path / "alone", workers=1)
+    assert alone.reused == 0 and alone.finished == 6
+    assert _without_origin(run_files(tmp_path / "reused")) == run_files(tmp_path / "alone")
+
+
+def test_runs_that_differ_in_a_seed_or_a_value_are_computed(donor, tmp_path):
+    other_seeds = run_suite(suite_file(tmp_path, "a", seed=12), tmp_path / "a", reuse=[donor])
+    # seeds 12, 13 are the donor's runs 1 and 2, but at other start poses (run i starts at
+    # pose i mod 3): other runs
+    assert (other_seeds.reused, other_seeds.finished) == (0, 6)
+    other_value = suite_file(tmp_path, "b", system1="eta_r = 0.5", lambda2=150.0)
+    assert run_suite(other_value, tmp_path / "b", reuse=[donor]).reused == 0
+
+
+def test_a_recorded_run_is_computed_so_its_recording_exists(donor, tmp_path):
+    recorded = suite_file(tmp_path, "r", record="record = [0]")
+    outcome = run_suite(recorded, tmp_path / "r", workers=1, reuse=[donor])
+    assert (outcome.reused, outcome.finished) == (4, 2)
+    assert (tmp_path / "r/empty/system1/run_000/run.rrd").is_file()
+
+
+def test_a_copy_stopped_before_its_summary_is_not_done_and_resumes(donor, tmp_path, monkeypatch):
+    suite = suite_file(tmp_path, "variant", lambda2=150.0)
+    real = antnav.runs.reuse.atomic_write_text
+
+    def killed(path, text):
+        raise KeyboardInterrupt  # as a Ctrl-C between the data files and the summary
+
+    monkeypatch.setattr(antnav.runs.reuse, "atomic_write_text", killed)
+    with pytest.raises(KeyboardInterrupt):
+        run_suite(suite, tmp_path / "out", workers=1, reuse=[donor])
+    first = tmp_path / "out/empty/system1/run_000"
+    assert (first / "events.csv").is_file() and not is_done(first)
+    monkeypatch.setattr(antnav.runs.reuse, "atomic_write_text", real)
+    again = run_suite(suite, tmp_path / "out", workers=1, resume=True, reuse=[donor])
+    assert (again.reused, again.finished) == (3, 3)
+    alone = run_suite(suite, tmp_path / "alone", workers=1)
+    assert alone.ok
+    assert _without_origin(run_files(tmp_path / "out")) == run_files(tmp_path / "alone")
+
+
+def test_a_folder_that_is_not_a_suites_is_refused_by_name(tmp_path, capsys):
+    suite = suite_file(tmp_path, "x")
+    with pytest.raises(ReuseError, match="nowhere"):
+        run_suite(suite, tmp_path / "out", reuse=[tmp_path / "nowhere"])
+    code = main(
+        ["suite", str(suite.path), "--out", str(tmp_path / "cli"), "--reuse", str(tmp_path)]
+    )
+    assert code == 2
+    assert f"--reuse {tmp_path}: not a suite's output folder" in capsys.readouterr().err
+    assert not (tmp_path / "cli").exists()
