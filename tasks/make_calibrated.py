@@ -30,6 +30,9 @@ issue 21) writes its world parameters per world (`[world_params.empty]`,
 
     python tasks/make_calibrated.py --dynamic --name joint --seed 9001 --runs 60 \
         results/studies/joint_stage1/best.toml results/studies/joint_stage2/best.toml
+
+``--dynamic-runs N`` writes the suites on wheels with fewer runs than the kinematic ones: the
+first N of them (same seeds and starts), so the physics report pairs every one.
 """
 
 from __future__ import annotations
@@ -139,19 +142,32 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--name", default="calibrated", help="suffix of the suites' names")
     parser.add_argument("--seed", type=int, default=SEED, help="base seed of the runs")
     parser.add_argument("--runs", type=int, default=None, help="Table I / II runs per system")
+    parser.add_argument("--out", type=Path, default=HERE, help="where the suites go (tasks/)")
     parser.add_argument(
         "--dynamic",
         action="store_true",
         help="also the same suites under the dynamic drive, *_<name>_dynamic (same runs)",
     )
+    parser.add_argument(
+        "--dynamic-runs",
+        type=int,
+        default=None,
+        help="Table I / II runs per system on wheels (default --runs): the first N of the "
+        "kinematic suites' runs, so every one pairs (a budget: wheels cost more)",
+    )
     args = parser.parse_args(argv)
+    if args.dynamic_runs is not None and not args.dynamic:
+        parser.error("--dynamic-runs needs --dynamic")
+    if args.dynamic_runs is not None and not 1 <= args.dynamic_runs <= (args.runs or 30):
+        parser.error(f"--dynamic-runs {args.dynamic_runs}: from 1 to --runs ({args.runs or 30})")
     values = merged([tomllib.loads(p.read_text()) for p in args.best])
     drives = ("kinematic", "dynamic") if args.dynamic else ("kinematic",)
     for reference, spec in SUITES.items():
         for drive in drives:
             name = f"{reference}_{args.name}" + ("" if drive == "kinematic" else f"_{drive}")
-            path = HERE / f"{name}.toml"
-            text = suite(name, spec, values, args.best, args.seed, drive, args.runs)
+            path = args.out / f"{name}.toml"
+            runs = args.dynamic_runs if drive == "dynamic" and args.dynamic_runs else args.runs
+            text = suite(name, spec, values, args.best, args.seed, drive, runs)
             path.write_text(text)
             print(path)
     return 0

@@ -83,6 +83,29 @@ def test_a_dynamic_suite_plans_the_kinematic_suites_runs_on_wheels(tmp_path):
         assert len(planned["dynamic"]) == spec["runs"] * len(spec["systems"])
 
 
+def test_fewer_runs_on_wheels_are_the_first_of_the_kinematic_runs(tmp_path):
+    make = task_script("make_calibrated.py")
+    best = tmp_path / "best.toml"
+    best.write_text(make.dumps(BEST))
+    argv = ["--dynamic", "--runs", "12", "--dynamic-runs", "5", "--name", "x", str(best)]
+    assert make.main([*argv, "--out", str(tmp_path)]) == 0
+
+    def runs(name):
+        suite = suite_from_data(tomllib.loads((tmp_path / f"{name}.toml").read_text()), best)
+        return [(r.spec.system, r.spec.seed, r.spec.start) for r in suite.planned_runs()]
+
+    for table in ("table1", "table2"):
+        wheels, placed = runs(f"{table}_x_dynamic"), runs(f"{table}_x")
+        assert (len(wheels), len(placed)) == (10, 24)  # two systems each
+        for system in ("system1", "system2"):
+            first = [r for r in placed if r[0] == system][:5]
+            assert [r for r in wheels if r[0] == system] == first
+    assert len(runs("cycles_x_dynamic")) == len(runs("cycles_x")) == 38  # System 0 keeps its
+    with pytest.raises(SystemExit) as stop:
+        make.main(["--dynamic", "--runs", "12", "--dynamic-runs", "13", str(best)])
+    assert stop.value.code == 2
+
+
 SEARCHED = {
     "overrides": {
         "system1": {"eta_r": 0.7, "second_layer_wiring": "both"},
