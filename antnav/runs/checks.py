@@ -8,6 +8,9 @@ raises the caller's error (a SuiteError naming the file, a UsageError naming the
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import json
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +38,34 @@ def resolve_world(path: Path, value: str) -> tuple[str, str]:
             world = (path.parent / world).resolve()
         return str(world), world.stem
     return value, value
+
+
+def model_test(fail, key: str, world: str, world_config: dict) -> None:
+    """A user's MJCF world file through the model test (MODEL R9) at the suite's world
+    config, as ``antnav run --world PATH`` does; the shipped worlds pass it already."""
+    if not is_world_path(world):
+        return
+    problem = _model_test(
+        world,
+        hashlib.sha256(Path(world).read_bytes()).hexdigest(),
+        json.dumps(world_config, sort_keys=True),
+    )
+    if problem:
+        fail(key, f"world file {world} fails the model test (MODEL R9): {problem}")
+
+
+@functools.lru_cache(maxsize=64)
+def _model_test(world: str, content: str, config: str) -> str:
+    # Keyed by content and config: a study checks its suites at every probe value.
+    from antnav.world import load_world
+    from antnav.world.errors import WorldError
+    from antnav.world.mjcf.check import check_world as check_model_world
+
+    try:
+        check_model_world(load_world(world), json.loads(config))
+    except (WorldError, ValueError) as error:  # ValueError: a world config not yet checked
+        return str(error)
+    return ""
 
 
 def check_world(fail, key: str, world: str, params=None, params_key="") -> int:

@@ -66,6 +66,7 @@ from antnav.runs.checks import (
     check_params,
     check_world,
     int_list,
+    model_test,
     resolve_world,
     validate_overrides,
     validate_world_config,
@@ -264,6 +265,14 @@ def suite_from_data(
             validate_world_config(world_config)
         except ValueError as error:
             fail(f"world_config.{error.key}", str(error))
+    if check_worlds:
+        for j, world in enumerate(worlds):
+            model_test(
+                fail,
+                "world" if isinstance(data["world"], str) else f"world[{j}]",
+                world,
+                world_config,
+            )
     reference, source = reference_table(fail, data.get("reference", {}), labels, systems)
     claims = claims_table(fail, data["claims"], labels, systems) if "claims" in data else None
     neurons = {
