@@ -20,7 +20,8 @@ def add_arguments(cal) -> None:
     common.add_study_flags(
         cal,
         "the study file",
-        "ask no new trial after H hours of this session (resume later with --resume)",
+        "ask no new trial and start no later stage after H hours of this session (resume "
+        "later with --resume)",
     )
     cal.add_argument(
         "--trials",

@@ -334,8 +334,9 @@ def run_study(
     """Run (or continue) ``study`` in ``out_dir``; writes the outputs at the end.
 
     trials: first-stage trials in all (default the file's search.trials).
-    hours: stop asking new trials after this much wall time (h); the study can be resumed.
-    The later stages run once the first stage has all its trials. The folder is locked
+    hours: stop asking new trials after this much wall time (h), and start no later stage
+    after it; the study can be resumed. The later stages run once the first stage has all
+    its trials; a later stage that has started runs to its end. The folder is locked
     while the study runs (:func:`study_lock`): a second session there is refused.
     """
     backends.check_backend(backend)
@@ -392,6 +393,11 @@ def _run_study(
             engine.search(budget, deadline, outcome)
             if outcome.stopped_by == "trials":
                 for index in range(1, len(study.stages)):
+                    if deadline is not None and time.monotonic() >= deadline:
+                        # A later stage waits for the next session: once started it runs
+                        # to its end (a kill loses only its running batches: the run cache).
+                        outcome.stopped_by = "hours"
+                        break
                     engine.confirm(index, outcome)
     finally:
         session.settle(outcome, engine.cache)

@@ -323,3 +323,31 @@ def test_a_bad_storage_url_from_the_command_line_makes_no_folder(write_study, tm
     assert code == 2
     assert "--storage 'nosuchdb://x'" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_hours_also_hold_back_a_later_stage_and_resume_runs_it(write_study, tmp_path, monkeypatch):
+    """The first stage ends within --hours but the deadline passes before the confirmation:
+    that stage waits for the next session, which gives what one session would."""
+    from antnav.studies.calibration.search import Engine
+
+    extra = "\n[stages.confirm]\nruns = 2\niterations = 15\ntop = 2\nseed = 100\n"
+    path = write_study(synthetic_text(trials=4, extra=extra))
+    real = Engine.search
+
+    def search_then_late(self, budget, deadline, outcome):
+        real(self, budget, None, outcome)  # every first-stage trial, then past the deadline
+        while time.monotonic() < deadline:
+            time.sleep(0.01)
+
+    monkeypatch.setattr(Engine, "search", search_then_late)
+    first = run(path, tmp_path / "out", hours=1e-5)
+    assert first.stopped_by == "hours" and first.trials_done == 4
+    assert trials_of(tmp_path / "out", "synthetic.confirm") == []
+    monkeypatch.setattr(Engine, "search", real)
+    second = run(path, tmp_path / "out", resume=True)
+    assert (
+        second.stopped_by == "trials" and len(trials_of(tmp_path / "out", "synthetic.confirm")) == 2
+    )
+    run(path, tmp_path / "reference")
+    for name in ("synthetic", "synthetic.confirm"):
+        assert trials_of(tmp_path / "out", name) == trials_of(tmp_path / "reference", name)
