@@ -376,17 +376,10 @@ def test_provided_suites_name_their_claims():
 def test_a_users_world_file_passes_the_model_test_before_the_suite_is_valid(tmp_path):
     """As `antnav run --world PATH` (MODEL R9): a decoration on the sensor plane, which the
     MJCF's rangefinders would see and the rays would not, makes the suite file bad."""
-    from tests.world.conftest import world_xml
+    from tests.world.conftest import RUG, VASE, WALL_AND_TARGET, world_xml
 
-    objects = (
-        '<geom name="wall" class="repulsive" size="0.05 2 0.1" pos="1.5 0 0.1"/>'
-        '<body name="target" mocap="true" pos="-0.5 0.5 0.05"><geom class="attractive"/></body>'
-    )
-    visual = ' type="box" contype="0" conaffinity="0"'
-    rug = f'<geom name="rug"{visual} size="0.2 0.2 0.01" pos="0.5 0 0.01"/>'
-    vase = f'<geom name="vase"{visual} size="0.05 0.05 0.1" pos="0.5 0 0.1"/>'
-    (tmp_path / "rug.xml").write_text(world_xml(objects + rug))
-    (tmp_path / "vase.xml").write_text(world_xml(objects + vase))
+    (tmp_path / "rug.xml").write_text(world_xml(WALL_AND_TARGET + RUG))
+    (tmp_path / "vase.xml").write_text(world_xml(WALL_AND_TARGET + VASE))
     suite = 'world = "{}"\nsystems = ["system1"]\nruns = 1\niterations = 10\n'
     assert load_suite(write(tmp_path, suite.format("rug.xml"))).world_labels == ("rug",)
     path = write(tmp_path, suite.format("vase.xml"), name="bad.toml")

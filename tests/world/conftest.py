@@ -15,6 +15,17 @@ DEFAULTS = """
 FLOOR = '<geom name="floor" type="plane" size="5 5 0.1"/>'
 STARTS = ("0 0 0", "0 0 90", "0 0 -90")
 
+#: A wall and a target, and two visual decorations (MODEL R3): a rug below the sensor plane,
+#: which the rangefinders cannot see, and a vase crossing it, which they would see and the
+#: rays would not.
+WALL_AND_TARGET = (
+    '<geom name="wall" class="repulsive" size="0.05 2 0.1" pos="1.5 0 0.1"/>'
+    '<body name="target" mocap="true" pos="-0.5 0.5 0.05"><geom class="attractive"/></body>'
+)
+_VISUAL = ' type="box" contype="0" conaffinity="0"'
+RUG = f'<geom name="rug"{_VISUAL} size="0.2 0.2 0.01" pos="0.5 0 0.01"/>'
+VASE = f'<geom name="vase"{_VISUAL} size="0.05 0.05 0.1" pos="0.5 0 0.1"/>'
+
 
 def world_xml(body: str, starts=STARTS, defaults: str = DEFAULTS, floor: str = FLOOR) -> str:
     """An MJCF world: the test's worldbody lines, the usual classes, floor and start poses.

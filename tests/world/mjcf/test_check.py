@@ -10,6 +10,7 @@ import pytest
 from antnav.world import load_world
 from antnav.world.errors import WorldError
 from antnav.world.mjcf.check import check_model, check_world
+from tests.world.conftest import RUG, VASE, WALL_AND_TARGET
 
 
 @pytest.mark.parametrize(
@@ -32,16 +33,9 @@ def test_a_start_pose_in_a_wall_fails_naming_the_pose_and_the_wall():
 
 def test_a_visual_geom_on_the_sensor_plane_fails_naming_it(make_world):
     """A decoration the rangefinders would see and the rays would not (MODEL R3)."""
-    objects = (
-        '<geom name="wall" class="repulsive" size="0.05 2 0.1" pos="1.5 0 0.1"/>'
-        '<body name="target" mocap="true" pos="-0.5 0.5 0.05"><geom class="attractive"/></body>'
-    )
-    visual = ' type="box" contype="0" conaffinity="0"'
-    rug = f'<geom name="rug"{visual} size="0.2 0.2 0.01" pos="0.5 0 0.01"/>'
-    vase = f'<geom name="vase"{visual} size="0.05 0.05 0.1" pos="0.5 0 0.1"/>'
-    check_world(make_world(objects + rug), iterations=5)  # below the plane: fine
+    check_world(make_world(WALL_AND_TARGET + RUG), iterations=5)  # below the plane: fine
     with pytest.raises(WorldError, match=r"visual geom 'vase' crosses the robot's sensor plane"):
-        check_world(make_world(objects + vase), iterations=5)
+        check_world(make_world(WALL_AND_TARGET + VASE), iterations=5)
 
 
 def test_an_unstable_model_fails_naming_the_mujoco_warning():
