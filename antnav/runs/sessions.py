@@ -13,7 +13,7 @@ from pathlib import Path
 from antnav.runs.layout import SESSIONS
 from antnav.runs.results import atomic_write_text
 
-__all__ = ["SESSIONS", "append_session", "read_sessions"]
+__all__ = ["SESSIONS", "append_session", "read_sessions", "write_session"]
 
 
 def append_session(out_dir: Path, record: dict) -> None:
@@ -25,6 +25,24 @@ def append_session(out_dir: Path, record: dict) -> None:
     if previous and not previous.endswith("\n"):
         previous += "\n"
     atomic_write_text(path, previous + json.dumps(record) + "\n")
+
+
+def write_session(out_dir: Path, record: dict) -> None:
+    """Write ``record`` as its session's line: it replaces the last line when that line is
+    the same session's progress (``record["session"]``, ``"stopped_by": "running"``), else it
+    is appended. A long session writes its line as it goes, so a kill -9 leaves its last
+    progress rather than no line at all; a finished session's line is never replaced."""
+    path = Path(out_dir) / SESSIONS
+    lines = path.read_text().splitlines() if path.exists() else []
+    if lines:
+        try:
+            last = json.loads(lines[-1])
+        except ValueError:
+            last = None
+        running = isinstance(last, dict) and last.get("stopped_by") == "running"
+        if running and last.get("session") == record["session"]:
+            lines.pop()
+    atomic_write_text(path, "".join(f"{line}\n" for line in lines) + json.dumps(record) + "\n")
 
 
 def read_sessions(out_dir: Path) -> list[dict]:

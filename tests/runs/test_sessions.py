@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from antnav.runs.sessions import SESSIONS, append_session, read_sessions
+from antnav.runs.sessions import SESSIONS, append_session, read_sessions, write_session
 
 
 def test_sessions_are_appended_in_order_and_read_back(tmp_path):
@@ -30,3 +30,23 @@ def test_a_cut_last_line_is_skipped_and_the_next_session_starts_a_line_of_its_ow
 def test_lines_that_are_not_objects_are_skipped(tmp_path):
     (tmp_path / SESSIONS).write_text('[1, 2]\n\n{"session": "a"}\n')
     assert read_sessions(tmp_path) == [{"session": "a"}]
+
+
+def test_a_session_replaces_its_own_progress_line_only(tmp_path):
+    append_session(tmp_path, {"session": "a", "stopped_by": "trials"})
+    write_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 1})
+    write_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 3})
+    assert read_sessions(tmp_path) == [
+        {"session": "a", "stopped_by": "trials"},
+        {"session": "b", "stopped_by": "running", "trials": 3},
+    ]
+    write_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 4})
+    # a finished line stays; a killed session's progress stays under the next session's
+    write_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 5})
+    write_session(tmp_path, {"session": "c", "stopped_by": "running"})
+    assert [(r["session"], r["stopped_by"]) for r in read_sessions(tmp_path)] == [
+        ("a", "trials"),
+        ("b", "hours"),
+        ("b", "hours"),
+        ("c", "running"),
+    ]

@@ -348,7 +348,15 @@ def _cost(sessions, cache) -> list[str]:
     iterations = sum(s["robot_iterations"] for s in sessions)
     computed = sum(s["runs_computed"] for s in sessions)
     reused = sum(s["runs_reused"] for s in sessions)
-    cpu = sum(s.get("cpu_seconds", 0.0) for s in sessions)
+    # A session cut off by a kill left its last progress line, whose CPU time misses the
+    # pool's live workers: its finished batches' worker time is the better lower bound.
+    cut = [s for s in sessions if s.get("stopped_by") == "running"]
+    cpu = sum(
+        max(s.get("cpu_seconds", 0.0), s.get("worker_seconds", 0.0))
+        if s in cut
+        else s.get("cpu_seconds", 0.0)
+        for s in sessions
+    )
     worker = cache.worker_seconds()
     lines += [
         "",
@@ -363,5 +371,10 @@ def _cost(sessions, cache) -> list[str]:
         f"- Runs computed {computed}, read back from the cache {reused}; "
         f"{iterations / max(wall, 1e-9):.0f} robot-iterations/s over the sessions' wall time.",
     ]
+    if cut:
+        lines.append(
+            f"- {len(cut)} of the sessions cut off before their end (a kill): counted to "
+            "their last progress line (after a wave of trials or a stage), a lower bound."
+        )
     lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]
     return lines

@@ -39,7 +39,7 @@ import numpy as np
 
 from antnav.runs import backends
 from antnav.runs.provenance import provenance
-from antnav.runs.sessions import append_session
+from antnav.runs.sessions import write_session
 from antnav.studies.calibration.journal import JournalError, check_journal
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
@@ -127,6 +127,9 @@ class Engine(Evaluator):
         super().__init__(study, out_dir, backend, workers, address, show_progress)
         self._storage_url = storage
         self._storage = None
+        #: Called after every wave of trials and every later stage (the driver logs the
+        #: session's progress there); None: nothing.
+        self.on_progress = None
 
     @property
     def storage(self):
@@ -200,6 +203,7 @@ class Engine(Evaluator):
                     self._tell(ostudy, work)
                     outcome.finished_here += 1
                 wave_seconds = time.monotonic() - started
+                self._progress()
         finally:
             self._bar.close()
             self._bar = None
@@ -293,6 +297,11 @@ class Engine(Evaluator):
             )
             ostudy.add_trial(frozen)
             outcome.confirmed_here += 1
+        self._progress()
+
+    def _progress(self) -> None:
+        if self.on_progress is not None:
+            self.on_progress()
 
     @staticmethod
     def _origin(trial) -> int:
@@ -388,6 +397,13 @@ def _run_study(
     outcome = StudyOutcome(out_dir, 0, budget)
     session = Session(clock=time.monotonic)
     deadline = session.deadline(hours)
+
+    def progress() -> None:
+        # The session's line so far, replaced by the next: a kill -9 leaves its cost known.
+        session.settle(outcome, engine.cache)
+        _log_session(out_dir, session.name, backend, engine.workers, outcome, "running")
+
+    engine.on_progress = progress
     try:
         with engine.pool:
             engine.search(budget, deadline, outcome)
@@ -420,7 +436,12 @@ def check_storage(url: str) -> None:
         raise StudyStateError(f"--storage {url!r}: cannot open: {error}") from None
 
 
-def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
+def _log_session(
+    out_dir: Path, session: str, backend: str, workers: int, outcome, stopped_by=None
+) -> None:
+    """The session's line in sessions.jsonl; ``stopped_by`` "running" while it runs (the CPU
+    time then counts this process and the workers reaped so far, the worker time every
+    finished batch)."""
     record = {
         "session": session,
         "backend": backend,
@@ -434,7 +455,7 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "robot_iterations": outcome.robot_iterations,
         "cpu_seconds": round(outcome.cpu_seconds, 3),
         "worker_seconds": round(outcome.worker_seconds, 3),
-        "stopped_by": outcome.stopped_by,
+        "stopped_by": stopped_by or outcome.stopped_by,
         "provenance": provenance(),
     }
-    append_session(out_dir, record)
+    write_session(out_dir, record)

@@ -17,6 +17,7 @@ import pytest
 from optuna.trial import TrialState
 
 from antnav.runs.results import read_summary
+from antnav.runs.sessions import read_sessions
 from antnav.studies import load_study
 from antnav.studies.calibration.search import JOURNAL, StudyStateError, open_storage, run_study
 from tests.studies.conftest import synthetic_text
@@ -183,13 +184,20 @@ def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
     killed = tmp_path / "killed"
     process = _cli(path, "--out", killed)
     deadline = time.monotonic() + 120
-    while _finished(killed) < 4 and process.poll() is None and time.monotonic() < deadline:
+    while process.poll() is None and time.monotonic() < deadline:
+        # killed once its line shows progress: a session writes it after every wave
+        progress = read_sessions(killed)
+        if _finished(killed) >= 4 and progress and progress[-1]["trials_finished"] >= 4:
+            break
         time.sleep(0.05)
     assert process.poll() is None, "the study ended before it could be killed"
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
     before = [t for t in trials_of(killed, "synthetic") if t[1] != "RUNNING"]
     assert 4 <= len(before) < 10
+    (line,) = read_sessions(killed)
+    assert line["stopped_by"] == "running" and 4 <= line["trials_finished"] <= len(before)
+    assert line["runs_computed"] >= line["trials_finished"] and line["robot_iterations"] > 0
     resumed = _cli(path, "--out", killed, "--resume")
     _out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
@@ -202,8 +210,11 @@ def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
     assert after == trials_of(reference, "synthetic")
     best = tomllib.loads((killed / "best.toml").read_text())
     assert best == tomllib.loads((reference / "best.toml").read_text())
-    sessions = [json.loads(x) for x in (killed / "sessions.jsonl").read_text().splitlines()]
-    assert sessions[-1]["runs_reused"] >= 0 and "runs_computed" in sessions[-1]
+    sessions = read_sessions(killed)
+    assert [s["stopped_by"] for s in sessions] == ["running", "trials"]
+    assert sessions[1]["trials_finished"] >= 10 - len(before)
+    assert "- 2 sessions" in (killed / "study.md").read_text()
+    assert "1 of the sessions cut off before their end" in (killed / "study.md").read_text()
 
 
 def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
