@@ -13,36 +13,33 @@ from pathlib import Path
 from antnav.runs.layout import SESSIONS
 from antnav.runs.results import atomic_write_text
 
-__all__ = ["SESSIONS", "append_session", "read_sessions", "write_session"]
+__all__ = ["SESSIONS", "append_session", "read_sessions"]
 
 
 def append_session(out_dir: Path, record: dict) -> None:
-    """Add ``record`` as the last line of ``out_dir``/sessions.jsonl. The file is rewritten
-    atomically, so a kill leaves either the old file or the new one; a cut last line left by
-    an older writer stays on a line of its own (and is skipped when read)."""
-    path = Path(out_dir) / SESSIONS
-    previous = path.read_text() if path.exists() else ""
-    if previous and not previous.endswith("\n"):
-        previous += "\n"
-    atomic_write_text(path, previous + json.dumps(record) + "\n")
-
-
-def write_session(out_dir: Path, record: dict) -> None:
-    """Write ``record`` as its session's line: it replaces the last line when that line is
-    the same session's progress (``record["session"]``, ``"stopped_by": "running"``), else it
-    is appended. A long session writes its line as it goes, so a kill -9 leaves its last
-    progress rather than no line at all; a finished session's line is never replaced."""
+    """Add ``record`` as the last line of ``out_dir``/sessions.jsonl, or replace the last
+    line when that is the same session's progress (``record["session"]``, ``"stopped_by":
+    "running"``): a long session writes its line as it goes, so a kill -9 leaves its last
+    progress rather than no line; a finished session's line is never replaced. The file is
+    rewritten atomically, so a kill leaves either the old file or the new one; a cut last
+    line left by an older writer stays on a line of its own (and is skipped when read)."""
     path = Path(out_dir) / SESSIONS
     lines = path.read_text().splitlines() if path.exists() else []
-    if lines:
-        try:
-            last = json.loads(lines[-1])
-        except ValueError:
-            last = None
-        running = isinstance(last, dict) and last.get("stopped_by") == "running"
-        if running and last.get("session") == record["session"]:
-            lines.pop()
+    if lines and _is_progress_of(lines[-1], record["session"]):
+        lines.pop()
     atomic_write_text(path, "".join(f"{line}\n" for line in lines) + json.dumps(record) + "\n")
+
+
+def _is_progress_of(line: str, session: str) -> bool:
+    try:
+        last = json.loads(line)
+    except ValueError:
+        return False
+    return (
+        isinstance(last, dict)
+        and last.get("stopped_by") == "running"
+        and last.get("session") == session
+    )
 
 
 def read_sessions(out_dir: Path) -> list[dict]:

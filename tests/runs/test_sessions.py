@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from antnav.runs.sessions import SESSIONS, append_session, read_sessions, write_session
+from antnav.runs.sessions import SESSIONS, append_session, read_sessions
 
 
 def test_sessions_are_appended_in_order_and_read_back(tmp_path):
@@ -34,16 +34,16 @@ def test_lines_that_are_not_objects_are_skipped(tmp_path):
 
 def test_a_session_replaces_its_own_progress_line_only(tmp_path):
     append_session(tmp_path, {"session": "a", "stopped_by": "trials"})
-    write_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 1})
-    write_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 3})
+    append_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 1})
+    append_session(tmp_path, {"session": "b", "stopped_by": "running", "trials": 3})
     assert read_sessions(tmp_path) == [
         {"session": "a", "stopped_by": "trials"},
         {"session": "b", "stopped_by": "running", "trials": 3},
     ]
-    write_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 4})
+    append_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 4})
     # a finished line stays; a killed session's progress stays under the next session's
-    write_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 5})
-    write_session(tmp_path, {"session": "c", "stopped_by": "running"})
+    append_session(tmp_path, {"session": "b", "stopped_by": "hours", "trials": 5})
+    append_session(tmp_path, {"session": "c", "stopped_by": "running"})
     assert [(r["session"], r["stopped_by"]) for r in read_sessions(tmp_path)] == [
         ("a", "trials"),
         ("b", "hours"),

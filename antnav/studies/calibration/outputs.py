@@ -350,10 +350,10 @@ def _cost(sessions, cache) -> list[str]:
     reused = sum(s["runs_reused"] for s in sessions)
     # A session cut off by a kill left its last progress line, whose CPU time misses the
     # pool's live workers: its finished batches' worker time is the better lower bound.
-    cut = [s for s in sessions if s.get("stopped_by") == "running"]
+    cut = sum(s.get("stopped_by") == "running" for s in sessions)
     cpu = sum(
         max(s.get("cpu_seconds", 0.0), s.get("worker_seconds", 0.0))
-        if s in cut
+        if s.get("stopped_by") == "running"
         else s.get("cpu_seconds", 0.0)
         for s in sessions
     )
@@ -373,7 +373,7 @@ def _cost(sessions, cache) -> list[str]:
     ]
     if cut:
         lines.append(
-            f"- {len(cut)} of the sessions cut off before their end (a kill): counted to "
+            f"- {cut} of the sessions cut off before their end (a kill): counted to "
             "their last progress line (after a wave of trials or a stage), a lower bound."
         )
     lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]

@@ -39,7 +39,7 @@ import numpy as np
 
 from antnav.runs import backends
 from antnav.runs.provenance import provenance
-from antnav.runs.sessions import write_session
+from antnav.runs.sessions import append_session
 from antnav.studies.calibration.journal import JournalError, check_journal
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
@@ -458,4 +458,4 @@ def _log_session(
         "stopped_by": stopped_by or outcome.stopped_by,
         "provenance": provenance(),
     }
-    write_session(out_dir, record)
+    append_session(out_dir, record)
