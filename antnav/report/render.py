@@ -36,6 +36,7 @@ from antnav.runs.collect import (
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
 from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import SUMMARY, atomic_write_text, read_events, read_summary
+from antnav.runs.sessions import session_cpu_seconds
 
 #: Points of the per-suite mean curves.
 CURVE_POINTS = 301
@@ -142,11 +143,23 @@ def _header(data: SuiteData) -> list[str]:
             sections.append(
                 f"\nWall time: {total:.1f} s over {len(sessions)} session(s) ({where}), "
                 f"{iterations} robot-iterations, {iterations / max(total, 1e-9):.0f} "
-                "robot-iterations per second.\n"
+                "robot-iterations per second.\n" + _cpu_text(sessions)
             )
         except (KeyError, TypeError):
             sections.append("\nWall time: sessions.jsonl is unreadable.\n")
     return sections
+
+
+def _cpu_text(sessions: list[dict]) -> str:
+    """The sessions' CPU time, when their lines hold it (older lines have no CPU time)."""
+    if not any("cpu_seconds" in s for s in sessions):
+        return ""
+    cpu = sum(session_cpu_seconds(s) for s in sessions)
+    cut = sum(s.get("stopped_by") == "running" for s in sessions)
+    text = f"CPU time: {cpu:.1f} s ({cpu / 3600:.3f} CPU-hours, this process and its workers)"
+    if cut:
+        text += f"; {cut} session(s) cut off by a kill, counted to their last batch"
+    return text + ".\n"
 
 
 def _speed(runs: list[RunData]) -> str:

@@ -6,7 +6,9 @@ Layout of a suite's output directory::
     <world>/world.json                the world's drawing, for figures
     <world>/<system>/run_NNN/         summary.json, events.csv, trajectory.npz (run.rrd)
     failures.txt                      when runs failed: which, and why
-    sessions.jsonl                    one line per `antnav suite` session: wall time, counts
+    sessions.jsonl                    one line per `antnav suite` session: wall and CPU
+                                      time, counts; rewritten after every batch, so a
+                                      killed session keeps what it did
 
 A run is done when its summary.json is there (written last, atomically), so an
 interrupted suite (Ctrl-C, kill -9) loses only the batches that were running, and
@@ -34,7 +36,7 @@ from antnav.runs.outdir import folder_lock, stored_state
 from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, is_done, remove_stale_temporaries, write_run
 from antnav.runs.reuse import check_donors, reuse_runs
-from antnav.runs.sessions import append_session
+from antnav.runs.sessions import append_session, cpu_seconds, session_name
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
 
@@ -55,6 +57,9 @@ class SuiteOutcome:
     failures: dict[str, str] = field(default_factory=dict)  # run relpath -> error
     wall_seconds: float = 0.0
     robot_iterations: int = 0
+    worker_seconds: float = 0.0  # the wall time of the batches computed here, summed (s)
+    cpu_seconds: float = 0.0  # this process and its reaped workers (s)
+    stopped_by: str = "running"  # "done", "failures" (some runs failed) or "interrupted"
 
     @property
     def ok(self) -> bool:
@@ -144,7 +149,7 @@ def _run_suite(
     outcome.reused = len(copied)
     pending = [run for run in pending if run.relpath not in copied]
     batches = plan_batches(pending, suite.batch_size, workers)
-    session = time.strftime("%Y%m%dT%H%M%S")
+    session = session_name()
     tasks = []
     for k, batch in enumerate(batches):
         record = batch[0].record
@@ -159,6 +164,7 @@ def _run_suite(
     by_id = dict(enumerate(batches))
     done_iterations = dict.fromkeys(by_id, 0)
     started = time.perf_counter()
+    cpu_started = cpu_seconds()
     bar = tqdm(
         total=len(planned),
         initial=outcome.skipped + outcome.reused,
@@ -182,6 +188,14 @@ def _run_suite(
         stream = backends.run_local(tasks, workers, on_progress)
     else:
         stream = backends.run_ray(tasks, workers, on_progress, address=address)
+
+    def log(stopped_by: str) -> None:
+        outcome.stopped_by = stopped_by
+        outcome.wall_seconds = time.perf_counter() - started
+        outcome.cpu_seconds = cpu_seconds() - cpu_started
+        _log_session(out_dir, session, backend, workers, outcome)
+
+    stopped_by = "interrupted"
     try:
         for batch_outcome in stream:
             runs = by_id[batch_outcome.batch_id]
@@ -189,17 +203,23 @@ def _run_suite(
                 suite, out_dir, runs, batch_outcome, f"{session}-{batch_outcome.batch_id}", outcome
             )
             on_progress(batch_outcome.batch_id, suite.iterations)
+            # A progress line per batch: a session killed by SIGKILL, or by the end of a
+            # machine's time, still leaves what it computed and for how long.
+            log("running")
+        stopped_by = "failures" if outcome.failures else "done"
     finally:
         bar.close()
-        outcome.wall_seconds = time.perf_counter() - started
         _write_failures(out_dir, outcome.failures)
-        _log_session(out_dir, session, backend, workers, outcome)
+        log(stopped_by)
     return outcome
 
 
 def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
-    """Append this session's wall time and counts to sessions.jsonl (speed is measured, and
-    a resumed suite's time is the sum of its sessions)."""
+    """This session's line in sessions.jsonl: wall time, counts, the batches' summed wall
+    time (``worker_seconds``: CPU-seconds of the workers, one core each) and the CPU time of
+    this process and the workers reaped so far (a local pool's, once it is closed: the
+    final line). Speed is measured, and a resumed suite's time is the sum of its sessions;
+    ``stopped_by`` "running" marks a progress line, which the next one replaces."""
     record = {
         "session": session,
         "backend": backend,
@@ -210,6 +230,9 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_reused": outcome.reused,
         "runs_failed": len(outcome.failures),
         "robot_iterations": outcome.robot_iterations,
+        "worker_seconds": round(outcome.worker_seconds, 3),
+        "cpu_seconds": round(outcome.cpu_seconds, 3),
+        "stopped_by": outcome.stopped_by,
         "provenance": provenance(),
     }
     append_session(out_dir, record)
@@ -227,6 +250,7 @@ def _write_batch(
         for run in runs:
             outcome.failures[run.relpath] = batch.error or "unknown error"
         return
+    outcome.worker_seconds += batch.results[0].wall_seconds  # one batch, one clock
     for run, result in zip(runs, batch.results, strict=True):
         _write_one(suite, out_dir, run, result, batch_id, outcome)
 

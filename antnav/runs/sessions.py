@@ -8,12 +8,27 @@ sensitivity study's).
 from __future__ import annotations
 
 import json
+from datetime import datetime
 from pathlib import Path
 
 from antnav.runs.layout import SESSIONS
 from antnav.runs.results import atomic_write_text
 
-__all__ = ["SESSIONS", "append_session", "read_sessions"]
+__all__ = [
+    "SESSIONS",
+    "append_session",
+    "cpu_seconds",
+    "read_sessions",
+    "session_cpu_seconds",
+    "session_name",
+]
+
+
+def session_name() -> str:
+    """A new session's name: its local start time to the microsecond (20261222T130504.123456).
+    Unique per folder: a session replaces only its own progress line, and a session resumed
+    within the second a killed one started must not replace the killed one's."""
+    return datetime.now().strftime("%Y%m%dT%H%M%S.%f")
 
 
 def append_session(out_dir: Path, record: dict) -> None:
@@ -40,6 +55,28 @@ def _is_progress_of(line: str, session: str) -> bool:
         and last.get("stopped_by") == "running"
         and last.get("session") == session
     )
+
+
+def cpu_seconds() -> float:
+    """CPU time (user + system, s) of this process and of the children it has reaped: the
+    local workers of a suite or a study, once their pool is closed (a local pool's
+    workers are reaped when it closes; Ray's are not this process's children)."""
+    import resource
+
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def session_cpu_seconds(record: dict) -> float:
+    """The CPU time (s) a session's line accounts for. A session cut off by a kill left its
+    last progress line (``stopped_by`` "running"), whose getrusage time misses the pool's
+    live workers: its finished batches' summed wall time (``worker_seconds``, one core
+    each) is then the better lower bound, and the larger of the two is taken."""
+    cpu = float(record.get("cpu_seconds", 0.0))
+    if record.get("stopped_by") == "running":
+        return max(cpu, float(record.get("worker_seconds", 0.0)))
+    return cpu
 
 
 def read_sessions(out_dir: Path) -> list[dict]:

@@ -32,6 +32,7 @@ from antnav.runs.outdir import (
     stored_state,
 )
 from antnav.runs.results import atomic_write_text, remove_stale_temporaries
+from antnav.runs.sessions import cpu_seconds, session_name
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
 from antnav.studies.objective import TrialResults
@@ -287,16 +288,6 @@ class Evaluator:
         self._bar_base = float(initial)
 
 
-def cpu_seconds() -> float:
-    """CPU time (user + system, s) of this process and of the children it has reaped: the
-    local workers, once the study's pool is closed."""
-    import resource
-
-    own = resource.getrusage(resource.RUSAGE_SELF)
-    children = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
-
-
 @dataclass(kw_only=True)
 class SessionCounts:
     """What one session of a study computed, as :meth:`Session.settle` writes it into the
@@ -320,7 +311,7 @@ class Session:
 
     def __init__(self, clock=time.monotonic):
         self.clock = clock
-        self.name = time.strftime("%Y%m%dT%H%M%S")
+        self.name = session_name()
         self.started = clock()
         self.cpu_started = cpu_seconds()
 

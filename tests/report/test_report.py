@@ -177,3 +177,19 @@ def test_the_old_runs_report_name_is_a_deprecated_alias():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "True"
     assert "DeprecationWarning: antnav.runs.report is deprecated" in out.stderr
+
+
+def test_the_report_sums_the_sessions_cpu_time_and_names_cut_off_ones(tmp_path):
+    from antnav.runs.sessions import append_session
+
+    folder = table_suite(tmp_path / "s", "s", "empty", [3, 4, 5], [6, 8, 10])
+    line = {"backend": "local", "workers": 2, "wall_seconds": 100.0, "robot_iterations": 900}
+    # killed after two batches of 60 s each: its live workers' time is not in cpu_seconds
+    append_session(folder, {**line, "session": "a", "stopped_by": "running",
+                             "cpu_seconds": 2.0, "worker_seconds": 120.0})  # fmt: skip
+    append_session(folder, {**line, "session": "b", "stopped_by": "done",
+                             "cpu_seconds": 180.0, "worker_seconds": 170.0})  # fmt: skip
+    text = suite_report(folder).markdown.read_text()
+    assert "Wall time: 200.0 s over 2 session(s)" in text
+    assert "CPU time: 300.0 s (0.083 CPU-hours" in text  # 120 + 180
+    assert "1 session(s) cut off by a kill" in text

@@ -18,6 +18,7 @@ from antnav.runs import load_suite, run_suite
 from antnav.runs.outdir import LOCK_FILE
 from antnav.runs.results import is_done, read_summary
 from antnav.runs.schedule import SuiteStateError
+from antnav.runs.sessions import read_sessions
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -89,8 +90,13 @@ def test_suite_writes_every_run(serial):
     assert (summary["seed"], summary["start"], summary["run_index"]) == (13, 2, 2)
     assert json.loads((out / "suite.json").read_text())["seeds"] == [11, 12, 13]
     assert (out / "empty" / "world.json").is_file()
-    session = json.loads((out / "sessions.jsonl").read_text().splitlines()[-1])
+    (session,) = read_sessions(out)  # the progress lines replaced by the final one
     assert session["runs_finished"] == 6 and session["robot_iterations"] == 6 * ITERATIONS
+    assert session["stopped_by"] == "done"
+    # One process steps both batches, one after the other: their wall times fit in its own,
+    # and its CPU time is theirs plus the writing.
+    assert 0 < session["worker_seconds"] <= session["wall_seconds"]
+    assert session["cpu_seconds"] > 0.5 * session["worker_seconds"]
 
 
 def test_the_runs_compared_hold_every_kind_of_event(serial):
@@ -161,7 +167,8 @@ def test_resume_after_kill_gives_the_uninterrupted_results(tmp_path):
         stderr=subprocess.DEVNULL,
     )
     deadline = time.monotonic() + 120
-    while not list(killed.glob("empty/*/run_*/summary.json")):
+    # The session's line appears after its first batch (a progress line), not at its end.
+    while not (killed / "sessions.jsonl").exists():
         assert process.poll() is None, "the suite ended before it could be killed"
         assert time.monotonic() < deadline
         time.sleep(0.005)
@@ -169,9 +176,19 @@ def test_resume_after_kill_gives_the_uninterrupted_results(tmp_path):
     process.wait()
     done = [r for r in killed.glob("empty/*/run_*") if is_done(r)]
     assert 1 <= len(done) < 6, f"killed too late to test resume: {len(done)} runs done"
+    (cut,) = read_sessions(killed)
+    # What the killed session did is on record, up to its last batch (a batch may have been
+    # written between its progress line and the kill).
+    assert cut["stopped_by"] == "running" and cut["runs_finished"] in (len(done), len(done) - 1)
+    assert cut["runs_finished"] >= 1 and cut["robot_iterations"] == cut["runs_finished"] * 300
+    assert cut["worker_seconds"] > 0
     resumed = run_suite(load_suite(suite_file), killed, workers=1, resume=True)
     assert resumed.ok and resumed.skipped == len(done) and resumed.finished == 6 - len(done)
     assert run_files(killed) == run_files(out)
+    assert [(s["stopped_by"], s["runs_finished"]) for s in read_sessions(killed)] == [
+        ("running", cut["runs_finished"]),
+        ("done", 6 - len(done)),
+    ]
 
 
 def test_failing_runs_are_reported_and_the_others_go_on(tmp_path, monkeypatch):
@@ -195,11 +212,34 @@ def test_failing_runs_are_reported_and_the_others_go_on(tmp_path, monkeypatch):
     assert not is_done(out / "empty/system1/run_001")
     assert "wheel fell off" in (out / "empty/system1/run_001/error.txt").read_text()
     assert "empty/system2/run_001" in (out / "failures.txt").read_text()
+    assert read_sessions(out)[-1]["stopped_by"] == "failures"
     # resume re-runs exactly the failed runs, which now succeed
     monkeypatch.setattr(antnav.world, "Simulation", real)
     again = run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
     assert again.ok and again.finished == 2 and again.skipped == 4
     assert not (out / "failures.txt").exists()
+    assert [s["stopped_by"] for s in read_sessions(out)] == ["failures", "done"]
+
+
+def test_an_interrupted_session_keeps_its_line(tmp_path, monkeypatch):
+    # Ctrl-C or SIGTERM (raised as KeyboardInterrupt by the CLI) after the first batch: the
+    # session's line holds that batch and says it was interrupted, not done.
+    from antnav.runs import schedule
+
+    real, written = schedule._write_batch, []
+
+    def write_then_stop(*args):
+        if written:
+            raise KeyboardInterrupt
+        written.append(real(*args))
+
+    monkeypatch.setattr(schedule, "_write_batch", write_then_stop)
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        run_suite(load_suite(tiny(tmp_path)), out, workers=1)
+    (line,) = read_sessions(out)
+    assert line["stopped_by"] == "interrupted" and line["runs_finished"] == 3
+    assert line["robot_iterations"] == 3 * ITERATIONS and line["worker_seconds"] > 0
 
 
 def test_ray_backend_gives_the_local_numbers_on_the_smoke_suite(tmp_path):

@@ -3,8 +3,15 @@
 from __future__ import annotations
 
 import json
+import time
 
-from antnav.runs.sessions import SESSIONS, append_session, read_sessions
+from antnav.runs.sessions import (
+    SESSIONS,
+    append_session,
+    read_sessions,
+    session_cpu_seconds,
+    session_name,
+)
 
 
 def test_sessions_are_appended_in_order_and_read_back(tmp_path):
@@ -50,3 +57,22 @@ def test_a_session_replaces_its_own_progress_line_only(tmp_path):
         ("b", "hours"),
         ("c", "running"),
     ]
+
+
+def test_a_cut_off_sessions_cpu_time_is_at_least_its_finished_batches():
+    # getrusage misses a live pool's workers: a progress line (a session killed after it)
+    # vouches for its batches' worker time; a finished line's CPU time counts them all.
+    running = {"stopped_by": "running", "cpu_seconds": 3.0, "worker_seconds": 40.0}
+    assert session_cpu_seconds(running) == 40.0
+    assert session_cpu_seconds({**running, "cpu_seconds": 50.0}) == 50.0
+    assert session_cpu_seconds({**running, "stopped_by": "done"}) == 3.0
+    assert session_cpu_seconds({"session": "written before cpu_seconds existed"}) == 0.0
+
+
+def test_session_names_differ_within_a_second_and_sort_by_start():
+    # A resumed session can start within the second its killed predecessor did (the suite's
+    # kill test does): 2 ms apart is enough for different names, in the order of starts.
+    first = session_name()
+    time.sleep(0.002)
+    second = session_name()
+    assert first < second

@@ -16,7 +16,7 @@ from typing import Any
 
 from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
-from antnav.runs.sessions import read_sessions
+from antnav.runs.sessions import read_sessions, session_cpu_seconds
 from antnav.studies import toml_text
 from antnav.studies.calibration.study import Study
 from antnav.studies.trial_suites import world_labels
@@ -348,15 +348,8 @@ def _cost(sessions, cache) -> list[str]:
     iterations = sum(s["robot_iterations"] for s in sessions)
     computed = sum(s["runs_computed"] for s in sessions)
     reused = sum(s["runs_reused"] for s in sessions)
-    # A session cut off by a kill left its last progress line, whose CPU time misses the
-    # pool's live workers: its finished batches' worker time is the better lower bound.
     cut = sum(s.get("stopped_by") == "running" for s in sessions)
-    cpu = sum(
-        max(s.get("cpu_seconds", 0.0), s.get("worker_seconds", 0.0))
-        if s.get("stopped_by") == "running"
-        else s.get("cpu_seconds", 0.0)
-        for s in sessions
-    )
+    cpu = sum(session_cpu_seconds(s) for s in sessions)
     worker = cache.worker_seconds()
     lines += [
         "",

@@ -67,7 +67,7 @@ class StudyOutcome(SessionCounts):
     trials_budget: int
     finished_here: int = 0
     confirmed_here: int = 0
-    stopped_by: str = "trials"  # "trials" | "hours"
+    stopped_by: str = "trials"  # "trials" | "hours" | "interrupted"
     best: dict | None = None  # {"stage", "number", "value", "params"}
 
 
@@ -415,6 +415,9 @@ def _run_study(
                         outcome.stopped_by = "hours"
                         break
                     engine.confirm(index, outcome)
+    except BaseException:
+        outcome.stopped_by = "interrupted"  # Ctrl-C, SIGTERM or an error: its line says so
+        raise
     finally:
         session.settle(outcome, engine.cache)
         _log_session(out_dir, session.name, backend, engine.workers, outcome)

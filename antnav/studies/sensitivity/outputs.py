@@ -13,7 +13,7 @@ import numpy as np
 
 from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
-from antnav.runs.sessions import read_sessions
+from antnav.runs.sessions import read_sessions, session_cpu_seconds
 from antnav.studies.sensitivity import analysis
 from antnav.studies.sensitivity.study import RANKING_JSON, planned_iterations
 
@@ -356,11 +356,18 @@ def _cost(outcome) -> list[str]:
     lines: list[str] = []
     lines += ["", "## Cost", ""]
     history = read_sessions(outcome.out_dir)
-    cpu = sum(s["cpu_seconds"] for s in history)
+    cpu = sum(session_cpu_seconds(s) for s in history)
     iterations = sum(s["robot_iterations"] for s in history)
+    cut = sum(s.get("stopped_by") == "running" for s in history)
     lines += [
         f"- Sessions: {len(history)}; CPU time (this process and its workers, getrusage): "
-        f"{cpu:.1f} s = {cpu / 3600:.3f} CPU-hours.",
+        f"{cpu:.1f} s = {cpu / 3600:.3f} CPU-hours"
+        + (
+            f"; {cut} of the sessions cut off before their end (a kill), counted to their "
+            "last progress line (after a chunk of samples), a lower bound."
+            if cut
+            else "."
+        ),
         f"- Robot-iterations computed: {iterations:,}"
         + (f" ({iterations / cpu:,.0f} per CPU-second)" if cpu > 0 else "")
         + f"; runs computed {_total(history, 'runs_computed')}, read back "

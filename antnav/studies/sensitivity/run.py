@@ -61,7 +61,8 @@ class SensitivityOutcome(SessionCounts):
     design: Design
     records: dict[int, dict] = field(default_factory=dict)  # row -> sample.json
     evaluated_here: int = 0
-    stopped_by: str = "design"  # "design" (every sample evaluated) | "hours" | "samples"
+    # "design" (every sample evaluated) | "hours" | "samples" | "interrupted"
+    stopped_by: str = "design"
 
     @property
     def failed(self) -> set[int]:
@@ -223,6 +224,14 @@ def _sample(
                             error = f"metric: {problem}"
                     _save(out_dir, {**record, "metrics": metrics, "error": error}, outcome)
                 bar.update(len(chunk))
+                # The session's line so far, replaced by the next: a kill -9 leaves its cost.
+                session.settle(outcome, engine.cache)
+                _log_session(
+                    out_dir, session.name, engine.backend, engine.workers, outcome, "running"
+                )
+    except BaseException:
+        outcome.stopped_by = "interrupted"  # Ctrl-C, SIGTERM or an error: its line says so
+        raise
     finally:
         bar.close()
         session.settle(outcome, engine.cache)
@@ -242,7 +251,11 @@ def _save(out_dir: Path, record: dict, outcome: SensitivityOutcome) -> None:
     outcome.evaluated_here += 1
 
 
-def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcome) -> None:
+def _log_session(
+    out_dir: Path, session: str, backend: str, workers: int, outcome, stopped_by=None
+) -> None:
+    """The session's line in sessions.jsonl; ``stopped_by`` "running" after every chunk
+    (replaced by the next line; its CPU time counts the workers reaped so far)."""
     record = {
         "session": session,
         "backend": backend,
@@ -254,6 +267,8 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
         "runs_reused": outcome.runs_reused,
         "runs_failed": outcome.runs_failed,
         "robot_iterations": outcome.robot_iterations,
+        "worker_seconds": round(outcome.worker_seconds, 3),
+        "stopped_by": stopped_by or outcome.stopped_by,
         "provenance": provenance(),
     }
     append_session(out_dir, record)

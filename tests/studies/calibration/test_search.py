@@ -217,6 +217,25 @@ def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
     assert "1 of the sessions cut off before their end" in (killed / "study.md").read_text()
 
 
+def test_an_interrupted_session_says_so_in_its_line(write_study, tmp_path, monkeypatch):
+    # Ctrl-C or SIGTERM (raised as KeyboardInterrupt by the CLI) after the first wave: the
+    # session's line must not claim its trials were all done.
+    from antnav.studies.calibration import search
+
+    path = write_study(synthetic_text(trials=6, iterations=60, runs=2))
+    real = search.Engine.search
+
+    def search_then_stop(self, budget, deadline, outcome):
+        real(self, 2, deadline, outcome)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(search.Engine, "search", search_then_stop)
+    with pytest.raises(KeyboardInterrupt):
+        run(path, tmp_path / "out")
+    (line,) = read_sessions(tmp_path / "out")
+    assert line["stopped_by"] == "interrupted" and line["trials_finished"] == 2
+
+
 def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
     path = write_study(synthetic_text().replace("high = 12.0", "high = 2.0"))
     process = _cli(path, "--out", tmp_path / "out")

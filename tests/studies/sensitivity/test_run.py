@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from antnav.runs.sessions import read_sessions
 from antnav.studies.sensitivity.run import SAMPLE_JSON, SAMPLES, run_sensitivity
 from antnav.studies.sensitivity.study import load_sensitivity
 
@@ -265,13 +266,20 @@ def test_kill_then_resume_loses_nothing(tmp_path):
     process.wait()
     before = _saved(killed)
     assert 6 <= len(before) < 12
+    (cut,) = read_sessions(killed)
+    # The killed session's progress line, written after each chunk of 2 (a chunk may have
+    # been saved between its line and the kill), holds what it evaluated.
+    assert cut["stopped_by"] == "running"
+    assert 4 <= cut["samples_evaluated"] and len(before) - 2 <= cut["samples_evaluated"]
+    assert cut["samples_evaluated"] <= len(before) and cut["worker_seconds"] > 0
     resumed = _cli(path, "--out", killed, "--resume", "--no-progress")
     _out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
     after = _saved(killed)
     assert len(after) == 12
     assert all(after[p] == data for p, data in before.items())  # nothing redone
-    sessions = [json.loads(x) for x in (killed / "sessions.jsonl").read_text().splitlines()]
+    sessions = read_sessions(killed)
+    assert [s["stopped_by"] for s in sessions] == ["running", "design"]
     assert sessions[-1]["samples_evaluated"] == 12 - len(before)
 
     reference = tmp_path / "reference"
@@ -295,7 +303,7 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     before = _saved(out)
     sessions = [json.loads(x) for x in (out / "sessions.jsonl").read_text().splitlines()]
     assert len(sessions) == 1 and sessions[0]["samples_evaluated"] == len(before) < 12
-    assert sessions[0]["cpu_seconds"] > 0
+    assert sessions[0]["cpu_seconds"] > 0 and sessions[0]["stopped_by"] == "interrupted"
     resumed = _cli(path, "--out", out, "--resume", "--no-progress")
     _out, err = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, err
