@@ -72,7 +72,9 @@ def session_cpu_seconds(record: dict) -> float:
     """The CPU time (s) a session's line accounts for. A session cut off by a kill left its
     last progress line (``stopped_by`` "running"), whose getrusage time misses the pool's
     live workers: its finished batches' summed wall time (``worker_seconds``, one core
-    each) is then the better lower bound, and the larger of the two is taken."""
+    each) is then the better estimate, and the larger of the two is taken. It leaves out
+    the batches that were running at the kill, and on a busy machine a batch's wall time
+    exceeds its CPU time: an estimate, not a bound either way."""
     cpu = float(record.get("cpu_seconds", 0.0))
     if record.get("stopped_by") == "running":
         return max(cpu, float(record.get("worker_seconds", 0.0)))

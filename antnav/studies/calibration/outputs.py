@@ -367,7 +367,8 @@ def _cost(sessions, cache) -> list[str]:
     if cut:
         lines.append(
             f"- {cut} of the sessions cut off before their end (a kill): counted to "
-            "their last progress line (after a wave of trials or a stage), a lower bound."
+            "their last progress line (after a wave of trials or a stage); the batches "
+            "running at the kill are not counted."
         )
     lines += ["", *provenance.section_lines([s.get("provenance") for s in sessions], "sessions")]
     return lines

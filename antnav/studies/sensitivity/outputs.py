@@ -364,7 +364,8 @@ def _cost(outcome) -> list[str]:
         f"{cpu:.1f} s = {cpu / 3600:.3f} CPU-hours"
         + (
             f"; {cut} of the sessions cut off before their end (a kill), counted to their "
-            "last progress line (after a chunk of samples), a lower bound."
+            "last progress line (after a chunk of samples); the batches running at the "
+            "kill are not counted."
             if cut
             else "."
         ),

@@ -280,6 +280,7 @@ def test_kill_then_resume_loses_nothing(tmp_path):
     assert all(after[p] == data for p, data in before.items())  # nothing redone
     sessions = read_sessions(killed)
     assert [s["stopped_by"] for s in sessions] == ["running", "design"]
+    assert "1 of the sessions cut off before their end" in (killed / "sensitivity.md").read_text()
     assert sessions[-1]["samples_evaluated"] == 12 - len(before)
 
     reference = tmp_path / "reference"
