@@ -36,7 +36,7 @@ from antnav.runs.collect import (
 from antnav.runs.layout import SUITE_JSON, WORLD_JSON
 from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import SUMMARY, atomic_write_text, read_events, read_summary
-from antnav.runs.sessions import session_cpu_seconds
+from antnav.runs.sessions import cut_off, session_cpu_seconds
 
 #: Points of the per-suite mean curves.
 CURVE_POINTS = 301
@@ -155,7 +155,7 @@ def _cpu_text(sessions: list[dict]) -> str:
     if not any("cpu_seconds" in s for s in sessions):
         return ""
     cpu = sum(session_cpu_seconds(s) for s in sessions)
-    cut = sum(s.get("stopped_by") == "running" for s in sessions)
+    cut = cut_off(sessions)
     text = f"CPU time: {cpu:.1f} s ({cpu / 3600:.3f} CPU-hours, this process and its workers)"
     if cut:
         text += f"; {cut} session(s) cut off by a kill, counted to their last batch"

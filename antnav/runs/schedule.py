@@ -33,10 +33,9 @@ from antnav.runs import backends
 from antnav.runs.drawing import world_drawing
 from antnav.runs.layout import FAILURES, SUITE_JSON, SUITE_TOML, WORLD_JSON
 from antnav.runs.outdir import folder_lock, stored_state
-from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text, is_done, remove_stale_temporaries, write_run
 from antnav.runs.reuse import check_donors, reuse_runs
-from antnav.runs.sessions import append_session, cpu_seconds, session_name
+from antnav.runs.sessions import INTERRUPTED, RUNNING, cpu_seconds, log_session, session_name
 from antnav.runs.spec import RunResult
 from antnav.runs.suite import PlannedRun, Suite, plan_batches
 
@@ -59,7 +58,7 @@ class SuiteOutcome:
     robot_iterations: int = 0
     worker_seconds: float = 0.0  # the wall time of the batches computed here, summed (s)
     cpu_seconds: float = 0.0  # this process and its reaped workers (s)
-    stopped_by: str = "running"  # "done", "failures" (some runs failed) or "interrupted"
+    stopped_by: str = RUNNING  # "done", "failures" (some runs failed) or INTERRUPTED
 
     @property
     def ok(self) -> bool:
@@ -195,7 +194,7 @@ def _run_suite(
         outcome.cpu_seconds = cpu_seconds() - cpu_started
         _log_session(out_dir, session, backend, workers, outcome)
 
-    stopped_by = "interrupted"
+    stopped_by = INTERRUPTED
     try:
         for batch_outcome in stream:
             runs = by_id[batch_outcome.batch_id]
@@ -205,7 +204,7 @@ def _run_suite(
             on_progress(batch_outcome.batch_id, suite.iterations)
             # A progress line per batch: a session killed by SIGKILL, or by the end of a
             # machine's time, still leaves what it computed and for how long.
-            log("running")
+            log(RUNNING)
         stopped_by = "failures" if outcome.failures else "done"
     finally:
         bar.close()
@@ -220,22 +219,21 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
     this process and the workers reaped so far (a local pool's, once it is closed: the
     final line). Speed is measured, and a resumed suite's time is the sum of its sessions;
     ``stopped_by`` "running" marks a progress line, which the next one replaces."""
-    record = {
-        "session": session,
-        "backend": backend,
-        "workers": workers,
-        "wall_seconds": round(outcome.wall_seconds, 3),
-        "runs_finished": outcome.finished,
-        "runs_skipped": outcome.skipped,
-        "runs_reused": outcome.reused,
-        "runs_failed": len(outcome.failures),
-        "robot_iterations": outcome.robot_iterations,
-        "worker_seconds": round(outcome.worker_seconds, 3),
-        "cpu_seconds": round(outcome.cpu_seconds, 3),
-        "stopped_by": outcome.stopped_by,
-        "provenance": provenance(),
-    }
-    append_session(out_dir, record)
+    log_session(
+        out_dir,
+        session,
+        backend=backend,
+        workers=workers,
+        wall_seconds=outcome.wall_seconds,
+        cpu_seconds=outcome.cpu_seconds,
+        worker_seconds=outcome.worker_seconds,
+        stopped_by=outcome.stopped_by,
+        runs_finished=outcome.finished,
+        runs_skipped=outcome.skipped,
+        runs_reused=outcome.reused,
+        runs_failed=len(outcome.failures),
+        robot_iterations=outcome.robot_iterations,
+    )
 
 
 def _write_batch(

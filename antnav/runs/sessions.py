@@ -12,16 +12,26 @@ from datetime import datetime
 from pathlib import Path
 
 from antnav.runs.layout import SESSIONS
+from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text
 
 __all__ = [
+    "INTERRUPTED",
+    "RUNNING",
     "SESSIONS",
     "append_session",
     "cpu_seconds",
+    "cut_off",
+    "log_session",
     "read_sessions",
     "session_cpu_seconds",
     "session_name",
 ]
+
+#: ``stopped_by`` of a progress line: the session is running (or was killed after it).
+RUNNING = "running"
+#: ``stopped_by`` of a session that Ctrl-C, SIGTERM or an error stopped.
+INTERRUPTED = "interrupted"
 
 
 def session_name() -> str:
@@ -29,6 +39,37 @@ def session_name() -> str:
     Unique per folder: a session replaces only its own progress line, and a session resumed
     within the second a killed one started must not replace the killed one's."""
     return datetime.now().strftime("%Y%m%dT%H%M%S.%f")
+
+
+def log_session(
+    out_dir: Path,
+    session: str,
+    *,
+    backend: str,
+    workers: int,
+    wall_seconds: float,
+    cpu_seconds: float,
+    worker_seconds: float,
+    stopped_by: str,
+    **counts: int,
+) -> None:
+    """Write session ``session``'s line (:func:`append_session`): its backend and workers,
+    its wall time, CPU time (this process and its reaped workers) and worker time (the
+    batches' wall time summed), all in s; the driver's own ``counts`` (runs, trials,
+    samples, robot-iterations); ``stopped_by`` (:data:`RUNNING` for a progress line) and
+    the provenance."""
+    record = {
+        "session": session,
+        "backend": backend,
+        "workers": workers,
+        "wall_seconds": round(wall_seconds, 3),
+        **counts,
+        "cpu_seconds": round(cpu_seconds, 3),
+        "worker_seconds": round(worker_seconds, 3),
+        "stopped_by": stopped_by,
+        "provenance": provenance(),
+    }
+    append_session(out_dir, record)
 
 
 def append_session(out_dir: Path, record: dict) -> None:
@@ -52,7 +93,7 @@ def _is_progress_of(line: str, session: str) -> bool:
         return False
     return (
         isinstance(last, dict)
-        and last.get("stopped_by") == "running"
+        and last.get("stopped_by") == RUNNING
         and last.get("session") == session
     )
 
@@ -76,9 +117,14 @@ def session_cpu_seconds(record: dict) -> float:
     the batches that were running at the kill, and on a busy machine a batch's wall time
     exceeds its CPU time: an estimate, not a bound either way."""
     cpu = float(record.get("cpu_seconds", 0.0))
-    if record.get("stopped_by") == "running":
+    if record.get("stopped_by") == RUNNING:
         return max(cpu, float(record.get("worker_seconds", 0.0)))
     return cpu
+
+
+def cut_off(sessions: list[dict]) -> int:
+    """How many of ``sessions`` were cut off by a kill (their line is a progress line)."""
+    return sum(s.get("stopped_by") == RUNNING for s in sessions)
 
 
 def read_sessions(out_dir: Path) -> list[dict]:

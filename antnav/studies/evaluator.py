@@ -32,7 +32,7 @@ from antnav.runs.outdir import (
     stored_state,
 )
 from antnav.runs.results import atomic_write_text, remove_stale_temporaries
-from antnav.runs.sessions import cpu_seconds, session_name
+from antnav.runs.sessions import cpu_seconds, log_session, session_name
 from antnav.runs.suite import Suite
 from antnav.studies import toml_text
 from antnav.studies.objective import TrialResults
@@ -330,3 +330,33 @@ class Session:
         outcome.worker_seconds = counts.worker_seconds
         outcome.wall_seconds = self.clock() - self.started
         outcome.cpu_seconds = cpu_seconds() - self.cpu_started
+
+    def log(
+        self,
+        out_dir: Path,
+        outcome: SessionCounts,
+        cache: RunCache,
+        backend: str,
+        workers: int,
+        stopped_by: str,
+        **counts: int,
+    ) -> None:
+        """Settle ``outcome`` and write this session's line in ``out_dir``/sessions.jsonl:
+        its runs, robot-iterations and times, the driver's own ``counts`` (trials, samples)
+        and ``stopped_by`` (``RUNNING`` for a progress line, replaced by the next)."""
+        self.settle(outcome, cache)
+        log_session(
+            out_dir,
+            self.name,
+            backend=backend,
+            workers=workers,
+            wall_seconds=outcome.wall_seconds,
+            cpu_seconds=outcome.cpu_seconds,
+            worker_seconds=outcome.worker_seconds,
+            stopped_by=stopped_by,
+            **counts,
+            runs_computed=outcome.runs_computed,
+            runs_reused=outcome.runs_reused,
+            runs_failed=outcome.runs_failed,
+            robot_iterations=outcome.robot_iterations,
+        )

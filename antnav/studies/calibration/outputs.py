@@ -16,7 +16,7 @@ from typing import Any
 
 from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
-from antnav.runs.sessions import read_sessions, session_cpu_seconds
+from antnav.runs.sessions import cut_off, read_sessions, session_cpu_seconds
 from antnav.studies import toml_text
 from antnav.studies.calibration.study import Study
 from antnav.studies.trial_suites import world_labels
@@ -348,7 +348,7 @@ def _cost(sessions, cache) -> list[str]:
     iterations = sum(s["robot_iterations"] for s in sessions)
     computed = sum(s["runs_computed"] for s in sessions)
     reused = sum(s["runs_reused"] for s in sessions)
-    cut = sum(s.get("stopped_by") == "running" for s in sessions)
+    cut = cut_off(sessions)
     cpu = sum(session_cpu_seconds(s) for s in sessions)
     worker = cache.worker_seconds()
     lines += [

@@ -38,8 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.runs import backends
-from antnav.runs.provenance import provenance
-from antnav.runs.sessions import append_session
+from antnav.runs.sessions import INTERRUPTED, RUNNING
 from antnav.studies.calibration.journal import JournalError, check_journal
 from antnav.studies.calibration.study import Study
 from antnav.studies.evaluator import (
@@ -398,12 +397,20 @@ def _run_study(
     session = Session(clock=time.monotonic)
     deadline = session.deadline(hours)
 
-    def progress() -> None:
-        # The session's line so far, replaced by the next: a kill -9 leaves its cost known.
-        session.settle(outcome, engine.cache)
-        _log_session(out_dir, session.name, backend, engine.workers, outcome, "running")
+    def log(stopped_by: str) -> None:
+        session.log(
+            out_dir,
+            outcome,
+            engine.cache,
+            backend,
+            engine.workers,
+            stopped_by,
+            trials_finished=outcome.finished_here,
+            trials_confirmed=outcome.confirmed_here,
+        )
 
-    engine.on_progress = progress
+    # The session's line so far, replaced by the next: a kill -9 leaves its cost known.
+    engine.on_progress = lambda: log(RUNNING)
     try:
         with engine.pool:
             engine.search(budget, deadline, outcome)
@@ -416,11 +423,10 @@ def _run_study(
                         break
                     engine.confirm(index, outcome)
     except BaseException:
-        outcome.stopped_by = "interrupted"  # Ctrl-C, SIGTERM or an error: its line says so
+        outcome.stopped_by = INTERRUPTED  # Ctrl-C, SIGTERM or an error: its line says so
         raise
     finally:
-        session.settle(outcome, engine.cache)
-        _log_session(out_dir, session.name, backend, engine.workers, outcome)
+        log(outcome.stopped_by)
     outcome.best = engine.best()
     if write_outputs:
         from antnav.studies.calibration.outputs import write_outputs as write
@@ -437,28 +443,3 @@ def check_storage(url: str) -> None:
         RDBStorage(url)
     except Exception as error:  # a bad URL, a missing driver, a database that refuses
         raise StudyStateError(f"--storage {url!r}: cannot open: {error}") from None
-
-
-def _log_session(
-    out_dir: Path, session: str, backend: str, workers: int, outcome, stopped_by=None
-) -> None:
-    """The session's line in sessions.jsonl; ``stopped_by`` "running" while it runs (the CPU
-    time then counts this process and the workers reaped so far, the worker time every
-    finished batch)."""
-    record = {
-        "session": session,
-        "backend": backend,
-        "workers": workers,
-        "wall_seconds": round(outcome.wall_seconds, 3),
-        "trials_finished": outcome.finished_here,
-        "trials_confirmed": outcome.confirmed_here,
-        "runs_computed": outcome.runs_computed,
-        "runs_reused": outcome.runs_reused,
-        "runs_failed": outcome.runs_failed,
-        "robot_iterations": outcome.robot_iterations,
-        "cpu_seconds": round(outcome.cpu_seconds, 3),
-        "worker_seconds": round(outcome.worker_seconds, 3),
-        "stopped_by": stopped_by or outcome.stopped_by,
-        "provenance": provenance(),
-    }
-    append_session(out_dir, record)

@@ -13,7 +13,7 @@ import numpy as np
 
 from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
-from antnav.runs.sessions import read_sessions, session_cpu_seconds
+from antnav.runs.sessions import cut_off, read_sessions, session_cpu_seconds
 from antnav.studies.sensitivity import analysis
 from antnav.studies.sensitivity.study import RANKING_JSON, planned_iterations
 
@@ -358,7 +358,7 @@ def _cost(outcome) -> list[str]:
     history = read_sessions(outcome.out_dir)
     cpu = sum(session_cpu_seconds(s) for s in history)
     iterations = sum(s["robot_iterations"] for s in history)
-    cut = sum(s.get("stopped_by") == "running" for s in history)
+    cut = cut_off(history)
     lines += [
         f"- Sessions: {len(history)}; CPU time (this process and its workers, getrusage): "
         f"{cpu:.1f} s = {cpu / 3600:.3f} CPU-hours"

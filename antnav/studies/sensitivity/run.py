@@ -30,9 +30,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from antnav.runs import backends
-from antnav.runs.provenance import provenance
 from antnav.runs.results import atomic_write_text
-from antnav.runs.sessions import append_session
+from antnav.runs.sessions import INTERRUPTED, RUNNING
 from antnav.runs.suite import SuiteError, suite_from_data
 from antnav.studies.evaluator import (
     Evaluator,
@@ -185,6 +184,18 @@ def _sample(
         outcome.stopped_by = "samples"
     session = Session(clock=time.monotonic)
     deadline = session.deadline(hours)
+
+    def log(stopped_by: str) -> None:
+        session.log(
+            out_dir,
+            outcome,
+            engine.cache,
+            engine.backend,
+            engine.workers,
+            stopped_by,
+            samples_evaluated=outcome.evaluated_here,
+        )
+
     from tqdm import tqdm
 
     show = sys.stderr.isatty() if show_progress is None else show_progress
@@ -224,18 +235,13 @@ def _sample(
                             error = f"metric: {problem}"
                     _save(out_dir, {**record, "metrics": metrics, "error": error}, outcome)
                 bar.update(len(chunk))
-                # The session's line so far, replaced by the next: a kill -9 leaves its cost.
-                session.settle(outcome, engine.cache)
-                _log_session(
-                    out_dir, session.name, engine.backend, engine.workers, outcome, "running"
-                )
+                log(RUNNING)  # the line so far, replaced by the next: a kill -9 leaves its cost
     except BaseException:
-        outcome.stopped_by = "interrupted"  # Ctrl-C, SIGTERM or an error: its line says so
+        outcome.stopped_by = INTERRUPTED  # Ctrl-C, SIGTERM or an error: its line says so
         raise
     finally:
         bar.close()
-        session.settle(outcome, engine.cache)
-        _log_session(out_dir, session.name, engine.backend, engine.workers, outcome)
+        log(outcome.stopped_by)
     if write_outputs:
         from antnav.studies.sensitivity.outputs import write_outputs as write
 
@@ -249,26 +255,3 @@ def _save(out_dir: Path, record: dict, outcome: SensitivityOutcome) -> None:
     atomic_write_text(path, json.dumps(record, indent=1, sort_keys=True) + "\n")
     outcome.records[row] = record
     outcome.evaluated_here += 1
-
-
-def _log_session(
-    out_dir: Path, session: str, backend: str, workers: int, outcome, stopped_by=None
-) -> None:
-    """The session's line in sessions.jsonl; ``stopped_by`` "running" after every chunk
-    (replaced by the next line; its CPU time counts the workers reaped so far)."""
-    record = {
-        "session": session,
-        "backend": backend,
-        "workers": workers,
-        "samples_evaluated": outcome.evaluated_here,
-        "wall_seconds": round(outcome.wall_seconds, 3),
-        "cpu_seconds": round(outcome.cpu_seconds, 3),
-        "runs_computed": outcome.runs_computed,
-        "runs_reused": outcome.runs_reused,
-        "runs_failed": outcome.runs_failed,
-        "robot_iterations": outcome.robot_iterations,
-        "worker_seconds": round(outcome.worker_seconds, 3),
-        "stopped_by": stopped_by or outcome.stopped_by,
-        "provenance": provenance(),
-    }
-    append_session(out_dir, record)
