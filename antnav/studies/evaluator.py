@@ -166,22 +166,27 @@ class Evaluator:
     def evaluate(
         self,
         points: list[dict],
-        stage_index: int = 0,
+        stage_index: int | list[int] = 0,
         folder: str = "samples",
         numbers: list[int] | None = None,
     ) -> list[TrialEvaluation]:
         """Evaluate value sets (parameter label -> value) outside any Optuna study, all
         together over the workers, with the run cache; no pruning. Results go to
         ``folder/<stage>/NNNN/`` in the study folder (NNNN: the point's entry of ``numbers``,
-        default its index in ``points``). For engines that choose their own points (the
-        sensitivity study, which evaluates its design a chunk at a time)."""
+        default its index in ``points``). ``stage_index``: the stage of every point, or one
+        per point (a sensitivity study's base point: one seed set per stage). For engines
+        that choose their own points (the sensitivity study, which evaluates its design a
+        chunk at a time)."""
         numbers = list(range(len(points))) if numbers is None else list(numbers)
         if len(numbers) != len(points):
             raise ValueError(f"numbers: {len(numbers)} given for {len(points)} points")
+        stages = [stage_index] * len(points) if isinstance(stage_index, int) else stage_index
+        if len(stages) != len(points):
+            raise ValueError(f"stage_index: {len(stages)} given for {len(points)} points")
         works = [
-            self._work(stage_index, k, p, folder) for k, p in zip(numbers, points, strict=True)
+            self._work(s, k, p, folder) for s, k, p in zip(stages, numbers, points, strict=True)
         ]
-        self._evaluate(works, stage_index, None)
+        self._evaluate(works, stages[0] if stages else 0, None)
         return works
 
     def _work(

@@ -7,10 +7,15 @@ TrialResults`), one of:
   system (and world), scaled to ``paper_iterations`` when given (MODEL §10, Table I, II);
 - ``difference``: the same mean of ``systems[0]`` minus that of ``systems[1]`` (the paper's
   System 1 − System 2 comparisons: Table I collisions 72 − 84 = −12, Table II 445 − 71);
+- ``ratio``: the same mean of ``systems[0]`` over that of ``systems[1]`` (a ratio of means,
+  as the paper's: Table II's collisions 445 / 71 = 6.27, claim C4); no scaling (it cancels);
 - ``c1_fraction``: the fraction of System 0's runs of a suite that end in a cycle, runs
   shorter than ``window`` left out (claim C1; :func:`antnav.runs.endings.cycles.find_cycle`);
 - ``term``: a registered claim term of the objective (:data:`antnav.studies.objective.
   CLAIM_TERMS`) with its options, e.g. the engine's ``synthetic_distance`` (tests).
+
+A metric may carry the paper's value (``paper = 6.27``): the report then gives, for every
+constant, the metric's mean at each level of its range, beside that value.
 
 A claim verdict is a rule on one metric (``holds = "< 0"``): the claim holds at a sample
 when its metric satisfies the comparison. E.g. "Table I: System 2 collides more than
@@ -28,7 +33,7 @@ import numpy as np
 
 from antnav.studies.objective import CLAIM_TERMS, COUNTS, TrialResults
 
-KINDS = ("count", "difference", "c1_fraction", "term")
+KINDS = ("count", "difference", "ratio", "c1_fraction", "term")
 COMPARISONS = {
     "<": operator.lt,
     "<=": operator.le,
@@ -44,7 +49,7 @@ class Metric:
     name: str
     kind: str
     suite: str
-    systems: tuple[str, ...] = ()  # count: one; difference: two (first minus second)
+    systems: tuple[str, ...] = ()  # count: one; difference, ratio: two (first, second)
     metric: str = ""  # collisions | captures | monotonies (count, difference)
     world: str | None = None
     paper_iterations: int | None = None
@@ -52,6 +57,7 @@ class Metric:
     term: str = ""  # term: a registered claim term
     options: dict = field(default_factory=dict)
     description: str = ""
+    paper: float | None = None  # the paper's value of this metric, when it gives one
 
     def _mean(self, results: TrialResults, system: str) -> float:
         summaries = results.summaries(self.suite, self.world, system)
@@ -68,6 +74,14 @@ class Metric:
             return self._mean(results, self.systems[0])
         if self.kind == "difference":
             return self._mean(results, self.systems[0]) - self._mean(results, self.systems[1])
+        if self.kind == "ratio":
+            below = self._mean(results, self.systems[1])
+            if below == 0.0:
+                raise ValueError(
+                    f"metric {self.name}: {self.systems[1]}'s mean {self.metric} is 0, "
+                    "the ratio has no value"
+                )
+            return self._mean(results, self.systems[0]) / below
         if self.kind == "c1_fraction":
             from antnav.runs.endings import find_cycle
             from antnav.runs.results import EVENTS, read_events, read_poses
@@ -123,6 +137,7 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
         "term": str,
         "options": dict,
         "description": str,
+        "paper": (int, float),
     }
     if not isinstance(table, dict):
         fail(where, f"expected a table, got {table!r}")
@@ -131,6 +146,8 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
             fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(keys))})")
         if isinstance(value, bool) or not isinstance(value, keys[key]):
             fail(f"{where}.{key}", f"wrong type: {value!r}")
+    if "paper" in table and not math.isfinite(table["paper"]):
+        fail(f"{where}.paper", f"not a finite number: {table['paper']!r}")
     kind = table.get("kind")
     if kind not in KINDS:
         fail(f"{where}.kind", f"{kind!r}: one of {', '.join(KINDS)}")
@@ -144,10 +161,10 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
         if "system" not in table:
             fail(f"{where}.system", "missing (required by a count)")
         systems = (table["system"],)
-    elif kind == "difference":
+    elif kind in ("difference", "ratio"):
         systems = tuple(table.get("systems", ()))
         if len(systems) != 2 or len(set(systems)) != 2:
-            fail(f"{where}.systems", f"a difference needs two systems, got {list(systems)}")
+            fail(f"{where}.systems", f"a {kind} needs two systems, got {list(systems)}")
     elif kind == "c1_fraction":
         systems = ("system0",)
     for system in systems:
@@ -155,7 +172,7 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
             key = "system" if kind == "count" else "systems"
             fail(f"{where}.{key}", f"{system!r} is not a system of suite {suite!r} ({have})")
     metric = table.get("metric", "")
-    if kind in ("count", "difference") and metric not in COUNTS:
+    if kind in ("count", "difference", "ratio") and metric not in COUNTS:
         fail(f"{where}.metric", f"{metric!r}: one of {', '.join(COUNTS)}")
     if table.get("paper_iterations", 1) <= 0:
         fail(f"{where}.paper_iterations", "must be > 0")
@@ -184,6 +201,7 @@ def parse_metric(name: str, table, suites: dict, fail) -> Metric:
         term=term,
         options=dict(table.get("options", {})),
         description=table.get("description", ""),
+        paper=None if "paper" not in table else float(table["paper"]),
     )
 
 

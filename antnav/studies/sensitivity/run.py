@@ -18,6 +18,12 @@ nothing is lost, and the analysis is that of an uninterrupted study.
 A sample that fails (its values make a config invalid, a run fails, a metric cannot be
 read) is recorded with its error, reported in sensitivity.md and left out of the analysis
 together with its whole group (a Morris trajectory, a Sobol block), never silently.
+
+The base point (``[base_point]``: every constant at its base, on several seed sets) is
+evaluated before the design, into ``samples/base/NNNN/sample.json`` (replicate NNNN), so
+even a study stopped early has its noise floor. A CPU ceiling (``cpu_hours``) closes the
+local workers after every chunk, so getrusage counts their CPU time exactly, and starts no
+chunk once the time of every session plus the last chunk's would pass it.
 """
 
 from __future__ import annotations
@@ -31,7 +37,13 @@ from pathlib import Path
 
 from antnav.runs import backends
 from antnav.runs.results import atomic_write_text
-from antnav.runs.sessions import INTERRUPTED, RUNNING
+from antnav.runs.sessions import (
+    INTERRUPTED,
+    RUNNING,
+    cpu_seconds,
+    read_sessions,
+    session_cpu_seconds,
+)
 from antnav.runs.suite import SuiteError, suite_from_data
 from antnav.studies.evaluator import (
     Evaluator,
@@ -59,8 +71,9 @@ class SensitivityOutcome(SessionCounts):
     out_dir: Path
     design: Design
     records: dict[int, dict] = field(default_factory=dict)  # row -> sample.json
+    base_records: dict[int, dict] = field(default_factory=dict)  # replicate -> sample.json
     evaluated_here: int = 0
-    # "design" (every sample evaluated) | "hours" | "samples" | "interrupted"
+    # "design" (every sample evaluated) | "hours" | "cpu_hours" | "samples" | "interrupted"
     stopped_by: str = "design"
 
     @property
@@ -70,6 +83,11 @@ class SensitivityOutcome(SessionCounts):
 
 def sample_dir(out_dir: Path, row: int) -> Path:
     return Path(out_dir) / SAMPLES / "sample" / f"{row:04d}"
+
+
+def base_dir(out_dir: Path, replicate: int) -> Path:
+    """The folder of the base point's replicate ``replicate`` (its seed set)."""
+    return Path(out_dir) / SAMPLES / "base" / f"{replicate:04d}"
 
 
 def report_problem(out_dir: Path) -> str | None:
@@ -115,6 +133,25 @@ def _read_records(out_dir: Path, study: SensitivityStudy, design: Design) -> dic
             raise StudyStateError(f"{path}: holds other values than the design's sample {row}")
         records[row] = record
     return records
+
+
+def _read_base(out_dir: Path, study: SensitivityStudy) -> dict[int, dict]:
+    """The base point's replicates already evaluated, checked against the base values."""
+    records = {}
+    for k in range(study.replicates):
+        path = base_dir(out_dir, k) / SAMPLE_JSON
+        if path.exists():
+            record = json.loads(path.read_text())
+            if record.get("values") != json.loads(json.dumps(study.base())):
+                raise StudyStateError(f"{path}: holds other values than the base point's")
+            records[k] = record
+    return records
+
+
+def _spent_before(out_dir: Path, session: str) -> float:
+    """CPU seconds of every earlier session of the study (sessions.jsonl)."""
+    history = read_sessions(out_dir)
+    return sum(session_cpu_seconds(r) for r in history if r.get("session") != session)
 
 
 def _invalid(study: SensitivityStudy, values: dict) -> str | None:
@@ -187,6 +224,16 @@ def _sample(
     )
     deadline = session.deadline(hours)
     log = session.log
+    ceiling = None if study.cpu_hours is None else study.cpu_hours * 3600.0
+    before = _spent_before(out_dir, session.name) if ceiling is not None else 0.0
+    last_chunk = 0.0
+
+    def over_ceiling() -> bool:
+        # this session's CPU: exact once the pool is closed after each chunk (reaped)
+        return (
+            ceiling is not None
+            and before + cpu_seconds() - session.cpu_started + last_chunk > ceiling
+        )
 
     from tqdm import tqdm
 
@@ -199,12 +246,27 @@ def _sample(
         disable=not show,
         file=sys.stderr,
     )
+    outcome.base_records = _read_base(out_dir, study)
     try:
         with engine.pool:
+            base_todo = [k for k in range(study.replicates) if k not in outcome.base_records]
+            if base_todo and max_samples != 0:
+                if over_ceiling():
+                    outcome.stopped_by = "cpu_hours"
+                    todo = []
+                else:
+                    _evaluate_base(study, out_dir, engine, base_todo, outcome)
+                    if ceiling is not None:
+                        engine.pool.close()
+                    log(RUNNING)
             for start in range(0, len(todo), study.chunk):
                 if deadline is not None and time.monotonic() >= deadline:
                     outcome.stopped_by = "hours"
                     break
+                if over_ceiling():
+                    outcome.stopped_by = "cpu_hours"
+                    break
+                chunk_started = cpu_seconds()
                 chunk = todo[start : start + study.chunk]
                 runnable = []
                 for row in chunk:
@@ -227,6 +289,9 @@ def _sample(
                             error = f"metric: {problem}"
                     _save(out_dir, {**record, "metrics": metrics, "error": error}, outcome)
                 bar.update(len(chunk))
+                if ceiling is not None:
+                    engine.pool.close()  # its workers reaped: getrusage now counts them
+                    last_chunk = cpu_seconds() - chunk_started
                 log(RUNNING)  # the line so far, replaced by the next: a kill -9 leaves its cost
     except BaseException:
         outcome.stopped_by = INTERRUPTED  # Ctrl-C, SIGTERM or an error: its line says so
@@ -239,6 +304,30 @@ def _sample(
 
         write(study, outcome)
     return outcome
+
+
+def _evaluate_base(
+    study: SensitivityStudy, out_dir: Path, engine: Evaluator, todo: list[int], outcome
+) -> None:
+    """Evaluate the base point's replicates ``todo`` together (replicate k: stage 1 + k, its
+    own seed set) and save each one's metrics or error."""
+    values = study.base()
+    works = engine.evaluate(
+        [values] * len(todo), stage_index=[1 + k for k in todo], numbers=list(todo)
+    )
+    for k, work in zip(todo, works, strict=True):
+        error, metrics = work.error, {}
+        if error is None:
+            try:
+                metrics = _metrics(study, work)
+            except (ValueError, KeyError, OSError) as problem:
+                error = f"metric: {problem}"
+        seeds = {name: study.stages[1 + k].size(name)[2] for name in study.suites}
+        record = {"replicate": k, "seeds": seeds, "values": values}
+        record.update(metrics=metrics, error=error)
+        path = base_dir(out_dir, k) / SAMPLE_JSON
+        atomic_write_text(path, json.dumps(record, indent=1, sort_keys=True) + "\n")
+        outcome.base_records[k] = record
 
 
 def _save(out_dir: Path, record: dict, outcome: SensitivityOutcome) -> None:

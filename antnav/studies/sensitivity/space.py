@@ -98,12 +98,14 @@ def constant(
     log: bool = True,
     kind: str = "float",
     clipped: str = "",
+    systems: tuple[str, ...] | None = None,
 ) -> Parameter:
     """One varied BrainConfig field as a study :class:`~antnav.studies.space.Parameter`:
-    an override of every system of the study's suites, its range ``low``..``high`` (in the
-    field's units, drawn log-uniformly unless ``log`` is False) around ``base`` (the
-    paper's value, or a calibration's); ``kind`` "float" or "int" (rounded); ``clipped``:
-    why the range is narrower than asked ("" when it is not)."""
+    an override of every system of the study's suites (or of ``systems`` only: e.g. System
+    2's own constants, so System 1's runs keep one run key and are computed once), its range
+    ``low``..``high`` (in the field's units, drawn log-uniformly unless ``log`` is False)
+    around ``base`` (the paper's value, or a calibration's); ``kind`` "float" or "int"
+    (rounded); ``clipped``: why the range is narrower than asked ("" when it is not)."""
     return Parameter(
         label=name,
         key=name,
@@ -114,6 +116,7 @@ def constant(
         log=log,
         base=base,
         clipped=clipped,
+        systems=systems,
     )
 
 

@@ -10,6 +10,10 @@ key, before anything runs or is written. Keys::
                                      # the constants' base values, its other values fixed
     batch_size = 16                  # runs per lockstep batch
     chunk = 8                        # samples evaluated together (and saved) at a time
+    cpu_hours = 2.5                  # optional ceiling: no new chunk once the CPU time of
+                                     # every session (getrusage; a live pool's batches by
+                                     # their summed wall time) plus the last chunk's would
+                                     # pass it (may change on --resume)
 
     [method]
     name = "morris"                  # Morris elementary effects (default), "sobol", or
@@ -24,6 +28,9 @@ key, before anything runs or is written. Keys::
     factors = [0.5, 2.0]             # range = base × factors, clipped to the field's bounds
     log = true                       # scale of the default ranges
     exclude = ["n_neurons"]          # leave these out
+    systems = ["system2"]            # optional: the systems the constants apply to (default
+                                     # every system); the others' runs keep one run key,
+                                     # computed once for the whole design
     only = ["phi", "theta"]          # keep only these (e.g. a second stage)
     top_of = "../../logs/sens_p"     # or: the `top` most influential of a finished study
     top = 5
@@ -54,6 +61,11 @@ key, before anything runs or is written. Keys::
     [claims.table1_direction]        # a claim verdict per sample: a rule on one metric
     metric = "t1_collisions_s1_minus_s2"
     holds = "< 0"
+
+    [base_point]                     # optional: the noise floor, the base values (every
+    replicates = 4                   # constant at its base) on this many seed sets (>= 2):
+    seed_stride = 1000               # replicate k's runs have seeds + k × seed_stride, in
+                                     # every suite (replicate 0: the design's own seeds)
 """
 
 from __future__ import annotations
@@ -104,6 +116,8 @@ _TOP_KEYS = {
     "size": dict,
     "metrics": dict,
     "claims": dict,
+    "cpu_hours": (int, float),
+    "base_point": dict,
 }
 _REQUIRED = ("suites", "size", "metrics")
 _METHOD_KEYS = {"name": str, "trajectories": int, "levels": int, "samples": int}
@@ -115,10 +129,12 @@ _CONSTANTS_KEYS = {
     "only": list,
     "top_of": str,
     "top": int,
+    "systems": list,
 }
 _CONSTANT_KEYS = {"low": (int, float), "high": (int, float), "log": bool}
 _SIZE_KEYS = {"runs": int, "iterations": int, "seed": int, "suites": dict}
 _SIZE_SUITE_KEYS = {"runs": int, "iterations": int, "seed": int}
+_BASE_POINT_KEYS = {"replicates": int, "seed_stride": int}
 
 
 @dataclass(frozen=True)
@@ -144,6 +160,8 @@ class SensitivityStudy(StudyPlan):
     base_source: str  # "defaults" or the best.toml's path as the study file gives it
     chunk: int
     comparable: dict  # what must not change for --resume
+    cpu_hours: float | None = None  # the ceiling (None: the design decides)
+    replicates: int = 0  # the base point's seed sets (0: no base point)
 
     @property
     def constants(self) -> tuple[Parameter, ...]:
@@ -152,7 +170,12 @@ class SensitivityStudy(StudyPlan):
 
     @property
     def stage(self) -> Stage:
+        """The design's samples' size (stage 0; stages 1.. are the base point's replicates)."""
         return self.stages[0]
+
+    def base(self) -> dict:
+        """constant -> its base value (the base point; an int's rounded)."""
+        return {c.label: c.value(math.nan) for c in self.constants}
 
     def values(self, units) -> dict:
         """constant -> value of one design row (unit coordinates in [0, 1])."""
@@ -177,6 +200,9 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
         if data.get(key, 1) <= 0:
             fail(key, f"must be > 0, got {data[key]}")
 
+    cpu_hours = data.get("cpu_hours")
+    if cpu_hours is not None and not (math.isfinite(cpu_hours) and cpu_hours > 0):
+        fail("cpu_hours", f"must be a number > 0, got {cpu_hours!r}")
     method = _method(data.get("method", {}), fail)
     base_source, best = _base(path, data.get("base", "defaults"), fail)
 
@@ -186,8 +212,9 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
     }
 
     bases = base_values(_best_overrides(best))
-    constants = _constants(path, data.get("constants", {}), bases, fail)
+    constants = _constants(path, data.get("constants", {}), bases, suites, fail)
     stage = _size(path, data["size"], suites, fail)
+    replicates = _replicates(path, data.get("base_point"), stage, suites, fail)
 
     metrics = {}
     if not data["metrics"]:
@@ -203,7 +230,7 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
 
     name = study_name(path, data, fail)
     comparable = {
-        "file": {k: v for k, v in data.items() if k not in ("description", "chunk")},
+        "file": {k: v for k, v in data.items() if k not in ("description", "chunk", "cpu_hours")},
         "base": best,
         # as a sensitivity.json written before constants were study parameters holds them
         "constants": [_as_stored(c) for c in constants],
@@ -214,7 +241,7 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
         description=data.get("description", ""),
         seed=seed,
         suites=suites,
-        stages=(stage,),
+        stages=(stage, *replicates),
         parameters=constants,
         batch_size=data.get("batch_size", 16),
         method=method,
@@ -224,6 +251,8 @@ def load_sensitivity(path: Path | str, check: bool = True) -> SensitivityStudy:
         chunk=data.get("chunk", 8),
         data=data,
         comparable=json.loads(json.dumps(comparable, default=str)),
+        cpu_hours=None if cpu_hours is None else float(cpu_hours),
+        replicates=len(replicates),
     )
     _probe(study, check)
     return study
@@ -305,7 +334,7 @@ def _with_base(template: dict, best: dict) -> dict:
     return template
 
 
-def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Parameter, ...]:
+def _constants(path: Path, table: dict, bases: dict, suites: dict, fail) -> tuple[Parameter, ...]:
     own = {k: v for k, v in table.items() if isinstance(v, dict)}
     settings = {k: v for k, v in table.items() if not isinstance(v, dict)}
     for key, value in settings.items():
@@ -330,6 +359,18 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Parameter, .
             "constants.factors", f"expected [low factor, high factor], 0 < low < high: {factors!r}"
         )
     log = settings.get("log", True)
+    systems = None
+    if "systems" in settings:
+        have = {s for t in suites.values() for s in t.get("systems", [])}
+        systems = tuple(settings["systems"])
+        for system in systems:
+            if not isinstance(system, str) or system not in have:
+                fail(
+                    "constants.systems",
+                    f"{system!r} is not a system of the study's suites ({sorted(have)})",
+                )
+        if not systems or len(set(systems)) != len(systems):
+            fail("constants.systems", f"expected distinct system names, got {list(systems)}")
     fields = {f for f in BrainConfig.__dataclass_fields__}
     for key in ("exclude", "only"):
         for name in settings.get(key, []):
@@ -383,7 +424,7 @@ def _constants(path: Path, table: dict, bases: dict, fail) -> tuple[Parameter, .
         scale = entry.get("log", log)
         if scale and low <= 0:
             fail(f"{where}.low", f"a log range needs low > 0, got {low}")
-        constants.append(constant(name, low, high, base, scale, kind, why))
+        constants.append(constant(name, low, high, base, scale, kind, why, systems))
     if not constants:
         fail("constants", "names no constant")
     return tuple(constants)
@@ -410,6 +451,36 @@ def _size(path: Path, table: dict, suites: dict, fail) -> Stage:
                 fail(f"size.suites.{suite}.{key}", "out of range")
         own[suite] = dict(sizes)
     return Stage("sample", table["runs"], table["iterations"], seed=table.get("seed"), suites=own)
+
+
+def _replicates(
+    path: Path, table: dict | None, stage: Stage, suites: dict, fail
+) -> tuple[Stage, ...]:
+    """The base point's replicate stages (``[base_point]``): replicate k is the design's
+    size with every suite's seed moved by k × seed_stride (k = 0: the design's seeds)."""
+    if table is None:
+        return ()
+    typed_table(path, "base_point", table, _BASE_POINT_KEYS)
+    replicates = table.get("replicates")
+    if replicates is None or replicates < 2:
+        fail("base_point.replicates", f"must be an integer >= 2, got {replicates!r}")
+    stride = table.get("seed_stride")
+    if stride is None or stride <= 0:
+        fail("base_point.seed_stride", f"must be an integer > 0, got {stride!r}")
+    longest = max(stage.size(name)[0] for name in suites)
+    if stride < longest:
+        # replicate k's seeds would overlap replicate k + 1's: not independent seed sets
+        fail("base_point.seed_stride", f"must be >= the most runs of a suite ({longest})")
+    out = []
+    for k in range(replicates):
+        own = {}
+        for name, template in suites.items():
+            runs, iterations, seed = stage.size(name)
+            seed = template.get("seed", 1) if seed is None else seed
+            own[name] = {"runs": runs, "iterations": iterations, "seed": seed + k * stride}
+        # one folder, samples/base/NNNN (replicate k: number k), as the design's samples/sample
+        out.append(Stage("base", stage.runs, stage.iterations, suites=own))
+    return tuple(out)
 
 
 def _probe(study: SensitivityStudy, check: bool) -> None:
