@@ -35,7 +35,7 @@ def text(constants=CONSTANTS) -> str:
         ("iterations = 10", "iterations = 0", "size.iterations"),
         ('system = "system1"', 'system = "system2"', "metrics.collisions.system"),
         ('metric = "collisions"\n', 'metric = "bumps"\n', "metrics.collisions.metric"),
-        ('kind = "count"', 'kind = "ratio"', "metrics.collisions.kind"),
+        ('kind = "count"', 'kind = "quotient"', "metrics.collisions.kind"),
         ('holds = "<= 0.2"', 'holds = "about 0.2"', "claims.near.holds"),
         ('metric = "synth"', 'metric = "nope"', "claims.near.metric"),
         ('world = "empty"', 'world = "nowhere"', "suites.probe.world"),
