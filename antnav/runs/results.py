@@ -220,7 +220,8 @@ def csv_value(value) -> str:
     if value is None:
         return ""
     if isinstance(value, float):
-        return "" if math.isnan(value) else repr(value)
+        # float(): a numpy float's repr is "np.float64(0.5)" under numpy 2, not a number
+        return "" if math.isnan(value) else repr(float(value))
     return str(value)
 
 

@@ -92,3 +92,15 @@ def test_empty_events_file_reads_as_no_events(tmp_path, make_result):
     write_run(tmp_path, make_result([]))
     table = read_events(tmp_path / "events.csv")
     assert len(table) == 0 and table.iteration.dtype == np.int64
+
+
+def test_a_csv_cell_of_a_numpy_float_is_its_number():
+    """numpy 2's repr of a numpy float is "np.float64(0.25)": a cell must read back as the
+    same number (0.25 is exact in binary), a NaN as empty, other values as str."""
+    import numpy as np
+
+    from antnav.runs.results import csv_value
+
+    assert csv_value(np.float64(0.25)) == "0.25" and float(csv_value(np.float64(0.1))) == 0.1
+    assert csv_value(np.float64("nan")) == "" and csv_value(None) == ""
+    assert csv_value(0.1) == "0.1" and csv_value(3) == "3" and csv_value("a") == "a"
