@@ -7,7 +7,10 @@ Hard-wired steering from the 67-position sensor fan (numpy only):
 - **uncrossed excitation toward targets**: proximity to a target on one side turns the
   robot toward that side;
 - **front-wall turn**: when a repulsive object ahead is close, a full turn away from the
-  more crowded side (left on a tie), so a wall met head on is not hit straight;
+  side more crowded at the turn's first step (left on a tie), *held* until nothing is close
+  ahead: re-choosing the side every step makes the vehicle wiggle ±15° against a wall or
+  in a corner forever, its moves blocked (the first vehicle did so in every run of the
+  baseline, docs/REPRODUCTION.md; MODEL R19 holds the innate turn for the same reason);
 - **motor wobble**: seeded Gaussian noise per row, from
   ``numpy.random.SeedSequence([seed, stream])``, so two runs from one start pose differ
   (without it run i would equal run i + 3) and a row draws the same alone or packed.
@@ -25,7 +28,7 @@ import numpy as np
 
 from antnav.controllers import N_SENSORS
 
-__all__ = ["Braitenberg", "braitenberg"]
+__all__ = ["Braitenberg", "vehicle"]
 
 _BEARINGS_DEG = -90.0 + np.arange(N_SENSORS) * (180.0 / (N_SENSORS - 1))
 _LEFT = _BEARINGS_DEG > 0.0
@@ -92,6 +95,7 @@ class Braitenberg:
         self._state = np.zeros((self.batch, 3))
         self._turning = np.zeros(self.batch, dtype=bool)
         self._turn_began = np.zeros(self.batch, dtype=bool)
+        self._side = np.ones(self.batch)  # the held front turn's sign (+1 left)
 
     def step(self, observation) -> np.ndarray:
         """δ per row in degrees, positive left (the world clips it to ±15°)."""
@@ -106,11 +110,12 @@ class Braitenberg:
         tgt_balance = (_row_sum(p_tgt[:, _LEFT]) - _row_sum(p_tgt[:, _RIGHT])) / _PER_SIDE
         delta = self.seek_gain * tgt_balance - self.avoid_gain * rep_balance
         ahead = p_rep[:, self.front].max(axis=1) >= self.front_threshold
-        if ahead.any():
-            away = np.where(rep_balance > 0.0, -1.0, 1.0)  # crowded left: turn right
-            delta = np.where(ahead, away * self.front_turn, delta)
         self._turn_began = ahead & ~self._turning
         self._turning = ahead
+        # the side is chosen at the turn's first step and held while it lasts
+        away = np.where(rep_balance > 0.0, -1.0, 1.0)  # crowded left: turn right
+        self._side = np.where(self._turn_began, away, self._side)
+        delta = np.where(ahead, self._side * self.front_turn, delta)
         wobble = np.array([rng.standard_normal() for rng in self._rngs]) * self.wobble
         delta = delta + wobble
         self._state[:, 0] = rep_balance
@@ -128,8 +133,9 @@ class Braitenberg:
         return self._state
 
 
-def braitenberg(batch: int, seeds: Sequence[int], **params) -> Braitenberg:
-    """The Braitenberg vehicle's factory (the controller contract, antnav.controllers).
+def vehicle(batch: int, seeds: Sequence[int], **params) -> Braitenberg:
+    """The Braitenberg vehicle's factory (the controller contract, antnav.controllers),
+    built in as ``braitenberg``.
 
     Params (all optional; a suite's ``[controllers.NAME] params`` or ``--controller-set``):
 
@@ -140,7 +146,8 @@ def braitenberg(batch: int, seeds: Sequence[int], **params) -> Braitenberg:
     - ``front_half_angle_deg`` (degrees, default 20): the front sector, |bearing| ≤ it;
     - ``front_threshold`` (proximity, 0..1, default 0.6): a repulsive ray in the front
       sector at least this close starts the front-wall turn;
-    - ``front_turn_deg`` (degrees, default 15): that turn, away from the crowded side;
+    - ``front_turn_deg`` (degrees, default 15): that turn, away from the side more crowded
+      at its first step, held while it lasts;
     - ``wobble_deg`` (degrees, default 3): standard deviation of the per-step motor wobble;
     - ``target_colour`` (colour code, default 0.3176: yellow) and ``colour_tolerance``
       (default 0.05): which rays see a target;

@@ -17,7 +17,11 @@ __all__ = ["BUILTIN_CONTROLLERS", "DRIVES", "SYSTEMS", "ControllerRef", "RunResu
 
 #: Controllers shipped with antnav beside the paper's systems (issue 34): name -> factory.
 #: Systems 0-2 are controllers too, but keyed as before (no controller slot in their key).
-BUILTIN_CONTROLLERS = {"braitenberg": "antnav.controllers.braitenberg:braitenberg"}
+#: The reference is part of a run's key (a built-in has no source digest: the antnav version
+#: covers it), so it is renamed when a built-in's behaviour changes within a version: the
+#: first vehicle (factory ``braitenberg``, re-choosing its front turn's side every step) and
+#: the second (``vehicle``, the side held) never share a cached run.
+BUILTIN_CONTROLLERS = {"braitenberg": "antnav.controllers.braitenberg:vehicle"}
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,7 @@
 """Run the Braitenberg baseline's suites (issue 34 item 5) one after another under a ceiling.
 
     python tasks/baseline/run_suites.py --out logs/baseline [--hours 2] [--workers 2]
+        [--reuse-from DIR]
 
 Each suite of ``SUITES`` (Table II first: the comparison the paper's claim is about) runs by
 ``antnav suite --resume --no-report`` into OUT/<suite name>, so a suite cut by the end of a
@@ -8,6 +9,8 @@ session resumes where it stopped. `OUT/ledger.jsonl` holds one line per finished
 with its CPU seconds by getrusage(RUSAGE_CHILDREN); a suite is not started when the CPU time
 of the ledger plus the largest suite's so far would pass the ceiling. An invocation killed
 with its session leaves no line: its CPU time is not counted (say so in the report).
+``--reuse-from DIR``: each suite copies the runs DIR/<suite name> holds with its own run keys
+(``antnav suite --reuse``), e.g. Systems 1 and 2 of an earlier pass whose vehicle changed.
 """
 
 from __future__ import annotations
@@ -41,6 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("logs/baseline"))
     parser.add_argument("--hours", type=float, default=2.0, help="CPU-hour ceiling")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--reuse-from", type=Path, default=None)
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     ledger = args.out / "ledger.jsonl"
@@ -56,6 +60,8 @@ def main(argv: list[str] | None = None) -> int:
         command = [sys.executable, "-m", "antnav.cli", "suite", str(HERE / f"{name}.toml")]
         command += ["--resume", "--out", str(args.out / name), "--no-progress", "--no-report"]
         command += ["--workers", str(args.workers)]
+        if args.reuse_from is not None and (args.reuse_from / name).is_dir():
+            command += ["--reuse", str(args.reuse_from / name)]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         started = time.perf_counter()
         code = subprocess.call(command)

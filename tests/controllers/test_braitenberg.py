@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from antnav.controllers.braitenberg import braitenberg
+from antnav.controllers.braitenberg import vehicle
 
 BEARINGS = -90.0 + np.arange(67) * 180.0 / 66
 TARGET, WALL = 0.3176, 0.7167
@@ -30,7 +30,7 @@ def side(sign, value, near=(30, 80)):
 
 
 def test_a_wall_on_the_left_turns_right_and_a_target_on_the_left_turns_left():
-    quiet = braitenberg(1, [1], wobble_deg=0.0)
+    quiet = vehicle(1, [1], wobble_deg=0.0)
     wall_left = side(1, 0.5)
     (delta,) = quiet.step(observation(wall_left, np.where(wall_left > 0, WALL, 0.0)))
     # 60° per unit of mean proximity: the left rays at 30..80° (n of them) at 0.5, of 33
@@ -42,7 +42,7 @@ def test_a_wall_on_the_left_turns_right_and_a_target_on_the_left_turns_left():
 
 
 def test_a_close_wall_ahead_turns_fully_away_from_the_crowded_side_and_is_an_event():
-    quiet = braitenberg(1, [1], wobble_deg=0.0)
+    quiet = vehicle(1, [1], wobble_deg=0.0)
     ahead = np.where(np.abs(BEARINGS) <= 5, 0.9, 0.0) + side(-1, 0.2)  # more on the right
     obs = observation(ahead, np.where(ahead > 0, WALL, 0.0))
     assert quiet.step(obs)[0] == 15.0  # away from the right: left
@@ -51,10 +51,26 @@ def test_a_close_wall_ahead_turns_fully_away_from_the_crowded_side_and_is_an_eve
     assert quiet.events()["front_turn"].tolist() == [False]  # the onset only
 
 
+def test_the_front_turn_holds_its_side_while_the_wall_stays_ahead():
+    """Pressed against a wall whose crowded side flips every step (a corner, the robot
+    turning in it), the turn keeps the side chosen at its first step: +15° four times,
+    not ±15° alternately (the wiggle that pinned the first vehicle). Once nothing is close
+    ahead, the next front turn chooses again: the right crowded, so left; the left, right."""
+    quiet = vehicle(1, [1], wobble_deg=0.0)
+    front = np.where(np.abs(BEARINGS) <= 5, 0.9, 0.0)
+    right, left = front + side(-1, 0.2), front + side(1, 0.2)
+    obs = [observation(x, np.where(x > 0, WALL, 0.0)) for x in (right, left, right, left)]
+    assert [quiet.step(o)[0] for o in obs] == [15.0, 15.0, 15.0, 15.0]
+    clear = observation(np.zeros(67), np.zeros(67))
+    assert quiet.step(clear)[0] == 0.0
+    assert quiet.step(obs[1])[0] == -15.0  # a new turn: the left crowded, so right
+    assert quiet.events()["front_turn"].tolist() == [True]
+
+
 def test_the_wobble_differs_by_seed_and_is_the_rows_own():
     empty = observation(np.zeros(67), np.zeros(67))
-    packed = braitenberg(3, [5, 6, 7])
-    alone = braitenberg(1, [6])
+    packed = vehicle(3, [5, 6, 7])
+    alone = vehicle(1, [6])
     three = {k: np.repeat(v, 3, axis=0) for k, v in empty.items()}
     for _ in range(5):
         d3 = packed.step(three)
@@ -70,4 +86,4 @@ def test_the_wobble_differs_by_seed_and_is_the_rows_own():
 )
 def test_bad_params_name_themselves(params, problem):
     with pytest.raises((ValueError, TypeError), match=problem):
-        braitenberg(1, [1], **params)
+        vehicle(1, [1], **params)

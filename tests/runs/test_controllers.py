@@ -57,7 +57,7 @@ def test_a_built_in_system_keeps_its_to_dict_and_a_controller_is_named():
     assert "controller" not in brain.to_dict()
     assert brain.controller is None
     vehicle = RunSpec("empty", "braitenberg", "kinematic", 1, 0, 10)
-    assert vehicle.to_dict()["controller"]["reference"].endswith("braitenberg:braitenberg")
+    assert vehicle.to_dict()["controller"]["reference"].endswith("braitenberg:vehicle")
     assert vehicle.brain_config is None and brain.brain_config.phi_tilde > 0
 
 
