@@ -213,34 +213,25 @@ class RunValueError(AntnavError, ValueError):
         self.part, self.key, self.problem = part, key, problem
 
 
-def _unknown_key(part: str, config_class, values: dict, what: str) -> None:
-    """RunValueError naming the first key of ``values`` that ``config_class`` lacks."""
-    import dataclasses
-
-    known = sorted(f.name for f in dataclasses.fields(config_class))
-    for key in values:
-        if key not in known:
-            raise RunValueError(part, key, f"unknown {what} key (known: {', '.join(known)})")
-
-
 def validate_run(spec) -> Any:
     """Check the run ``spec`` (a RunSpec) before it runs and return its loaded WorldSpec:
     the brain's overrides and the world values (through the spec's typed views, built
     once), its size in memory, the world with its geometry (a user's world file through
     the model test, MODEL R9) and its start pose. RunValueError naming the part and key.
     ``antnav run`` and :func:`antnav.runs.suite.load_suite`'s single runs share it."""
-    from antnav.brain import BrainConfig, ConfigError
-    from antnav.world import WorldConfig, load_world
+    from antnav.brain import ConfigError
+    from antnav.world import load_world
     from antnav.world.errors import WorldError, WorldParamError
 
+    # The same checks as a suite file's overrides and world config (one rule for both).
     if spec.controller is None:
-        _unknown_key("overrides", BrainConfig, spec.overrides, "brain config")
         try:
+            validate_overrides(spec.system, spec.overrides)
             _ = spec.brain_config  # built once here: the run and its key read this view
         except ConfigError as error:
             raise RunValueError("overrides", error.key or "overrides", str(error)) from None
-    _unknown_key("world_config", WorldConfig, spec.world_config, "world config")
     try:
+        validate_world_config(spec.world_config)
         _ = spec.world_values
     except ValueError as error:
         raise RunValueError("world_config", getattr(error, "key", None), str(error)) from None
