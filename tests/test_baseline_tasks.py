@@ -54,6 +54,11 @@ def test_pairs_their_ratio_and_holm_by_hand(tmp_path):
     s1_br = found["collisions", "system1", "braitenberg"]
     assert s1_br[7] == pytest.approx(1.0) and s1_br[13] == 0
     assert all(not r[16] for r in rows)  # nothing at 0.01 with 4 pairs
+    # collisions per capture: mean 25 over 7 for system1, 12.5 over 7 for system2
+    costs = script.per_capture(script.read_runs(path))
+    assert costs["system1"][0] == pytest.approx(25 / 7)
+    assert costs["system2"][0] == pytest.approx(12.5 / 7)
+    assert costs["system1"][1] <= 25 / 7 <= costs["system1"][2]
 
 
 def test_standing_still_counts_the_blocked_iterations(tmp_path):

@@ -7,9 +7,10 @@ and each count (collisions, captures): every pair of its systems, seed-paired by
 start), the first-listed over the other: the ratio of means with its paired bootstrap 95% CI,
 the Hodges–Lehmann fold with its CI, the pairs where the second is lower, the two-sided
 Wilcoxon signed-rank p, and Holm's adjustment across the suite's pairs and counts
-(3 pairs × 2 counts = 6 tests), significant at 0.01. Writes RESULTS/baseline.md and
-RESULTS/baseline.csv; the numbers are the package's own (antnav.claims.rows.paired_ratio,
-antnav.claims.statistics.holm), only the files are read here.
+(3 pairs × 2 counts = 6 tests), significant at 0.01; and each system's collisions per
+capture (its mean collisions over its mean captures, bootstrap CI over its runs). Writes
+RESULTS/baseline.md and RESULTS/baseline.csv; the numbers are the package's own
+(antnav.claims.rows.paired_ratio, ratio_ci, antnav.claims.statistics.holm).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ import math
 import sys
 from pathlib import Path
 
-from antnav.claims.rows import paired_ratio
+from antnav.claims.rows import paired_ratio, ratio_ci
 from antnav.claims.statistics import holm
 from antnav.runs.results import atomic_write_text, csv_text
 
@@ -70,6 +71,19 @@ def suite_rows(name: str, runs: dict) -> list[tuple]:
     return rows
 
 
+def per_capture(runs: dict) -> dict[str, tuple[float, float, float]]:
+    """system -> (mean collisions / mean captures, its 95% CI over the runs, each run's
+    two counts resampled together)."""
+    out = {}
+    for system in SYSTEMS:
+        rows = list(runs.get(system, {}).values())
+        hits = [float(r["collisions"]) for r in rows]
+        caught = [float(r["captures"]) for r in rows]
+        if rows and sum(caught) > 0:
+            out[system] = (sum(hits) / sum(caught), *ratio_ci(hits, caught))
+    return out
+
+
 def _g(x: float, digits: int = 3) -> str:
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "–"
@@ -78,7 +92,7 @@ def _g(x: float, digits: int = 3) -> str:
     return f"{x:.{digits}g}"
 
 
-def markdown(rows: list[tuple], missing: list[str]) -> str:
+def markdown(rows: list[tuple], missing: list[str], costs: dict) -> str:
     lines = [
         "# The Braitenberg baseline: Systems 1 and 2 beside a vehicle that learns nothing",
         "",
@@ -110,6 +124,9 @@ def markdown(rows: list[tuple], missing: list[str]) -> str:
                 f"[{_g(lo)}, {_g(hi)}] | {_g(fold)} [{_g(flo)}, {_g(fhi)}] | {lower} of {n} "
                 f"| {_g(p, 2)} | {_g(q, 2)} | {'yes' if sig else 'no'} |"
             )
+        lines += ["", "| system | collisions per capture [95% CI] |", "|---|---|"]
+        for system, (value, low, high) in costs.get(name, {}).items():
+            lines.append(f"| {system} | {_g(value)} [{_g(low)}, {_g(high)}] |")
         lines.append("")
     return "\n".join(lines)
 
@@ -118,18 +135,20 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=Path("results/baseline"))
     args = parser.parse_args(argv)
-    rows, missing = [], []
+    rows, missing, costs = [], [], {}
     for name in SUITES:
         path = args.results / name / "runs.csv"
         if not path.is_file():
             missing.append(name)
             continue
-        rows += suite_rows(name, read_runs(path))
+        runs = read_runs(path)
+        rows += suite_rows(name, runs)
+        costs[name] = per_capture(runs)
     if not rows:
         print(f"analyse: no runs.csv under {args.results}", file=sys.stderr)
         return 1
     atomic_write_text(args.results / "baseline.csv", csv_text(HEADER, rows))
-    atomic_write_text(args.results / "baseline.md", markdown(rows, missing) + "\n")
+    atomic_write_text(args.results / "baseline.md", markdown(rows, missing, costs) + "\n")
     print(f"analyse: {len(rows)} rows -> {args.results / 'baseline.md'}")
     return 0
 
