@@ -22,9 +22,15 @@ Left out of the default space, with the reason:
 from __future__ import annotations
 
 import dataclasses
+import json
+import math
+from pathlib import Path
 
 from antnav.brain.config import BrainConfig
 from antnav.studies.space import Parameter
+from antnav.toml_file import is_type
+
+RANKING_JSON = "ranking.json"  # a finished study's constants, most influential first
 
 #: The P constants of MODEL §8 (BrainConfig field -> the paper's symbol and where it acts).
 P_CONSTANTS: dict[str, str] = {
@@ -167,3 +173,118 @@ def base_values(overrides: dict | None = None) -> dict[str, float]:
     defaults = BrainConfig()
     overrides = overrides or {}
     return {name: overrides.get(name, getattr(defaults, name)) for name in P_CONSTANTS}
+
+
+_CONSTANTS_KEYS = {
+    "set": str,
+    "factors": list,
+    "log": bool,
+    "exclude": list,
+    "only": list,
+    "top_of": str,
+    "top": int,
+    "systems": list,
+}
+_CONSTANT_KEYS = {"low": (int, float), "high": (int, float), "log": bool}
+
+
+def constants_table(
+    path: Path, table: dict, bases: dict, suites: dict, fail
+) -> tuple[Parameter, ...]:
+    """The constants of a study file's ``[constants]`` table (its keys: the module docstring
+    of :mod:`antnav.studies.sensitivity.study`), each with its range around its base in
+    ``bases``, for the systems it names among ``suites``' (default: every system);
+    ``fail(key, problem)`` raises, naming the key."""
+    own = {k: v for k, v in table.items() if isinstance(v, dict)}
+    settings = {k: v for k, v in table.items() if not isinstance(v, dict)}
+    for key, value in settings.items():
+        if key not in _CONSTANTS_KEYS:
+            fail(
+                f"constants.{key}",
+                "unknown key (known: "
+                f"{', '.join(sorted(_CONSTANTS_KEYS))}, or a [constants.<field>] table)",
+            )
+        if not is_type(value, _CONSTANTS_KEYS[key]):
+            fail(f"constants.{key}", f"wrong type: {value!r}")
+    which = settings.get("set", "P")
+    if which not in ("P", "none"):
+        fail("constants.set", f"{which!r}: 'P' (every P constant of MODEL §8) or 'none'")
+    factors = settings.get("factors", [0.5, 2.0])
+    if (
+        len(factors) != 2
+        or not all(is_type(f, (int, float)) and math.isfinite(f) and f > 0 for f in factors)
+        or not factors[0] < factors[1]
+    ):
+        fail(
+            "constants.factors", f"expected [low factor, high factor], 0 < low < high: {factors!r}"
+        )
+    log = settings.get("log", True)
+    systems = None
+    if "systems" in settings:
+        have = {s for t in suites.values() for s in t.get("systems", [])}
+        systems = tuple(settings["systems"])
+        for system in systems:
+            if not isinstance(system, str) or system not in have:
+                fail(
+                    "constants.systems",
+                    f"{system!r} is not a system of the study's suites ({sorted(have)})",
+                )
+        if not systems or len(set(systems)) != len(systems):
+            fail("constants.systems", f"expected distinct system names, got {list(systems)}")
+    fields = {f for f in BrainConfig.__dataclass_fields__}
+    for key in ("exclude", "only"):
+        for name in settings.get(key, []):
+            if name not in fields:
+                fail(f"constants.{key}", f"{name!r} is not a BrainConfig field")
+    names = list(P_CONSTANTS) if which == "P" else []
+    names += [n for n in own if n not in names]
+    names = [n for n in names if n not in settings.get("exclude", [])]
+    if "only" in settings:
+        names = [n for n in names if n in settings["only"]]
+    if "top_of" in settings or "top" in settings:
+        if "top_of" not in settings or "top" not in settings:
+            fail("constants.top_of", "top_of and top go together")
+        if settings["top"] <= 0:
+            fail("constants.top", f"must be > 0, got {settings['top']}")
+        ranking_path = (path.parent / settings["top_of"]) / RANKING_JSON
+        try:
+            stored = json.loads(ranking_path.read_text())
+            ranking, complete = stored["constants"], stored["complete"]
+        except (OSError, ValueError, KeyError) as error:
+            fail("constants.top_of", f"{ranking_path}: no finished study's ranking ({error})")
+        if not complete:
+            fail("constants.top_of", f"{ranking_path}: that study is not finished (--resume it)")
+        names = [n for n in ranking if n in names][: settings["top"]]
+    constants = []
+    for name in names:
+        where = f"constants.{name}"
+        if name not in fields:
+            fail(where, "not a BrainConfig field")
+        kind = field_kind(name)
+        if kind == "other":
+            fail(where, "a switch or reading, not a number: vary it in a calibration")
+        entry = own.get(name, {})
+        for key, value in entry.items():
+            if key not in _CONSTANT_KEYS:
+                fail(f"{where}.{key}", f"unknown key (known: {', '.join(sorted(_CONSTANT_KEYS))})")
+            if not is_type(value, _CONSTANT_KEYS[key]) or not math.isfinite(value):
+                fail(f"{where}.{key}", f"wrong type: {value!r}")
+        base = bases.get(name, getattr(BrainConfig(), name))
+        low, high, why = default_range(name, float(base), tuple(factors), bases)
+        low, high = entry.get("low", low), entry.get("high", high)
+        if "low" in entry or "high" in entry:
+            why = "set in the study file"
+        if not low < high:
+            fail(f"{where}.high", f"must be > low ({low}), got {high}")
+        lo, hi, lo_open = field_bounds(name)
+        if lo is not None and (low < lo or (lo_open and low <= lo)):
+            fail(f"{where}.low", f"{low} is outside the field's bounds (lo {lo})")
+        if hi is not None and high > hi:
+            fail(f"{where}.high", f"{high} is outside the field's bounds (hi {hi})")
+        scale = entry.get("log", log)
+        if scale and low <= 0:
+            fail(f"{where}.low", f"a log range needs low > 0, got {low}")
+        constants.append(constant(name, low, high, base, scale, kind, why, systems))
+    if not constants:
+        fail("constants", "names no constant")
+    return tuple(constants)

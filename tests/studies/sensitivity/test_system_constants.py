@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from antnav.studies.files import StudyError
-from antnav.studies.sensitivity.outputs import effect_floor
+from antnav.studies.sensitivity.base_point import effect_floor
 from antnav.studies.sensitivity.run import run_sensitivity
 from antnav.studies.sensitivity.study import load_sensitivity
 
