@@ -169,6 +169,18 @@ def _metrics(study: SensitivityStudy, work) -> dict[str, float]:
     return {name: metric.value(results) for name, metric in study.metrics.items()}
 
 
+def _measured(study: SensitivityStudy, work) -> dict:
+    """``metrics`` and ``error`` of an evaluated sample: its run error, else its metrics
+    (a metric that cannot be read is the sample's error)."""
+    error, metrics = work.error, {}
+    if error is None:
+        try:
+            metrics = _metrics(study, work)
+        except (ValueError, KeyError, OSError) as problem:
+            error = f"metric: {problem}"
+    return {"metrics": metrics, "error": error}
+
+
 def run_sensitivity(
     study: SensitivityStudy,
     out_dir: Path,
@@ -281,13 +293,7 @@ def _sample(
                     [v for _r, v, _rec in runnable], numbers=[r for r, _v, _rec in runnable]
                 )
                 for (_row, _values, record), work in zip(runnable, works, strict=True):
-                    error, metrics = work.error, {}
-                    if error is None:
-                        try:
-                            metrics = _metrics(study, work)
-                        except (ValueError, KeyError, OSError) as problem:
-                            error = f"metric: {problem}"
-                    _save(out_dir, {**record, "metrics": metrics, "error": error}, outcome)
+                    _save(out_dir, {**record, **_measured(study, work)}, outcome)
                 bar.update(len(chunk))
                 if ceiling is not None:
                     engine.pool.close()  # its workers reaped: getrusage now counts them
@@ -316,15 +322,8 @@ def _evaluate_base(
         [values] * len(todo), stage_index=[1 + k for k in todo], numbers=list(todo)
     )
     for k, work in zip(todo, works, strict=True):
-        error, metrics = work.error, {}
-        if error is None:
-            try:
-                metrics = _metrics(study, work)
-            except (ValueError, KeyError, OSError) as problem:
-                error = f"metric: {problem}"
         seeds = {name: study.stages[1 + k].size(name)[2] for name in study.suites}
-        record = {"replicate": k, "seeds": seeds, "values": values}
-        record.update(metrics=metrics, error=error)
+        record = {"replicate": k, "seeds": seeds, "values": values, **_measured(study, work)}
         path = base_dir(out_dir, k) / SAMPLE_JSON
         atomic_write_text(path, json.dumps(record, indent=1, sort_keys=True) + "\n")
         outcome.base_records[k] = record
