@@ -567,6 +567,7 @@ def test_the_api_imports_whatever_mujoco_gl_says():
     assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr
 
 
+@pytest.mark.slow  # 6.4 CPU-s for the two: a fresh process each, bench/bench_tests.py
 @pytest.mark.parametrize(
     ("value", "named"),
     [
@@ -583,6 +584,7 @@ def test_video_refuses_a_mujoco_gl_that_cannot_render_naming_what_works(tmp_path
     assert not out.exists()  # refused before the run
 
 
+@pytest.mark.slow  # 3.6 CPU-s: a fresh process, bench/bench_tests.py
 def test_osmesa_without_its_library_is_one_line(tmp_path):
     import ctypes.util
 

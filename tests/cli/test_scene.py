@@ -9,6 +9,7 @@ import pytest
 from antnav.cli import main
 
 
+@pytest.mark.slow  # 8.1 CPU-s: renders a PNG, bench/bench_tests.py
 def test_antnav_scene_writes_a_loadable_scene_with_the_sensor_range(tmp_path, capsys):
     out = tmp_path / "scene.xml"
     png = tmp_path / "scene.png"

@@ -201,6 +201,7 @@ def recorded_run(tmp_path_factory) -> Path:
     return run
 
 
+@pytest.mark.slow  # 9.2 CPU-s for the three: a real viewer each, bench/bench_tests.py
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 @pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM", "SIGINT"])
 def test_the_web_viewer_dies_with_antnav_view(recorded_run, sig):

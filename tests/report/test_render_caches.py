@@ -8,12 +8,16 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from antnav.cli import main
 from antnav.report.render_caches import MESA_CHOICES
 
 VIDEO = """
 import json, os, sys
 from pathlib import Path
+
+import pytest
 from antnav.report.video import run_video
 run_video(Path(sys.argv[1]), Path(sys.argv[1]) / "v.mp4", every=5)
 folder = os.environ.get("MESA_SHADER_CACHE_DIR")
@@ -35,6 +39,7 @@ def _video(run: Path, env: dict) -> dict:
     return json.loads(done.stdout.splitlines()[-1])
 
 
+@pytest.mark.slow  # 3.5 CPU-s: a video in a fresh process, bench/bench_tests.py
 def test_the_shader_cache_is_a_temporary_folder_removed_at_exit(tmp_path):
     run = tmp_path / "run"
     assert main(["run", "--iterations", "20", "--seed", "1", "--out", str(run)]) == 0

@@ -226,6 +226,7 @@ def test_killing_the_driver_ends_its_workers_and_resource_tracker(tmp_path):
     assert not left, f"survived the driver: {left}"
 
 
+@pytest.mark.slow  # 5.7 CPU-s: a driver and its Ray instance, bench/bench_tests.py
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_killing_the_driver_ends_its_local_ray_instance_and_removes_its_files(tmp_path):
     pytest.importorskip("ray")

@@ -75,6 +75,7 @@ def ray_here():
         shutil.rmtree(temp, ignore_errors=True)
 
 
+@pytest.mark.slow  # 7.2 CPU-s with the Ray instance of ray_here, bench/bench_tests.py
 def test_a_user_controller_suite_on_ray_gives_the_local_numbers(ray_here, tmp_path):
     suite = load_suite(project(tmp_path / "p"))
     local = run_suite(suite, tmp_path / "local", workers=1)
@@ -83,6 +84,7 @@ def test_a_user_controller_suite_on_ray_gives_the_local_numbers(ray_here, tmp_pa
     assert run_files(tmp_path / "ray") == run_files(tmp_path / "local")
 
 
+@pytest.mark.slow  # alone, it starts the module's Ray instance (7 CPU-s), bench/bench_tests.py
 def test_a_ray_worker_whose_source_differs_fails_the_batch_naming_it(ray_here, tmp_path):
     path = project(tmp_path / "p")
     suite = load_suite(path)  # planned with OFFSET = 1.0

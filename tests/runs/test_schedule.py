@@ -110,6 +110,7 @@ def test_the_runs_compared_hold_every_kind_of_event(serial):
     assert sum(c["captures"] for c in counts) >= 3, counts
 
 
+@pytest.mark.slow  # 4.0 CPU-s: two worker processes, bench/bench_tests.py
 def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
     out, *_ = serial
     other = tmp_path / "out"

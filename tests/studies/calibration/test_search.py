@@ -321,6 +321,7 @@ def test_a_bad_storage_url_writes_nothing(write_study, tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow  # 6.5 CPU-s: a Ray instance, bench/bench_tests.py
 def test_ray_backend_gives_the_local_study(write_study, tmp_path):
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'antnav[ray]')")
     path = write_study(synthetic_text(trials=4, runs=2))
