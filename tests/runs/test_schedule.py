@@ -143,6 +143,7 @@ def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     assert again.finished == 0 and again.skipped == 6
 
 
+@pytest.mark.slow  # 3.3 CPU-s: a suite killed in a fresh process, bench/bench_tests.py
 def test_resume_after_kill_gives_the_uninterrupted_results(tmp_path):
     # Batches of one, one after the other, killed between two of them.
     suite_file = tiny(tmp_path, iterations=300, batch_size=1)

@@ -36,6 +36,7 @@ def run(path, out, **kwargs):
     return run_study(load_study(path), out, workers=1, show_progress=False, **kwargs)
 
 
+@pytest.mark.slow  # 7.3 CPU-s: a 40-trial study, bench/bench_tests.py
 def test_finds_the_known_optimum(write_study, tmp_path):
     """TPE on the synthetic objective (optimum eta_r = 1.2, sensor_range = 6.5, read back
     from the runs' saved configs) gets within 10% of each range of it, and beats its own
