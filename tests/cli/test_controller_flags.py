@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from antnav.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,6 +60,7 @@ def test_a_bad_controller_exits_2_naming_it_and_writes_nothing(tmp_path, capsys)
     assert not out.exists()
 
 
+@pytest.mark.slow  # 3.6 CPU-s: a suite and its report, bench/bench_tests.py
 def test_the_example_suite_runs_beside_system2_and_reports(tmp_path):
     out = tmp_path / "suite"
     code = main(

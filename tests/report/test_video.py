@@ -114,6 +114,7 @@ def test_bad_video_flags_exit_2_before_running(tmp_path, capsys, flags, message)
     assert not out.exists()  # nothing was run or written
 
 
+@pytest.mark.slow  # 4.9 CPU-s: a suite and its video, bench/bench_tests.py
 def test_suite_report_video_is_of_the_example_run(tmp_path):
     out = tmp_path / "suite"
     suite = tmp_path / "s.toml"
@@ -222,6 +223,7 @@ def make(batch, seeds):
 """
 
 
+@pytest.mark.slow  # 4.5 CPU-s: two videos, bench/bench_tests.py
 def test_a_controllers_run_and_its_suite_are_replayed(tmp_path):
     (tmp_path / "ticker.py").write_text(TICKER)
     out = tmp_path / "run"

@@ -180,6 +180,7 @@ def _finished(out: Path) -> int:
     return count
 
 
+@pytest.mark.slow  # 8.7 CPU-s: a study killed and resumed, bench/bench_tests.py
 def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
     """kill -9 mid-study, then --resume: the same trials, values and best as an
     uninterrupted study with the same seed, and no finished trial lost or redone."""
