@@ -110,6 +110,7 @@ def test_the_runs_compared_hold_every_kind_of_event(serial):
     assert sum(c["captures"] for c in counts) >= 3, counts
 
 
+@pytest.mark.slow  # 4.0 CPU-s: two worker processes, bench/bench_tests.py
 def test_workers_and_batch_size_do_not_change_the_numbers(serial, tmp_path):
     out, *_ = serial
     other = tmp_path / "out"
@@ -142,6 +143,7 @@ def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
     assert again.finished == 0 and again.skipped == 6
 
 
+@pytest.mark.slow  # 3.3 CPU-s: a suite killed in a fresh process, bench/bench_tests.py
 def test_resume_after_kill_gives_the_uninterrupted_results(tmp_path):
     # Batches of one, one after the other, killed between two of them.
     suite_file = tiny(tmp_path, iterations=300, batch_size=1)

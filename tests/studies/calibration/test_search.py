@@ -36,6 +36,7 @@ def run(path, out, **kwargs):
     return run_study(load_study(path), out, workers=1, show_progress=False, **kwargs)
 
 
+@pytest.mark.slow  # 7.3 CPU-s: a 40-trial study, bench/bench_tests.py
 def test_finds_the_known_optimum(write_study, tmp_path):
     """TPE on the synthetic objective (optimum eta_r = 1.2, sensor_range = 6.5, read back
     from the runs' saved configs) gets within 10% of each range of it, and beats its own
@@ -179,6 +180,7 @@ def _finished(out: Path) -> int:
     return count
 
 
+@pytest.mark.slow  # 8.7 CPU-s: a study killed and resumed, bench/bench_tests.py
 def test_kill_then_resume_loses_no_trial(write_study, tmp_path):
     """kill -9 mid-study, then --resume: the same trials, values and best as an
     uninterrupted study with the same seed, and no finished trial lost or redone."""
@@ -321,6 +323,7 @@ def test_a_bad_storage_url_writes_nothing(write_study, tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow  # 6.5 CPU-s: a Ray instance, bench/bench_tests.py
 def test_ray_backend_gives_the_local_study(write_study, tmp_path):
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'antnav[ray]')")
     path = write_study(synthetic_text(trials=4, runs=2))
