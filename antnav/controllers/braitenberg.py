@@ -11,6 +11,12 @@ Hard-wired steering from the 67-position sensor fan (numpy only):
   ahead: re-choosing the side every step makes the vehicle wiggle ±15° against a wall or
   in a corner forever, its moves blocked (the first vehicle did so in every run of the
   baseline, docs/REPRODUCTION.md; MODEL R19 holds the innate turn for the same reason);
+- **bumper reflex**: while a repulsive contact lasts (the touch flags), a full turn away
+  from the side touched at the contact's first step (left on a tie), held until the contact
+  ends, as MODEL R19's innate repertoire does for Systems 0-2: a wall touched where no ray
+  sees it (a thin wall's end beside the robot, a pocket whose two sides balance the crossed
+  inhibition) otherwise blocks every move forever (revision 2 stood still so in 99 % of its
+  runs at the risky world's defaults);
 - **motor wobble**: seeded Gaussian noise per row, from
   ``numpy.random.SeedSequence([seed, stream])``, so two runs from one start pose differ
   (without it run i would equal run i + 3) and a row draws the same alone or packed.
@@ -28,7 +34,13 @@ import numpy as np
 
 from antnav.controllers import N_SENSORS
 
-__all__ = ["Braitenberg", "vehicle"]
+__all__ = ["REVISION", "Braitenberg", "vehicle"]
+
+#: The vehicle's revision, part of its runs' key (antnav.runs.spec.ControllerRef.key_dict):
+#: raised whenever what it does changes, so no cached run of one revision is read as
+#: another's. 1: the front turn re-chose its side every step; 2: held it; 3: the bumper
+#: reflex (docs/REPRODUCTION.md, the Braitenberg baseline).
+REVISION = 3
 
 _BEARINGS_DEG = -90.0 + np.arange(N_SENSORS) * (180.0 / (N_SENSORS - 1))
 _LEFT = _BEARINGS_DEG > 0.0
@@ -96,6 +108,8 @@ class Braitenberg:
         self._turning = np.zeros(self.batch, dtype=bool)
         self._turn_began = np.zeros(self.batch, dtype=bool)
         self._side = np.ones(self.batch)  # the held front turn's sign (+1 left)
+        self._touching = np.zeros(self.batch, dtype=bool)
+        self._bump_side = np.ones(self.batch)  # the held bumper turn's sign (+1 left)
 
     def step(self, observation) -> np.ndarray:
         """δ per row in degrees, positive left (the world clips it to ±15°)."""
@@ -116,6 +130,17 @@ class Braitenberg:
         away = np.where(rep_balance > 0.0, -1.0, 1.0)  # crowded left: turn right
         self._side = np.where(self._turn_began, away, self._side)
         delta = np.where(ahead, self._side * self.front_turn, delta)
+        # the bumper reflex overrides both while a repulsive contact lasts (MODEL R19's rule)
+        touch = observation["contact_repulsive"] > 0.0
+        touching = touch.any(axis=1)
+        began = touching & ~self._touching
+        if began.any():
+            side = _row_sum(np.where(touch, _BEARINGS_DEG, 0.0)) / np.maximum(touch.sum(1), 1)
+            tie = _row_sum(p_rep[:, _LEFT]) >= _row_sum(p_rep[:, _RIGHT])
+            away = np.where(side > 0.0, -1.0, np.where(side < 0.0, 1.0, np.where(tie, -1.0, 1.0)))
+            self._bump_side = np.where(began, away, self._bump_side)
+        self._touching = touching
+        delta = np.where(touching, self._bump_side * self.front_turn, delta)
         wobble = np.array([rng.standard_normal() for rng in self._rngs]) * self.wobble
         delta = delta + wobble
         self._state[:, 0] = rep_balance

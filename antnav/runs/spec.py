@@ -11,17 +11,18 @@ from typing import Any
 import numpy as np
 
 from antnav.brain.config import SYSTEMS
+from antnav.controllers import braitenberg
 from antnav.world.vocabulary import COUNT_KEYS, COUNTS, DRIVES
 
 __all__ = ["BUILTIN_CONTROLLERS", "DRIVES", "SYSTEMS", "ControllerRef", "RunResult", "RunSpec"]
 
 #: Controllers shipped with antnav beside the paper's systems (issue 34): name -> factory.
 #: Systems 0-2 are controllers too, but keyed as before (no controller slot in their key).
-#: The reference is part of a run's key (a built-in has no source digest: the antnav version
-#: covers it), so it is renamed when a built-in's behaviour changes within a version: the
-#: first vehicle (factory ``braitenberg``, re-choosing its front turn's side every step) and
-#: the second (``vehicle``, the side held) never share a cached run.
+#: A built-in has no source digest (the antnav version covers it); its module's REVISION is
+#: in the key instead (ControllerRef.key_dict), so a revised vehicle never reuses a cached
+#: run of an earlier one within a version.
 BUILTIN_CONTROLLERS = {"braitenberg": "antnav.controllers.braitenberg:vehicle"}
+BUILTIN_REVISIONS = {BUILTIN_CONTROLLERS["braitenberg"]: braitenberg.REVISION}
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,10 @@ class ControllerRef:
         the digest."""
         module, function = self.reference.rsplit(":", 1)
         factory = f"{Path(module).name}:{function}" if self.is_path else self.reference
-        return {"factory": factory, "params": dict(self.params), "digest": self.digest}
+        key = {"factory": factory, "params": dict(self.params), "digest": self.digest}
+        if self.reference in BUILTIN_REVISIONS:
+            key["revision"] = BUILTIN_REVISIONS[self.reference]
+        return key
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict (JSON-ready): what summary.json names the controller by."""

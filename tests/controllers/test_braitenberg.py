@@ -67,6 +67,51 @@ def test_the_front_turn_holds_its_side_while_the_wall_stays_ahead():
     assert quiet.events()["front_turn"].tolist() == [True]
 
 
+def test_a_touch_turns_away_from_the_touched_side_and_holds_it():
+    """A repulsive contact at bearing +57° (left, unseen by the front sector) with more
+    proximity on the right (crossed inhibition alone would turn left into the contact): the
+    bumper turns right, -15°, and keeps -15° while the contact lasts even when the contact
+    moves to the right side; with no contact the wiring is back (a straight run here)."""
+    quiet = vehicle(1, [1], wobble_deg=0.0)
+    left_touch = np.where(np.isclose(BEARINGS, BEARINGS[np.argmin(abs(BEARINGS - 57))]), 1.0, 0)
+    right_touch = left_touch[::-1]
+    seen = side(-1, 0.5)  # the right crowded
+    colour = np.where(seen > 0, WALL, 0.0)
+
+    def touching(flags):
+        obs = observation(seen, colour)
+        obs["contact_repulsive"] = flags[None].astype(float)
+        return obs
+
+    assert quiet.step(touching(left_touch))[0] == -15.0
+    assert quiet.step(touching(right_touch))[0] == -15.0  # held: chosen at the first step
+    (free,) = quiet.step(observation(np.zeros(67), np.zeros(67)))
+    assert free == 0.0
+    assert quiet.step(touching(right_touch))[0] == 15.0  # a new contact chooses again
+
+
+def test_the_revision_is_in_the_run_key():
+    """A revised vehicle's runs never share a key with the earlier revision's."""
+    import dataclasses
+
+    from antnav.controllers import braitenberg
+    from antnav.runs import spec as spec_module
+    from antnav.runs.identity import run_key
+    from antnav.runs.spec import RunSpec
+
+    run = RunSpec("empty", "braitenberg", "kinematic", seed=1, start=0, iterations=10)
+    key = run_key(run)
+    assert run.controller.key_dict()["revision"] == braitenberg.REVISION
+    earlier = dict(spec_module.BUILTIN_REVISIONS)
+    try:
+        for reference in spec_module.BUILTIN_REVISIONS:
+            spec_module.BUILTIN_REVISIONS[reference] = braitenberg.REVISION - 1
+        assert run_key(dataclasses.replace(run)) != key
+    finally:
+        spec_module.BUILTIN_REVISIONS.update(earlier)
+    assert run_key(dataclasses.replace(run)) == key
+
+
 def test_the_wobble_differs_by_seed_and_is_the_rows_own():
     empty = observation(np.zeros(67), np.zeros(67))
     packed = vehicle(3, [5, 6, 7])
