@@ -18,7 +18,7 @@ import sys
 import threading
 
 from antnav import __version__
-from antnav.cli import calibrate, demo, report, run, sensitivity, suite
+from antnav.cli import calibrate, demo, report, run, scene, sensitivity, suite, view
 from antnav.cli.common import (
     EXIT_FAILED,
     EXIT_INTERRUPTED,
@@ -46,14 +46,11 @@ __all__ = [
 ]
 
 #: The commands in the order of ``antnav --help``.
-COMMANDS = (demo, run, suite, report, calibrate, sensitivity)
+COMMANDS = (demo, run, suite, report, calibrate, sensitivity, view, scene)
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand (each documents all its flags in --help)."""
-    from antnav.cli.scene import add_scene_parser
-    from antnav.recording.cli import add_view_command
-
     parser = argparse.ArgumentParser(
         prog="antnav",
         description=(
@@ -68,8 +65,6 @@ def build_parser() -> argparse.ArgumentParser:
         sub = commands.add_parser(command.NAME, help=command.HELP, description=command.DESCRIPTION)
         command.add_arguments(sub)
         sub.set_defaults(func=command.handle)
-    add_view_command(commands)
-    add_scene_parser(commands, parse_set)
     return parser
 
 

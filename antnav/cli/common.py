@@ -10,9 +10,9 @@ import argparse
 import errno
 import signal
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 
-from antnav.argtypes import whole_number
 from antnav.errors import AntnavError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -20,6 +20,24 @@ EXIT_TERMINATED = 128 + signal.SIGTERM  # 143, the shell's code for a SIGTERM de
 
 #: The errno values of a write refused for want of space: a full disk, a user's quota.
 NO_SPACE = frozenset({errno.ENOSPC, errno.EDQUOT})
+
+
+def whole_number(minimum: int) -> Callable[[str], int]:
+    """An argparse ``type`` accepting whole numbers >= ``minimum``, naming the bad value."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected a whole number >= {minimum}, got {text!r}"
+            ) from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"expected a whole number >= {minimum}, got {value}")
+        return value
+
+    return parse
+
 
 positive = whole_number(1)
 non_negative = whole_number(0)

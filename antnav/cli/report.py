@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from antnav.cli import common
+from antnav.cli import common, media
 
 NAME = "report"
 HELP = "tables, figures and the paper's claims from saved results"
@@ -24,8 +24,6 @@ DESCRIPTION = (
 
 def add_arguments(rep) -> None:
     """The command's flags, added to its parser."""
-    from antnav.report.video import add_video_arguments
-
     rep.add_argument("dir", nargs="+", metavar="DIR", help="a suite's or a run's output directory")
     rep.add_argument(
         "--example-run",
@@ -42,16 +40,14 @@ def add_arguments(rep) -> None:
         help="write everything here instead of into the directories: claims.md and "
         "claims.csv in OUT, the report of directory D in OUT/<D's name>/",
     )
-    add_video_arguments(rep, report=True)
+    media.add_video_arguments(rep, report=True)
 
 
 def handle(args) -> int:
     from antnav.report.render import ReportError, report_many
 
     if args.video:
-        from antnav.report.video import check_renderer
-
-        check_renderer()  # before the report is written, not after
+        media.check_video_renderer()  # before the report is written, not after
     try:
         results = report_many(
             [Path(d) for d in args.dir],

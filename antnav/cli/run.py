@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from antnav.cli import common
+from antnav.cli import common, media
 from antnav.world.vocabulary import DRIVES, is_world_path
 
 NAME = "run"
@@ -19,8 +19,6 @@ DESCRIPTION = (
 def add_arguments(run) -> None:
     """The command's flags, added to its parser."""
     from antnav.brain.config import SYSTEMS
-    from antnav.recording.cli import add_record_arguments
-    from antnav.report.video import add_video_arguments
     from antnav.runs.spec import BUILTIN_CONTROLLERS
 
     run.add_argument(
@@ -103,28 +101,27 @@ def add_arguments(run) -> None:
         help="output directory (default logs/run-WORLD-SYSTEM-seedS-iN, then the start, "
         "drive, --from suite and a digest of --set/--world-set/--world-param when given)",
     )
-    add_record_arguments(run)
-    add_video_arguments(run)
+    media.add_record_arguments(run)
+    media.add_video_arguments(run)
 
 
 def handle(args) -> int:
     spec, world_spec = run_spec(args, *run_values(args))
     default = common.default_run_dir(spec, world_spec.name, args.from_suite)
-    from antnav.recording.cli import recorder_from_args
     from antnav.report.render import report
-    from antnav.report.video import run_video, video_path_from_args
+    from antnav.report.video import run_video
     from antnav.runs.single import run_one
 
     # The video's flags are checked before the output folder is made, so a bad one leaves
     # nothing behind.
-    video = video_path_from_args(args, Path(default if args.out is None else args.out))
+    video = media.video_path_from_args(args, Path(default if args.out is None else args.out))
     if video is not None and spec.world_config.get("target_return", "capture") != "capture":
         raise common.UsageError(
             "--video: a video replays only the default target return rule (capture), not "
             f"--world-set target_return={spec.world_config['target_return']}"
         )
     out_dir = common.checked_out_dir(args.out, default, "summary.json")
-    recorder = recorder_from_args(args, out_dir)
+    recorder = media.recorder_from_args(args, out_dir)
     summary = run_one(spec, world_spec, out_dir, observer=recorder)
     report(out_dir)  # the run's figures
     print_run(summary, out_dir)

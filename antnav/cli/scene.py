@@ -20,26 +20,23 @@ import tempfile
 from pathlib import Path
 
 from antnav.atomic import atomic_write_bytes
-from antnav.cli.common import add_key_value_flag
+from antnav.cli.common import EXIT_OK, EXIT_USAGE, add_key_value_flag, parse_set
 from antnav.errors import AntnavError
 from antnav.world.vocabulary import DRIVES, start_problem
 
-EXIT_OK, EXIT_USAGE = 0, 2
+NAME = "scene"
+HELP = "write an MJCF scene (world + robot + sensors + cameras) for MuJoCo's viewer"
+DESCRIPTION = (
+    "Writes one self-contained MJCF file: the world, the robot at a start pose with its "
+    "67 rangefinders (rays drawn by `python -m mujoco.viewer --mjcf FILE`) and touch "
+    "sensors, and two cameras (overview, robot/follow). The world first passes the "
+    "model test: every start pose clear of the walls, 1000 iterations of random "
+    "commands in each drive with no MuJoCo warning and no NaN."
+)
 
 
-def add_scene_parser(commands, parse_set) -> None:
-    """The ``scene`` subcommand on the CLI's subparsers; ``parse_set`` reads KEY=VALUE flags."""
-    scene = commands.add_parser(
-        "scene",
-        help="write an MJCF scene (world + robot + sensors + cameras) for MuJoCo's viewer",
-        description=(
-            "Writes one self-contained MJCF file: the world, the robot at a start pose with its "
-            "67 rangefinders (rays drawn by `python -m mujoco.viewer --mjcf FILE`) and touch "
-            "sensors, and two cameras (overview, robot/follow). The world first passes the "
-            "model test: every start pose clear of the walls, 1000 iterations of random "
-            "commands in each drive with no MuJoCo warning and no NaN."
-        ),
-    )
+def add_arguments(scene) -> None:
+    """The command's flags, added to its parser."""
     scene.add_argument(
         "--world",
         required=True,
@@ -71,13 +68,12 @@ def add_scene_parser(commands, parse_set) -> None:
     scene.add_argument(
         "--png", default=None, metavar="FILE", help="also an offscreen render of the scene"
     )
-    scene.set_defaults(func=lambda args: cmd_scene(args, parse_set))
 
 
-def cmd_scene(args, parse_set) -> int:
+def handle(args) -> int:
     """Check the world, write the scene (and the render); exit 2 naming what is wrong."""
     try:
-        written = _scene(args, parse_set)
+        written = _scene(args)
     except _SceneError as error:
         print(f"antnav scene: error: {error}", file=sys.stderr)
         return EXIT_USAGE
@@ -90,7 +86,7 @@ class _SceneError(AntnavError):
     """Bad input to ``antnav scene``; the message names the world, flag or file."""
 
 
-def _scene(args, parse_set) -> list[Path]:
+def _scene(args) -> list[Path]:
     from antnav.world.config import WorldConfig
     from antnav.world.errors import WorldConfigError, WorldError, WorldParamError
     from antnav.world.gl_backend import RenderError

@@ -17,18 +17,14 @@ upright"); its wheel angles are not saved and are drawn at rest.
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from antnav.argtypes import whole_number
 from antnav.errors import AntnavError
 from antnav.runs.layout import SUITE_JSON, run_dir_of
-from antnav.runs.outdir import name_too_long, shown_path
 from antnav.runs.results import EventTable, read_events, read_poses, read_summary
 
 VIDEO_NAME = "video.mp4"
@@ -38,11 +34,9 @@ DEFAULT_EVERY = 10
 FPS = 30
 """Frames per second of the MP4: 30 frames of 10 iterations are 30 s of simulated time."""
 
-_BESIDE_RESULTS = ""
-
 
 class VideoError(AntnavError, ValueError):
-    """A video that cannot be made; the message names the file or the flag."""
+    """A video that cannot be made; the message names the file."""
 
 
 def consumed_targets(
@@ -253,75 +247,12 @@ def example_run_videos(directory: Path, example_run: int = 0, every: int = DEFAU
     return paths
 
 
-# --- command line: antnav run --video, antnav report --video ------------------------------
-
-
-def add_video_arguments(parser: argparse.ArgumentParser, report: bool = False) -> None:
-    """``--video [FILE.mp4]`` (``antnav run``) or ``--video`` (``antnav report``), and
-    ``--video-every N``."""
-    group = parser.add_argument_group("video (MuJoCo offscreen, MP4)")
-    if report:
-        group.add_argument(
-            "--video",
-            action="store_true",
-            help="also render the example run's saved trajectory to MP4 (no re-run): "
-            f"a run's DIR/{VIDEO_NAME}, a suite's figures/WORLD_SYSTEM_runK_video.mp4",
-        )
-    else:
-        group.add_argument(
-            "--video",
-            nargs="?",
-            const=_BESIDE_RESULTS,
-            default=None,
-            metavar="FILE.mp4",
-            help=f"render the run to MP4, the world from above beside a camera following the "
-            f"robot (default: DIR/{VIDEO_NAME})",
-        )
-    group.add_argument(
-        "--video-every",
-        type=whole_number(1),
-        default=DEFAULT_EVERY,
-        metavar="N",
-        help=f"one video frame every N iterations (default {DEFAULT_EVERY}; {FPS} frames/s)",
-    )
-
-
-def video_path_from_args(args: argparse.Namespace, run_dir: Path) -> Path | None:
-    """The MP4 that ``antnav run``'s ``--video`` asks for, or None; checked before the run
-    (a ``.mp4`` name in an existing, writable folder), so a bad path fails first."""
-    video = getattr(args, "video", None)
-    every = getattr(args, "video_every", DEFAULT_EVERY)
-    if video is None:
-        if every != DEFAULT_EVERY:
-            raise VideoError(f"--video-every {every} needs --video (no video is being made)")
-        return None
-    path = Path(run_dir) / VIDEO_NAME if video == _BESIDE_RESULTS else Path(video)
-    if path.suffix.lower() != ".mp4":
-        raise VideoError(f"--video {video}: the file must end in .mp4")
-    too_long = name_too_long(path)
-    if too_long is not None:
-        raise VideoError(f"--video {shown_path(str(path))}: too long, {too_long}")
-    folder = path.parent
-    if video != _BESIDE_RESULTS and not folder.is_dir():
-        raise VideoError(f"--video {video}: folder {folder} does not exist")
-    if path.is_dir():
-        raise VideoError(f"--video {video}: {path} is a directory")
-    if folder.is_dir():
-        try:
-            # As root, os.access says yes everywhere (even in /proc); only a write shows it.
-            fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", suffix=".mp4", dir=folder)
-            os.close(fd)
-            os.unlink(probe)
-        except OSError as error:
-            raise VideoError(
-                f"--video {video or path}: folder {folder} is not writable ({error.strerror})"
-            ) from None
+def check_encoder() -> None:
+    """VideoError now, before a run, when the video encoder (imageio-ffmpeg) is missing."""
     try:
         import imageio_ffmpeg  # noqa: F401
     except ImportError:
-        raise VideoError("--video needs imageio-ffmpeg: pip install 'antnav[video]'") from None
-    check_renderer()
-    return path
+        raise VideoError("needs imageio-ffmpeg: pip install 'antnav[video]'") from None
 
 
 def check_renderer() -> None:
@@ -332,4 +263,4 @@ def check_renderer() -> None:
     try:
         check_can_render()
     except RenderError as error:
-        raise VideoError(f"--video: {error}") from None
+        raise VideoError(str(error)) from None

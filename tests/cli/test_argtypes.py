@@ -4,7 +4,7 @@ import argparse
 
 import pytest
 
-from antnav.argtypes import whole_number
+from antnav.cli.common import whole_number
 
 
 def test_whole_number_accepts_the_floor_and_above():

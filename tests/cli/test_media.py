@@ -6,9 +6,10 @@ import argparse
 
 import pytest
 
-from antnav.recording import RecordingError
-from antnav.recording import cli as recording_cli
-from antnav.recording.cli import add_record_arguments, add_view_command, recorder_from_args
+from antnav.cli import build_parser
+from antnav.cli.common import UsageError
+from antnav.cli.media import add_record_arguments, recorder_from_args
+from antnav.recording import RecordingError, viewer
 from antnav.recording.recorder import DEFAULT_CONNECT_URL
 
 
@@ -50,7 +51,7 @@ def test_record_every_must_be_a_positive_whole_number(value, capsys):
 
 
 def test_record_every_without_a_recording_is_an_error(tmp_path):
-    with pytest.raises(RecordingError, match="--record-every 5 needs --record or --connect"):
+    with pytest.raises(UsageError, match="--record-every 5 needs --record or --connect"):
         recorder_from_args(_parse("--record-every", "5"), tmp_path)
 
 
@@ -63,18 +64,38 @@ def test_an_unwritable_record_path_fails_before_the_run(tmp_path):
 def test_view_command_calls_the_viewer(tmp_path, monkeypatch):
     seen = []
     monkeypatch.setattr(
-        recording_cli,
+        viewer,
         "open_viewer",
         lambda target, web, bind, port=None: seen.append((target, web, bind)) or 7,
     )
-    parser = argparse.ArgumentParser(prog="antnav")
-    add_view_command(parser.add_subparsers(dest="command"))
+    parser = build_parser()
     args = parser.parse_args(["view", str(tmp_path), "--web"])
     assert args.func(args) == 7
     assert seen == [(tmp_path, True, "127.0.0.1")]  # this machine only, unless --bind
     args = parser.parse_args(["view", str(tmp_path), "--web", "--bind", "::"])
     assert args.func(args) == 7
     assert seen[-1] == (tmp_path, True, "::")
+
+
+@pytest.mark.parametrize(
+    ("flags", "message"),
+    [
+        (["--bind", "::"], "--bind ::: only the web viewer (--web) listens"),
+        (["--web", "--bind", "here"], "--bind 'here': not an IP address"),
+        (["--port", "9000"], "--port 9000: only the web viewer (--web) listens"),
+    ],
+)
+def test_view_flags_the_viewer_would_ignore_exit_2_naming_them(tmp_path, capsys, flags, message):
+    from antnav.cli import main
+
+    assert main(["view", str(tmp_path), *flags]) == 2
+    assert f"antnav view: error: {message}" in capsys.readouterr().err
+
+
+def test_view_port_must_leave_room_for_the_data_port(capsys):
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["view", "x.rrd", "--web", "--port", "65535"])
+    assert "expected a port from 1 to 65534, got 65535" in capsys.readouterr().err
 
 
 def test_antnav_run_record_writes_the_recording_beside_the_results(tmp_path, capsys):
