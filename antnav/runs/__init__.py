@@ -15,7 +15,6 @@ What reads the results without running anything is above this package: the repor
 
 from __future__ import annotations
 
-import importlib
 import warnings
 
 from antnav.runs.batch import run_batch
@@ -41,11 +40,13 @@ def __getattr__(name: str):
         return run_suite
     if name == "report":
         # Deprecated alias, kept until 0.2: the report is a layer above runs, which never
-        # imports it (pyproject's contracts), hence the import by name.
+        # imports it but here, the one exception pyproject's layers contract declares.
         warnings.warn(
             "antnav.runs.report is deprecated; use antnav.report.report",
             DeprecationWarning,
             stacklevel=2,
         )
-        return importlib.import_module("antnav.report.render").report
+        from antnav.report.render import report
+
+        return report
     raise AttributeError(f"module 'antnav.runs' has no attribute {name!r}")
