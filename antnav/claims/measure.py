@@ -31,7 +31,7 @@ from antnav.claims.rows import (
     difference_row,
     fraction_row,
     levels_off,
-    paper_ratio,
+    paper_system_ratio,
     ratio_row,
 )
 from antnav.claims.statistics import (
@@ -205,7 +205,7 @@ def ratio_rows(suite: SuiteData | SuiteRecords, world: str, claim: str) -> list[
     rows = []
     for metric in ("collisions", "captures"):
         paper = f"{table['system1'][metric]} / {table['system2'][metric]}"
-        paper += f" = {paper_ratio(claim, metric):.3g} ({table_name})"
+        paper += f" = {paper_system_ratio(claim, metric):.3g} ({table_name})"
         rows.append(
             ratio_row(
                 suite,

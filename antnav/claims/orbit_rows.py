@@ -22,7 +22,7 @@ from antnav.claims.rows import (
     ClaimRow,
     difference_row,
     fraction_row,
-    paper_ratio,
+    paper_system_ratio,
     ratio_row,
 )
 from antnav.paper import LEVEL_OFF_ITERATION, PAPER_TABLES
@@ -87,7 +87,7 @@ def orbit_claim_rows(suite: SuiteData | SuiteRecords, world: str, claim: str) ->
                 metric,
                 measure=f"orbit-free pairs: {metric} ratio of means System 1 / System 2",
                 test="Wilcoxon signed-rank (seed-matched pairs, neither run orbits)",
-                paper=f"{paper_ratio(claim, metric):.3g} ({table_name}, all runs)",
+                paper=f"{paper_system_ratio(claim, metric):.3g} ({table_name}, all runs)",
                 note=f"{len(free)} of {len(judged)} pairs orbit-free",
             )
         )

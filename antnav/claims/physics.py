@@ -117,7 +117,7 @@ def cell_text(row: ClaimRow | None) -> str:
 
 
 @dataclass(frozen=True)
-class Comparison:
+class BaselineComparison:
     """A condition against its baseline on one claim's key measure, paired by run."""
 
     condition: str
@@ -223,7 +223,7 @@ def _levels_comparison(a_suites, b_suites):
     )
 
 
-def compare(a_suites, b_suites, column: Column):
+def paired_test(a_suites, b_suites, column: Column):
     """(n, statistic under A, under B, test, p) of one column, A against B, paired by run."""
     if column.claim == "C1":
         return _binary_comparison(_paired(a_suites, b_suites, "system0"), _cycle)
@@ -239,7 +239,7 @@ def _measures(suites: list[SuiteData], column: Column) -> bool:
     return any(column.claim in ids for s in suites for ids in s.claims.values())
 
 
-def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
+def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[BaselineComparison]:
     """Every condition whose baseline is among the suites, against it, per measured column."""
     out = []
     for condition, group in grouped.items():
@@ -249,20 +249,22 @@ def comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
         for column in COLUMNS:
             if not (_measures(group, column) and _measures(grouped[base], column)):
                 continue
-            n, stat_a, stat_b, test, p = compare(group, grouped[base], column)
+            n, stat_a, stat_b, test, p = paired_test(group, grouped[base], column)
             out.append(_comparison(condition, base, column.title, n, stat_a, stat_b, test, p))
     return out
 
 
-def _comparison(condition, base, measure, n, stat_a, stat_b, test, p) -> Comparison:
-    """A Comparison with its verdict: not tested under MIN_PAIRS pairs; agrees when every
+def _comparison(condition, base, measure, n, stat_a, stat_b, test, p) -> BaselineComparison:
+    """A BaselineComparison with its verdict: not tested under MIN_PAIRS pairs; agrees when every
     pair is equal (no test applies, and none is needed) or p ≥ ALPHA; differs below it."""
     if n < MIN_PAIRS:
         verdict = UNTESTED
     else:
         verdict = DIFFERS if math.isfinite(p) and p < verdicts.ALPHA else AGREES
     p = None if not math.isfinite(p) else p
-    return Comparison(condition.label, base.label, measure, n, stat_a, stat_b, test, p, verdict)
+    return BaselineComparison(
+        condition.label, base.label, measure, n, stat_a, stat_b, test, p, verdict
+    )
 
 
 # -- per-run counts against the baseline ---------------------------------------------------
@@ -272,7 +274,7 @@ def _comparison(condition, base, measure, n, stat_a, stat_b, test, p) -> Compari
 COUNT_METRICS = ("collisions", "captures")
 
 
-def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[Comparison]:
+def count_comparisons(grouped: dict[Condition, list[SuiteData]]) -> list[BaselineComparison]:
     """Every condition against its baseline on each system's per-run counts, paired by run.
 
     Per system and metric: the mean count under the condition and under the baseline, and
@@ -390,7 +392,7 @@ def physics_markdown(grouped: dict[Condition, list[SuiteData]]) -> tuple[str, li
     return "\n".join(lines) + "\n", csv_rows
 
 
-def _comparison_row(kind: str, c: Comparison) -> list:
+def _comparison_row(kind: str, c: BaselineComparison) -> list:
     """One physics.csv row of a comparison (kind "paired": a claim; "counts": a count)."""
     p = "" if c.p is None else c.p
     return [kind, c.condition, c.column, c.baseline, c.n, c.statistic, NAN, NAN,

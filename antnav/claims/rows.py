@@ -118,7 +118,7 @@ def ratio_ci(a, b) -> tuple[float, float]:
     return NAN, NAN
 
 
-def paper_ratio(claim: str, metric: str) -> float:
+def paper_system_ratio(claim: str, metric: str) -> float:
     """The paper's System 1 / System 2 of one count (C3: Table I, C4: Table II)."""
     _, table = PAPER_TABLES[claim]
     return table["system1"][metric] / table["system2"][metric]
@@ -172,7 +172,7 @@ def ratio_row(suite, world, claim, matched, metric, why_not="", **values) -> Cla
     paired = paired_ratio(
         [pa.counts[metric] for pa, _ in matched], [pb.counts[metric] for _, pb in matched]
     )
-    paper = paper_ratio(claim, metric)
+    paper = paper_system_ratio(claim, metric)
     judged = verdicts.judge_ratio(paired.ci_low, paired.ci_high, paper)
     if why_not:
         judged = verdicts.Judgement(verdicts.NOT_MEASURED)

@@ -242,7 +242,7 @@ def _stepper(batch: _Batch):
             return brain.step(batch.world.rows), {"monotony": brain.monotony_event}, False
 
         return brain_step
-    from antnav.runs.controllers import ControllerFailed, checked_delta, checked_events, describe
+    from antnav.runs.controllers import ControllerFailed, batch_label, checked_delta, checked_events
 
     controller, specs = batch.controller, batch.specs
     B = len(specs)
@@ -257,7 +257,7 @@ def _stepper(batch: _Batch):
             raw = controller.step(views)
         except Exception as error:
             raise ControllerFailed(
-                f"{describe(specs)}: step() raised at iteration {n}: "
+                f"{batch_label(specs)}: step() raised at iteration {n}: "
                 f"{type(error).__name__}: {error}"
             ) from error
         deltas = checked_delta(specs, raw, B, n)

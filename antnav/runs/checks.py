@@ -32,7 +32,7 @@ def int_list(fail, key: str, values, minimum: int | None = None) -> tuple[int, .
     return tuple(values)
 
 
-def resolve_world(path: Path, value: str) -> tuple[str, str]:
+def suite_world_and_label(path: Path, value: str) -> tuple[str, str]:
     """(RunSpec.world, label) of a suite's world entry: a name, or a path beside the file."""
     if is_world_path(value):
         world = Path(value)
@@ -61,16 +61,16 @@ def _model_test(world: str, content: str, config: str) -> str:
     # Keyed by content and config: a study checks its suites at every probe value.
     from antnav.world import load_world
     from antnav.world.errors import WorldError
-    from antnav.world.mjcf.check import check_world as check_model_world
+    from antnav.world.mjcf.check import check_world
 
     try:
-        check_model_world(load_world(world), json.loads(config))
+        check_world(load_world(world), json.loads(config))
     except (WorldError, ValueError) as error:  # ValueError: a world config not yet checked
         return str(error)
     return ""
 
 
-def check_world(fail, key: str, world: str, params=None, params_key="") -> int:
+def world_start_count(fail, key: str, world: str, params=None, params_key="") -> int:
     """Load the world (with its family parameters) to check it; returns its start poses."""
     from antnav.world import load_world
     from antnav.world.errors import WorldParamError
@@ -248,9 +248,9 @@ def validate_run(spec) -> Any:
     try:
         world_spec = load_world(spec.world, spec.world_params or None)
         if is_world_path(spec.world):  # a user's world file: the model test first (MODEL R9)
-            from antnav.world.mjcf.check import check_world as check_model_world
+            from antnav.world.mjcf.check import check_world
 
-            check_model_world(world_spec, spec.world_config)
+            check_world(world_spec, spec.world_config)
     except WorldParamError as error:
         raise RunValueError("world_params", error.key, str(error)) from None
     except (WorldError, OSError, ValueError) as error:

@@ -260,14 +260,16 @@ def build(specs: Sequence[RunSpec]):
         controller = factory(len(specs), seeds, **ref.params)
     except Exception as error:
         raise ControllerError(
-            f"{describe(specs)}: the factory raised {type(error).__name__}: {error}"
+            f"{batch_label(specs)}: the factory raised {type(error).__name__}: {error}"
         ) from None
     if not callable(getattr(controller, "step", None)):
-        raise ControllerError(f"{describe(specs)}: the factory's object has no step(observation)")
+        raise ControllerError(
+            f"{batch_label(specs)}: the factory's object has no step(observation)"
+        )
     return controller
 
 
-def describe(specs: Sequence[RunSpec]) -> str:
+def batch_label(specs: Sequence[RunSpec]) -> str:
     """'controller NAME (REFERENCE), runs with seeds [..]': how errors name a batch."""
     seeds = ", ".join(str(int(spec.seed)) for spec in specs)
     return f"controller {specs[0].system!r} ({specs[0].controller.reference}), seeds [{seeds}]"
@@ -280,12 +282,12 @@ def checked_delta(specs, delta, batch: int, n: int) -> np.ndarray:
         out = np.asarray(delta, dtype=np.float64)
     except (TypeError, ValueError) as error:
         raise ControllerFailed(
-            f"{describe(specs)}: step() at iteration {n} returned {type(delta).__name__}, "
+            f"{batch_label(specs)}: step() at iteration {n} returned {type(delta).__name__}, "
             f"not numbers: {error}"
         ) from None
     if out.shape != (batch,):
         raise ControllerFailed(
-            f"{describe(specs)}: step() at iteration {n} returned shape {out.shape}, "
+            f"{batch_label(specs)}: step() at iteration {n} returned shape {out.shape}, "
             f"expected ({batch},): one δ in degrees per row"
         )
     return out
@@ -300,18 +302,18 @@ def checked_events(specs, controller, batch: int, n: int) -> dict[str, np.ndarra
     for kind, fired in events.items():
         if not (isinstance(kind, str) and kind.isidentifier()) or kind in _WORLD_KINDS:
             raise ControllerFailed(
-                f"{describe(specs)}: events() at iteration {n}: kind {kind!r} must be an "
+                f"{batch_label(specs)}: events() at iteration {n}: kind {kind!r} must be an "
                 f"identifier other than {', '.join(_WORLD_KINDS)}"
             )
         if kind in COUNTS:
             raise ControllerFailed(
-                f"{describe(specs)}: events() kind {kind!r} is a count's name; one of "
+                f"{batch_label(specs)}: events() kind {kind!r} is a count's name; one of "
                 f"{', '.join(COUNT_KEYS)} names the event"
             )
         mask = np.asarray(fired, dtype=bool)
         if mask.shape != (batch,):
             raise ControllerFailed(
-                f"{describe(specs)}: events()[{kind!r}] at iteration {n} has shape "
+                f"{batch_label(specs)}: events()[{kind!r}] at iteration {n} has shape "
                 f"{mask.shape}, expected ({batch},)"
             )
         out[kind] = mask
@@ -348,12 +350,12 @@ def dry_step(spec: RunSpec, seeds: Sequence[int]) -> None:
             delta = controller.step(observation)
         except Exception as error:
             raise ControllerError(
-                f"{describe(specs)}: step() raised {type(error).__name__}: {error}"
+                f"{batch_label(specs)}: step() raised {type(error).__name__}: {error}"
             ) from None
         delta = checked_delta(specs, delta, len(specs), 0)
         if not np.isfinite(delta).all():
             raise ControllerError(
-                f"{describe(specs)}: step() returned NaN or inf: {delta.tolist()}"
+                f"{batch_label(specs)}: step() returned NaN or inf: {delta.tolist()}"
             )
         if hasattr(controller, "events"):
             checked_events(specs, controller, len(specs), 0)
@@ -373,7 +375,7 @@ def state_channels(specs, state, batch: int) -> np.ndarray:
         out = out[:, None]
     if out.ndim != 2 or out.shape[0] != batch or not 1 <= out.shape[1] <= MAX_STATE_CHANNELS:
         raise ControllerFailed(
-            f"{describe(specs)}: state() has shape {np.shape(state)}, expected ({batch},) or "
+            f"{batch_label(specs)}: state() has shape {np.shape(state)}, expected ({batch},) or "
             f"({batch}, k), k <= {MAX_STATE_CHANNELS}"
         )
     return out

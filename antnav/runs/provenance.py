@@ -101,7 +101,7 @@ def provenance() -> dict:
     }
 
 
-def describe(record: dict | None) -> str:
+def provenance_line(record: dict | None) -> str:
     """One line of a provenance record, e.g. "antnav 0.1.0 (commit 0264fe8, clean), Python
     3.11.2, numpy 2.4.6, MuJoCo 4.0.1, dm_control 1.0.52, CPU ..."."""
     if not record:
@@ -130,11 +130,11 @@ def section_lines(records: list[dict | None] | None = None, what: str = "runs") 
     if records is not None:
         counts: dict[str, int] = {}
         for record in records:
-            text = describe(record)
+            text = provenance_line(record)
             counts[text] = counts.get(text, 0) + 1
         for text, count in sorted(counts.items(), key=lambda item: -item[1]):
             lines.append(f"- {count} {what}: {text}")
-    lines.append(f"- this report: {describe(provenance())}")
+    lines.append(f"- this report: {provenance_line(provenance())}")
     return lines
 
 

@@ -69,14 +69,14 @@ from antnav.runs.checks import (
     check_memory,
     check_name,
     check_params,
-    check_world,
     check_world_label,
     int_list,
     model_test,
-    resolve_world,
+    suite_world_and_label,
     validate_overrides,
     validate_world_config,
     world_params,
+    world_start_count,
 )
 from antnav.runs.layout import run_relpath
 from antnav.runs.overlay import resolved_data
@@ -339,7 +339,7 @@ def _worlds(data: dict, path: Path, fail, check_worlds: bool):
     for j, entry in enumerate(entries):
         if not isinstance(entry, str):
             fail(key_of(j), f"expected a string, got {entry!r}")
-        world, label = resolve_world(path, entry)
+        world, label = suite_world_and_label(path, entry)
         check_world_label(fail, key_of(j), world, label)
         if label in labels:
             fail(key_of(j), f"world {label!r} listed twice")
@@ -349,7 +349,7 @@ def _worlds(data: dict, path: Path, fail, check_worlds: bool):
     for j, (world, label) in enumerate(zip(worlds, labels, strict=True)):
         these, params_key = params.get(label, {}), params_keys.get(label, "")
         if check_worlds:
-            start_counts.append(check_world(fail, key_of(j), world, these, params_key))
+            start_counts.append(world_start_count(fail, key_of(j), world, these, params_key))
         else:
             start_counts.append(3)
             check_params(fail, world, these, params_key)

@@ -111,7 +111,7 @@ class Parameter:
             return [int(self.low), int(self.high)]
         return [float(self.low), float(self.high)]
 
-    def describe(self) -> str:
+    def range_text(self) -> str:
         """The range in words, for study.md."""
         if self.kind == "categorical":
             return "one of " + ", ".join(repr(c) for c in self.choices)

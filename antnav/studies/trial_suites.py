@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from antnav.runs.checks import resolve_world
+from antnav.runs.checks import suite_world_and_label
 from antnav.runs.suite import Suite, suite_from_data
 from antnav.studies.space import Parameter
 
@@ -61,7 +61,9 @@ def world_entries(template: dict) -> list[str]:
 
 def world_labels(template: dict, path: Path) -> list[str]:
     """The labels of the template's worlds (names, or MJCF file stems)."""
-    return [resolve_world(path, w)[1] for w in world_entries(template) if isinstance(w, str)]
+    return [
+        suite_world_and_label(path, w)[1] for w in world_entries(template) if isinstance(w, str)
+    ]
 
 
 def suite_data(
@@ -82,7 +84,7 @@ def suite_data(
     if seed is not None:
         data["seed"] = seed
     entries = world_entries(template)
-    resolved = [resolve_world(path, w)[0] if isinstance(w, str) else w for w in entries]
+    resolved = [suite_world_and_label(path, w)[0] if isinstance(w, str) else w for w in entries]
     data["world"] = resolved if isinstance(template.get("world"), list) else resolved[0]
     labels = world_labels(template, path)
     for parameter in parameters:

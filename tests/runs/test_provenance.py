@@ -96,12 +96,12 @@ def test_provenance_names_the_versions_in_use():
     }
 
 
-def test_describe_says_the_commit_and_whether_it_was_dirty():
+def test_provenance_line_says_the_commit_and_whether_it_was_dirty():
     record = {**prov.provenance(), "git_commit": "0123456789abcdef", "git_dirty": True}
-    assert "(commit 0123456789ab, dirty)" in prov.describe(record)
-    assert "(commit 0123456789ab, clean)" in prov.describe({**record, "git_dirty": False})
-    assert "(commit unknown)" in prov.describe({**record, "git_commit": "unknown"})
-    assert prov.describe(None) == "not recorded"
+    assert "(commit 0123456789ab, dirty)" in prov.provenance_line(record)
+    assert "(commit 0123456789ab, clean)" in prov.provenance_line({**record, "git_dirty": False})
+    assert "(commit unknown)" in prov.provenance_line({**record, "git_commit": "unknown"})
+    assert prov.provenance_line(None) == "not recorded"
 
 
 SUITE = """name = "tiny"
@@ -129,7 +129,7 @@ def test_runs_and_suite_reports_record_it_and_the_cache_key_ignores_it(tmp_path,
     assert session["provenance"] == prov.provenance()
     text = (out / "report.md").read_text()
     assert "## Provenance" in text
-    assert f"- 2 runs: {prov.describe(prov.provenance())}" in text
+    assert f"- 2 runs: {prov.provenance_line(prov.provenance())}" in text
     # another machine, another commit: the same runs by key (COMPAT rule 2)
     spec = load_suite(suite_file).planned_runs()[0].spec
     key = run_key(spec)
@@ -144,7 +144,7 @@ def test_runs_and_suite_reports_record_it_and_the_cache_key_ignores_it(tmp_path,
 def test_a_report_of_runs_without_provenance_says_so(tmp_path):
     text = prov.markdown([None, None, prov.provenance()])
     assert "- 2 runs: not recorded" in text
-    assert f"- 1 runs: {prov.describe(prov.provenance())}" in text
+    assert f"- 1 runs: {prov.provenance_line(prov.provenance())}" in text
 
 
 @needs_git

@@ -267,7 +267,7 @@ def _parameters(study) -> list[str]:
     for p in study.parameters:
         where = p.target + (f" {','.join(p.systems)}" if p.systems else "")
         where += f" {','.join(p.worlds)}" if p.worlds else ""
-        lines.append(f"| {p.label} | {where}.{p.key} | {p.describe()} |")
+        lines.append(f"| {p.label} | {where}.{p.key} | {p.range_text()} |")
     return lines
 
 
