@@ -23,6 +23,8 @@ __all__ = ["BUILTIN_CONTROLLERS", "DRIVES", "SYSTEMS", "ControllerRef", "RunResu
 #: run of an earlier one within a version.
 BUILTIN_CONTROLLERS = {"braitenberg": "antnav.controllers.braitenberg:vehicle"}
 BUILTIN_REVISIONS = {BUILTIN_CONTROLLERS["braitenberg"]: braitenberg.REVISION}
+#: ControllerRef's revision when none is given: the built-in's current one.
+CURRENT = "current"
 
 
 @dataclass(frozen=True)
@@ -36,11 +38,16 @@ class ControllerRef:
     digest: SHA-256 over the module files that importing the factory loads from outside
         the standard library, site-packages and antnav (antnav.runs.controllers); empty
         for antnav's own controllers, whose source the antnav version in the key covers.
+    revision: a built-in's revision (BUILTIN_REVISIONS; None for a user's controller),
+        the current one unless given: recorded in summary.json and suite.json, so a run
+        read back keeps the revision it ran with (``--reuse`` and ``--resume`` never take
+        a run of another revision; one recorded before revisions were, has None).
     """
 
     reference: str
     params: dict = field(default_factory=dict)
     digest: str = ""
+    revision: int | str | None = CURRENT
 
     def __post_init__(self):
         if not isinstance(self.reference, str) or ":" not in self.reference:
@@ -49,9 +56,12 @@ class ControllerRef:
                 "or 'path/to/file.py:function'"
             )
         object.__setattr__(self, "params", dict(sorted(dict(self.params).items())))
+        if self.revision == CURRENT:
+            object.__setattr__(self, "revision", BUILTIN_REVISIONS.get(self.reference))
 
     def __hash__(self):
-        return hash((self.reference, self.digest, *((k, repr(v)) for k, v in self.params.items())))
+        params = tuple((k, repr(v)) for k, v in self.params.items())
+        return hash((self.reference, self.digest, self.revision, *params))
 
     @property
     def is_path(self) -> bool:
@@ -65,17 +75,24 @@ class ControllerRef:
         module, function = self.reference.rsplit(":", 1)
         factory = f"{Path(module).name}:{function}" if self.is_path else self.reference
         key = {"factory": factory, "params": dict(self.params), "digest": self.digest}
-        if self.reference in BUILTIN_REVISIONS:
-            key["revision"] = BUILTIN_REVISIONS[self.reference]
+        if self.revision is not None:
+            key["revision"] = self.revision
         return key
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict (JSON-ready): what summary.json names the controller by."""
-        return {"reference": self.reference, "params": dict(self.params), "digest": self.digest}
+        data = {"reference": self.reference, "params": dict(self.params), "digest": self.digest}
+        if self.revision is not None:
+            data["revision"] = self.revision
+        return data
 
     @classmethod
     def from_dict(cls, data: dict) -> ControllerRef:
-        return cls(data["reference"], data.get("params", {}), data.get("digest", ""))
+        """The controller a summary.json or suite.json recorded, with the revision it
+        recorded (None when it recorded none), never the current one."""
+        return cls(
+            data["reference"], data.get("params", {}), data.get("digest", ""), data.get("revision")
+        )
 
 
 @dataclass(frozen=True)
@@ -207,7 +224,8 @@ class RunSpec:
 
     def _controller_key(self) -> tuple:
         c = self.controller
-        return (c.reference, c.digest, tuple((k, repr(v)) for k, v in c.params.items()))
+        params = tuple((k, repr(v)) for k, v in c.params.items())
+        return (c.reference, c.digest, c.revision, params)
 
     def lockstep_key(self) -> tuple:
         """What runs must share to be stepped in one lockstep batch (issue 23): the world (a

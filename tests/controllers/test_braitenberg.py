@@ -90,26 +90,25 @@ def test_a_touch_turns_away_from_the_touched_side_and_holds_it():
     assert quiet.step(touching(right_touch))[0] == 15.0  # a new contact chooses again
 
 
-def test_the_revision_is_in_the_run_key():
-    """A revised vehicle's runs never share a key with the earlier revision's."""
-    import dataclasses
-
+def test_the_revision_is_in_the_run_key_and_recorded():
+    """A revised vehicle's runs never share a key with the earlier revision's: the key holds
+    the revision, summary.json records it, and a run read back keeps the revision it
+    recorded (a run recorded before revisions were has none), never the current one."""
     from antnav.controllers import braitenberg
-    from antnav.runs import spec as spec_module
     from antnav.runs.identity import run_key
-    from antnav.runs.spec import RunSpec
+    from antnav.runs.spec import ControllerRef, RunSpec
 
     run = RunSpec("empty", "braitenberg", "kinematic", seed=1, start=0, iterations=10)
-    key = run_key(run)
-    assert run.controller.key_dict()["revision"] == braitenberg.REVISION
-    earlier = dict(spec_module.BUILTIN_REVISIONS)
-    try:
-        for reference in spec_module.BUILTIN_REVISIONS:
-            spec_module.BUILTIN_REVISIONS[reference] = braitenberg.REVISION - 1
-        assert run_key(dataclasses.replace(run)) != key
-    finally:
-        spec_module.BUILTIN_REVISIONS.update(earlier)
-    assert run_key(dataclasses.replace(run)) == key
+    assert run.controller.revision == braitenberg.REVISION
+    recorded = run.to_dict()["controller"]
+    assert recorded["revision"] == braitenberg.REVISION
+    read_back = RunSpec(**{**run.to_dict(), "controller": recorded})
+    assert run_key(read_back) == run_key(run)
+    older = {k: v for k, v in recorded.items() if k != "revision"}  # revisions 1 and 2
+    assert ControllerRef.from_dict(older).revision is None
+    assert run_key(RunSpec(**{**run.to_dict(), "controller": older})) != run_key(run)
+    earlier = {**recorded, "revision": braitenberg.REVISION - 1}
+    assert run_key(RunSpec(**{**run.to_dict(), "controller": earlier})) != run_key(run)
 
 
 def test_the_wobble_differs_by_seed_and_is_the_rows_own():

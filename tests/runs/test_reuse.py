@@ -253,3 +253,32 @@ def test_the_cli_says_which_donor_runs_it_refused_and_computes_them(donor, tmp_p
     assert "1 donor runs not reused (--reuse):" in captured.err
     assert f"  {run}: made by antnav 0.0.1, not by this antnav" in captured.err
     assert "reused_from" not in read_summary(out / "empty/system1/run_000")
+
+
+def test_a_vehicle_run_of_another_revision_is_not_reused(tmp_path):
+    """A braitenberg run recorded without a revision (revisions 1 and 2 recorded none) or
+    with another one has another run key: --reuse computes it again rather than copy it."""
+    import json
+
+    from antnav.controllers.braitenberg import REVISION
+
+    suite = tmp_path / "v.toml"
+    suite.write_text(
+        'name = "v"\nworld = "empty"\nsystems = ["braitenberg"]\nruns = 2\niterations = 20\n'
+    )
+    donor, out = tmp_path / "donor", tmp_path / "out"
+    assert main(["suite", str(suite), "--out", str(donor), "--workers", "1", "--no-report"]) == 0
+    summaries = sorted(donor.glob("*/braitenberg/run_*/summary.json"))
+    assert [json.loads(p.read_text())["controller"]["revision"] for p in summaries] == [
+        REVISION
+    ] * 2
+    for path, recorded in zip(summaries, (None, REVISION - 1), strict=True):
+        summary = json.loads(path.read_text())
+        summary["controller"].pop("revision")
+        if recorded is not None:
+            summary["controller"]["revision"] = recorded
+        path.write_text(json.dumps(summary))
+    args = ["suite", str(suite), "--out", str(out), "--workers", "1", "--no-report"]
+    assert main([*args, "--reuse", str(donor)]) == 0
+    for path in sorted(out.glob("*/braitenberg/run_*/summary.json")):
+        assert json.loads(path.read_text())["controller"]["revision"] == REVISION
