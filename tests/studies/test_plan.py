@@ -28,7 +28,8 @@ def test_both_drivers_share_the_plan_and_add_only_their_own_parts():
     assert {f.name for f in dataclasses.fields(StudyPlan)} == PLAN
     assert own_fields(Study) == {"search", "objective", "held_out", "noise"}
     assert own_fields(SensitivityStudy) == {
-        "method", "metrics", "claims", "base_source", "chunk", "comparable",
+        "method", "metrics", "claims", "base_source", "chunk", "comparable", "cpu_hours",
+        "replicates",
     }  # fmt: skip
 
 

@@ -83,6 +83,9 @@ def test_a_best_toml_sets_the_base(tmp_path):
 
 
 def test_the_provided_study_files_load():
+    table2 = load_sensitivity(ROOT / "tasks" / "studies" / "sensitivity_table2_system2.toml")
+    assert len(table2.constants) == 10 and table2.replicates == 4 and table2.cpu_hours == 2.5
+    assert {c.systems for c in table2.constants} == {("system2",)}
     for name in ("sensitivity_p", "sensitivity_pilot"):
         study = load_sensitivity(ROOT / "tasks" / "studies" / f"{name}.toml")
         assert len(study.constants) == 40
