@@ -96,14 +96,20 @@ def toward_paper_lines(study, outcome, result) -> list[str]:
     for metric in (m for m in study.metrics.values() if m.paper is not None):
         if not result["groups"]:
             continue
-        base, sd, _n = spread.get(metric.name, (math.nan, math.nan, 0))
+        _mean, sd, _n = spread.get(metric.name, (math.nan, math.nan, 0))
+        # the design's samples share replicate 0's seeds: the base point to compare them with
+        own = outcome.base_records.get(0, {})
+        base = (
+            own.get("metrics", {}).get(metric.name, math.nan) if not own.get("error") else math.nan
+        )
         lines += ["", f"## `{metric.name}` toward the paper's {metric.paper:g}", ""]
         lines.append(
             "Per constant, the metric's mean over the analysed samples at each level of its "
             "range (value: mean (samples)); closest: the level whose mean is nearest the "
-            "paper's value, and its distance from the base point's mean"
-            + (f" ({_g(base)}, sd {_g(sd)} over seed sets)" if math.isfinite(base) else "")
-            + " in the paper's direction."
+            "paper's value, and moved: its distance from the base point on the design's own "
+            "seeds (replicate 0"
+            + (f": {_g(base)}; sd {_g(sd)} over the seed sets" if math.isfinite(base) else "")
+            + ") in the paper's direction."
         )
         lines += [
             "",

@@ -109,6 +109,8 @@ def test_system2_constants_leave_system1_one_run_key(tmp_path):
     text = (out / "sensitivity.md").read_text()
     assert "## Base point (noise floor)" in text and "| `ratio` | 2 |" in text
     assert "## `ratio` toward the paper's 6.27" in text
+    # "moved" is measured from the base point on the design's own seeds (replicate 0)
+    assert f"(replicate 0: {outcome.base_records[0]['metrics']['ratio']:.4g};" in text
     assert "mean collisions of system1 over system2 in `table2` (the paper: 6.27)" in text
 
 
