@@ -77,3 +77,17 @@ def test_standing_still_counts_the_blocked_iterations(tmp_path):
     row = script.run_row("suite", run)
     assert row[:7] == ("suite", 0, 5, 2, 1, 0, 3)
     assert row[7] == 7 and row[8] == pytest.approx(0.7) and row[9] == pytest.approx(1.0)
+
+
+def test_the_committed_baseline_tables_follow_from_the_committed_runs(tmp_path):
+    """results/baseline/baseline.md and .csv are what analyse.py writes from the committed
+    runs.csv files: re-derived here byte for byte."""
+    import shutil
+
+    results = ROOT / "results" / "baseline"
+    for name in task_script("baseline/analyse.py").SUITES:
+        (tmp_path / name).mkdir()
+        shutil.copy(results / name / "runs.csv", tmp_path / name / "runs.csv")
+    assert task_script("baseline/analyse.py").main(["--results", str(tmp_path)]) == 0
+    for file in ("baseline.md", "baseline.csv"):
+        assert (tmp_path / file).read_text() == (results / file).read_text(), file

@@ -94,3 +94,22 @@ def test_the_readme_status_table_follows_from_the_runs(tmp_path):
             columns.append((name, source))
     table = module.table(columns)
     assert table in (ROOT / "README.md").read_text()
+
+
+def test_the_morris_screens_indices_follow_from_its_committed_samples(tmp_path):
+    """results/morris_c4: sensitivity.csv and ranking.json are what `antnav sensitivity
+    --report` writes from the committed sample.json files (no run needed)."""
+    import shutil
+
+    from antnav.studies.sensitivity.run import run_sensitivity
+    from antnav.studies.sensitivity.study import load_sensitivity
+
+    committed = ROOT / "results" / "morris_c4"
+    out = tmp_path / "morris"
+    shutil.copytree(committed, out, ignore=shutil.ignore_patterns("*.md", "*.png", "*.csv"))
+    (out / "ranking.json").unlink()
+    study = load_sensitivity(ROOT / "tasks/studies/sensitivity_table2_system2.toml", check=False)
+    outcome = run_sensitivity(study, out, resume=True, max_samples=0, show_progress=False)
+    assert len(outcome.records) == 44 and len(outcome.base_records) == 4
+    for file in ("sensitivity.csv", "ranking.json"):
+        assert (out / file).read_text() == (committed / file).read_text(), file
