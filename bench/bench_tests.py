@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import os
 import resource
 import sys
 import threading
@@ -202,6 +203,11 @@ def main() -> int:
     if not args.all:
         argv += ["-m", "not slow"]
     plugin = CpuTimes(args.live)
+    # the checkout's root, as `python -m pytest` from it has: the tests import `tests.*`
+    root = str(Path(__file__).resolve().parents[1])
+    if root not in sys.path:
+        sys.path.insert(0, root)
+    os.chdir(root)
     code = pytest.main(argv + args.pytest_args, plugins=[plugin])
     report(plugin, args.top, args.out)
     return int(code)

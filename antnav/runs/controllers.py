@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from antnav.errors import AntnavError
-from antnav.runs.spec import BUILTIN_CONTROLLERS, ControllerRef, RunSpec
+from antnav.runs.spec import BUILTIN_CONTROLLERS, SYSTEMS, ControllerRef, RunSpec
+from antnav.toml_file import check_table
 from antnav.world.vocabulary import COUNT_KEYS, COUNTS, OBSERVATION_KEYS
 
 __all__ = [
@@ -379,3 +380,46 @@ def state_channels(specs, state, batch: int) -> np.ndarray:
             f"({batch}, k), k <= {MAX_STATE_CHANNELS}"
         )
     return out
+
+
+# -- a suite file's [controllers] tables ------------------------------------------------
+
+_CONTROLLER_KEYS = {"factory": str, "params": dict}
+
+
+def suite_controllers(data: dict, path: Path, fail) -> dict[str, ControllerRef]:
+    """``[controllers.NAME]`` tables (issue 34): each a factory reference (a file path
+    resolved beside the suite file, a module, or a built-in's name) and its params, as
+    the RunSpec controller slot (its source digest taken now)."""
+    # here, not at the top: checks reaches the brain, which the report's readers never load
+    from antnav.runs.checks import check_name
+
+    out = {}
+    for name, table in data.get("controllers", {}).items():
+        key = f"controllers.{name}"
+        if not isinstance(table, dict):
+            fail(key, f"expected a table (factory, params), got {table!r}")
+        check_name(lambda _k, problem, key=key: fail(key, problem), name)
+        if name in SYSTEMS:
+            fail(key, f"{name!r} is a paper system (the Brain); name the controller otherwise")
+        check_table(table, _CONTROLLER_KEYS, fail, where=key, required=("factory",))
+        factory = BUILTIN_CONTROLLERS.get(table["factory"], table["factory"])
+        try:
+            reference = resolve_reference(factory, path.parent)
+            out[name] = controller_ref(reference, table.get("params", {}))
+        except ControllerError as error:
+            fail(f"{key}.factory", str(error))
+    return out
+
+
+def dry_steps(fail, controllers: dict, world: str, drive: str, seeds, iterations) -> None:
+    """Each controller built for the suite's first two seeds and stepped once on an empty
+    observation (:func:`antnav.runs.controllers.dry_step`), before anything is written."""
+    for name, ref in controllers.items():
+        spec = RunSpec(world, name, drive, seeds[0], 0, iterations, controller=ref)
+        try:
+            dry_step(spec, seeds[:2])
+        except ControllerError as error:
+            fail(
+                f"controllers.{name}" if name not in BUILTIN_CONTROLLERS else "systems", str(error)
+            )

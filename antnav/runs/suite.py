@@ -78,6 +78,7 @@ from antnav.runs.checks import (
     world_params,
     world_start_count,
 )
+from antnav.runs.controllers import dry_steps, suite_controllers
 from antnav.runs.layout import run_relpath
 from antnav.runs.overlay import resolved_data
 from antnav.runs.paper_keys import claims_table, reference_table
@@ -374,48 +375,6 @@ def _systems(data: dict, fail, controllers: dict) -> list[str]:
     if len(set(systems)) != len(systems):
         fail("systems", f"a system is listed twice: {systems}")
     return systems
-
-
-_CONTROLLER_KEYS = {"factory": str, "params": dict}
-
-
-def suite_controllers(data: dict, path: Path, fail) -> dict[str, ControllerRef]:
-    """``[controllers.NAME]`` tables (issue 34): each a factory reference (a file path
-    resolved beside the suite file, a module, or a built-in's name) and its params, as
-    the RunSpec controller slot (its source digest taken now)."""
-    from antnav.runs.controllers import ControllerError, controller_ref, resolve_reference
-
-    out = {}
-    for name, table in data.get("controllers", {}).items():
-        key = f"controllers.{name}"
-        if not isinstance(table, dict):
-            fail(key, f"expected a table (factory, params), got {table!r}")
-        check_name(lambda _k, problem, key=key: fail(key, problem), name)
-        if name in SYSTEMS:
-            fail(key, f"{name!r} is a paper system (the Brain); name the controller otherwise")
-        check_table(table, _CONTROLLER_KEYS, fail, where=key, required=("factory",))
-        factory = BUILTIN_CONTROLLERS.get(table["factory"], table["factory"])
-        try:
-            reference = resolve_reference(factory, path.parent)
-            out[name] = controller_ref(reference, table.get("params", {}))
-        except ControllerError as error:
-            fail(f"{key}.factory", str(error))
-    return out
-
-
-def dry_steps(fail, controllers: dict, world: str, drive: str, seeds, iterations) -> None:
-    """Each controller built for the suite's first two seeds and stepped once on an empty
-    observation (:func:`antnav.runs.controllers.dry_step`), before anything is written."""
-    from antnav.runs.controllers import ControllerError, dry_step
-
-    for name, ref in controllers.items():
-        spec = RunSpec(world, name, drive, seeds[0], 0, iterations, controller=ref)
-        try:
-            dry_step(spec, seeds[:2])
-        except ControllerError as error:
-            fail(
-                f"controllers.{name}" if name not in BUILTIN_CONTROLLERS else "systems", str(error)
-            )
 
 
 def _starts(data: dict, fail, labels, start_counts) -> tuple[int, ...] | None:
