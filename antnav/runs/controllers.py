@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from antnav.errors import AntnavError
+from antnav.path_names import check_path_name
 from antnav.runs.spec import BUILTIN_CONTROLLERS, SYSTEMS, ControllerRef, RunSpec
 from antnav.toml_file import check_table
 from antnav.world.vocabulary import COUNT_KEYS, COUNTS, OBSERVATION_KEYS
@@ -391,15 +392,15 @@ def suite_controllers(data: dict, path: Path, fail) -> dict[str, ControllerRef]:
     """``[controllers.NAME]`` tables (issue 34): each a factory reference (a file path
     resolved beside the suite file, a module, or a built-in's name) and its params, as
     the RunSpec controller slot (its source digest taken now)."""
-    # here, not at the top: checks reaches the brain, which the report's readers never load
-    from antnav.runs.checks import check_name
-
     out = {}
     for name, table in data.get("controllers", {}).items():
         key = f"controllers.{name}"
         if not isinstance(table, dict):
             fail(key, f"expected a table (factory, params), got {table!r}")
-        check_name(lambda _k, problem, key=key: fail(key, problem), name)
+        # the name is a folder of the suite's output (system/run_NNN): one path component
+        check_path_name(
+            lambda _k, problem, key=key: fail(key, problem), "name", name, "the controller's name"
+        )
         if name in SYSTEMS:
             fail(key, f"{name!r} is a paper system (the Brain); name the controller otherwise")
         check_table(table, _CONTROLLER_KEYS, fail, where=key, required=("factory",))
