@@ -58,6 +58,7 @@ def test_importing_antnav_loads_neither_physics_nor_numpy():
     assert json.loads(out.stdout) == ["antnav", "antnav.gym_registration"]
 
 
+@pytest.mark.slow
 def test_help_of_antnav_without_gymnasium_is_the_manual():
     """help(antnav) in the base install (Gymnasium blocked): the whole module's manual, the
     entry points included, and make_gym_env saying what it needs; calling it names the extra."""

@@ -475,6 +475,7 @@ def _suite_folder(workdir: Path) -> Path:
     return out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "command",
     [

@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -24,6 +26,7 @@ def _python(code: str, *flags: str) -> str:
     return done.stdout.strip()
 
 
+@pytest.mark.slow
 def test_import_antnav_then_gymnasium_make_by_id():
     code = """
 import sys

@@ -50,6 +50,7 @@ def run_isolated(body: str, tmp_path: Path, mpl_config: Path) -> None:
     assert done.stdout.strip() == "ok"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "modules",
     [

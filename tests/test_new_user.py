@@ -37,6 +37,7 @@ BY_HAND = [
 ]
 
 
+@pytest.mark.slow
 def test_run_from_a_suite_is_the_run_typed_by_hand(tmp_path):
     common = ["--system", "system1", "--seed", "1", "--iterations", "600"]
     by_hand = tmp_path / "by_hand"
@@ -150,6 +151,7 @@ def test_suite_list_names_every_shipped_suite_once(capsys):
     assert "3 x 300" in smoke and "A few short runs" in smoke
 
 
+@pytest.mark.slow
 def test_a_suite_runs_by_name(tmp_path):
     out = tmp_path / "smoke"
     # one worker: the runs go in the command's process (the pool is tested in tests/runs)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from antnav.runs.identity import run_key
 from antnav.runs.suite import load_suite
 from tests.tasks import ROOT, task_script
@@ -33,6 +35,7 @@ def test_a_block_plans_the_arms_own_runs(tmp_path):
     ]
 
 
+@pytest.mark.slow
 def test_runs_then_analysis_end_to_end(tmp_path, monkeypatch):
     monkeypatch.setenv("MUJOCO_GL", "egl")
     out = tmp_path / "phi"

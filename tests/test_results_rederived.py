@@ -70,6 +70,7 @@ def _key(row: dict) -> tuple:
     return (row["claim"], row["suite"], row["world"], row["systems"], row["measure"])
 
 
+@pytest.mark.slow
 def test_the_readme_status_table_follows_from_the_runs(tmp_path):
     module = task_script("status_table.py")
     columns = []
@@ -96,6 +97,7 @@ def test_the_readme_status_table_follows_from_the_runs(tmp_path):
     assert table in (ROOT / "README.md").read_text()
 
 
+@pytest.mark.slow
 def test_the_morris_screens_indices_follow_from_its_committed_samples(tmp_path):
     """results/morris_c4: sensitivity.csv and ranking.json are what `antnav sensitivity
     --report` writes from the committed sample.json files (no run needed)."""

@@ -147,6 +147,7 @@ def _strangers(n: int, system: str, **shared) -> list:
     return configs
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("system", "shared"),
     [

@@ -151,6 +151,7 @@ def test_hodges_lehmann_fold_and_pairs_where_system2_is_lower(tmp_path):
     assert (ratios["captures"].fold, ratios["captures"].second_lower) == (1.0, 0)
 
 
+@pytest.mark.slow
 def test_verdicts_only_on_runs_of_the_papers_length(tmp_path):
     s1 = [c * 6 // 7 + e for c, e in zip(S2, NOISE, strict=True)]  # reproduced at 20 000
     ratios, rows = c3_rows(tmp_path, s1, S2, name="short", iterations=19_999)
@@ -192,6 +193,7 @@ def test_c1_captures_need_the_papers_3000_iterations(tmp_path, iterations, why_n
     assert captures.verdict == (verdicts.NOT_MEASURED if why_not else verdicts.REPRODUCED)
 
 
+@pytest.mark.slow
 def test_c3_excluded_when_no_difference(tmp_path):
     ratios, rows = c3_rows(tmp_path, S2, S2, iterations=150_000)  # Table I's run length
     assert ratios["collisions"].statistic == 1.0

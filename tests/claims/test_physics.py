@@ -184,6 +184,7 @@ def write_drive_suite(out, drive, poses_of, runs=8, iterations=1200, collisions=
     return out
 
 
+@pytest.mark.slow
 def test_report_over_both_drives_writes_the_table_and_the_overlay(tmp_path):
     from matplotlib.image import imread
 

@@ -459,6 +459,7 @@ def test_report_exit_codes(tmp_path, capsys):
     assert f"{folder / 'suite.json'}: cannot read" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_a_suite_writes_its_claims_with_its_report(tmp_path, capsys):
     suite = tmp_path / "tiny.toml"
     suite.write_text(
@@ -553,6 +554,7 @@ def test_commands_that_do_not_render_work_whatever_mujoco_gl_says(tmp_path):
     assert (out / "summary.json").is_file()
 
 
+@pytest.mark.slow
 def test_the_api_imports_whatever_mujoco_gl_says():
     import os
 
@@ -600,6 +602,7 @@ def test_osmesa_without_its_library_is_one_line(tmp_path):
 MAIN = "import sys; from antnav.cli import main; sys.exit(main())"
 
 
+@pytest.mark.slow
 def test_a_reader_that_leaves_early_gets_no_traceback():
     # `antnav suite --list | head -1`: the pipe's read end is closed before antnav writes,
     # so its first write fails with EPIPE, deterministically.
@@ -622,6 +625,7 @@ def test_a_reader_that_leaves_early_gets_no_traceback():
     assert done.returncode == 141  # 128 + SIGPIPE
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
 def test_a_listing_to_a_full_stdout_is_one_line_and_exit_1():
     # `antnav suite --list > /dev/full`: every write fails with ENOSPC (before: an OSError

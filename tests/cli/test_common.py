@@ -6,6 +6,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from antnav.cli import main
 from antnav.cli.common import default_run_dir
 from antnav.runs import RunSpec
@@ -48,6 +50,7 @@ def test_every_flag_that_changes_the_run_changes_the_folder():
     assert variants["from"].name.endswith("-from-table1_calibrated")
 
 
+@pytest.mark.slow
 def test_consecutive_runs_without_out_keep_each_others_files(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     common = ["run", "--iterations", "40", "--seed", "1"]

@@ -48,6 +48,7 @@ def test_antnav_scene_refuses_an_output_folder_that_does_not_exist(tmp_path, cap
     assert not out.parent.exists()
 
 
+@pytest.mark.slow
 def test_a_kinematic_scene_puts_the_free_robot_at_the_start_pose(tmp_path):
     out = tmp_path / "scene.xml"
     args = ["scene", "--world", "empty", "--drive", "kinematic", "--start", "1"]
@@ -90,6 +91,7 @@ def test_antnav_scene_bad_outputs_exit_2_naming_them_before_anything_is_written(
     assert sorted(tmp_path.iterdir()) == before  # no scene, no FILE.partial
 
 
+@pytest.mark.slow
 def test_antnav_scene_refuses_to_overwrite_its_world_file(tmp_path, capsys):
     world = tmp_path / "world.xml"
     assert main(["scene", "--world", "empty", "--out", str(world)]) == 0
@@ -102,6 +104,7 @@ def test_antnav_scene_refuses_to_overwrite_its_world_file(tmp_path, capsys):
     assert world.read_bytes() == mine
 
 
+@pytest.mark.slow
 def test_antnav_scene_without_a_renderer_writes_no_scene(tmp_path, capsys, monkeypatch):
     import antnav.world.render
 

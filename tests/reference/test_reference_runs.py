@@ -16,6 +16,7 @@ def test_the_saved_runs_contain_every_kind_of_event():
     assert kinds == {"collision", "capture", "monotony"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", CASES + SUITE_CASES, ids=[c[0] for c in CASES + SUITE_CASES])
 def test_run_equals_the_saved_reference(case):
     name, *args = case
@@ -29,6 +30,7 @@ def test_the_suite_cases_cover_non_default_values_and_both_drives():
     assert all(case[7] and case[8] for case in SUITE_CASES)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_suite_cases_packed_with_strangers_equal_their_saved_runs(drive):
     # The suite cases saved before packing existed (each a batch of its own), now packed:

@@ -59,6 +59,7 @@ def test_the_tables_hold_every_system(suite_out):
         assert pair in report
 
 
+@pytest.mark.slow
 def test_the_failed_run_is_listed_as_failed_with_its_error(suite_out, capsys):
     report = (suite_out / "report.md").read_text()
     assert "Failed runs (1), errors in failures.txt:" in report

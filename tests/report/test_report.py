@@ -130,6 +130,7 @@ def test_report_many_refuses_before_writing(tmp_path):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow
 def test_skipped_runs_are_listed_in_the_reports(tmp_path):
     a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
     events = a / "empty" / "system2" / "run_001" / "events.csv"
@@ -173,6 +174,7 @@ def test_report_on_a_suite_run_folder_finds_its_world_two_levels_up(tmp_path, ca
     assert f"{run_dir}: no world.json here nor two levels up; or pass the suite's folder" in err
 
 
+@pytest.mark.slow
 def test_the_old_runs_report_name_is_a_deprecated_alias():
     # In a fresh interpreter: the warning machinery of this one is shared by every test.
     import subprocess
@@ -188,6 +190,7 @@ def test_the_old_runs_report_name_is_a_deprecated_alias():
     assert "DeprecationWarning: antnav.runs.report is deprecated" in out.stderr
 
 
+@pytest.mark.slow
 def test_the_report_sums_the_sessions_cpu_time_and_names_cut_off_ones(tmp_path):
     from antnav.runs.sessions import append_session
 
@@ -224,6 +227,7 @@ def test_report_on_one_hand_written_run_lacking_summary_keys_names_them(
     assert not (run / "trajectory.png").exists()
 
 
+@pytest.mark.slow
 def test_a_bad_sessions_file_is_named_by_the_report(tmp_path, capsys):
     """Not UTF-8: the report is written, the line named as skipped; a folder in its place:
     exit 2 naming it (before: UnicodeDecodeError and IsADirectoryError tracebacks)."""

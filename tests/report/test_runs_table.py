@@ -5,6 +5,8 @@ from __future__ import annotations
 import csv
 import io
 
+import pytest
+
 from antnav.claims.measure import compute_claims
 from antnav.claims.table import claims_csv
 from antnav.report.render import report_many
@@ -49,6 +51,7 @@ def test_one_row_per_run_with_the_given_counts(tmp_path):
         assert row["orbit"] == ""  # 200 iterations: too short for the orbit rule
 
 
+@pytest.mark.slow
 def test_rows_from_runs_csv_equal_the_rows_from_run_folders(tmp_path):
     suites = three_suites(tmp_path)
     collected = [collect_suite(f) for f in suites]
@@ -81,6 +84,7 @@ batch_size = 3
 """
 
 
+@pytest.mark.slow
 def test_a_real_short_suite_gives_the_same_files_from_runs_csv(tmp_path):
     from antnav.runs.schedule import run_suite
 

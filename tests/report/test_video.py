@@ -69,6 +69,7 @@ def test_a_lone_target_comes_back_after_single_return_iterations():
     assert consumed.tolist() == [-1, -1, -1, 0, 0, 0, 0, -1, -1, -1]
 
 
+@pytest.mark.slow
 def test_run_video_has_one_frame_per_n_iterations(tmp_path, capsys):
     out = tmp_path / "run"
     args = ["run", "--world", "empty", "--iterations", "60", "--seed", "1", "--out", out]
@@ -83,6 +84,7 @@ def test_run_video_has_one_frame_per_n_iterations(tmp_path, capsys):
     assert not list(out.glob(".*partial*"))
 
 
+@pytest.mark.slow
 def test_video_to_a_named_file(tmp_path):
     path = tmp_path / "clip.mp4"
     args = ["run", "--iterations", "9", "--seed", "2", "--out", str(tmp_path / "r")]

@@ -66,6 +66,7 @@ def _same(a, b) -> bool:
     )
 
 
+@pytest.mark.slow
 def test_a_dead_worker_costs_only_its_batch_which_is_run_again():
     tasks = _tasks()
     killer = Killer(batch=1)
@@ -82,6 +83,7 @@ def test_a_dead_worker_costs_only_its_batch_which_is_run_again():
         assert _same(outcomes[b].results[0], reference[b].results[0]), b
 
 
+@pytest.mark.slow
 def test_a_batch_whose_workers_keep_dying_is_reported_failed_and_the_rest_go_on():
     tasks = _tasks(n=3, iterations=400)
     killer = Killer(batch=0, times=2)
@@ -92,6 +94,7 @@ def test_a_batch_whose_workers_keep_dying_is_reported_failed_and_the_rest_go_on(
     assert outcomes[1].error is None and outcomes[2].error is None
 
 
+@pytest.mark.slow
 def test_a_suite_with_a_killed_worker_equals_an_undisturbed_one(tmp_path, monkeypatch):
     from antnav.runs.schedule import run_suite
 
@@ -218,6 +221,7 @@ def _kill_driver_and_watch(tmp_path, backend: str, expected: int, env_extra=None
     return procs, left
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_killing_the_driver_ends_its_workers_and_resource_tracker(tmp_path):
     # driver + resource tracker + 2 workers

@@ -275,6 +275,7 @@ STRANGERS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("drive", "n"), [("kinematic", 1500), ("dynamic", 120)])
 def test_a_run_is_the_same_alone_among_equals_and_among_strangers(drive, n):
     def stranger(seed, start, k):

@@ -120,6 +120,7 @@ def test_a_bad_suite_json_is_an_error_naming_it(tmp_path, text, problem):
     assert str(tmp_path / "suite.json") in str(error.value)
 
 
+@pytest.mark.slow
 def test_a_hand_written_run_lacking_summary_keys_is_named_not_planned(folder, capsys):
     """A run folder written by another program with a summary.json lacking keys is not a
     run planned and not done: the file and the missing keys are named, and `antnav

@@ -18,6 +18,7 @@ from antnav.world import load_world
 SPEC = RunSpec("empty", "system1", "kinematic", 3, 1, 600, {})  # collisions and captures
 
 
+@pytest.mark.slow
 def test_run_one_writes_the_run_and_its_world_and_the_report_draws_it(tmp_path):
     summary = single.run_one(SPEC, load_world("empty"), tmp_path)
     assert json.loads((tmp_path / SUMMARY).read_text()) == summary

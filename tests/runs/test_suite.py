@@ -373,6 +373,7 @@ def test_provided_suites_name_their_claims():
         assert set(suite.claims.values()) == {claims}, name
 
 
+@pytest.mark.slow
 def test_a_users_world_file_passes_the_model_test_before_the_suite_is_valid(tmp_path):
     """As `antnav run --world PATH` (MODEL R9): a decoration on the sensor plane, which the
     MJCF's rangefinders would see and the rays would not, makes the suite file bad."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from antnav.runs import RunSpec, run_batch
 from antnav.runs.results import read_events, read_summary
 from antnav.studies.pool import StudyWorkers
@@ -60,6 +62,7 @@ def test_link_is_relative(tmp_path):
     assert read_summary(moved / link.relative_to(tmp_path / "study"))["seed"] == 4
 
 
+@pytest.mark.slow
 def test_a_kept_pool_gives_the_serial_results(tmp_path):
     """Two calls on one pool of two worker processes: the runs are those of one process."""
     serial, pooled = RunCache(tmp_path / "serial"), RunCache(tmp_path / "pooled")
@@ -77,6 +80,7 @@ def test_a_kept_pool_gives_the_serial_results(tmp_path):
         assert a == b
 
 
+@pytest.mark.slow
 def test_runs_of_several_trials_are_packed_and_saved_as_computed_alone(tmp_path):
     """Trials of one wave (other constants, sensor range, arena side) share batches of up
     to batch_size; each saved run is the run computed alone (issue 23)."""

@@ -308,6 +308,7 @@ CONDITIONS = [  # the strong strengths of tasks/physics/
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "values", CONDITIONS, ids=lambda v: f"{next(iter(v))}={next(iter(v.values()))}"
 )

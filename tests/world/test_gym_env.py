@@ -19,6 +19,7 @@ from antnav.world.task import make_env
 ADVICE = ("symmetric and normalized space", "infinity")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_passes_gymnasiums_env_checker(drive):
     # Through the registry, so the checker also tries the render modes (it needs a spec).
@@ -40,6 +41,7 @@ def test_has_the_options_of_make_env():
         antnav.make_gym_env("empty", sensor_rnage=3.0)
 
 
+@pytest.mark.slow
 def test_same_trajectory_as_the_dm_control_environment_bit_for_bit():
     actions = np.random.default_rng(7).uniform(-20, 20, size=(120, 1))  # some get clipped
     gym_env = antnav.make_gym_env("risky", drive="dynamic", iterations=120, start=2)

@@ -188,6 +188,7 @@ def test_robots_on_models_of_their_own_sense_what_they_sense_alone(shipped_world
     assert drive == "dynamic" or seen[:, 2].any()  # walls touched
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("family", "drive", "n"), [("risky", "kinematic", 400), ("empty", "dynamic", 40)]
 )
@@ -320,6 +321,7 @@ RETURN_SEED = 17
 under every return rule (seeds 0 to 16 bring it back, but in sight once only)."""
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rule", ["capture", "iterations", "first"])
 def test_a_target_coming_back_by_any_rule_is_sensed_as_without_the_skip(make_world, rule):
     """Every target return rule (MODEL R8, R25) forces a full sense, under every condition:

@@ -180,6 +180,7 @@ def test_the_default_count_is_the_papers_four_and_the_same_world():
     assert build_arena(RiskyParams(target_places=4)).to_xml_string() == absent
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "params", ONE_AT_A_TIME, ids=lambda p: ",".join(f"{k}={v}" for k, v in p.items())
 )
@@ -187,6 +188,7 @@ def test_six_places_at_each_end_of_every_range(params):
     _check_places({**params, "target_places": 6})
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("params", [{}, *_corners()], ids=lambda p: ",".join(map(str, p.values())))
 def test_the_new_places_never_make_a_corner_of_the_range_invalid(params):
     # At some corners the paper's four already do not fit (the corner target on the long
@@ -225,6 +227,7 @@ def test_the_mouth_and_open_places_measured_from_the_walls():
     assert (open_lo[1] + open_hi[1]) / 2 == pytest.approx(-3.5)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "params",
     [
@@ -325,6 +328,7 @@ def test_antnav_run_takes_the_count_and_refuses_a_bad_one(tmp_path, capsys):
         assert not bad.exists()
 
 
+@pytest.mark.slow
 def test_runs_of_different_counts_packed_in_one_batch_are_the_runs_alone():
     # A study packs trials of different layouts into one lockstep batch (issue 23): each
     # robot has its own model then, with 2, 4 or 6 targets, and must run as it runs alone.

@@ -61,6 +61,7 @@ def test_2000_random_iterations_raise_no_mujoco_warning(shipped_worlds, world, d
     assert all(e.iteration < ITERATIONS for e in events)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_same_commands_same_trajectory_bit_for_bit(shipped_worlds, drive):
     spec = shipped_worlds["rich"]

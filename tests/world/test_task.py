@@ -160,6 +160,7 @@ def _episode(env, n=40):
     return np.array(poses), np.array(proximity)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("drive", ["kinematic", "dynamic"])
 def test_the_episodes_seed_seeds_its_noise(drive):
     def run(seed, **world):

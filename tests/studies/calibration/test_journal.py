@@ -60,6 +60,7 @@ def _study(write_study, tmp_path, trials):
     return load_study(path), path
 
 
+@pytest.mark.slow
 def test_resume_after_a_cut_record_recovers_and_every_later_resume_works(
     write_study, tmp_path, capsys
 ):

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import tomllib
 
+import pytest
+
 from antnav.runs.suite import suite_from_data
 from antnav.studies import load_study
 from antnav.studies.calibration.outputs import best_tables
@@ -15,6 +17,7 @@ def run(path, out, **kwargs):
     return run_study(load_study(path), out, workers=1, show_progress=False, **kwargs)
 
 
+@pytest.mark.slow
 def test_outputs(write_study, tmp_path):
     path = write_study(synthetic_text(trials=6))
     out = tmp_path / "out"

@@ -58,6 +58,7 @@ def test_finds_the_known_optimum(write_study, tmp_path):
     assert outcome.best["value"] == pytest.approx(expected, rel=1e-12)
 
 
+@pytest.mark.slow
 def test_cached_runs_are_reused(write_study, tmp_path):
     """Categorical parameters with two values each: a trial whose values an earlier trial
     had reads its runs back. 8 trials x 2 runs, d distinct configs -> 2 d runs computed."""
@@ -104,6 +105,7 @@ def test_confirmation_runs_the_best_at_its_size(write_study, tmp_path):
     assert outcome.best["value"] == min(t.value for t in confirmed)
 
 
+@pytest.mark.slow
 def test_pruning_skips_the_later_suites(write_study, tmp_path):
     """A trial whose first suite's terms already exceed prune_factor x the best objective
     of earlier waves is pruned and its second suite never runs."""
@@ -136,6 +138,7 @@ def test_an_occupied_folder_needs_resume(write_study, tmp_path):
         run(changed, tmp_path / "out", resume=True)
 
 
+@pytest.mark.slow
 def test_hours_stops_the_search_and_resume_finishes_it(write_study, tmp_path):
     path = write_study(synthetic_text(trials=6))
     out = tmp_path / "out"
@@ -245,6 +248,7 @@ def test_an_interrupted_session_says_so_in_its_line(write_study, tmp_path, monke
     assert line["stopped_by"] == "interrupted" and line["trials_finished"] == 2
 
 
+@pytest.mark.slow
 def test_bad_study_file_exits_2_naming_the_key(write_study, tmp_path):
     path = write_study(synthetic_text().replace("high = 12.0", "high = 2.0"))
     process = _cli(path, "--out", tmp_path / "out")
@@ -271,6 +275,7 @@ def test_evaluate_points_without_a_search(write_study, tmp_path):
     assert (tmp_path / "out" / "samples" / "screen" / "0001" / "probe" / "suite.toml").is_file()
 
 
+@pytest.mark.slow
 def test_rdb_storage_gives_the_same_study(write_study, tmp_path):
     """--storage URL (here SQLite) instead of the journal: the same trials."""
     path = write_study(synthetic_text(trials=4))
@@ -283,6 +288,7 @@ def test_rdb_storage_gives_the_same_study(write_study, tmp_path):
     assert got == trials_of(tmp_path / "journal", "synthetic")
 
 
+@pytest.mark.slow
 def test_a_failing_trial_is_recorded_and_the_study_goes_on(write_study, tmp_path, monkeypatch):
     """Runs that raise (here: any run with a sensor range above 9 u) fail their trial, with
     the error kept; the failed runs are not cached; the other trials complete."""
@@ -365,6 +371,7 @@ def test_a_bad_storage_url_from_the_command_line_makes_no_folder(write_study, tm
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_hours_also_hold_back_a_later_stage_and_resume_runs_it(write_study, tmp_path, monkeypatch):
     """The first stage ends within --hours but the deadline passes before the confirmation:
     that stage waits for the next session, which gives what one session would."""

@@ -158,6 +158,7 @@ RAN_BEFORE_A_CHECK = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", STUDIES, ids=[p.stem for p in STUDIES])
 def test_provided_study_files_validate(path):
     """Every study file in tasks/studies validates (those of RAN_BEFORE_A_CHECK unchecked,

@@ -106,6 +106,7 @@ def rows(out: Path) -> list[dict]:
         return list(csv.DictReader(handle))
 
 
+@pytest.mark.slow
 def test_ranks_the_constant_that_matters_first(tmp_path):
     """eta_r first, beta_a's μ* exactly 0. Morris' steps on a 4-level grid are Δ = 2/3 of
     the range: eta_r 0.4 -> 1.2 (EE (0.64 - 0) / (2/3) = 0.96) or 0.8 -> 1.6
@@ -132,6 +133,7 @@ def test_ranks_the_constant_that_matters_first(tmp_path):
         assert record["metrics"]["synth"] == pytest.approx((record["values"]["eta_r"] - 0.4) ** 2)
 
 
+@pytest.mark.slow
 def test_sobol_ranks_them_too(tmp_path):
     """Sobol: the metric depends on eta_r alone, so its true ST is 1 and beta_a's 0 (the
     estimate at N = 16 is rough: only the order and the exact zero are checked)."""
@@ -300,6 +302,7 @@ def test_kill_then_resume_loses_nothing(tmp_path):
     assert {p.relative_to(killed): d for p, d in after.items()} == ref
 
 
+@pytest.mark.slow
 def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     """``kill PID`` (SIGTERM) mid-study: exit code 143, the workers stopped, the session's
     record written (what was evaluated and its CPU time), and --resume finishes the study
@@ -322,6 +325,7 @@ def test_sigterm_stops_cleanly_and_records_the_session(tmp_path):
     assert len(after) == 12 and all(after[p] == data for p, data in before.items())
 
 
+@pytest.mark.slow
 def test_an_occupied_folder_needs_resume(tmp_path):
     from antnav.studies.calibration.search import StudyStateError
 
@@ -333,6 +337,7 @@ def test_an_occupied_folder_needs_resume(tmp_path):
     assert again.evaluated_here == 0 and again.runs_computed == 0
 
 
+@pytest.mark.slow
 def test_bad_study_file_exits_2_naming_the_key(tmp_path):
     path = synthetic(tmp_path).read_text().replace("high = 0.4\n", "high = 0.4\nhihg = 1\n")
     bad = tmp_path / "bad.toml"
@@ -357,6 +362,7 @@ class _Clock:
     strftime = staticmethod(time.strftime)
 
 
+@pytest.mark.slow
 def test_hours_stops_between_chunks_and_resume_finishes(tmp_path, monkeypatch):
     """--hours 1 on a clock that advances 0.6 h per reading: the first chunk (4 samples) is
     evaluated, the second is not started; the report covers trajectory 0 (samples 0-2), the

@@ -82,6 +82,7 @@ def mean(values) -> float:
     return sum(values) / len(values)
 
 
+@pytest.mark.slow
 def test_system2_constants_leave_system1_one_run_key(tmp_path):
     """2 trajectories × (1 + 1) = 4 samples vary Θ̂ of System 2 only: System 1's 3 runs
     (seeds 7, 8, 9) are computed once for the whole design, and again only on the base
@@ -114,6 +115,7 @@ def test_system2_constants_leave_system1_one_run_key(tmp_path):
     assert "mean collisions of system1 over system2 in `table2` (the paper: 6.27)" in text
 
 
+@pytest.mark.slow
 def test_a_constant_for_every_system_changes_system1s_runs(tmp_path):
     """Without ``systems``, Θ̂ goes to System 1 too: its runs then differ per level (the
     independent check that the restriction above is what keeps them to one key)."""
@@ -124,6 +126,7 @@ def test_a_constant_for_every_system_changes_system1s_runs(tmp_path):
     assert len({s["overrides"].get("theta_hat") for s in system1}) > 1
 
 
+@pytest.mark.slow
 def test_the_cpu_ceiling_stops_before_any_chunk_and_resume_goes_on(tmp_path):
     """A ceiling of 10⁻⁹ CPU-hours is passed at once: nothing is evaluated and the session
     says so; the same folder resumed without a ceiling (cpu_hours may change) finishes."""

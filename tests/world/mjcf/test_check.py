@@ -13,6 +13,7 @@ from antnav.world.mjcf.check import check_model, check_world
 from tests.world.conftest import RUG, VASE, WALL_AND_TARGET
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("world", "params"),
     [("empty", None), ("risky", None), ("rich", None), ("risky", {"corner_angle": 60})],

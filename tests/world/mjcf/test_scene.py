@@ -37,6 +37,7 @@ def test_the_shipped_scene_passes_the_model_test(world):
     assert not any(w.number for w in data.warning)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("world", WORLDS)
 def test_a_scene_senses_what_the_task_senses_at_each_start_pose(world, tmp_path):
     spec = load_world(world)
