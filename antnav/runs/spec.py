@@ -59,9 +59,14 @@ class ControllerRef:
         if self.revision == CURRENT:
             object.__setattr__(self, "revision", BUILTIN_REVISIONS.get(self.reference))
 
-    def __hash__(self):
+    def identity(self) -> tuple:
+        """What tells two controllers apart (hashable): reference, digest, revision and
+        params; a batch of controller runs shares it."""
         params = tuple((k, repr(v)) for k, v in self.params.items())
-        return hash((self.reference, self.digest, self.revision, *params))
+        return (self.reference, self.digest, self.revision, params)
+
+    def __hash__(self):
+        return hash(self.identity())
 
     @property
     def is_path(self) -> bool:
@@ -220,12 +225,7 @@ class RunSpec:
         world = tuple((k, repr(v)) for k, v in self.world_config.items())
         geometry = tuple((k, repr(v)) for k, v in self.world_params.items())
         key = (self.world, self.system, self.drive, self.iterations, overrides, world, geometry)
-        return key if self.controller is None else (*key, self._controller_key())
-
-    def _controller_key(self) -> tuple:
-        c = self.controller
-        params = tuple((k, repr(v)) for k, v in c.params.items())
-        return (c.reference, c.digest, c.revision, params)
+        return key if self.controller is None else (*key, self.controller.identity())
 
     def lockstep_key(self) -> tuple:
         """What runs must share to be stepped in one lockstep batch (issue 23): the world (a
@@ -234,7 +234,7 @@ class RunSpec:
         a family's geometry may differ from run to run of a batch. A controller's batch
         shares one reference, params set and source digest (issue 34)."""
         if self.controller is not None:
-            key = self._controller_key()
+            key = self.controller.identity()
             return (self.world, self.system, self.drive, self.iterations, key)
         from antnav.brain.constants import lockstep_key
 

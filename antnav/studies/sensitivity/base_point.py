@@ -15,7 +15,8 @@ import math
 import numpy as np
 
 
-def _g(x) -> str:
+def number_text(x) -> str:
+    """A number in a report cell: 4 significant digits, "nan" when not finite."""
     return "nan" if not math.isfinite(x) else f"{x:.4g}"
 
 
@@ -60,12 +61,14 @@ def base_point_lines(study, outcome) -> list[str]:
     lines += ["", "| metric | replicates | mean | sd | floor for μ* |", "|---|---|---|---|---|"]
     for metric, (mean, sd, n) in spread.items():
         floor = effect_floor(study, sd) if study.method.name == "morris" else math.nan
-        lines.append(f"| `{metric}` | {n} | {_g(mean)} | {_g(sd)} | {_g(floor)} |")
+        lines.append(
+            f"| `{metric}` | {n} | {number_text(mean)} | {number_text(sd)} | {number_text(floor)} |"
+        )
     if outcome.base_records:
         lines += ["", "| replicate | " + " | ".join(f"`{m}`" for m in study.metrics) + " |"]
         lines.append("|---" * (len(study.metrics) + 1) + "|")
         for k, record in sorted(outcome.base_records.items()):
-            cells = [_g(record["metrics"].get(m, math.nan)) for m in study.metrics]
+            cells = [number_text(record["metrics"].get(m, math.nan)) for m in study.metrics]
             lines.append(f"| {k} | " + " | ".join(cells) + " |")
     return lines
 
@@ -108,7 +111,11 @@ def toward_paper_lines(study, outcome, result) -> list[str]:
             "range (value: mean (samples)); closest: the level whose mean is nearest the "
             "paper's value, and moved: its distance from the base point on the design's own "
             "seeds (replicate 0"
-            + (f": {_g(base)}; sd {_g(sd)} over the seed sets" if math.isfinite(base) else "")
+            + (
+                f": {number_text(base)}; sd {number_text(sd)} over the seed sets"
+                if math.isfinite(base)
+                else ""
+            )
             + ") in the paper's direction."
         )
         lines += [
@@ -122,8 +129,11 @@ def toward_paper_lines(study, outcome, result) -> list[str]:
                 continue
             value, mean, _count = min(levels, key=lambda lv: abs(lv[1] - metric.paper))
             moved = toward * (mean - base) if math.isfinite(base) else math.nan
-            cells = "; ".join(f"{_g(v)}: {_g(m)} ({c})" for v, m, c in levels)
-            lines.append(f"| `{name}` | {cells} | {_g(value)} | {_g(mean)} | {_g(moved)} |")
+            cells = "; ".join(f"{number_text(v)}: {number_text(m)} ({c})" for v, m, c in levels)
+            lines.append(
+                f"| `{name}` | {cells} | {number_text(value)} | {number_text(mean)} "
+                f"| {number_text(moved)} |"
+            )
         values = [
             (outcome.records[r]["metrics"][metric.name], r) for g in result["groups"] for r in g
         ]
@@ -131,8 +141,10 @@ def toward_paper_lines(study, outcome, result) -> list[str]:
             best, row = min(values, key=lambda v: abs(v[0] - metric.paper))
             lines += [
                 "",
-                f"Closest sample: {_g(best)} (sample {row}: "
-                + ", ".join(f"`{k}` {_g(v)}" for k, v in outcome.records[row]["values"].items())
+                f"Closest sample: {number_text(best)} (sample {row}: "
+                + ", ".join(
+                    f"`{k}` {number_text(v)}" for k, v in outcome.records[row]["values"].items()
+                )
                 + ").",
             ]
     return lines

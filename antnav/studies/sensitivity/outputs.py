@@ -15,7 +15,7 @@ from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.runs.sessions import cut_off, read_sessions, session_cpu_seconds
 from antnav.studies.sensitivity import analysis
-from antnav.studies.sensitivity.base_point import base_point_lines, toward_paper_lines
+from antnav.studies.sensitivity.base_point import base_point_lines, number_text, toward_paper_lines
 from antnav.studies.sensitivity.study import RANKING_JSON, planned_iterations
 from antnav.studies.symbols import mathtext, symbol
 
@@ -88,7 +88,8 @@ def write_outputs(study, outcome) -> dict:
     atomic_write_text(out / RANKING_JSON, json.dumps(ranking, indent=2) + "\n")
     figures = {}
     for metric, table in result["tables"].items():
-        if table:
+        # a metric no constant moves (e.g. a system the constants do not reach) has no figure
+        if table and any(analysis.importance(table, study.method.name).values()):
             path = out / FIGURES / f"{metric}.png"
             atomic_write_bytes(path, _figure(study, metric, table))
             figures[metric] = path.relative_to(out)
@@ -212,10 +213,6 @@ def _zero(x: float) -> float:
     return x if math.isfinite(x) else 0.0
 
 
-def _g(x) -> str:
-    return "nan" if not math.isfinite(x) else f"{x:.4g}"
-
-
 def _markdown(study, outcome, result, figures) -> str:
     """sensitivity.md, one section after another."""
     lines = _method(study, outcome, result)
@@ -312,17 +309,22 @@ def _per_metric(study, result, figures) -> list[str]:
             continue
         if metric in figures:
             lines += [f"![{metric}]({figures[metric]})", ""]
+        else:
+            lines += ["No constant moves this metric (every index 0): no figure.", ""]
         sweep = method.name == "oat"
         head = ["constant", *columns] + (["sweep (value: metric)"] if sweep else [])
         lines += ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
         index = analysis.importance(table, method.name)
         constants = {c.label: c for c in study.constants}
         for name in sorted(table, key=lambda m: -index[m]):
-            cells = [f"`{name}`", *(_g(table[name][c]) for c in columns)]
+            cells = [f"`{name}`", *(number_text(table[name][c]) for c in columns)]
             if sweep:
                 c = constants[name]
                 curve = table[name]["curve"]
-                cells.append("; ".join(f"{_g(c.value(u))}: {_g(y)}" for u, y in curve) or "–")
+                cells.append(
+                    "; ".join(f"{number_text(c.value(u))}: {number_text(y)}" for u, y in curve)
+                    or "–"
+                )
             lines.append("| " + " | ".join(cells) + " |")
     return lines
 
@@ -353,7 +355,7 @@ def _claim_verdicts(study, result) -> list[str]:
         ]
         lines += ["| constant | steps | flips | verdict | held by level |", "|---|---|---|---|---|"]
         for v in table:
-            levels = "; ".join(f"{_g(a)}: {f:.2f} ({m})" for a, _b, m, f in v.levels)
+            levels = "; ".join(f"{number_text(a)}: {f:.2f} ({m})" for a, _b, m, f in v.levels)
             lines.append(f"| `{v.constant}` | {v.steps} | {v.flips} | {v.text()} | {levels} |")
     return lines
 
