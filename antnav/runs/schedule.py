@@ -75,10 +75,14 @@ class SuiteOutcome:
         return not self.failures
 
 
+#: Keys of a suite that do not change its runs: where its file sits, what it says of itself,
+#: and the paper's claims and values it is set beside. ``--resume`` ignores them and the
+#: folder then keeps the suite file's (a corrected paper value needs no run again).
+NOT_RUN_KEYS = ("source", "description", "claims", "reference", "reference_source")
+
+
 def _comparable(meta: dict) -> dict:
-    # Where the suite file sits, and which of the paper's claims it measures, do not change
-    # its runs.
-    return {k: v for k, v in meta.items() if k not in ("source", "description", "claims")}
+    return {k: v for k, v in meta.items() if k not in NOT_RUN_KEYS}
 
 
 def prepare_out_dir(suite: Suite, out_dir: Path, resume: bool) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 from pathlib import Path
@@ -141,6 +142,19 @@ def test_existing_results_need_resume_and_the_same_suite(serial, tmp_path):
         )
     again = run_suite(load_suite(tiny(tmp_path)), out, workers=1, resume=True)
     assert again.finished == 0 and again.skipped == 6
+
+
+def test_a_corrected_paper_value_resumes_and_is_kept(serial, tmp_path):
+    # The paper's values change no run: --resume goes on, and the folder keeps the new ones.
+    out = tmp_path / "out"
+    shutil.copytree(serial[0], out)
+    corrected = tiny(tmp_path)
+    corrected.write_text(corrected.read_text().replace("collisions = 2", "collisions = 3"))
+    again = run_suite(load_suite(corrected), out, workers=1, resume=True)
+    assert again.finished == 0 and again.skipped == 6
+    stored = json.loads((out / "suite.json").read_text())
+    assert stored["reference"]["empty"]["system1"]["collisions"] == 3
+    assert "collisions = 3" in (out / "suite.toml").read_text()
 
 
 @pytest.mark.slow  # 3.3 CPU-s: a suite killed in a fresh process, bench/bench_tests.py
