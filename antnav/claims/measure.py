@@ -30,6 +30,7 @@ from antnav.claims.rows import (
     claim_row,
     difference_row,
     fraction_row,
+    interval_fields,
     levels_off,
     paper_system_ratio,
     ratio_row,
@@ -232,23 +233,16 @@ def _cell_row(suite, world, claim, system, metric, sample, paper: float) -> Clai
     verdict (verdicts.judge_count) only on runs of the paper's length (PAPER_ITERATIONS),
     else "not measured"."""
     why_not = verdicts.run_length_problem(suite.suite["iterations"], PAPER_ITERATIONS[claim])
-    judged = verdicts.judge_count(sample.n, sample.ci_low, sample.ci_high, paper)
-    if why_not:
-        judged = verdicts.Judgement(verdicts.NOT_MEASURED)
     return claim_row(
         suite,
         world,
         claim,
+        verdicts.judge_count(sample.n, sample.ci_low, sample.ci_high, paper),
         systems=system,
         measure=f"{metric} per run (mean), ours / paper",
-        n=sample.n,
-        statistic=sample.mean,
-        ci_low=sample.ci_low,
-        ci_high=sample.ci_high,
+        **interval_fields(sample),
         paper=f"{paper:g}",
         paper_value=float(paper),
-        verdict=judged.verdict,
-        how_far=judged.how_far,
         ratio_to_paper=sample.mean / paper,
         ratio_low=sample.ci_low / paper,
         ratio_high=sample.ci_high / paper,

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 from scipy import stats
@@ -16,6 +16,7 @@ from antnav.claims.statistics import (
     BOOTSTRAP_SEED,
     CONFIDENCE,
     RESAMPLES,
+    Described,
     describe,
     hodges_lehmann,
     mcnemar,
@@ -141,6 +142,12 @@ class PairedRatio:
     second_lower: int
     p: float
 
+    def row_fields(self) -> dict:
+        """Its values as a claim row's fields (the ratio is the row's statistic)."""
+        fields = asdict(self)
+        fields["statistic"] = fields.pop("ratio")
+        return fields
+
 
 def paired_ratio(a, b) -> PairedRatio:
     """:class:`PairedRatio` of the paired counts ``a`` and ``b`` (equal lengths)."""
@@ -173,27 +180,15 @@ def ratio_row(suite, world, claim, matched, metric, why_not="", **values) -> Cla
         [pa.counts[metric] for pa, _ in matched], [pb.counts[metric] for _, pb in matched]
     )
     paper = paper_system_ratio(claim, metric)
-    judged = verdicts.judge_ratio(paired.ci_low, paired.ci_high, paper)
-    if why_not:
-        judged = verdicts.Judgement(verdicts.NOT_MEASURED)
     return claim_row(
         suite,
         world,
         claim,
+        verdicts.judge_ratio(paired.ci_low, paired.ci_high, paper),
         systems="system1 / system2",
-        n=paired.n,
-        statistic=paired.ratio,
-        ci_low=paired.ci_low,
-        ci_high=paired.ci_high,
-        p=paired.p,
-        verdict=judged.verdict,
-        how_far=judged.how_far,
         paper_value=paper,
         why_not=why_not,
-        fold=paired.fold,
-        fold_low=paired.fold_low,
-        fold_high=paired.fold_high,
-        second_lower=paired.second_lower,
+        **paired.row_fields(),
         **values,
     )
 
@@ -216,41 +211,52 @@ def difference_row(suite, world, claim, flags, verdict, note: str, **values) -> 
         suite,
         world,
         claim,
+        judged,
         systems="system2 − system1",
-        n=len(flags),
-        statistic=per_pair.mean,
-        ci_low=per_pair.ci_low,
-        ci_high=per_pair.ci_high,
+        **interval_fields(per_pair),
         p=p,
-        verdict=judged.verdict,
-        how_far=judged.how_far,
         note=note.format(only2=only2, only1=only1),
         **values,
     )
 
 
-def claim_row(suite: SuiteData, world: str, claim: str, **values) -> ClaimRow:
-    """A row of ``claim`` measured on ``world`` of ``suite`` (the other fields as given)."""
+def claim_row(
+    suite: SuiteData, world: str, claim: str, judged: verdicts.Judgement | None = None, **values
+) -> ClaimRow:
+    """A row of ``claim`` measured on ``world`` of ``suite`` (the other fields as given);
+    ``judged`` gives its verdict and how far, "not measured" for a row that says why not."""
+    if judged is not None:
+        if values.get("why_not"):
+            judged = verdicts.Judgement(verdicts.NOT_MEASURED)
+        values |= {"verdict": judged.verdict, "how_far": judged.how_far}
     return ClaimRow(claim=claim, suite=suite.name, world=world, **values)
+
+
+def interval_fields(sample: Described) -> dict:
+    """A described sample's runs, mean and 95% CI as a claim row's fields."""
+    return {
+        "n": sample.n,
+        "statistic": sample.mean,
+        "ci_low": sample.ci_low,
+        "ci_high": sample.ci_high,
+    }
 
 
 def fraction_row(suite, world, claim, system, measure, k, n, verdict, **values) -> ClaimRow:
     """A row whose statistic is the fraction k / n of runs with a property, with its 95%
     Wilson interval; ``verdict(n, low, high)`` judges it (a verdicts.Judgement)."""
     low, high = wilson(k, n)
-    judged = verdict(n, low, high)
     return claim_row(
         suite,
         world,
         claim,
+        verdict(n, low, high),
         systems=system,
         measure=measure,
         n=n,
         statistic=k / n if n else NAN,
         ci_low=low,
         ci_high=high,
-        verdict=judged.verdict,
-        how_far=judged.how_far,
         **values,
     )
 

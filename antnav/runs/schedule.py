@@ -74,6 +74,16 @@ class SuiteOutcome:
     def ok(self) -> bool:
         return not self.failures
 
+    def run_counts(self) -> dict[str, int]:
+        """The runs and robot-iterations as a session's line names them."""
+        return {
+            "runs_finished": self.finished,
+            "runs_skipped": self.skipped,
+            "runs_reused": self.reused,
+            "runs_failed": len(self.failures),
+            "robot_iterations": self.robot_iterations,
+        }
+
 
 #: Keys of a suite that do not change its runs: where its file sits, what it says of itself,
 #: and the paper's claims and values it is set beside. ``--resume`` ignores them and the
@@ -239,17 +249,11 @@ def _log_session(out_dir: Path, session: str, backend: str, workers: int, outcom
     log_session(
         out_dir,
         session,
+        outcome,
         backend=backend,
         workers=workers,
-        wall_seconds=outcome.wall_seconds,
-        cpu_seconds=outcome.cpu_seconds,
-        worker_seconds=outcome.worker_seconds,
         stopped_by=outcome.stopped_by,
-        runs_finished=outcome.finished,
-        runs_skipped=outcome.skipped,
-        runs_reused=outcome.reused,
-        runs_failed=len(outcome.failures),
-        robot_iterations=outcome.robot_iterations,
+        **outcome.run_counts(),
     )
 
 

@@ -11,6 +11,7 @@ import json
 import sys
 from datetime import datetime
 from pathlib import Path
+from typing import Protocol
 
 from antnav.atomic import atomic_write_bytes
 from antnav.errors import AntnavError
@@ -22,6 +23,7 @@ __all__ = [
     "RUNNING",
     "SESSIONS",
     "SessionsFileError",
+    "Timed",
     "append_session",
     "check_sessions_file",
     "cpu_seconds",
@@ -70,31 +72,37 @@ def session_name() -> str:
     return datetime.now().strftime("%Y%m%dT%H%M%S.%f")
 
 
+class Timed(Protocol):
+    """A session's times so far, in s: its wall time, the CPU time of this process and its
+    reaped workers, and the worker time (the batches' wall time summed)."""
+
+    wall_seconds: float
+    cpu_seconds: float
+    worker_seconds: float
+
+
 def log_session(
     out_dir: Path,
     session: str,
+    timed: Timed,
     *,
     backend: str,
     workers: int,
-    wall_seconds: float,
-    cpu_seconds: float,
-    worker_seconds: float,
     stopped_by: str,
     **counts: int,
 ) -> None:
     """Write session ``session``'s line (:func:`append_session`): its backend and workers,
-    its wall time, CPU time (this process and its reaped workers) and worker time (the
-    batches' wall time summed), all in s; the driver's own ``counts`` (runs, trials,
-    samples, robot-iterations); ``stopped_by`` (:data:`RUNNING` for a progress line) and
-    the provenance."""
+    its times (``timed``'s, s); the driver's own ``counts`` (runs, trials, samples,
+    robot-iterations); ``stopped_by`` (:data:`RUNNING` for a progress line) and the
+    provenance."""
     record = {
         "session": session,
         "backend": backend,
         "workers": workers,
-        "wall_seconds": round(wall_seconds, 3),
+        "wall_seconds": round(timed.wall_seconds, 3),
         **counts,
-        "cpu_seconds": round(cpu_seconds, 3),
-        "worker_seconds": round(worker_seconds, 3),
+        "cpu_seconds": round(timed.cpu_seconds, 3),
+        "worker_seconds": round(timed.worker_seconds, 3),
         "stopped_by": stopped_by,
         "provenance": provenance(),
     }

@@ -313,6 +313,15 @@ class SessionCounts:
     cpu_seconds: float = 0.0
     wall_seconds: float = 0.0
 
+    def run_counts(self) -> dict[str, int]:
+        """The runs and robot-iterations as a session's line names them."""
+        return {
+            "runs_computed": self.runs_computed,
+            "runs_reused": self.runs_reused,
+            "runs_failed": self.runs_failed,
+            "robot_iterations": self.robot_iterations,
+        }
+
 
 class Session:
     """One session of a study (a process from start to stop) of ``engine`` (an
@@ -359,19 +368,14 @@ class Session:
         sessions.jsonl: its runs, robot-iterations and times, the driver's own counts and
         ``stopped_by`` (``RUNNING`` for a progress line, replaced by the next)."""
         self.settle()
-        outcome, engine = self.outcome, self.engine
+        engine = self.engine
         log_session(
             engine.out_dir,
             self.name,
+            self.outcome,
             backend=engine.backend,
             workers=engine.workers,
-            wall_seconds=outcome.wall_seconds,
-            cpu_seconds=outcome.cpu_seconds,
-            worker_seconds=outcome.worker_seconds,
             stopped_by=stopped_by,
             **self.counts(),
-            runs_computed=outcome.runs_computed,
-            runs_reused=outcome.runs_reused,
-            runs_failed=outcome.runs_failed,
-            robot_iterations=outcome.robot_iterations,
+            **self.outcome.run_counts(),
         )
