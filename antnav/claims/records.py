@@ -29,7 +29,7 @@ from scipy import stats
 
 from antnav.errors import AntnavError
 from antnav.paper import LEVEL_OFF_ITERATION, infer_claims
-from antnav.runs.collect import RunData, SuiteData
+from antnav.runs.collect import RunData, RunFacts, SuiteData
 from antnav.runs.endings import LONG_CYCLE, Cycle, Orbit
 from antnav.world.vocabulary import COUNTS
 
@@ -99,10 +99,10 @@ class AfterMonotony:
 
 
 @dataclass(frozen=True)
-class RunRecord:
-    """One run's per-run quantities (module docstring).
+class RunRecord(RunFacts):
+    """One run's per-run quantities (module docstring), after its place and counts
+    (:class:`~antnav.runs.collect.RunFacts`).
 
-    counts: {"collisions", "captures", "monotonies"}.
     cycle, long_cycle: C1's and C1b's verdicts (None for a system not in CYCLE_SYSTEMS).
     last_monotony: iteration of the last monotony event (None: none); collisions_after,
         captures_after: collisions and captures after it; r2: of its cumulative captures.
@@ -112,13 +112,6 @@ class RunRecord:
         (iterations), orbit_collisions: of the orbit, when there is one.
     """
 
-    world: str
-    system: str
-    index: int
-    seed: int
-    start: int
-    iterations: int
-    counts: dict
     cycle: CycleVerdict | None = None
     long_cycle: CycleVerdict | None = None
     last_monotony: int | None = None
@@ -203,13 +196,7 @@ def after_monotony_of(run: RunData, min_tail: int) -> AfterMonotony | None:
     last = int(monotony.max())
     after, captures, r2 = _after_last_monotony(events, run.iterations, last)
     partial = RunRecord(
-        world=run.world,
-        system=run.system,
-        index=run.index,
-        seed=run.seed,
-        start=run.start,
-        iterations=run.iterations,
-        counts={k: int(run.counts[k]) for k in COUNTS},
+        **run.facts(),
         last_monotony=last,
         collisions_after=after,
         captures_after=captures,
@@ -234,13 +221,7 @@ def run_record(run: RunData) -> RunRecord:
     orbit = run_orbit(run)
     ended = orbit is not None and orbit.orbit
     return RunRecord(
-        world=run.world,
-        system=run.system,
-        index=run.index,
-        seed=run.seed,
-        start=run.start,
-        iterations=n,
-        counts={k: int(run.counts[k]) for k in COUNTS},
+        **run.facts(),
         cycle=cycle,
         long_cycle=long_cycle,
         last_monotony=last,
@@ -336,9 +317,7 @@ RECORD_COLUMNS = (
     "seed",
     "start",
     "iterations",
-    "collisions",
-    "captures",
-    "monotonies",
+    *COUNTS,
     "orbit",
     "orbit_onset",
     "orbit_period",

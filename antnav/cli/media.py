@@ -10,8 +10,6 @@ recording layer (:class:`antnav.recording.Recorder`) and the report's videos
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
 from pathlib import Path
 
 from antnav.cli.common import UsageError, positive
@@ -117,7 +115,7 @@ def video_path_from_args(args: argparse.Namespace, run_dir: Path) -> Path | None
     (a ``.mp4`` name in an existing, writable folder, a video encoder and a renderer), so
     a bad path fails first."""
     from antnav.report.video import DEFAULT_EVERY, VIDEO_NAME
-    from antnav.runs.outdir import name_too_long, shown_path
+    from antnav.runs.outdir import name_too_long, probe_write, shown_path
 
     video, every = args.video, args.video_every
     if video is None:
@@ -137,10 +135,7 @@ def video_path_from_args(args: argparse.Namespace, run_dir: Path) -> Path | None
         raise UsageError(f"--video {video}: {path} is a directory")
     if folder.is_dir():
         try:
-            # As root, os.access says yes everywhere (even in /proc); only a write shows it.
-            fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", suffix=".mp4", dir=folder)
-            os.close(fd)
-            os.unlink(probe)
+            probe_write(folder, suffix=".mp4")
         except OSError as error:
             raise UsageError(
                 f"--video {video or path}: folder {folder} is not writable ({error.strerror})"

@@ -16,7 +16,6 @@ from __future__ import annotations
 import os
 import shlex
 import sys
-import tempfile
 from pathlib import Path
 
 from antnav.atomic import atomic_write_bytes
@@ -146,7 +145,7 @@ def _scene(args) -> list[Path]:
 def _output_file(flag: str, text: str, suffix: str | None = None) -> Path:
     """The file ``flag`` names, checked before any work: a name (not '' nor too long), not
     a folder, with ``suffix`` if given, in an existing folder where a file can be made."""
-    from antnav.runs.outdir import name_too_long, shown_path
+    from antnav.runs.outdir import name_too_long, probe_write, shown_path
 
     if not text.strip():
         raise _SceneError(f"{flag} {text!r}: an empty file name; give a file")
@@ -161,10 +160,7 @@ def _output_file(flag: str, text: str, suffix: str | None = None) -> Path:
     if not path.parent.is_dir():
         raise _SceneError(f"{flag} {path}: folder {path.parent} does not exist")
     try:
-        # As root, os.access says yes everywhere (even in /proc); only a write shows it.
-        fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", dir=path.parent)
-        os.close(fd)
-        os.unlink(probe)
+        probe_write(path.parent)
     except OSError as error:
         raise _SceneError(
             f"{flag} {text}: cannot write in folder {path.parent} ({error.strerror or error})"

@@ -15,9 +15,10 @@ import numpy as np
 
 from antnav.brain.adaptation import CASE_NARROW, CASE_NONE, CASE_OTHER, CASE_WIDEN
 from antnav.claims.orbit_rows import markdown_orbits, run_orbit
+from antnav.report import figures
 from antnav.report.region_report import (
     RegionRow,
-    heat_map,
+    collision_map_figure,
     markdown_regions,
     run_regions,
     system_rows,
@@ -134,9 +135,10 @@ def world_diagnostics(data: SuiteData, label: str, figure_dir: Path) -> WorldDia
         )
         parts.append(markdown_regions(out.regions))
         path = figure_dir / f"{label}_collision_map.png"
-        out.figures.append(
-            heat_map(path, drawing, regions, positions, title=f"{data.name}: collision positions")
+        figure = collision_map_figure(
+            drawing, regions, positions, title=f"{data.name}: collision positions"
         )
+        out.figures.append(figures.save_figure(figure, path))
         parts.append(f"\n![collision map](figures/{path.name})\n")
     parts.append("\n### Brain state (summary per run)\n\n")
     parts.append(

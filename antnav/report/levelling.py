@@ -14,6 +14,7 @@ import numpy as np
 
 from antnav.claims.records import collisions_last_third
 from antnav.claims.statistics import describe
+from antnav.report.markdown import pipe_table
 from antnav.report.tables import Row, cell
 from antnav.runs.results import EventTable
 
@@ -56,8 +57,8 @@ def markdown_levelling(rows: list[Row]) -> str:
         "collisions in the last third: mean ± sd [95% CI]",
         "collisions after the last monotony event: mean ± sd [95% CI] (runs with one)",
     ]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    cells = []
     for row in rows:
         last, after = row.stats[LEVELLING[0]], row.stats[LEVELLING[1]]
-        lines.append(f"| {row.system} | {cell(last)} | {cell(after)} ({after.n}) |")
-    return "\n".join(lines) + "\n"
+        cells.append([row.system, cell(last), f"{cell(after)} ({after.n})"])
+    return pipe_table(header, cells)

@@ -12,7 +12,6 @@ from __future__ import annotations
 import csv
 import io
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from matplotlib.colors import LinearSegmentedColormap, LogNorm
@@ -22,13 +21,13 @@ from matplotlib.ticker import NullLocator
 from scipy.ndimage import distance_transform_edt
 
 from antnav.report import figures
+from antnav.report.markdown import pipe_table
 from antnav.report.regions import Regions
 from antnav.runs.results import EventTable
 
 __all__ = [
     "RegionRow",
     "collision_map_figure",
-    "heat_map",
     "markdown_regions",
     "region_anchors",
     "region_grid",
@@ -131,15 +130,15 @@ def markdown_regions(rows: list[RegionRow]) -> str:
     header = ["region"]
     for s in systems:
         header += [f"{s} collisions/run", f"{s} time", f"{s} per 1000 it"]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines = []
     for name in names:
         cells = [name]
         for s in systems:
             r = by[(s, name)]
             rate = f"{r.per_1000:.2f}" if r.iterations else "–"
             cells += [f"{r.collisions / r.runs:.1f}", f"{100 * r.time_share:.1f}%", rate]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+        lines.append(cells)
+    return pipe_table(header, lines)
 
 
 def region_grid(world: dict, regions: Regions, points: int = 400):
@@ -181,19 +180,6 @@ def _count_ticks(top: float) -> list[float]:
         ticks += [m * decade for m in (1, 2, 5) if m * decade <= top]
         decade *= 10
     return ticks
-
-
-def heat_map(
-    path: Path,
-    world: dict,
-    regions: Regions | None,
-    positions: dict[str, np.ndarray],
-    title: str = "",
-    columns: int = 3,
-) -> Path:
-    """Write :func:`collision_map_figure` as a PNG at ``path``."""
-    fig = collision_map_figure(world, regions, positions, title, columns)
-    return figures.save_figure(fig, path)
 
 
 def collision_map_figure(

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 from antnav.claims.rows import PairedRatio
 from antnav.claims.statistics import Compared, Described, ratio_of
+from antnav.report.markdown import pipe_table
 from antnav.runs.results import csv_text
 from antnav.world.vocabulary import COUNTS
 
@@ -86,7 +87,7 @@ def markdown_table(rows: list[Row], metrics=COUNTS) -> str:
     header = ["system", "runs (paper)"]
     for metric in metrics:
         header += [f"{metric}: mean ± sd [95% CI]", "paper"]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines = []
     for row in rows:
         n = max((row.stats[m].n for m in metrics), default=0)
         runs = f"{n}/{row.runs_planned}" if n != row.runs_planned else f"{n}"
@@ -96,8 +97,8 @@ def markdown_table(rows: list[Row], metrics=COUNTS) -> str:
         for metric in metrics:
             paper = row.paper.get(metric)
             cells += [cell(row.stats[metric]), "–" if paper is None else f"{paper:g}"]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+        lines.append(cells)
+    return pipe_table(header, lines)
 
 
 def markdown_comparisons(comparisons: list[Comparison]) -> str:
@@ -111,24 +112,19 @@ def markdown_comparisons(comparisons: list[Comparison]) -> str:
         "p (two-sided)",
         "Wilcoxon p (seed-paired)",
     ]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for c in comparisons:
-        lines.append(
-            "| "
-            + " | ".join(
-                [
-                    c.metric,
-                    f"{c.system_a} / {c.system_b}",
-                    _number(c.result.ratio, 2),
-                    _number(c.paper_ratio, 2) if c.paper_ratio is not None else "–",
-                    _number(c.result.u, 1),
-                    _p(c.result.p),
-                    _p(c.result.wilcoxon_p),
-                ]
-            )
-            + " |"
-        )
-    return "\n".join(lines) + "\n"
+    cells = [
+        [
+            c.metric,
+            f"{c.system_a} / {c.system_b}",
+            _number(c.result.ratio, 2),
+            _number(c.paper_ratio, 2) if c.paper_ratio is not None else "–",
+            _number(c.result.u, 1),
+            _p(c.result.p),
+            _p(c.result.wilcoxon_p),
+        ]
+        for c in comparisons
+    ]
+    return pipe_table(header, cells)
 
 
 def table_csv(rows: list[Row], metrics=COUNTS) -> str:
@@ -169,13 +165,14 @@ def table_csv(rows: list[Row], metrics=COUNTS) -> str:
     )
 
 
+#: The first columns of a CSV line about a pair of systems: where, what, which two.
+PAIR_KEY_COLUMNS = ("world", "metric", "system_a", "system_b")
+
+
 def comparisons_csv(comparisons: list[Comparison]) -> str:
     """One line per world, metric and pair of systems."""
     header = (
-        "world",
-        "metric",
-        "system_a",
-        "system_b",
+        *PAIR_KEY_COLUMNS,
         "ratio",
         "paper_ratio",
         "mannwhitney_u",
@@ -224,7 +221,7 @@ def markdown_pairs(rows: list[PairRow]) -> str:
         "Wilcoxon p",
         "Holm p",
     ]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines = []
     for r in rows:
         p = r.paired
         cells = [
@@ -237,17 +234,14 @@ def markdown_pairs(rows: list[PairRow]) -> str:
             _p(p.p),
             _p(r.holm_p),
         ]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+        lines.append(cells)
+    return pipe_table(header, lines)
 
 
 def pairs_csv(rows: list[PairRow]) -> str:
     """pairs.csv: one line per world, metric and pair of systems (full precision)."""
     header = (
-        "world",
-        "metric",
-        "system_a",
-        "system_b",
+        *PAIR_KEY_COLUMNS,
         "pairs",
         "ratio",
         "ratio_ci_low",

@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 import zipfile
 import zlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -48,19 +48,31 @@ class ReportError(AntnavError, ValueError):
 
 
 @dataclass(frozen=True)
-class RunData:
-    """One finished run, checked against its suite (MODEL §10).
+class RunFacts:
+    """Where a run sits in its suite and what it counted: its world's label in the suite,
+    system, index, seed, start pose, iterations and counts ({"collisions", "captures",
+    "monotonies"}). A collected run (:class:`RunData`) and a run's record (the claims')
+    both begin with these."""
 
-    counts: {"collisions", "captures", "monotonies"} from summary.json (equal to the events').
-    """
-
-    world: str  # the world's label in the suite
+    world: str
     system: str
     index: int
     seed: int
     start: int
     iterations: int
     counts: dict
+
+    def facts(self) -> dict:
+        """These fields by name, counts as ints (to begin another record of this run)."""
+        facts = {f.name: getattr(self, f.name) for f in fields(RunFacts)}
+        return facts | {"counts": {k: int(v) for k, v in self.counts.items()}}
+
+
+@dataclass(frozen=True)
+class RunData(RunFacts):
+    """One finished run, checked against its suite (MODEL §10); its counts are
+    summary.json's (equal to the events')."""
+
     events: EventTable
     path: Path
     summary: dict = field(repr=False, default_factory=dict)

@@ -144,10 +144,7 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out", marker: str | No
             created.append(parent)
     try:
         path.mkdir(parents=True, exist_ok=True)
-        # As root, os.access says yes everywhere; only a real write shows it works.
-        fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", dir=path)
-        os.close(fd)
-        os.unlink(probe)
+        probe_write(path)
     except OSError as error:
         for folder in reversed(created):
             with contextlib.suppress(OSError):
@@ -158,6 +155,15 @@ def check_out_dir(text: str | os.PathLike, flag: str = "--out", marker: str | No
             text, f"{flag} {text}: cannot create or write the folder ({where}: {reason})"
         ) from None
     return path
+
+
+def probe_write(folder: Path, suffix: str = "") -> None:
+    """Create and remove a file in ``folder`` (named ``.antnav-probe-*suffix``); OSError
+    when that cannot be done. As root, os.access says yes everywhere (even in /proc): only a
+    real write shows that a folder takes files."""
+    fd, probe = tempfile.mkstemp(prefix=".antnav-probe-", suffix=suffix, dir=folder)
+    os.close(fd)
+    os.unlink(probe)
 
 
 def shown_path(text: str, limit: int = 120) -> str:

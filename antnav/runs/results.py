@@ -43,9 +43,7 @@ SUMMARY_KEYS = (
     "seed",
     "start",
     "iterations",
-    "collisions",
-    "captures",
-    "monotonies",
+    *COUNTS,
     "wall_seconds",
     "config",
 )
