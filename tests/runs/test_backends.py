@@ -297,11 +297,12 @@ def test_a_long_tmpdir_puts_ray_under_a_short_root(tmp_path, monkeypatch):
 
 def test_no_short_root_is_refused_naming_tmpdir(tmp_path, monkeypatch):
     from antnav.runs import backends
+    from antnav.runs.backends import ray_cluster
 
     long = tmp_path / ("t" * 80)
     long.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(long))
-    monkeypatch.setattr(backends, "SHORT_TEMP_ROOTS", (str(long),))
+    monkeypatch.setattr(ray_cluster, "SHORT_TEMP_ROOTS", (str(long),))
     with pytest.raises(backends.RayUnavailable, match=f"TMPDIR {long} is too long"):
         backends.check_backend("ray")
 

@@ -62,13 +62,12 @@ def ray_here():
     """One local Ray instance for the module, its session files in a short folder of the
     test's own (Ray's socket paths must stay short), removed after."""
     pytest.importorskip("ray")
-    from antnav.runs import backends
-    from antnav.runs.backends import ray_instance
+    from antnav.runs.backends import ray_cluster, ray_instance
 
     temp = Path(tempfile.mkdtemp(prefix="an-", dir="/tmp"))
     try:
         with pytest.MonkeyPatch.context() as patch:
-            patch.setattr(backends, "ray_temp_root", lambda: str(temp))
+            patch.setattr(ray_cluster, "ray_temp_root", lambda: str(temp))
             with ray_instance(2):
                 yield temp
     finally:
