@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from antnav.report.runs_table import derive_from_runs
-from tests.tasks import ROOT, task_script
+from scripts import ROOT, status_table
 
 RESULTS = ROOT / "results"
 #: The status table's columns (README), in order: name -> folder.
@@ -72,7 +72,7 @@ def _key(row: dict) -> tuple:
 
 @pytest.mark.slow
 def test_the_readme_status_table_follows_from_the_runs(tmp_path):
-    module = task_script("status_table.py")
+    module = status_table
     columns = []
     for name, folder in COLUMNS.items():
         source = RESULTS / folder

@@ -102,7 +102,7 @@ def contains_verdict(n: int, ci_low: float, ci_high: float, paper: float) -> str
 
 
 # --- The verdict words of 2026-12-24 (docs/CLAIMS.md, "Verdict words"; issue 32) -------------
-# Committed with the φ test's pre-registration (tasks/phi/RULE.md), before any run they judge.
+# Committed with the φ test's pre-registration (results/phi/RULE.md), before any run they judge.
 # Each row kind has a paper value and a no-effect value; the 95% CI decides among three words.
 
 EXCLUDED = "excluded"

@@ -17,7 +17,7 @@ MODULES = sorted(
 
 def test_the_scripts_are_found():
     assert "scripts.make_calibrated" in MODULES and "scripts.orbits.compare_arms" in MODULES
-    assert len(MODULES) == 10
+    assert len(MODULES) == 17
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -1,4 +1,4 @@
-"""The φ test's driver and analysis (tasks/phi/, pre-registered in tasks/phi/RULE.md)."""
+"""The φ test's driver and analysis (tasks/phi/, pre-registered in results/phi/RULE.md)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,12 @@ import pytest
 
 from antnav.runs.identity import run_key
 from antnav.runs.suite import load_suite
-from tests.tasks import ROOT, task_script
+from scripts import ROOT
+from scripts.phi import analyse, run_blocks
 
 
 def test_blocks_cover_the_seeds_once_and_keep_the_starts():
-    blocks = task_script("phi/run_blocks.py").blocks()
+    blocks = run_blocks.blocks()
     sizes = [runs for _, _, runs in blocks]
     assert sizes == [24, 24, 24, 24, 4]
     seeds = [seed + i for _, seed, runs in blocks for i in range(runs)]
@@ -22,7 +23,7 @@ def test_blocks_cover_the_seeds_once_and_keep_the_starts():
 
 
 def test_a_block_plans_the_arms_own_runs(tmp_path):
-    script = task_script("phi/run_blocks.py")
+    script = run_blocks
     path = script.block_suite("C", 4, 9897, 4, tmp_path)
     whole = load_suite(ROOT / "tasks/phi/phi_C.toml").planned_runs()
     part = load_suite(path).planned_runs()
@@ -39,13 +40,13 @@ def test_a_block_plans_the_arms_own_runs(tmp_path):
 def test_runs_then_analysis_end_to_end(tmp_path, monkeypatch):
     monkeypatch.setenv("MUJOCO_GL", "egl")
     out = tmp_path / "phi"
-    code = task_script("phi/run_blocks.py").main(
+    code = run_blocks.main(
         ["--out", str(out), "--seeds", "3", "--iterations", "1500", "--workers", "1"]
     )
     assert code == 0
     ledger = (out / "ledger.jsonl").read_text().splitlines()
     assert len(ledger) == 4  # one block, four arms
-    assert task_script("phi/analyse.py").main([str(out), "--out", str(tmp_path / "r")]) == 0
+    assert analyse.main([str(out), "--out", str(tmp_path / "r")]) == 0
     text = (tmp_path / "r" / "phi.md").read_text()
     assert "Seeds finished in all four arms: 3" in text and "## Decision: H is **" in text
     with (tmp_path / "r" / "phi.csv").open() as stream:

@@ -1,6 +1,6 @@
 """Run the Braitenberg baseline's suites (issue 34 item 5) one after another under a ceiling.
 
-    python tasks/baseline/run_suites.py --out logs/baseline [--hours 2] [--workers 2]
+    python -m scripts.baseline.run_suites --out logs/baseline [--hours 2] [--workers 2]
         [--reuse-from DIR]
 
 Each suite of ``SUITES`` (Table II first: the comparison the paper's claim is about) runs by
@@ -23,7 +23,10 @@ import sys
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+from scripts import TASKS
+
+#: Where its suite files are.
+HERE = TASKS / "baseline"
 SUITES = (
     "table2_joint_braitenberg",
     "table2_braitenberg",

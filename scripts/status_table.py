@@ -1,6 +1,6 @@
 """Print the README's reproduction status table from committed claims.csv files.
 
-    python tasks/status_table.py defaults=results/defaults calibrated=results/calibrated \
+    python -m scripts.status_table defaults=results/defaults calibrated=results/calibrated \
         searched=results/searched joint=results/joint
 
 Each ``NAME=FOLDER`` is a column: the rows of ``FOLDER/claims.csv`` (written by `antnav

@@ -1,8 +1,8 @@
-"""The φ test's pairing and analysis, exactly as pre-registered in tasks/phi/RULE.md.
+"""The φ test's pairing and analysis, exactly as pre-registered in results/phi/RULE.md.
 
-    python tasks/phi/analyse.py logs/phi --out results/phi
+    python -m scripts.phi.analyse logs/phi --out results/phi
 
-Reads every block folder OUT_RUNS/<arm>/b<k> written by tasks/phi/run_blocks.py, pairs the
+Reads every block folder OUT_RUNS/<arm>/b<k> written by scripts/phi/run_blocks.py, pairs the
 four arms by (seed, start), keeps the seeds finished in all four, and writes ``phi.md``
 (every number of RULE.md), ``phi.csv`` (one row per comparison) and ``runs.csv`` (one row
 per run and arm). Nothing here is tuned on the results: the comparisons, the tests, the
@@ -197,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     if ledger.is_file():
         cpu = sum(json.loads(line)["cpu_seconds"] for line in ledger.read_text().splitlines())
 
-    md = ["# The φ test (tasks/phi/RULE.md)\n"]
+    md = ["# The φ test (results/phi/RULE.md)\n"]
     md.append(
         f"\nSeeds finished in all four arms: {len(keys)} (seeds {keys[0][0]}–{keys[-1][0]}); "
         f"left out: {len(left_out)}{' (' + ', '.join(str(k[0]) for k in left_out) + ')' if left_out else ''}. "  # noqa: E501

@@ -1,4 +1,4 @@
-"""tasks/status_table.py: the README's status table is read from claims.csv files, cell by
+"""scripts/status_table.py: the README's status table is read from claims.csv files, cell by
 cell, kinematic suites only; a missing file is an error naming it."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.tasks import task_script
+from scripts import status_table
 
 FIELDS = ["claim", "suite", "systems", "measure", "statistic", "ci_low", "ci_high", "verdict"]
 
@@ -26,7 +26,7 @@ RATIO = {"claim": "C4", "systems": "system1 / system2", "measure": "collisions: 
 
 
 def test_cells_come_from_the_kinematic_rows_with_their_intervals(tmp_path):
-    table = task_script("status_table.py").table
+    table = status_table.table
     a = _claims(
         tmp_path / "a",
         [
@@ -50,7 +50,7 @@ def test_cells_come_from_the_kinematic_rows_with_their_intervals(tmp_path):
 
 
 def test_fitted_and_predicted_cells_are_marked_and_fitted_ones_not_counted(tmp_path):
-    module = task_script("status_table.py")
+    module = status_table
     s1 = {"claim": "C4", "systems": "system1", "measure": "collisions per run (mean)"}
     s2 = {"claim": "C4", "systems": "system2", "measure": "collisions per run (mean)"}
     folder = _claims(
@@ -79,7 +79,7 @@ def test_fitted_and_predicted_cells_are_marked_and_fitted_ones_not_counted(tmp_p
 
 
 def test_a_missing_claims_file_is_named(tmp_path, capsys):
-    module = task_script("status_table.py")
+    module = status_table
     with pytest.raises(SystemExit, match=r"nowhere/claims.csv: no such file"):
         module.main([f"x={tmp_path / 'nowhere'}"])
     with pytest.raises(SystemExit) as bad:

@@ -1,10 +1,10 @@
-"""tasks/quoted_figures.py: the docs' quoted figures from runs.csv rows, checked by hand."""
+"""scripts/quoted_figures.py: the docs' quoted figures from runs.csv rows, checked by hand."""
 
 from __future__ import annotations
 
 import csv
 
-from tests.tasks import task_script
+from scripts import quoted_figures
 
 COLUMNS = ["system", "run", "seed", "start", "collisions", "captures", "monotonies", "orbit",
            "orbit_onset", "orbit_period", "orbit_collisions"]  # fmt: skip
@@ -36,7 +36,7 @@ def test_table2_figures_by_hand(tmp_path):
         _run("system2", 1, 10),
         _run("system2", 2, 50),
     ]
-    lines = task_script("quoted_figures.py").table2_lines(rows, "x")
+    lines = quoted_figures.table2_lines(rows, "x")
     assert lines[0] == "- collisions per run, medians: System 1 30, System 2 20 (x)"
     # pairs: 20 > 10, 10 < 30, 50 = 50
     assert lines[1].startswith(
@@ -60,7 +60,7 @@ def test_table2_figures_by_hand(tmp_path):
 def test_two_kinds_of_run_by_hand(tmp_path):
     rows = [_run("system1", i, 5, captures=c, monotonies=m) for i, (c, m) in
             enumerate([(2, 20), (3, 18), (200, 3), (190, 4)])]  # fmt: skip
-    (line,) = task_script("quoted_figures.py").table1_lines(rows, "x")
+    (line,) = quoted_figures.table1_lines(rows, "x")
     assert line == (
         "- system1: 2 of 4 runs capture fewer than 10 targets (median 2.5 captures, median 19 "
         "monotony events); the other 2 capture 195 on average (median 3.5 monotony events) (x)"
@@ -68,13 +68,13 @@ def test_two_kinds_of_run_by_hand(tmp_path):
 
 
 def test_a_missing_file_is_said(tmp_path, capsys):
-    assert task_script("quoted_figures.py").main([str(tmp_path)]) == 0
+    assert quoted_figures.main([str(tmp_path)]) == 0
     assert "not computed: " in capsys.readouterr().out
 
 
 def test_the_committed_quoted_figures_follow_from_the_committed_runs(capsys):
-    from tests.tasks import ROOT
+    from scripts import ROOT
 
-    assert task_script("quoted_figures.py").main([str(ROOT / "results/joint")]) == 0
+    assert quoted_figures.main([str(ROOT / "results/joint")]) == 0
     text = capsys.readouterr().out.replace(str(ROOT) + "/", "")
     assert text == (ROOT / "results/joint/quoted.md").read_text()

@@ -1,6 +1,6 @@
 """The Braitenberg baseline's analysis (issue 34 item 5): from the committed runs.csv files.
 
-    python tasks/baseline/analyse.py [--results results/baseline]
+    python -m scripts.baseline.analyse [--results results/baseline]
 
 For each suite of tasks/baseline/ (Tables I and II at the defaults and at the joint values)
 and each count (collisions, captures): every pair of its systems, seed-paired by (seed,
@@ -96,7 +96,7 @@ def markdown(rows: list[tuple], missing: list[str], costs: dict) -> str:
     lines = [
         "# The Braitenberg baseline: Systems 1 and 2 beside a vehicle that learns nothing",
         "",
-        "Written by `tasks/baseline/analyse.py` from the runs.csv beside this file (issue 34 "
+        "Written by `scripts/baseline/analyse.py` from the runs.csv beside this file (issue 34 "
         "item 5). Seeds 10001–10060 (run i: seed 10001 + i, start i mod 3), 150 000 "
         "iterations, kinematic drive; each pair seed-paired by (seed, start), the "
         "first-listed over the other. Ratio: of means, paired bootstrap 95% CI; fold: "

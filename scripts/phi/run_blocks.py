@@ -1,6 +1,6 @@
-"""Run the φ test (tasks/phi/RULE.md) in seed blocks across its four arms, under a ceiling.
+"""Run the φ test (results/phi/RULE.md) in seed blocks across its four arms, under a ceiling.
 
-    python tasks/phi/run_blocks.py --out logs/phi [--hours 2] [--workers 2]
+    python -m scripts.phi.run_blocks --out logs/phi [--hours 2] [--workers 2]
 
 Block k holds seeds 9801 + 24k … (24 seeds, the last block 4), so every block holds the
 three start poses equally; each block runs through arms A, B, C, D before the next starts,
@@ -23,7 +23,10 @@ import sys
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+from scripts import TASKS
+
+#: Where its suite files are.
+HERE = TASKS / "phi"
 ARMS = ("A", "B", "C", "D")
 FIRST_SEED, RUNS, BLOCK = 9801, 100, 24
 

@@ -9,13 +9,14 @@ import numpy as np
 import pytest
 
 from antnav.runs.suite import load_suite
-from tests.tasks import ROOT, task_script
+from scripts import ROOT
+from scripts.baseline import analyse, run_suites, standing_still
 
 
 def test_the_suites_plan_three_systems_on_their_own_seeds():
     """60 seed-paired runs per system, seeds 10001-10060 (start i mod 3), and the joint
     suites carry the joint values (System 2's δ_T = 3 only in the joint ones)."""
-    for name in task_script("baseline/run_suites.py").SUITES:
+    for name in run_suites.SUITES:
         runs = load_suite(ROOT / "tasks/baseline" / f"{name}.toml").planned_runs()
         by_system = {}
         for run in runs:
@@ -31,7 +32,7 @@ def test_pairs_their_ratio_and_holm_by_hand(tmp_path):
     """Four seed pairs: system1 collides 10, 20, 30, 40; system2 5, 10, 15, 20 (ratio of
     means 2, every pair's second lower); braitenberg 10, 20, 30, 40 (equal to system1:
     ratio 1, no pair lower, untestable p). 6 tests, Holm across them."""
-    script = task_script("baseline/analyse.py")
+    script = analyse
     counts = {
         "system1": [10, 20, 30, 40],
         "system2": [5, 10, 15, 20],
@@ -64,7 +65,7 @@ def test_pairs_their_ratio_and_holm_by_hand(tmp_path):
 def test_standing_still_counts_the_blocked_iterations(tmp_path):
     """A run of 10 iterations that moves 3 times, then is blocked from its collision at
     iteration 3 on: 7 of 10 steps still, all 7 after the first collision."""
-    script = task_script("baseline/standing_still.py")
+    script = standing_still
     run = tmp_path / "suite" / "risky" / "braitenberg" / "run_000"
     run.mkdir(parents=True)
     xy = [[0, 0], [1, 0], [2, 0], [3, 0]] + [[3, 0]] * 7
@@ -85,9 +86,9 @@ def test_the_committed_baseline_tables_follow_from_the_committed_runs(tmp_path):
     import shutil
 
     results = ROOT / "results" / "baseline"
-    for name in task_script("baseline/analyse.py").SUITES:
+    for name in analyse.SUITES:
         (tmp_path / name).mkdir()
         shutil.copy(results / name / "runs.csv", tmp_path / name / "runs.csv")
-    assert task_script("baseline/analyse.py").main(["--results", str(tmp_path)]) == 0
+    assert analyse.main(["--results", str(tmp_path)]) == 0
     for file in ("baseline.md", "baseline.csv"):
         assert (tmp_path / file).read_text() == (results / file).read_text(), file

@@ -1,6 +1,6 @@
 """How long each Braitenberg run stood still (issue 34 item 5: the first vehicle's deadlock).
 
-    python tasks/baseline/standing_still.py SUITE_OUT [SUITE_OUT ...] --out FILE.csv
+    python -m scripts.baseline.standing_still SUITE_OUT [SUITE_OUT ...] --out FILE.csv
 
 From each run's trajectory.npz (not committed: the suites' output folders): per braitenberg
 run, its collisions, the iteration of its first collision, the iterations at which its

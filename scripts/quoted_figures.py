@@ -1,7 +1,7 @@
 """The figures docs/REPRODUCTION.md, docs/ARTICLE.md and the README quote from the joint
 test, computed from the committed per-run files (results/joint/*/runs.csv), nothing typed in.
 
-    python tasks/quoted_figures.py results/joint > results/joint/quoted.md
+    python -m scripts.quoted_figures results/joint > results/joint/quoted.md
 
 The per-run files come from `python -m antnav.report.runs_table SUITE_OUT results/... --check`.
 
@@ -122,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("joint", type=Path, help="results/joint")
     args = parser.parse_args(argv)
-    out = ["# Figures quoted from the joint test (tasks/quoted_figures.py)\n"]
+    out = ["# Figures quoted from the joint test (scripts/quoted_figures.py)\n"]
     for title, path, kind in (
         ("Table II, stage 2's values", args.joint / "table2_joint" / "runs.csv", table2_lines),
         ("Table I, stage 2's values", args.joint / "table1_joint" / "runs.csv", table1_lines),
