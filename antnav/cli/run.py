@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from antnav.cli import common, media
@@ -40,9 +41,10 @@ def add_arguments(run) -> None:
     run.add_argument(
         "--system",
         default=None,
-        choices=(*SYSTEMS, *BUILTIN_CONTROLLERS),
+        metavar="|".join((*SYSTEMS, *BUILTIN_CONTROLLERS)),
         help="the navigation system (default system2, or the suite's only one); "
-        "braitenberg: the reference vehicle that learns nothing",
+        "braitenberg: the reference vehicle that learns nothing; with --from, any of the "
+        "suite's systems, a controller of its [controllers] tables too",
     )
     run.add_argument(
         "--controller",
@@ -130,10 +132,13 @@ def handle(args) -> int:
     return common.EXIT_OK
 
 
-def run_values(args) -> tuple[dict, dict, dict]:
+def run_values(args) -> tuple[dict, dict, dict, object]:
     """``antnav run``'s flags, over ``--from SUITE``'s values when given: fills in
     args.world, system, drive, iterations and seed; returns (overrides, world config,
-    world params)."""
+    world params, the suite's ControllerRef of the system or None)."""
+    from antnav.brain.config import SYSTEMS
+    from antnav.runs.spec import BUILTIN_CONTROLLERS
+
     sets = common.parse_set(args.set, "--set")
     world_sets = common.parse_set(args.world_set, "--world-set")
     params = common.parse_set(args.world_param, "--world-param")
@@ -148,23 +153,35 @@ def run_values(args) -> tuple[dict, dict, dict]:
         args.world = args.world or "empty"
         args.system = args.system or "system2"
         args.drive = args.drive or "kinematic"
-        return sets, world_sets, params
+        if args.system not in (*SYSTEMS, *BUILTIN_CONTROLLERS):
+            raise common.UsageError(
+                f"--system {args.system!r}: one of {', '.join((*SYSTEMS, *BUILTIN_CONTROLLERS))}"
+                " (a suite's own controller: --from SUITE --system NAME; a file: --controller)"
+            )
+        return sets, world_sets, params, None
     from antnav.runs.from_suite import merge_run_flags
 
     flags = {k: getattr(args, k) for k in ("system", "world", "drive", "iterations", "seed")}
     values = merge_run_flags(args.from_suite, flags, sets, world_sets, params)
     for key in flags:
         setattr(args, key, getattr(values.spec, key))
-    return values.spec.overrides, values.spec.world_config, values.spec.world_params
+    spec = values.spec
+    return spec.overrides, spec.world_config, spec.world_params, spec.controller
 
 
-def run_controller(args, overrides):
-    """(system name, ControllerRef or None) of ``--controller`` / ``--system`` (issue 34)."""
+def run_controller(args, overrides, from_suite=None):
+    """(system name, ControllerRef or None) of ``--controller`` / ``--system`` (issue 34);
+    ``from_suite``: the ``--from`` suite's controller of ``--system``, its params under
+    ``--controller-set``'s."""
     from antnav.runs.controllers import ControllerError, controller_ref, resolve_reference
     from antnav.runs.spec import BUILTIN_CONTROLLERS, ControllerRef
 
     params = common.parse_set(getattr(args, "controller_set", None), "--controller-set")
     reference = getattr(args, "controller", None)
+    if reference is None and from_suite is not None:
+        if overrides:
+            raise common.UsageError("--set: a controller has no brain config; use --controller-set")
+        return args.system, dataclasses.replace(from_suite, params={**from_suite.params, **params})
     if reference is None and args.system not in BUILTIN_CONTROLLERS:
         if params:
             raise common.UsageError("--controller-set: needs --controller or a controller --system")
@@ -183,14 +200,15 @@ def run_controller(args, overrides):
     return name, ref
 
 
-def run_spec(args, overrides, world_config, world_params=None):
+def run_spec(args, overrides, world_config, world_params=None, suite_controller=None):
     """The RunSpec of ``antnav run``'s flags and its loaded world, checked once
     (:func:`antnav.runs.checks.validate_run`, as a suite's runs are): UsageError naming the
-    flag at fault; a controller's dry first step before anything is written."""
+    flag at fault; a controller's dry first step before anything is written.
+    ``suite_controller``: the ``--from`` suite's controller of ``--system`` (or None)."""
     from antnav.runs import RunSpec
     from antnav.runs.checks import RunValueError, validate_run
 
-    system, controller = run_controller(args, overrides)
+    system, controller = run_controller(args, overrides, suite_controller)
     world = args.world
     if is_world_path(world):
         world = str(Path(world).resolve())

@@ -20,9 +20,10 @@ returns an object stepping ``batch`` robots in lockstep, row b the run of seed
   rows where an event of that kind happened this step (a plain identifier; System 1's
   monotony event is ``"monotony"``). Each becomes an event at the robot's sensed pose in
   events.csv and a count ``counts.<kind>`` in summary.json.
-- ``state()`` (optional): a (batch,) or (batch, k) float array, k ≤ 16, sampled every
-  ``record_every`` iterations for the recording's timeline and the run's
-  controller_state.npz; ``state_names`` (optional) names its k channels.
+- ``state()`` (optional): a (batch,) or (batch, k) float array, k ≤ 16, its channels named
+  by ``state_names`` (optional), or a mapping ``name -> (batch,)`` numbers
+  (:mod:`~antnav.controllers.state`), sampled every ``record_every`` iterations for the
+  recording's timeline and the run's controller_state.npz.
 
 A controller that draws random numbers keeps one generator per row, seeded from that
 row's seed (e.g. ``numpy.random.default_rng(numpy.random.SeedSequence([seed, stream]))``),
@@ -35,19 +36,21 @@ user's factory by reference is the runs layer's (:mod:`antnav.runs.controllers`)
 
 from __future__ import annotations
 
+from antnav.controllers.state import MAX_STATE_CHANNELS, StateError, read_state, state_names
+
 OBSERVATION_KEYS = ("proximity", "colour", "contact_repulsive", "contact_attractive")
 """The observation's keys (equal to antnav.world.vocabulary.OBSERVATION_KEYS)."""
 
 N_SENSORS = 67
 DELTA_MAX_DEG = 15.0
 """The world clips every δ to ±15° (MODEL R1)."""
-MAX_STATE_CHANNELS = 16
 
-__all__ = ["DELTA_MAX_DEG", "MAX_STATE_CHANNELS", "N_SENSORS", "OBSERVATION_KEYS", "state_names"]
-
-
-def state_names(controller, k: int) -> tuple[str, ...]:
-    """The names of a controller's k ``state()`` channels: its ``state_names`` when it gives
-    k of them, else ``state_0`` .. ``state_{k-1}`` (the run summary's and the recording's)."""
-    names = tuple(str(n) for n in (getattr(controller, "state_names", ()) or ()))
-    return names if len(names) == k else tuple(f"state_{j}" for j in range(k))
+__all__ = [
+    "DELTA_MAX_DEG",
+    "MAX_STATE_CHANNELS",
+    "N_SENSORS",
+    "OBSERVATION_KEYS",
+    "StateError",
+    "read_state",
+    "state_names",
+]

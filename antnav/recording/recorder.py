@@ -22,7 +22,7 @@ import rerun as rr
 
 from antnav.brain import ROW_BARS, ROW_SCALARS
 from antnav.brain.columns import N_COLUMNS
-from antnav.controllers import state_names
+from antnav.controllers import StateError, read_state
 from antnav.recording import entities as ent
 from antnav.recording import palette
 from antnav.recording.blueprint import default_blueprint
@@ -311,16 +311,16 @@ class Recorder(ColumnSender):
     def _state_row(self, controller, n: int) -> np.ndarray:
         """Row ``run_index`` of the controller's ``state()`` as (k,) floats; names its k
         series the first time."""
-        state = np.asarray(controller.state(), dtype=np.float64)
-        if state.ndim not in (1, 2) or state.shape[0] != self._batch:
+        try:
+            table, names = read_state(controller, controller.state(), self._batch)
+        except StateError as error:
             raise RecordingError(
-                f"recording {self.target}: controller {self._spec.system!r}'s state() at "
-                f"iteration {n} has shape {state.shape}, expected ({self._batch},) or "
-                f"({self._batch}, k)"
-            )
-        row = np.atleast_1d(state[self.run_index])
+                f"recording {self.target}: controller {self._spec.system!r} at iteration "
+                f"{n}: {error}"
+            ) from None
+        row = table[self.run_index]
         if self._state_names is None:
-            self._state_names = state_names(controller, len(row))
+            self._state_names = names
             with self._failures("write"):
                 self._stream.log(
                     ent.CONTROLLER_STATE,

@@ -297,7 +297,13 @@ def checked_delta(specs, delta, batch: int, n: int) -> np.ndarray:
 
 def checked_events(specs, controller, batch: int, n: int) -> dict[str, np.ndarray] | None:
     """The controller's ``events()`` of this step, checked, or None when it has none."""
-    events = controller.events()
+    try:
+        events = controller.events()
+    except Exception as error:
+        raise ControllerFailed(
+            f"{batch_label(specs)}: events() raised at iteration {n}: "
+            f"{type(error).__name__}: {error}"
+        ) from None
     if not events:
         return None
     out = {}
@@ -362,25 +368,27 @@ def dry_step(spec: RunSpec, seeds: Sequence[int]) -> None:
         if hasattr(controller, "events"):
             checked_events(specs, controller, len(specs), 0)
         if hasattr(controller, "state"):
-            state_channels(specs, controller.state(), len(specs))
+            state_channels(specs, controller, len(specs))
     except ControllerFailed as error:
         raise ControllerError(str(error)) from None
 
 
-def state_channels(specs, state, batch: int) -> np.ndarray:
-    """``state()`` as (batch, k) float64; ControllerFailed unless it is (batch,) or (batch, k)
-    with k ≤ 16."""
-    from antnav.controllers import MAX_STATE_CHANNELS
+def state_channels(specs, controller, batch: int) -> tuple[np.ndarray, tuple[str, ...]]:
+    """The controller's ``state()`` now, as (batch, k) float64 and its k channel names
+    (:func:`antnav.controllers.read_state`); ControllerFailed naming the batch when state()
+    raises or gives what the contract does not allow."""
+    from antnav.controllers import StateError, read_state
 
-    out = np.asarray(state, dtype=np.float64)
-    if out.ndim == 1:
-        out = out[:, None]
-    if out.ndim != 2 or out.shape[0] != batch or not 1 <= out.shape[1] <= MAX_STATE_CHANNELS:
+    try:
+        state = controller.state()
+    except Exception as error:
         raise ControllerFailed(
-            f"{batch_label(specs)}: state() has shape {np.shape(state)}, expected ({batch},) or "
-            f"({batch}, k), k <= {MAX_STATE_CHANNELS}"
-        )
-    return out
+            f"{batch_label(specs)}: state() raised {type(error).__name__}: {error}"
+        ) from None
+    try:
+        return read_state(controller, state, batch)
+    except StateError as error:
+        raise ControllerFailed(f"{batch_label(specs)}: {error}") from None
 
 
 # -- a suite file's [controllers] tables ------------------------------------------------

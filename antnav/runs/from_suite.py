@@ -2,7 +2,8 @@
 
 The suite file is read and validated by the suite loader (:func:`antnav.runs.suite.load_suite`,
 one validation); this module picks out what a single run of one of its systems takes from
-it: the system's brain overrides, the world config, the world and its family geometry
+it: the system's brain overrides (or, for a controller, its [controllers] table's factory
+and params), the world config, the world and its family geometry
 (MODEL R25), the drive, the run length and run 0's seed. Flags given beside ``--from``
 override these values (the command line merges them); the start pose is chosen as
 ``antnav run`` chooses it (``--start``, default 0), not by the suite's rotation.
@@ -37,7 +38,8 @@ def _the_only(suite: Suite, key: str, listed, flag: str) -> None:
 def suite_run_values(suite: Suite, system: str | None, world: str | None) -> SuiteRunValues:
     """The values of one run of ``system`` in ``world`` of ``suite``.
 
-    system: one of the suite's systems; None is allowed when the suite has just one.
+    system: one of the suite's systems (a controller among them: its reference and params
+        go with the run); None is allowed when the suite has just one.
     world: one of the suite's worlds (its label or its entry), None when it has just one;
         another world is run with the suite's brain and world config but none of its
         geometry (the suite's world parameters belong to its own worlds).
@@ -77,6 +79,7 @@ def suite_run_values(suite: Suite, system: str | None, world: str | None) -> Sui
         overrides=suite.overrides.get(system, {}),
         world_config=suite.world_config,
         world_params=params,
+        controller=suite.controllers.get(system),
     )
     return SuiteRunValues(spec, label)
 

@@ -73,14 +73,17 @@ class ControllerStateObserver:
     def iteration(self, n, sims, obs, deltas, controller, events) -> None:
         if n % self.every:
             return
-        from antnav.runs.controllers import state_channels
+        from antnav.runs.controllers import ControllerFailed, batch_label, state_channels
 
-        self.samples.append(state_channels(self.specs, controller.state(), len(self.specs)))
+        table, names = state_channels(self.specs, controller, len(self.specs))
+        if self.names and names != self.names:
+            raise ControllerFailed(
+                f"{batch_label(self.specs)}: state() at iteration {n} gave channels "
+                f"{list(names)}, not {list(self.names)} as before; keep the same channels"
+            )
+        self.samples.append(table)
         self.at.append(n)
-        if not self.names:
-            from antnav.controllers import state_names
-
-            self.names = state_names(controller, self.samples[0].shape[1])
+        self.names = names
 
     def end(self, results) -> None:
         at = np.asarray(self.at, dtype=np.int32)

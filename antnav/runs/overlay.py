@@ -4,7 +4,9 @@ A suite file may name the suite it extends, by shipped name (``"table1"``,
 ``"physics/table1_dynamic"``: a file of the shipped suites' folder) or by a path ending in
 ``.toml`` (relative to the extending file). Its own keys then go over the base's: tables
 merge key by key (at every depth), anything else (a string, a number, an array) replaces the
-base's value, and ``name`` is never inherited (an overlay without one is named by its file).
+base's value, and ``name`` and ``description`` are never inherited: they say what this file
+runs (an overlay without a name is named by its file; one without a description is
+described as the suite it extends and the keys it sets).
 A base may extend another in turn.
 
 What a suite file resolves to is plain suite data (no ``extends``), the only form the suite
@@ -24,6 +26,8 @@ from antnav.world.vocabulary import is_world_path
 
 #: The key naming the suite a file extends.
 EXTENDS = "extends"
+#: Keys a file never inherits from the suite it extends.
+OWN_KEYS = ("name", "description")
 #: Where a wheel keeps the shipped suites, inside the package.
 PACKAGED_DIR = "suites"
 
@@ -88,13 +92,17 @@ def resolved_data(path: Path | str, error: type[FileError]) -> dict:
             raise error(path, EXTENDS, f"the suites extend one another in a circle: {chain}")
         seen.append(base.resolve())
         base_data = _anchored(read_toml(base, error), base)
-        base_data.pop("name", None)  # a name is the file's own, never inherited
+        for own in OWN_KEYS:  # the file's own, never inherited
+            base_data.pop(own, None)
         layers.append(base_data)
         where = base
     out: dict = {}
     for layer in reversed(layers):
         out = merged(out, layer)
     out.pop(EXTENDS, None)
+    if len(layers) > 1 and "description" not in data:
+        sets = ", ".join(sorted(k for k in data if k != EXTENDS))
+        out["description"] = f"Extends {data[EXTENDS]!r}, setting {sets or 'nothing'}."
     return out
 
 

@@ -22,7 +22,11 @@ def _claim_list(fail, key, values, systems) -> tuple[str, ...]:
         if not CLAIMS[claim].fits(systems):
             needs = CLAIMS[claim].systems or CLAIMS[claim].any_of
             word = "all" if CLAIMS[claim].systems else "one"
-            fail(f"{key}[{j}]", f"{claim} needs {word} of the systems {list(needs)}")
+            fail(
+                f"{key}[{j}]",
+                f"{claim} needs {word} of the systems {list(needs)}, and this suite runs "
+                f"{list(systems)}: list only the claims it measures ({key} = [] for none)",
+            )
     if len(set(values)) != len(values):
         fail(key, f"a claim is listed twice: {values}")
     return tuple(values)
@@ -56,7 +60,12 @@ def _reference_entry(fail, key, table) -> dict:
 
 
 def reference_table(fail, data: dict, labels: list[str], systems: list[str]) -> tuple[dict, str]:
-    """The paper's values keyed world label -> system -> metric."""
+    """The paper's values keyed world label -> system -> metric. A paper system's values
+    where the suite does not run that system (an overlay's base gives Table II's System 1,
+    the overlay runs System 2 and a controller) are checked, then left out: nothing to set
+    them beside."""
+    from antnav.runs.spec import SYSTEMS
+
     reference: dict[str, dict[str, dict]] = {label: {} for label in labels}
     source = ""
     for key, value in data.items():
@@ -64,8 +73,10 @@ def reference_table(fail, data: dict, labels: list[str], systems: list[str]) -> 
             if not isinstance(value, str):
                 fail("reference.source", f"expected a string, got {value!r}")
             source = value
-        elif key in systems:
+        elif key in systems or key in SYSTEMS:
             entry = _reference_entry(fail, f"reference.{key}", value)
+            if key not in systems:
+                continue
             if len(labels) > 1:
                 fail(
                     f"reference.{key}",
@@ -76,9 +87,18 @@ def reference_table(fail, data: dict, labels: list[str], systems: list[str]) -> 
             if not isinstance(value, dict):
                 fail(f"reference.{key}", f"expected a table, got {value!r}")
             for system, table in value.items():
-                if system not in systems:
-                    fail(f"reference.{key}.{system}", "not one of this suite's systems")
-                reference[key][system] = _reference_entry(fail, f"reference.{key}.{system}", table)
+                if system not in systems and system not in SYSTEMS:
+                    fail(
+                        f"reference.{key}.{system}",
+                        f"not one of this suite's systems ({', '.join(systems)})",
+                    )
+                entry = _reference_entry(fail, f"reference.{key}.{system}", table)
+                if system in systems:
+                    reference[key][system] = entry
         else:
-            fail(f"reference.{key}", "unknown key: expected source, a system or a world")
+            fail(
+                f"reference.{key}",
+                f"unknown key: expected source, one of this suite's systems "
+                f"({', '.join(systems)}) or worlds ({', '.join(labels)})",
+            )
     return reference, source

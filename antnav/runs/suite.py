@@ -7,7 +7,8 @@ Keys (all at the top level unless said)::
 
     extends = "table1"           # optional: a suite this file's keys go over (a shipped
                                  # name or a .toml path; tables merge, arrays replace, the
-                                 # name is not inherited: antnav.runs.overlay)
+                                 # name and description are not inherited:
+                                 # antnav.runs.overlay)
     name = "table1"              # optional, default: the file's stem
     description = "..."          # optional
     world = "empty"              # a world name or MJCF path (relative to the suite file),

@@ -120,6 +120,24 @@ def test_a_controller_run_is_the_same_alone_and_packed_with_strangers():
             "def make(batch, seeds): return C()",
             "NaN or inf",
         ),
+        (
+            "import numpy as np\nclass C:\n    def step(self, o): return np.zeros(2)\n"
+            "    def state(self): return {'mood': ['calm', 'calm']}\n"
+            "def make(batch, seeds): return C()",
+            r"state\(\)\['mood'\] is not numbers",
+        ),
+        (
+            "import numpy as np\nclass C:\n    def step(self, o): return np.zeros(2)\n"
+            "    def state(self): raise AttributeError('no turns yet')\n"
+            "def make(batch, seeds): return C()",
+            "state\\(\\) raised AttributeError: no turns yet",
+        ),
+        (
+            "import numpy as np\nclass C:\n    def step(self, o): return np.zeros(2)\n"
+            "    def events(self): return 1 / 0\n"
+            "def make(batch, seeds): return C()",
+            "events\\(\\) raised at iteration 0: ZeroDivisionError",
+        ),
     ],
 )
 def test_a_bad_controller_fails_its_dry_step_naming_it_and_its_seeds(tmp_path, body, problem):
@@ -211,3 +229,48 @@ def test_a_suite_with_a_factory_that_raises_fails_at_load(user):
         SuiteError, match=r"controllers.boom.*seeds \[1\].*factory raised ValueError"
     ):
         load_suite(write(user, "boom.toml", text))
+
+
+def test_named_state_channels_are_kept_with_the_run(tmp_path):
+    write(
+        tmp_path,
+        "moody.py",
+        """
+        import numpy as np
+        class C:
+            def __init__(self, seeds): self.seeds, self.n = np.asarray(seeds, float), 0
+            def step(self, o):
+                self.n += 1
+                return np.zeros(len(self.seeds))
+            def state(self): return {"steps": np.full(len(self.seeds), self.n), "seed": self.seeds}
+        def make(batch, seeds): return C(seeds)
+        """,
+    )
+    ref = controller_ref(resolve_reference("moody.py:make", tmp_path))
+    (result,) = run_batch([spec_of(ref, 4, "moody", iterations=250)])
+    state = result.controller_state
+    assert state["names"].tolist() == ["steps", "seed"]
+    # sampled every 100 iterations, after iteration n's step: n + 1 steps taken
+    assert state["iteration"].tolist() == [0, 100, 200]
+    assert state["state"].tolist() == [[1.0, 4.0], [101.0, 4.0], [201.0, 4.0]]
+
+
+def test_state_channels_that_change_mid_run_fail_the_batch(tmp_path):
+    write(
+        tmp_path,
+        "fickle.py",
+        """
+        import numpy as np
+        class C:
+            def __init__(self, batch): self.batch, self.n = batch, 0
+            def step(self, o):
+                self.n += 1
+                return np.zeros(self.batch)
+            def state(self):
+                return {"early" if self.n < 50 else "late": np.zeros(self.batch)}
+        def make(batch, seeds): return C(batch)
+        """,
+    )
+    ref = controller_ref(resolve_reference("fickle.py:make", tmp_path))
+    with pytest.raises(ControllerFailed, match=r"\['late'\], not \['early'\]"):
+        run_batch([spec_of(ref, 4, "fickle", iterations=150)])

@@ -75,7 +75,8 @@ def test_an_overlay_takes_the_base_with_its_own_keys_over_it(tmp_path):
     )
     suite = load_suite(path)
     assert suite.name == "over"  # not the base's name: a name is never inherited
-    assert suite.description == "the base"
+    # nor its description, which said what the base runs
+    assert suite.description == "Extends 'base.toml', setting overrides, seed, starts."
     assert suite.seeds == (100, 101, 102, 103)
     assert suite.starts == (2,)  # an array replaces the base's, never appended to it
     assert suite.overrides == {
@@ -132,7 +133,10 @@ def test_the_folder_holds_the_resolved_suite_and_resumes_from_the_overlay(tmp_pa
     write(tmp_path, "base.toml", BASE)
     whole_text = BASE.replace("seed = 10", "seed = 100").replace('name = "base"', 'name = "over"')
     whole = write(tmp_path, "whole/over.toml", whole_text)
-    overlay = write(tmp_path, "over.toml", 'extends = "base.toml"\nseed = 100\n')
+    # a description is the file's own: the overlay standing for the whole file gives it
+    overlay = write(
+        tmp_path, "over.toml", 'extends = "base.toml"\nseed = 100\ndescription = "the base"\n'
+    )
     out = tmp_path / "out"
     prepare_out_dir(load_suite(whole, check_worlds=False), out, resume=False)
     before = json.loads((out / SUITE_JSON).read_text())

@@ -129,6 +129,8 @@ BAD = [
     ("[world_config]\nbogus = 1", "world_config.bogus", "unknown world config key"),
     ("[world_config]\nspeed = -1.0", "world_config.speed", "positive"),
     ("[reference.system1]\nspeed = 3", "reference.system1.speed", "unknown key"),
+    ("[reference.sytem2]\nruns = 3", "reference.sytem2", "systems (system1, system2)"),
+    ("[reference.system0]\ncollisions = 'x'", "reference.system0.collisions", "expected"),
 ]
 
 
@@ -152,6 +154,32 @@ def test_bad_suite_names_file_and_key(tmp_path, line, key, problem):
     assert caught.value.key == key
     assert str(caught.value).startswith(f"{path}: {key}: ")
     assert problem in str(caught.value)
+
+
+def test_an_overlay_running_other_systems_keeps_the_paper_values_of_its_own(tmp_path):
+    # table2 gives System 1's and System 2's values; this overlay runs System 2 and the
+    # vehicle: System 1's values are checked, then left out (nothing to set them beside)
+    path = write(
+        tmp_path,
+        """
+        extends = "table2"
+        systems = ["system2", "braitenberg"]
+        claims = []
+        runs = 2
+        """,
+        name="mine.toml",
+    )
+    suite = load_suite(path, check_worlds=False)
+    assert set(suite.reference["risky"]) == {"system2"}
+    assert suite.reference["risky"]["system2"]["collisions"] == 71
+    claimed = path.read_text().replace("claims = []\n", "")
+    path.write_text(claimed)  # table2's claims C4, C5 need System 1: named, with the way out
+    with pytest.raises(
+        SuiteError,
+        match=r"claims\[0\]: C4 needs all of the systems .*"
+        r"this suite runs \['system2', 'braitenberg'\].*claims = \[\] for none",
+    ):
+        load_suite(path, check_worlds=False)
 
 
 def test_missing_required_key(tmp_path):
