@@ -95,25 +95,30 @@ def cumulative(events: EventTable, kind: str, grid: np.ndarray) -> np.ndarray:
     return np.searchsorted(iterations, grid, side="right")
 
 
-def learning_figure(path: Path, events: EventTable, iterations: int, title: str = "") -> Path:
+def learning_figure(
+    path: Path, events: EventTable, iterations: int, title: str = "", brain: bool = True
+) -> Path:
     """Learning evolution: cumulative collisions (blue) and captures (yellow) against
-    iterations, monotony events as vertical lines (paper Figs. 6, 8, 10, 12)."""
+    iterations, monotony events as vertical lines (paper Figs. 6, 8, 10, 12). ``brain``:
+    a run of Systems 0-2, whose key counts its monotony events even when there are none;
+    a controller's run names them only when it has some."""
     fig = Figure(figsize=(7.0, 4.0), layout="constrained")
     ax = fig.subplots()
-    draw_learning(ax, events, iterations)
+    draw_learning(ax, events, iterations, brain)
     if title:
         ax.set_title(title, fontsize="medium")
     return save_figure(fig, path)
 
 
-def draw_learning(ax, events: EventTable, iterations: int) -> None:
+def draw_learning(ax, events: EventTable, iterations: int, brain: bool = True) -> None:
     """Cumulative collisions (blue) and captures (yellow) against iterations 0…N, and a
-    vertical line at each monotony event."""
+    vertical line at each monotony event (in the key: for a brain's run, or when any)."""
     grid = np.arange(iterations + 1)
     for n in events.iteration[events.of_kind("monotony")]:
         ax.axvline(n, color=MONOTONY, linewidth=0.8, zorder=1)
     n_monotony = int(events.of_kind("monotony").sum())
-    ax.plot([], [], color=MONOTONY, linewidth=0.8, label=f"monotony events ({n_monotony})")
+    if brain or n_monotony:
+        ax.plot([], [], color=MONOTONY, linewidth=0.8, label=f"monotony events ({n_monotony})")
     for kind, colour in (("collision", REPULSIVE), ("capture", ATTRACTIVE)):
         curve = cumulative(events, kind, grid)
         ax.plot(grid, curve, color=colour, linewidth=1.5, label=f"{kind}s ({curve[-1]})", zorder=2)

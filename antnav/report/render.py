@@ -76,7 +76,13 @@ def run_figures(
     dest = Path(dest) if dest is not None else run_dir
     return [
         trajectory_figure(dest / "trajectory.png", world, poses, events, title),
-        figures.learning_figure(dest / "learning.png", events, summary["iterations"], title),
+        figures.learning_figure(
+            dest / "learning.png",
+            events,
+            summary["iterations"],
+            title,
+            brain=summary.get("controller") is None,
+        ),
     ]
 
 
@@ -289,7 +295,11 @@ def _example_runs(
             figure_dir / f"{stem}_trajectory.png", drawing, run.poses(), run.events, title
         )
         learning = figures.learning_figure(
-            figure_dir / f"{stem}_learning.png", run.events, run.iterations, title
+            figure_dir / f"{stem}_learning.png",
+            run.events,
+            run.iterations,
+            title,
+            brain=run.summary.get("controller") is None,
         )
         paths += [trajectory, learning]
         sections.append(

@@ -56,6 +56,26 @@ def test_learning_evolution_counts_and_monotony_lines(tmp_path, events, make_res
     assert [line.get_xdata()[0] for line in vertical] == [7]
 
 
+def test_a_controllers_key_names_monotony_events_only_when_it_has_some(tmp_path):
+    from antnav.runs.results import EventTable
+
+    def key(table, brain):
+        ax = Figure().subplots()
+        figures.draw_learning(ax, table, iterations=10, brain=brain)
+        return [text.get_text() for text in ax.get_legend().get_texts()]
+
+    def table(kinds):
+        n = len(kinds)
+        return EventTable(
+            np.arange(n), np.array(kinds), np.zeros(n), np.zeros(n), np.array([""] * n)
+        )
+
+    quiet = table(["collision"])
+    assert key(quiet, brain=True) == ["monotony events (0)", "collisions (1)", "captures (0)"]
+    assert key(quiet, brain=False) == ["collisions (1)", "captures (0)"]
+    assert key(table(["monotony"]), brain=False)[0] == "monotony events (1)"
+
+
 def test_figure_files_are_pngs(tmp_path, events, make_result):
     table = saved_events(tmp_path, events, make_result)
     poses = np.zeros((11, 3))
