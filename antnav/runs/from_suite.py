@@ -105,6 +105,14 @@ def merge_run_flags(
 
     suite = load_suite(resolve_suite(suite_text))
     base = suite_run_values(suite, flags.get("system"), flags.get("world"))
+    if base.spec.controller is not None and overrides:
+        given = " ".join(f"--set {k}={v}" for k, v in overrides.items())
+        raise SuiteError(
+            suite.path,
+            f"controllers.{base.spec.system}",
+            f"a controller has no brain config ({given}); give its params with "
+            "--controller-set",
+        )
     given = {k: flags[k] for k in ("drive", "iterations", "seed") if flags.get(k) is not None}
     spec = dataclasses.replace(
         base.spec,

@@ -111,3 +111,7 @@ def test_one_run_of_a_suites_own_controller_is_that_suites_run(tmp_path, capsys)
     capsys.readouterr()
     assert main(["run", "--system", "steer_away", "--seed", "2", "--iterations", "5"]) == 2
     assert "--system 'steer_away': one of system0" in capsys.readouterr().err
+    assert main([*run_args, "--set", "phi=1", "--out", str(tmp_path / "no")]) == 2
+    err = capsys.readouterr().err
+    assert "controllers.steer_away: a controller has no brain config (--set phi=1)" in err
+    assert not (tmp_path / "no").exists()
