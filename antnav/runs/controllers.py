@@ -17,7 +17,7 @@ import importlib.util
 import site
 import sys
 import sysconfig
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -304,8 +304,13 @@ def checked_events(specs, controller, batch: int, n: int) -> dict[str, np.ndarra
             f"{batch_label(specs)}: events() raised at iteration {n}: "
             f"{type(error).__name__}: {error}"
         ) from None
-    if not events:
+    if events is None or (isinstance(events, Mapping) and not events):
         return None
+    if not isinstance(events, Mapping):
+        raise ControllerFailed(
+            f"{batch_label(specs)}: events() at iteration {n} gave a {type(events).__name__}, "
+            f"expected a mapping kind -> ({batch},) bool"
+        )
     out = {}
     for kind, fired in events.items():
         if not (isinstance(kind, str) and kind.isidentifier()) or kind in _WORLD_KINDS:

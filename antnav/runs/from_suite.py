@@ -110,8 +110,7 @@ def merge_run_flags(
         raise SuiteError(
             suite.path,
             f"controllers.{base.spec.system}",
-            f"a controller has no brain config ({given}); give its params with "
-            "--controller-set",
+            f"a controller has no brain config ({given}); give its params with --controller-set",
         )
     given = {k: flags[k] for k in ("drive", "iterations", "seed") if flags.get(k) is not None}
     spec = dataclasses.replace(

@@ -138,6 +138,12 @@ def test_a_controller_run_is_the_same_alone_and_packed_with_strangers():
             "def make(batch, seeds): return C()",
             "events\\(\\) raised at iteration 0: ZeroDivisionError",
         ),
+        (
+            "import numpy as np\nclass C:\n    def step(self, o): return np.zeros(2)\n"
+            "    def events(self): return [('tick', np.ones(2, bool))]\n"
+            "def make(batch, seeds): return C()",
+            r"events\(\) at iteration 0 gave a list, expected a mapping kind -> \(2,\) bool",
+        ),
     ],
 )
 def test_a_bad_controller_fails_its_dry_step_naming_it_and_its_seeds(tmp_path, body, problem):
