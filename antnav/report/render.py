@@ -2,10 +2,11 @@
 
 A suite's output directory holds suite.json (the validated suite), <world>/world.json
 (the world's drawing), and <world>/<system>/run_NNN/ (each run's files). The report
-writes report.md, table.csv, comparisons.csv and figures/ beside them (or into another
-folder), in three steps: collect (:func:`antnav.runs.collect.collect_suite`: read and check
-the saved files), compute (:func:`antnav.report.compute.compute_suite`: the numbers) and
-render (:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
+writes report.md, table.csv, comparisons.csv, runs.csv (one row per run) and figures/
+beside them (or into another folder), in three steps: collect
+(:func:`antnav.runs.collect.collect_suite`: read and check the saved files), compute
+(:func:`antnav.report.compute.compute_suite`: the numbers) and render
+(:func:`render_suite`: the files). :func:`report_many` adds the paper's claims over several
 suites (claims.md, claims.csv; :mod:`antnav.claims.measure`).
 """
 
@@ -335,8 +336,11 @@ def _footer(data: SuiteData, files: ReportFiles) -> list[str]:
 
 def _write_csv(data: SuiteData, tables: list[WorldTables], region_rows, dest: Path) -> list[Path]:
     """table.csv (the rows, then the levelling-off rows), comparisons.csv, pairs.csv,
-    orbits.csv and,
-    when a world has regions, regions.csv into ``dest``; their paths."""
+    orbits.csv, when a world has regions regions.csv, and the per-run data every one of
+    them is computed from (runs.csv with suite_meta.json, :mod:`antnav.report.runs_table`)
+    into ``dest``; their paths."""
+    from antnav.report.runs_table import write_runs_folder
+
     texts = tables_csv(tables)
     table_path, comparison_path = dest / "table.csv", dest / "comparisons.csv"
     atomic_write_text(table_path, texts["table.csv"])
@@ -350,7 +354,7 @@ def _write_csv(data: SuiteData, tables: list[WorldTables], region_rows, dest: Pa
         region_path = dest / "regions.csv"
         atomic_write_text(region_path, regions_csv(region_rows))
         written.append(region_path)
-    return written
+    return written + write_runs_folder(data, dest)
 
 
 def check_example_run(data: SuiteData, example_run: int) -> None:

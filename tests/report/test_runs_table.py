@@ -51,6 +51,18 @@ def test_one_row_per_run_with_the_given_counts(tmp_path):
         assert row["orbit"] == ""  # 200 iterations: too short for the orbit rule
 
 
+def test_a_report_keeps_its_runs_csv_and_its_tables_follow_from_it(tmp_path):
+    out = table_suite(tmp_path / "t", "t", "empty", [4, 0, 7], [1, 2, 3])
+    report_many([out], out=tmp_path / "report")
+    folder = tmp_path / "report" / "t"
+    rows = list(csv.DictReader(io.StringIO((folder / "runs.csv").read_text())))
+    assert [r["collisions"] for r in rows] == ["4", "0", "7", "1", "2", "3"]
+    derived = derive_from_runs([folder])  # from runs.csv and suite_meta.json alone
+    for name in ("table.csv", "comparisons.csv"):
+        assert derived[folder][name] == (folder / name).read_text(), name
+    assert derived["claims.csv"] == (tmp_path / "report" / "claims.csv").read_text()
+
+
 @pytest.mark.slow
 def test_rows_from_runs_csv_equal_the_rows_from_run_folders(tmp_path):
     suites = three_suites(tmp_path)
@@ -98,10 +110,7 @@ def test_a_real_short_suite_gives_the_same_files_from_runs_csv(tmp_path):
         run_suite(load_suite(path), tmp_path / name, workers=1, show_progress=False)
         folders.append(tmp_path / name)
     report_many(folders, out=tmp_path / "report")
-    dests = []
-    for folder in folders:
-        dests.append(tmp_path / "runs" / folder.name)
-        write_runs_folder(collect_suite(folder), dests[-1])
+    dests = [tmp_path / "report" / folder.name for folder in folders]  # its own runs.csv
     derived = derive_from_runs(dests)
     assert derived["claims.csv"] == (tmp_path / "report" / "claims.csv").read_text()
     for folder, dest in zip(folders, dests, strict=True):
