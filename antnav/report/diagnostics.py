@@ -41,6 +41,8 @@ class WorldDiagnostics:
     markdown: str
     figures: list[Path] = field(default_factory=list)
     regions: list[RegionRow] = field(default_factory=list)
+    # (system, run index) -> run_regions of that run: runs.csv's region columns
+    run_regions: dict = field(default_factory=dict)
 
 
 def _states(data: SuiteData, label: str, system: str):
@@ -122,6 +124,7 @@ def world_diagnostics(data: SuiteData, label: str, figure_dir: Path) -> WorldDia
             runs = data.of(label, system)
             for run in runs:
                 per_run.append(run_regions(regions, run.events, run.poses()))
+                out.run_regions[(system, run.index)] = per_run[-1]
             out.regions += system_rows(regions, label, system, per_run)
             xy = [np.zeros((0, 2))]
             for r in runs:

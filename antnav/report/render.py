@@ -204,7 +204,7 @@ def render_suite(
         missing=list(data.missing), skipped=list(data.skipped), failed=dict(data.failed)
     )
     sections = _header(data)
-    region_rows = []
+    region_rows, region_counts = [], {}
     for world in tables:
         sections += _world_tables(data, world)
         # Orbits, regions and the brain state: antnav.report.diagnostics.
@@ -212,6 +212,7 @@ def render_suite(
         sections.append(diagnostics.markdown)
         files.figures += diagnostics.figures
         region_rows += diagnostics.regions
+        region_counts |= {(world.label, *k): v for k, v in diagnostics.run_regions.items()}
         for text, paths in (
             _mean_curves(data, world.label, figure_dir),
             _example_runs(data, world.label, figure_dir, example_run),
@@ -221,7 +222,7 @@ def render_suite(
     sections += _footer(data, files)
     files.markdown = dest / "report.md"
     atomic_write_text(files.markdown, "".join(sections))
-    files.csv = _write_csv(data, tables, region_rows, dest)
+    files.csv = _write_csv(data, tables, region_rows, dest, region_counts)
     return files
 
 
@@ -334,11 +335,15 @@ def _footer(data: SuiteData, files: ReportFiles) -> list[str]:
     return sections
 
 
-def _write_csv(data: SuiteData, tables: list[WorldTables], region_rows, dest: Path) -> list[Path]:
+def _write_csv(
+    data: SuiteData, tables: list[WorldTables], region_rows, dest: Path, region_counts=None
+) -> list[Path]:
     """table.csv (the rows, then the levelling-off rows), comparisons.csv, pairs.csv,
     orbits.csv, when a world has regions regions.csv, and the per-run data every one of
     them is computed from (runs.csv with suite_meta.json, :mod:`antnav.report.runs_table`)
-    into ``dest``; their paths."""
+    into ``dest``; their paths. ``region_counts``: the runs' region counts the diagnostics
+    computed, (world, system, run index) -> :func:`run_regions`, so runs.csv reads no pose
+    again."""
     from antnav.report.runs_table import write_runs_folder
 
     texts = tables_csv(tables)
@@ -354,7 +359,7 @@ def _write_csv(data: SuiteData, tables: list[WorldTables], region_rows, dest: Pa
         region_path = dest / "regions.csv"
         atomic_write_text(region_path, regions_csv(region_rows))
         written.append(region_path)
-    return written + write_runs_folder(data, dest)
+    return written + write_runs_folder(data, dest, region_counts)
 
 
 def check_example_run(data: SuiteData, example_run: int) -> None:

@@ -55,10 +55,10 @@ BASE_COLUMNS = RECORD_COLUMNS
 BRAIN_COLUMNS = ("median_phi", "median_theta", "rr_saturated")
 
 
-def _row(run: RunData, record, regions) -> dict:
+def _row(run: RunData, record, regions, known: dict | None) -> dict:
     row = record_row(record)
     if regions is not None:
-        counts = run_regions(regions, run.events, run.poses())["collisions"]
+        counts = (known or run_regions(regions, run.events, run.poses()))["collisions"]
         for name, count in zip(regions.names, counts, strict=True):
             row[f"collisions: {name}"] = int(count)
     try:
@@ -72,8 +72,11 @@ def _row(run: RunData, record, regions) -> dict:
     return row
 
 
-def run_rows(data: SuiteData) -> list[dict]:
-    """One row per finished run of ``data``, world by world, system by system, by index."""
+def run_rows(data: SuiteData, region_counts: dict | None = None) -> list[dict]:
+    """One row per finished run of ``data``, world by world, system by system, by index.
+    ``region_counts``: (world, system, run index) -> the run's
+    :func:`~antnav.report.region_report.run_regions`, when already computed."""
+    region_counts = region_counts or {}
     records = as_records(data)
     rows = []
     for label in data.suite["world_labels"]:
@@ -82,7 +85,10 @@ def run_rows(data: SuiteData) -> list[dict]:
         regions = regions_of(name, drawing.get("params")) if name else None
         for system in data.suite["systems"]:
             runs, kept = data.of(label, system), records.of(label, system)
-            rows += [_row(run, record, regions) for run, record in zip(runs, kept, strict=True)]
+            rows += [
+                _row(run, record, regions, region_counts.get((label, system, run.index)))
+                for run, record in zip(runs, kept, strict=True)
+            ]
     return rows
 
 
@@ -111,16 +117,17 @@ def _text(value) -> str:
     return str(value)
 
 
-def write_runs_folder(data: SuiteData, dest: Path) -> list[Path]:
+def write_runs_folder(data: SuiteData, dest: Path, region_counts: dict | None = None) -> list[Path]:
     """runs.csv and suite_meta.json of a collected suite into ``dest`` (created): the files
-    :func:`derive_from_runs` computes the suite's rows from; their paths."""
+    :func:`derive_from_runs` computes the suite's rows from; their paths (``region_counts``:
+    as :func:`run_rows` takes them)."""
     dest = Path(dest)
     dest.mkdir(parents=True, exist_ok=True)
     records = as_records(data)
     meta = dest / SUITE_META
     atomic_write_text(meta, json.dumps(records.suite, indent=2, ensure_ascii=False) + "\n")
     runs = dest / RUNS_CSV
-    atomic_write_text(runs, runs_csv(run_rows(data)))
+    atomic_write_text(runs, runs_csv(run_rows(data, region_counts)))
     return [runs, meta]
 
 
