@@ -76,8 +76,11 @@ def conditions(suites: list[SuiteData]) -> dict[Condition, list[SuiteData]]:
 
 
 def wants_physics_table(suites: list[SuiteData]) -> bool:
-    """True when the suites span more than one drive or world config: the report then writes
+    """True when one of the suites' conditions has its baseline among them (a drive or a
+    world-config change against the same runs without it): the report then writes
     physics.md. Suites that differ only in brain overrides or world parameters (e.g. a
     calibration's cycles and Table I suites, each with its systems' overrides) are not
-    physics conditions of each other."""
-    return len({(c.drive, c.changes) for c in conditions(suites)}) > 1
+    physics conditions of each other, nor is a calibrated suite (its own world config and
+    overrides) of the defaults' suite: no condition there has a baseline to be set beside."""
+    grouped = conditions(suites)
+    return any(baseline_among(c, grouped) is not None for c in grouped)

@@ -44,6 +44,14 @@ def test_conditions_are_drive_and_world_config_and_baselines_follow_the_rule():
     tuned = suite_of(c3_runs(6, 2), "t")
     tuned.suite["overrides"] = {"system1": {"eta_r": 0.5}, "system2": {"eta_r": 0.5}}
     assert not condition.wants_physics_table([kin, tuned])
+    # a calibrated suite (its world config and overrides) beside the defaults' suite: no
+    # condition has a baseline among them, so no physics table; its twin on wheels has one
+    calibrated = suite_of(c3_runs(6, 2), "c", world_config={"sensor_range": 17.8})
+    calibrated.suite["overrides"] = tuned.suite["overrides"]
+    assert not condition.wants_physics_table([kin, calibrated])
+    wheels = suite_of(c3_runs(6, 2), "cw", drive="dynamic", world_config={"sensor_range": 17.8})
+    wheels.suite["overrides"] = tuned.suite["overrides"]
+    assert condition.wants_physics_table([kin, calibrated, wheels])
 
 
 def test_c3_same_runs_agree_and_a_reversed_ratio_differs():
