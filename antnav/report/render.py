@@ -442,7 +442,8 @@ def report_many(
     collected: list[SuiteData | None] = []
     for directory in directories:
         if (directory / SUITE_JSON).is_file():
-            data = collect_suite(directory)
+            # with --out, not even the runs' endings cache is written into the directory
+            data = collect_suite(directory, keep_endings=out is None)
             check_example_run(data, example_run)
             collected.append(data)
         elif (directory / SUMMARY).is_file():

@@ -78,6 +78,8 @@ class RunData(RunFacts):
     summary: dict = field(repr=False, default_factory=dict)
     # verdicts already asked of this run (how it ends), by rule and options
     _endings: dict = field(repr=False, compare=False, default_factory=dict)
+    # whether those verdicts are kept beside the run (endings.json); False: never written
+    keep_endings: bool = field(default=True, repr=False, compare=False)
 
     def poses(self) -> np.ndarray:
         """The run's poses (iterations + 1, 3): x u, y u, heading rad (read on demand)."""
@@ -87,7 +89,9 @@ class RunData(RunFacts):
         """Whether the run ends in a collision orbit (antnav.runs.endings.orbits; None: too
         short to judge), computed once per run and kept beside it (endings.json)."""
         if "orbit" not in self._endings:
-            self._endings["orbit"] = run_orbit(self.path, self.events, self.iterations)
+            self._endings["orbit"] = run_orbit(
+                self.path, self.events, self.iterations, keep=self.keep_endings
+            )
         return self._endings["orbit"]
 
     def cycle(self, **options) -> Cycle:
@@ -95,7 +99,9 @@ class RunData(RunFacts):
         ``options``), computed once per run and options and kept beside it."""
         key = ("cycle", *sorted(options.items()))
         if key not in self._endings:
-            self._endings[key] = run_cycle(self.path, self.poses, self.events, **options)
+            self._endings[key] = run_cycle(
+                self.path, self.poses, self.events, keep=self.keep_endings, **options
+            )
         return self._endings[key]
 
 
@@ -212,9 +218,11 @@ def _expected(suite: dict, label: str, system: str, index: int) -> dict:
     return expected
 
 
-def check_run(run_dir: Path, suite: dict, label: str, system: str, index: int) -> RunData:
+def check_run(
+    run_dir: Path, suite: dict, label: str, system: str, index: int, keep_endings: bool = True
+) -> RunData:
     """Read one finished run and check it against suite.json; ValueError naming the file
-    and the problem when it cannot be used."""
+    and the problem when it cannot be used. ``keep_endings``: as :func:`collect_suite`."""
     run_dir = Path(run_dir)
     summary = read_json(run_dir / SUMMARY)  # ReportError is a ValueError
     path = run_dir / SUMMARY
@@ -238,6 +246,7 @@ def check_run(run_dir: Path, suite: dict, label: str, system: str, index: int) -
         events=events,
         path=run_dir,
         summary=summary,
+        keep_endings=keep_endings,
     )
 
 
@@ -340,8 +349,10 @@ def _failure(run_dir: Path, relpath: str, failures: dict[str, str]) -> str | Non
     return error.read_text(encoding="utf-8", errors="replace").strip() if error.is_file() else None
 
 
-def collect_suite(out_dir: Path) -> SuiteData:
-    """Every run of a suite's output directory, checked (see the module docstring)."""
+def collect_suite(out_dir: Path, keep_endings: bool = True) -> SuiteData:
+    """Every run of a suite's output directory, checked (see the module docstring).
+    ``keep_endings`` False: how each run ends is computed when asked but never written
+    beside it (a reader that must leave the folder as it found it)."""
     out_dir = Path(out_dir)
     suite = read_suite_json(out_dir)
     if suite.get("claims") is None:
@@ -379,7 +390,7 @@ def collect_suite(out_dir: Path) -> SuiteData:
                         )
                     continue
                 try:
-                    runs.append(check_run(run_dir, suite, label, system, i))
+                    runs.append(check_run(run_dir, suite, label, system, i, keep_endings))
                 except ValueError as error:
                     message = str(error)
                     data.skipped.append(Skipped(relpath, _problem_file(run_dir, message), message))

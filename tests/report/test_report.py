@@ -107,6 +107,19 @@ def test_report_many_writes_claims_in_the_first_suite_or_out(tmp_path):
     assert sorted(p.name for p in a.rglob("*")) == [n for n in before if n != "claims.md"]
 
 
+def test_a_report_with_out_leaves_the_folders_it_reads_as_they_were(tmp_path):
+    a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
+
+    def files():
+        return {p.relative_to(a): p.read_bytes() for p in sorted(a.rglob("*")) if p.is_file()}
+
+    before = files()
+    report_many([a], out=tmp_path / "out")  # reads how every run ends (orbits, C2, ...)
+    assert files() == before  # not even the endings cache (endings.json) was written
+    report_many([a])  # into the folder itself: the cache is kept beside each run
+    assert {p.name for p in a.rglob("endings.json")} and len(list(a.rglob("endings.json"))) == 6
+
+
 def test_report_many_refuses_before_writing(tmp_path):
     a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
     with pytest.raises(ReportError, match="example run 99 is not a run of suite 'a'"):

@@ -5,8 +5,10 @@ Each verdict is stored with what it was computed from: the rule's version
 CYCLE_RULE`), the rule's options (a cycle's window and tolerances) and the SHA-256 of the
 data files it read (events.csv; and trajectory.npz for a cycle). A verdict whose version,
 options or data differ is stale and computed again, as is one that is absent or
-unreadable; a folder that cannot be written (read only) is computed every time and left as
-it is. The verdicts are the rules' own, read back bit for bit (JSON floats round-trip).
+unreadable; a folder that cannot be written (read only), or that the caller keeps
+unwritten (``keep=False``: ``antnav report --out`` writes nothing into the folders it
+reads), is computed every time and left as it is. The verdicts are the rules' own, read
+back bit for bit (JSON floats round-trip).
 """
 
 from __future__ import annotations
@@ -48,9 +50,10 @@ def _read(run_dir: Path) -> dict:
     return stored if isinstance(stored, dict) else {}
 
 
-def _cached(run_dir: Path, entry: str, stamp: dict, compute: Callable[[], dict | None]):
+def _cached(run_dir: Path, entry: str, stamp: dict, compute: Callable[[], dict | None], keep: bool):
     """The verdict (as a dict, or None) stored under ``entry`` with this ``stamp``, else
-    ``compute()``d and stored; no cache when a data file is missing (``stamp["data"]``)."""
+    ``compute()``d and, when ``keep``, stored; no cache when a data file is missing
+    (``stamp["data"]``)."""
     if stamp["data"] is None:
         return compute()
     stored = _read(run_dir)
@@ -58,6 +61,8 @@ def _cached(run_dir: Path, entry: str, stamp: dict, compute: Callable[[], dict |
     if isinstance(hit, dict) and hit.get("stamp") == stamp:
         return hit.get("verdict")
     verdict = compute()
+    if not keep:
+        return verdict
     stored[entry] = {"stamp": stamp, "verdict": verdict}
     with contextlib.suppress(OSError):  # a folder we may not write: no cache, same verdict
         text = json.dumps(stored, indent=1, sort_keys=True) + "\n"
@@ -65,25 +70,34 @@ def _cached(run_dir: Path, entry: str, stamp: dict, compute: Callable[[], dict |
     return verdict
 
 
-def run_orbit(run_dir: Path, events: EventTable, iterations: int) -> Orbit | None:
+def run_orbit(
+    run_dir: Path, events: EventTable, iterations: int, keep: bool = True
+) -> Orbit | None:
     """:func:`~antnav.runs.endings.orbits.find_orbit` on the run of ``run_dir`` (its
-    ``events``, ``iterations`` long), computed once and kept in its endings.json."""
+    ``events``, ``iterations`` long), computed once and kept in its endings.json (``keep``
+    False: read from it, never written)."""
     stamp = {"rule": ORBIT_RULE, "iterations": iterations, "data": _digest(run_dir, (EVENTS,))}
 
     def compute():
         verdict = find_orbit(events, iterations)
         return None if verdict is None else verdict.to_dict()
 
-    found = _cached(run_dir, "orbit", stamp, compute)
+    found = _cached(run_dir, "orbit", stamp, compute, keep)
     return None if found is None else Orbit(**found)
 
 
 def run_cycle(
-    run_dir: Path, poses: Callable[[], np.ndarray], events: EventTable, **options
+    run_dir: Path,
+    poses: Callable[[], np.ndarray],
+    events: EventTable,
+    *,
+    keep: bool = True,
+    **options,
 ) -> Cycle:
     """:func:`~antnav.runs.endings.cycles.find_cycle` on the run of ``run_dir`` with
     ``options`` (its window and tolerances), computed once per set of options and kept in
-    its endings.json. poses: reads the run's poses, called only when not cached."""
+    its endings.json (``keep`` as for :func:`run_orbit`). poses: reads the run's poses,
+    called only when not cached."""
     data = _digest(run_dir, (EVENTS, TRAJECTORY))
     stamp = {"rule": CYCLE_RULE, "options": dict(sorted(options.items())), "data": data}
     key = "cycle " + json.dumps(stamp["options"], sort_keys=True)
@@ -91,4 +105,4 @@ def run_cycle(
     def compute():
         return dataclasses.asdict(find_cycle(poses(), events, **options))
 
-    return Cycle(**_cached(run_dir, key, stamp, compute))
+    return Cycle(**_cached(run_dir, key, stamp, compute, keep))
