@@ -416,8 +416,13 @@ def suite_controllers(data: dict, path: Path, fail) -> dict[str, ControllerRef]:
         )
         if name in SYSTEMS:
             fail(key, f"{name!r} is a paper system (the Brain); name the controller otherwise")
-        check_table(table, _CONTROLLER_KEYS, fail, where=key, required=("factory",))
-        factory = BUILTIN_CONTROLLERS.get(table["factory"], table["factory"])
+        # a built-in's table may give its params only: its factory is its name's
+        builtin = name in BUILTIN_CONTROLLERS
+        check_table(
+            table, _CONTROLLER_KEYS, fail, where=key, required=() if builtin else ("factory",)
+        )
+        given = table.get("factory", name)
+        factory = BUILTIN_CONTROLLERS.get(given, given)
         try:
             reference = resolve_reference(factory, path.parent)
             out[name] = controller_ref(reference, table.get("params", {}))

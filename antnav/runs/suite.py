@@ -47,7 +47,8 @@ Keys (all at the top level unless said)::
     [controllers.mine]           # a controller of one's own (issue 34), then listed in
     factory = "mine.py:make"     # systems = ["system2", "mine"]: "package.module:function"
     params = { gain = 2.0 }      # or "path/file.py:function" (relative to the suite file),
-                                 # or a built-in's name ("braitenberg"); params optional
+                                 # or a built-in's name ("braitenberg"); params optional;
+                                 # [controllers.braitenberg] may give params only
 
     [reference]                  # the paper's values, shown beside ours in the report
     source = "Antonelo et al. 2006, Table I"

@@ -1,12 +1,15 @@
 """The parameters a study searches: where each value goes and the range it is drawn from.
 
-A parameter targets one of three places of a suite (MODEL §11: the calibration space):
+A parameter targets one of four places of a suite (MODEL §11: the calibration space):
 
 - ``overrides``: a BrainConfig field (any P or R value, or a switch such as R21, R22),
   for every system of a trial's suites or only the ``systems`` named;
 - ``world_config``: a WorldConfig field (R3, R5, R6, R8, R10 values);
 - ``world_params``: a world family's parameter (MODEL R25: arena side, target side, ...),
-  for every world of a suite or only the ``worlds`` named.
+  for every world of a suite or only the ``worlds`` named;
+- ``controllers``: a param of a controller's factory (a suite's ``[controllers.NAME]``, or
+  the built-in ``braitenberg``), for every controller among a suite's systems or only the
+  ``systems`` named.
 
 Its range is ``low``..``high`` (``log`` for a log-uniform draw, ``step`` for a grid), or
 ``choices`` for a categorical value (switches, readings). Names are checked only through
@@ -20,7 +23,9 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-TARGETS = ("overrides", "world_config", "world_params")
+TARGETS = ("overrides", "world_config", "world_params", "controllers")
+#: The targets that a ``systems`` list limits.
+SYSTEM_TARGETS = ("overrides", "controllers")
 KINDS = ("float", "int", "categorical")
 
 
@@ -35,7 +40,8 @@ class Parameter:
     log: draw log-uniformly (low > 0).
     step: a grid step (float or int parameters; not with log).
     choices: the values of a categorical parameter (strings, booleans or numbers).
-    systems: overrides only: the systems it applies to (None: every system of a suite).
+    systems: overrides and controllers only: the systems it applies to (None: every system
+        of a suite; for controllers, every controller among them).
     worlds: world_params only: the worlds it applies to (None: every world of a suite).
     base: the value at the study's centre, when a design maps unit coordinates onto the
         range (a sensitivity study's constants: :func:`antnav.studies.sensitivity.space.
@@ -121,7 +127,7 @@ class Parameter:
 
     def applies_to(self, system: str | None = None, world: str | None = None) -> bool:
         """Whether this parameter sets a value for ``system`` (overrides) / ``world``."""
-        if self.target == "overrides" and self.systems is not None:
+        if self.target in SYSTEM_TARGETS and self.systems is not None:
             return system in self.systems
         if self.target == "world_params" and self.worlds is not None:
             return world in self.worlds
@@ -201,8 +207,8 @@ def parse_parameter(label: str, table: Any, fail) -> Parameter:
             if not step > 0 or (kind == "int" and not float(step).is_integer()):
                 fail(f"{where}.step", f"must be a positive {kind}, got {step!r}")
             step = int(step) if kind == "int" else float(step)
-    systems = _applies_to(table, where, "systems", target, "overrides", fail)
-    worlds = _applies_to(table, where, "worlds", target, "world_params", fail)
+    systems = _applies_to(table, where, "systems", target, SYSTEM_TARGETS, fail)
+    worlds = _applies_to(table, where, "worlds", target, ("world_params",), fail)
     return Parameter(
         label=label,
         key=table.get("key", label),
@@ -218,13 +224,14 @@ def parse_parameter(label: str, table: Any, fail) -> Parameter:
     )
 
 
-def _applies_to(table: dict, where: str, key: str, target: str, owner: str, fail):
-    """``systems`` or ``worlds`` (``key``): the names a parameter of target ``owner`` is
-    limited to, as a tuple; None when the table does not limit it."""
+def _applies_to(table: dict, where: str, key: str, target: str, owners: tuple, fail):
+    """``systems`` or ``worlds`` (``key``): the names a parameter of a target among
+    ``owners`` is limited to, as a tuple; None when the table does not limit it."""
     if key not in table:
         return None
-    if target != owner:
-        fail(f"{where}.{key}", f"only a parameter with target = {owner!r} has {key}")
+    if target not in owners:
+        named = " or ".join(repr(o) for o in owners)
+        fail(f"{where}.{key}", f"only a parameter with target = {named} has {key}")
     names = tuple(table[key])
     if not names or not all(isinstance(name, str) for name in names):
         fail(f"{where}.{key}", f"expected a list of {key[:-1]} names, got {table[key]!r}")

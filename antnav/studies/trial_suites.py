@@ -15,8 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from antnav.runs.checks import suite_world_and_label
+from antnav.runs.spec import SYSTEMS
 from antnav.runs.suite import Suite, suite_from_data
-from antnav.studies.space import Parameter
+from antnav.studies.space import SYSTEM_TARGETS, Parameter
 
 #: Suite keys a study's template may not set: the stages and the engine set them.
 ENGINE_KEYS = ("name", "runs", "iterations", "seeds", "record", "reference")
@@ -86,29 +87,50 @@ def suite_data(
     entries = world_entries(template)
     resolved = [suite_world_and_label(path, w)[0] if isinstance(w, str) else w for w in entries]
     data["world"] = resolved if isinstance(template.get("world"), list) else resolved[0]
-    labels = world_labels(template, path)
+    place_values(data, parameters, values, data.get("systems", []), world_labels(template, path))
+    return data
+
+
+def place_values(
+    tables: dict, parameters: tuple[Parameter, ...], values: dict, systems, labels
+) -> dict:
+    """Each parameter's value (``values``: label -> value) laid into suite-file ``tables``
+    where its target says, for the suite's ``systems`` and world ``labels``:
+    ``[overrides.<system>]``, ``[world_config]``, ``[world_params]`` (per world when there
+    are several) and ``[controllers.<name>] params`` (a controller among the systems: any
+    system but the paper's). ``tables`` is changed and returned."""
     for parameter in parameters:
         value = values[parameter.label]
-        if parameter.target == "overrides":
-            for system in data.get("systems", []):
-                if parameter.applies_to(system=system):
-                    table = data.setdefault("overrides", {}).setdefault(system, {})
-                    table[parameter.key] = value
+        if parameter.target in SYSTEM_TARGETS:
+            brains = parameter.target == "overrides"
+            for system in systems:
+                if (system in SYSTEMS) != brains or not parameter.applies_to(system=system):
+                    continue
+                if brains:
+                    table = tables.setdefault("overrides", {}).setdefault(system, {})
+                else:
+                    own = tables.setdefault("controllers", {}).setdefault(system, {})
+                    table = own.setdefault("params", {})
+                table[parameter.key] = value
         elif parameter.target == "world_config":
-            data.setdefault("world_config", {})[parameter.key] = value
+            tables.setdefault("world_config", {})[parameter.key] = value
         else:  # world_params (MODEL R25): flat for one world, per world for several
             chosen = [w for w in labels if parameter.applies_to(world=w)]
             if len(labels) == 1 and chosen:
-                data.setdefault("world_params", {})[parameter.key] = value
+                tables.setdefault("world_params", {})[parameter.key] = value
             for label in chosen if len(labels) > 1 else []:
-                data.setdefault("world_params", {}).setdefault(label, {})[parameter.key] = value
-    return data
+                tables.setdefault("world_params", {}).setdefault(label, {})[parameter.key] = value
+    return tables
 
 
 def applies(parameter: Parameter, template: dict, path: Path) -> bool:
     """Whether ``parameter`` sets any value in a suite made from ``template``."""
-    if parameter.target == "overrides":
-        return any(parameter.applies_to(system=s) for s in template.get("systems", []))
+    if parameter.target in SYSTEM_TARGETS:
+        brains = parameter.target == "overrides"
+        return any(
+            (s in SYSTEMS) == brains and parameter.applies_to(system=s)
+            for s in template.get("systems", [])
+        )
     if parameter.target == "world_params":
         return any(parameter.applies_to(world=w) for w in world_labels(template, path))
     return True

@@ -80,6 +80,7 @@ def test_the_example_suite_runs_beside_system2_and_reports(tmp_path):
     assert "system2 / steer_away" in report
 
 
+@pytest.mark.slow  # 2.0 CPU-s: a suite and three runs, bench/bench_tests.py
 def test_one_run_of_a_suites_own_controller_is_that_suites_run(tmp_path, capsys):
     suite_file = tmp_path / "mine.toml"
     suite_file.write_text(

@@ -107,6 +107,7 @@ def test_report_many_writes_claims_in_the_first_suite_or_out(tmp_path):
     assert sorted(p.name for p in a.rglob("*")) == [n for n in before if n != "claims.md"]
 
 
+@pytest.mark.slow  # 2.9 CPU-s: two reports of a suite, bench/bench_tests.py
 def test_a_report_with_out_leaves_the_folders_it_reads_as_they_were(tmp_path):
     a = table_suite(tmp_path / "a", "a", "empty", [3, 4, 5], [6, 8, 10])
 

@@ -6,7 +6,7 @@ import optuna
 import pytest
 
 from antnav.studies.space import Parameter, parse_parameter
-from antnav.studies.trial_suites import Stage, suite_data
+from antnav.studies.trial_suites import Stage, applies, suite_data
 
 
 def fail(key, problem):
@@ -74,6 +74,31 @@ def test_values_go_to_their_targets(tmp_path):
     assert (two["runs"], two["iterations"]) == (4, 100)
 
 
+def test_a_controller_param_goes_to_the_controllers_among_the_systems(tmp_path):
+    parameters = (
+        Parameter("gain", "avoid_gain_deg", "controllers", "float", 10.0, 90.0),
+        Parameter("w", "wobble", "controllers", "float", 0.0, 5.0, systems=("mine",)),
+        Parameter("beta_a", "beta_a", "overrides", "float", 0.1, 2.0),  # brains only
+    )
+    template = {
+        "world": "empty",
+        "systems": ["system2", "braitenberg", "mine"],
+        "controllers": {"mine": {"factory": "mine.py:make", "params": {"gain": 1}}},
+    }
+    values = {"gain": 45.0, "w": 2.0, "beta_a": 0.3}
+    data = suite_data("t", template, Stage("s", 2, 10), parameters, values, tmp_path / "s.toml")
+    assert data["overrides"] == {"system2": {"beta_a": 0.3}}  # no brain config for vehicles
+    assert data["controllers"] == {
+        "braitenberg": {"params": {"avoid_gain_deg": 45.0}},  # a built-in: params only
+        "mine": {"factory": "mine.py:make", "params": {"gain": 1, "avoid_gain_deg": 45.0,
+                                                       "wobble": 2.0}},
+    }  # fmt: skip
+    assert template["controllers"]["mine"]["params"] == {"gain": 1}  # the template kept
+    # a controller parameter in a study without controllers sets nothing
+    assert not applies(parameters[0], {"world": "empty", "systems": ["system1"]}, tmp_path)
+    assert applies(parameters[0], template, tmp_path)
+
+
 @pytest.mark.parametrize(
     ("table", "key"),
     [
@@ -89,6 +114,11 @@ def test_values_go_to_their_targets(tmp_path):
             "parameters.p.systems",
         ),
         ({"target": "overrides", "low": 1.0, "high": float("nan")}, "parameters.p.high"),
+        (
+            {"target": "controllers", "low": 1.0, "high": 2.0, "worlds": ["empty"]},
+            "parameters.p.worlds",
+        ),
+        ({"target": "controller", "low": 1.0, "high": 2.0}, "parameters.p.target"),
     ],
 )
 def test_bad_tables_name_the_key(table, key):

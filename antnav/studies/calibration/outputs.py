@@ -19,7 +19,7 @@ from antnav.runs import provenance
 from antnav.runs.results import atomic_write_bytes, atomic_write_text
 from antnav.runs.sessions import cut_off, read_sessions, session_cpu_seconds
 from antnav.studies.calibration.study import Study
-from antnav.studies.trial_suites import world_labels
+from antnav.studies.trial_suites import place_values, world_labels
 
 STUDY_MD = "study.md"
 BEST_TOML = "best.toml"
@@ -28,27 +28,13 @@ FIGURES = "figures"
 
 def best_tables(study: Study, params: dict[str, Any]) -> dict:
     """The values of a trial as suite-file tables: [overrides.<system>], [world_config],
-    [world_params] (per world when the study's suites have several worlds)."""
+    [world_params] (per world when the study's suites have several worlds),
+    [controllers.<name>] params (:func:`antnav.studies.trial_suites.place_values`)."""
     systems, labels = [], []
     for template in study.suites.values():
         systems += [s for s in template.get("systems", []) if s not in systems]
         labels += [w for w in world_labels(template, study.path) if w not in labels]
-    tables: dict[str, dict] = {}
-    for parameter in study.parameters:
-        value = params[parameter.label]
-        if parameter.target == "overrides":
-            for system in systems:
-                if parameter.applies_to(system=system):
-                    tables.setdefault("overrides", {}).setdefault(system, {})[parameter.key] = value
-        elif parameter.target == "world_config":
-            tables.setdefault("world_config", {})[parameter.key] = value
-        else:
-            chosen = [w for w in labels if parameter.applies_to(world=w)]
-            if len(labels) == 1:
-                tables.setdefault("world_params", {})[parameter.key] = value
-            for label in chosen if len(labels) > 1 else []:
-                tables.setdefault("world_params", {}).setdefault(label, {})[parameter.key] = value
-    return tables
+    return place_values({}, study.parameters, params, systems, labels)
 
 
 def write_outputs(engine) -> list[Path]:

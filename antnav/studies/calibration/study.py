@@ -18,8 +18,8 @@ or is written. Keys::
     batch_size = 16                  # runs per lockstep batch
 
     [parameters.eta_r]               # one table per searched value (antnav.studies.space)
-    target = "overrides"             # overrides | world_config | world_params
-    systems = ["system1"]            # optional (overrides)
+    target = "overrides"             # overrides | world_config | world_params | controllers
+    systems = ["system1"]            # optional (overrides, controllers)
     low = 0.2
     high = 2.0
     log = true                       # optional; type = "int" for integers;
@@ -80,7 +80,7 @@ from antnav.studies.noise import MAX_DRAWS, NoiseSettings
 from antnav.studies.objective import Objective, parse_objective
 from antnav.studies.plan import StudyPlan
 from antnav.studies.space import parse_parameter
-from antnav.studies.trial_suites import Stage, applies, build_suite
+from antnav.studies.trial_suites import Stage, applies, build_suite, suite_data
 
 SAMPLERS = ("tpe", "random")
 DEFAULT_SEED = 1
@@ -312,6 +312,24 @@ def _probe(study: Study, check: bool) -> None:
             _check_suites(study, study.stages[0], values, parameter, check)
 
 
+def _controller_parameter(study: Study, stage: Stage, name: str, values: dict, probed, check):
+    """The controller parameter a controller's refusal (its dry step) came from: the one
+    probed, else the first when the suite builds without the controllers' params; None
+    when the suite fails without them too (its own [controllers] table is at fault)."""
+    own = [p for p in study.parameters if p.target == "controllers"]
+    if not own:
+        return None
+    if probed is not None and probed.target == "controllers":
+        return probed
+    rest = tuple(p for p in study.parameters if p.target != "controllers")
+    data = suite_data(name, study.suites[name], stage, rest, values, study.path)
+    try:
+        build_suite(data, study.path, check=check)
+    except SuiteError:
+        return None
+    return own[0]
+
+
 def _check_suites(study: Study, stage: Stage, values: dict, parameter, check: bool) -> None:
     for name, data in study.suite_data(stage, values).items():
         try:
@@ -327,6 +345,8 @@ def _check_suites(study: Study, stage: Stage, values: dict, parameter, check: bo
                 ),
                 None,
             )
+            if own is None and head in ("controllers", "systems"):
+                own = _controller_parameter(study, stage, name, values, parameter, check)
             if own is not None:
                 value = values[own.label]
                 raise StudyError(
