@@ -145,3 +145,29 @@ def test_antnav_run_records_the_example_controller(tmp_path, monkeypatch):
     assert back[ent.CONTROLLER_STATE].times.tolist() == list(range(40))
     assert back[ent.CONTROLLER_STATE].static["SeriesLines:names"] == ["state_0"]
     assert read_properties(out / "run.rrd")["run"]["system"] == "steer_away"
+
+
+def test_named_state_channels_are_the_recordings_series(tmp_path):
+    (tmp_path / "moody.py").write_text(
+        textwrap.dedent(
+            """
+            import numpy as np
+            class Moody:
+                def __init__(self, batch): self.batch, self.steps = batch, 0
+                def step(self, observation):
+                    self.steps += 1
+                    return np.zeros(self.batch)
+                def state(self):
+                    steps = np.full(self.batch, self.steps)
+                    return {"calm": np.ones(self.batch), "steps": steps}
+            def make(batch, seeds): return Moody(batch)
+            """
+        )
+    )
+    ref = controller_ref(resolve_reference("moody.py:make", tmp_path))
+    path = tmp_path / "run.rrd"
+    spec = RunSpec("empty", "moody", "kinematic", 3, 0, 20, controller=ref)
+    run_batch([spec], observer=Recorder(path=path, run_index=0, flush_every=8))
+    state = read_recording(path)[ent.CONTROLLER_STATE]
+    assert state.static["SeriesLines:names"] == ["calm", "steps"]
+    assert state.scalars(1).tolist() == [float(n + 1) for n in range(20)]
