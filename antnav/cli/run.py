@@ -178,9 +178,7 @@ def run_controller(args, overrides, from_suite=None):
 
     params = common.parse_set(getattr(args, "controller_set", None), "--controller-set")
     reference = getattr(args, "controller", None)
-    if reference is None and from_suite is not None:
-        if overrides:
-            raise common.UsageError("--set: a controller has no brain config; use --controller-set")
+    if reference is None and from_suite is not None:  # --set was refused with the suite
         return args.system, dataclasses.replace(from_suite, params={**from_suite.params, **params})
     if reference is None and args.system not in BUILTIN_CONTROLLERS:
         if params:

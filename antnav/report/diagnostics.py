@@ -41,7 +41,7 @@ class WorldDiagnostics:
     markdown: str
     figures: list[Path] = field(default_factory=list)
     regions: list[RegionRow] = field(default_factory=list)
-    # (system, run index) -> run_regions of that run: runs.csv's region columns
+    # (world label, system, run index) -> run_regions of that run: runs.csv's region columns
     run_regions: dict = field(default_factory=dict)
 
 
@@ -124,7 +124,7 @@ def world_diagnostics(data: SuiteData, label: str, figure_dir: Path) -> WorldDia
             runs = data.of(label, system)
             for run in runs:
                 per_run.append(run_regions(regions, run.events, run.poses()))
-                out.run_regions[(system, run.index)] = per_run[-1]
+                out.run_regions[(label, system, run.index)] = per_run[-1]
             out.regions += system_rows(regions, label, system, per_run)
             xy = [np.zeros((0, 2))]
             for r in runs:

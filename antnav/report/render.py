@@ -212,7 +212,7 @@ def render_suite(
         sections.append(diagnostics.markdown)
         files.figures += diagnostics.figures
         region_rows += diagnostics.regions
-        region_counts |= {(world.label, *k): v for k, v in diagnostics.run_regions.items()}
+        region_counts |= diagnostics.run_regions
         for text, paths in (
             _mean_curves(data, world.label, figure_dir),
             _example_runs(data, world.label, figure_dir, example_run),

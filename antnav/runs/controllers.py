@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from antnav.controllers import StateError, read_state
 from antnav.errors import AntnavError
 from antnav.path_names import check_path_name
 from antnav.runs.spec import BUILTIN_CONTROLLERS, SYSTEMS, ControllerRef, RunSpec
@@ -382,8 +383,6 @@ def state_channels(specs, controller, batch: int) -> tuple[np.ndarray, tuple[str
     """The controller's ``state()`` now, as (batch, k) float64 and its k channel names
     (:func:`antnav.controllers.read_state`); ControllerFailed naming the batch when state()
     raises or gives what the contract does not allow."""
-    from antnav.controllers import StateError, read_state
-
     try:
         state = controller.state()
     except Exception as error:

@@ -21,6 +21,7 @@ import numpy as np
 
 from antnav.atomic import atomic_write_bytes
 from antnav.runs.brain_state import BrainStateLog
+from antnav.runs.controllers import ControllerFailed, batch_label, state_channels
 
 __all__ = [
     "CONTROLLER_STATE",
@@ -73,8 +74,6 @@ class ControllerStateObserver:
     def iteration(self, n, sims, obs, deltas, controller, events) -> None:
         if n % self.every:
             return
-        from antnav.runs.controllers import ControllerFailed, batch_label, state_channels
-
         table, names = state_channels(self.specs, controller, len(self.specs))
         if self.names and names != self.names:
             raise ControllerFailed(

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 from antnav.paper import CLAIM_IDS, CLAIMS
+from antnav.runs.spec import SYSTEMS
 from antnav.toml_file import is_type, type_name
 from antnav.world.vocabulary import COUNTS
 
@@ -64,8 +65,6 @@ def reference_table(fail, data: dict, labels: list[str], systems: list[str]) -> 
     where the suite does not run that system (an overlay's base gives Table II's System 1,
     the overlay runs System 2 and a controller) are checked, then left out: nothing to set
     them beside."""
-    from antnav.runs.spec import SYSTEMS
-
     reference: dict[str, dict[str, dict]] = {label: {} for label in labels}
     source = ""
     for key, value in data.items():
